@@ -1,0 +1,111 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+// Copyright (c) 2026 Spherical_wavelet developers.
+/// \file Multiresolution_coefficients.h
+/// \brief The critically sampled bio-Haar representation of a function on the
+/// facets of level J: the F_c scaling coefficients of a coarsest level c (20 for
+/// c = 0) and 3 details per parent for every level c..J−1 (eqs 14–15).
+///
+/// Flat layout (F values for F = F_J facets, no overhead):
+/// \code
+///   [ λ_c,0 … λ_c,F_c−1 | γ_c | γ_c+1 | … | γ_J−1 ]
+///   γ_j,k,l (l = 1..3) is at index F_j + 3k + (l − 1)
+/// \endcode
+/// so the prefix of length F_{j} holds everything needed for level j.
+#ifndef CGAL_SPHERICAL_WAVELET_MULTIRESOLUTION_COEFFICIENTS_H
+#define CGAL_SPHERICAL_WAVELET_MULTIRESOLUTION_COEFFICIENTS_H
+
+#include <CGAL/Spherical_wavelet/Icosahedral_hierarchy.h>
+#include <CGAL/Spherical_wavelet/Value_traits.h>
+#include <CGAL/Spherical_wavelet/errors.h>
+
+#include <cstddef>
+#include <string>
+#include <vector>
+
+namespace CGAL {
+namespace Spherical_wavelet {
+
+template <class T>
+class Multiresolution_coefficients {
+public:
+  using Value = T;
+
+  Multiresolution_coefficients() = default;
+  /// Zero coefficients for levels `coarsest_level`..`finest_level`.
+  Multiresolution_coefficients(int coarsest_level, int finest_level)
+      : coarsest_(coarsest_level), finest_(finest_level) {
+    if (coarsest_level < 0 || finest_level < coarsest_level || finest_level > maximum_supported_level)
+      throw Invalid_input("Multiresolution_coefficients: levels " + std::to_string(coarsest_level) + ".." +
+                          std::to_string(finest_level) + " are not 0 <= coarsest <= finest <= " +
+                          std::to_string(maximum_supported_level));
+    data_.assign(number_of_facets(finest_level), Value_traits<T>::zero());
+  }
+
+  int coarsest_level() const { return coarsest_; }
+  int finest_level() const { return finest_; }
+  std::size_t size() const { return data_.size(); }
+
+  /// Scaling coefficient λ_c,k of the coarsest level.
+  T& scaling(std::size_t k) { return data_[k]; }
+  const T& scaling(std::size_t k) const { return data_[k]; }
+
+  /// Detail γ_j,k,l, l in {1, 2, 3}, coarsest ≤ j < finest.
+  T& detail(int j, std::size_t k, int l) { return data_[detail_index(j, k, l)]; }
+  const T& detail(int j, std::size_t k, int l) const { return data_[detail_index(j, k, l)]; }
+
+  /// Access by (level, facet, slot): slot 0 is the scaling coefficient (only
+  /// at the coarsest level), slots 1..3 the details of parent `facet` of `level`.
+  T& coefficient(int level, std::size_t facet, int slot) {
+    return slot == 0 ? data_.at(check_scaling(level, facet)) : data_.at(detail_index(level, facet, slot));
+  }
+  const T& coefficient(int level, std::size_t facet, int slot) const {
+    return slot == 0 ? data_.at(check_scaling(level, facet)) : data_.at(detail_index(level, facet, slot));
+  }
+
+  /// The details of level j as a contiguous range of 3·F_j values.
+  T* details_begin(int j) { return data_.data() + number_of_facets(j); }
+  T* details_end(int j) { return data_.data() + number_of_facets(j + 1); }
+  const T* details_begin(int j) const { return data_.data() + number_of_facets(j); }
+  const T* details_end(int j) const { return data_.data() + number_of_facets(j + 1); }
+
+  /// Sets every detail of level j to zero (used by denoising).
+  void zero_details(int j) {
+    check_detail_level(j);
+    std::fill(details_begin(j), details_end(j), Value_traits<T>::zero());
+  }
+
+  std::vector<T>& data() { return data_; }
+  const std::vector<T>& data() const { return data_; }
+
+  static std::size_t detail_offset(int j) { return number_of_facets(j); }
+
+private:
+  void check_detail_level(int j) const {
+    if (j < coarsest_ || j >= finest_)
+      throw Invalid_input("Multiresolution_coefficients: no details at level " + std::to_string(j) +
+                          " (details exist for levels " + std::to_string(coarsest_) + ".." +
+                          std::to_string(finest_ - 1) + ")");
+  }
+  std::size_t check_scaling(int level, std::size_t k) const {
+    if (level != coarsest_ || k >= number_of_facets(coarsest_))
+      throw Invalid_input("Multiresolution_coefficients: slot 0 exists only at the coarsest level " +
+                          std::to_string(coarsest_));
+    return k;
+  }
+  std::size_t detail_index(int j, std::size_t k, int l) const {
+    check_detail_level(j);
+    if (l < 1 || l > 3 || k >= number_of_facets(j))
+      throw Invalid_input("Multiresolution_coefficients: no detail (" + std::to_string(j) + ", " +
+                          std::to_string(k) + ", " + std::to_string(l) + ")");
+    return number_of_facets(j) + 3 * k + std::size_t(l - 1);
+  }
+
+  int coarsest_ = 0;
+  int finest_ = 0;
+  std::vector<T> data_;
+};
+
+} // namespace Spherical_wavelet
+} // namespace CGAL
+
+#endif

@@ -1,0 +1,79 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+// Copyright (c) 2026 Spherical_wavelet developers.
+/// \file Value_traits.h
+/// \brief How the transform does arithmetic on the values it carries.
+///
+/// The transform needs a vector space: `add(a, b)`, `sub(a, b)`, `scale(s, a)`
+/// and `zero()`. `Value_traits<T>` gives them for
+/// - any type with `+`, `-` and `double * T` (double, `CGAL::Vector_3`, Eigen
+///   fixed-size vectors, ...),
+/// - `std::array<double, N>` (component-wise),
+/// - `CGAL::Point_3<K>` (treated as its vector from the origin: the transform
+///   only forms affine combinations, whose weights sum to 1).
+/// Specialise it for your own type.
+#ifndef CGAL_SPHERICAL_WAVELET_VALUE_TRAITS_H
+#define CGAL_SPHERICAL_WAVELET_VALUE_TRAITS_H
+
+#include <CGAL/Origin.h>
+#include <CGAL/Point_3.h>
+
+#include <array>
+#include <cstddef>
+
+namespace CGAL {
+namespace Spherical_wavelet {
+
+template <class T>
+struct Value_traits {
+  static T zero() { return T() * 0.0; }
+  static T add(const T& a, const T& b) { return a + b; }
+  static T sub(const T& a, const T& b) { return a - b; }
+  static T scale(double s, const T& a) { return s * a; }
+};
+
+template <>
+struct Value_traits<double> {
+  static double zero() { return 0.0; }
+  static double add(double a, double b) { return a + b; }
+  static double sub(double a, double b) { return a - b; }
+  static double scale(double s, double a) { return s * a; }
+};
+
+template <class FT, std::size_t N>
+struct Value_traits<std::array<FT, N>> {
+  using T = std::array<FT, N>;
+  static T zero() {
+    T r;
+    r.fill(FT(0));
+    return r;
+  }
+  static T add(const T& a, const T& b) {
+    T r;
+    for (std::size_t i = 0; i < N; ++i) r[i] = a[i] + b[i];
+    return r;
+  }
+  static T sub(const T& a, const T& b) {
+    T r;
+    for (std::size_t i = 0; i < N; ++i) r[i] = a[i] - b[i];
+    return r;
+  }
+  static T scale(double s, const T& a) {
+    T r;
+    for (std::size_t i = 0; i < N; ++i) r[i] = FT(s) * a[i];
+    return r;
+  }
+};
+
+template <class K>
+struct Value_traits<CGAL::Point_3<K>> {
+  using T = CGAL::Point_3<K>;
+  static T zero() { return T(0, 0, 0); }
+  static T add(const T& a, const T& b) { return T(a.x() + b.x(), a.y() + b.y(), a.z() + b.z()); }
+  static T sub(const T& a, const T& b) { return T(a.x() - b.x(), a.y() - b.y(), a.z() - b.z()); }
+  static T scale(double s, const T& a) { return T(s * a.x(), s * a.y(), s * a.z()); }
+};
+
+} // namespace Spherical_wavelet
+} // namespace CGAL
+
+#endif

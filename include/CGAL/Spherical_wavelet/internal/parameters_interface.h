@@ -1,0 +1,34 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+// The closed list of the package's own named parameters: (tag type, tag value, function name).
+// One place, so that every algorithm reads the same names.
+// No include guard: included several times with different definitions of the macro.
+
+// core
+CGAL_SW_add_named_parameter(memory_limit_t, memory_limit, memory_limit)
+CGAL_SW_add_named_parameter(coarsest_level_t, coarsest_level, coarsest_level)
+CGAL_SW_add_named_parameter(weighting_t, weighting, weighting)
+// fitting
+CGAL_SW_add_named_parameter(level_t, level, level)
+CGAL_SW_add_named_parameter(points_per_node_t, points_per_node, points_per_node)
+CGAL_SW_add_named_parameter(matching_t, matching, matching)
+CGAL_SW_add_named_parameter(directional_weight_t, directional_weight, directional_weight)
+CGAL_SW_add_named_parameter(approximation_force_t, approximation_force, approximation_force)
+CGAL_SW_add_named_parameter(curvature_force_t, curvature_force, curvature_force)
+CGAL_SW_add_named_parameter(damping_t, damping, damping)
+CGAL_SW_add_named_parameter(max_iterations_t, max_iterations, max_iterations)
+CGAL_SW_add_named_parameter(tolerance_t, tolerance, tolerance)
+CGAL_SW_add_named_parameter(coarse_to_fine_t, coarse_to_fine, coarse_to_fine)
+CGAL_SW_add_named_parameter(coarse_level_t, coarse_level, coarse_level)
+CGAL_SW_add_named_parameter(visitor_t, visitor, visitor)
+CGAL_SW_add_named_parameter(number_of_threads_t, number_of_threads, number_of_threads)
+CGAL_SW_add_named_parameter(color_map_t, color_map, color_map)
+// processing
+CGAL_SW_add_named_parameter(zero_levels_t, zero_levels, zero_levels)
+CGAL_SW_add_named_parameter(threshold_t, threshold, threshold)
+CGAL_SW_add_named_parameter(soft_threshold_t, soft_threshold, soft_threshold)
+CGAL_SW_add_named_parameter(target_faces_t, target_faces, target_faces)
+CGAL_SW_add_named_parameter(fusion_steps_t, fusion_steps, fusion_steps)
+// labelling
+CGAL_SW_add_named_parameter(number_of_slices_t, number_of_slices, number_of_slices)
+CGAL_SW_add_named_parameter(trend_tolerance_t, trend_tolerance, trend_tolerance)
+CGAL_SW_add_named_parameter(min_points_per_slice_t, min_points_per_slice, min_points_per_slice)

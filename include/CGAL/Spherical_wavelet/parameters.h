@@ -1,0 +1,67 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+// Copyright (c) 2026 Spherical_wavelet developers.
+/// \file parameters.h
+/// \brief Named parameters of the package, chainable in the CGAL way.
+///
+/// \code
+///   namespace SWP = CGAL::Spherical_wavelet::parameters;
+///   fit_geodesic_dome(points, SWP::level(6).damping(0.3).geom_traits(K()));
+/// \endcode
+/// The package's own names chain with each other in any order, and CGAL's own
+/// names (`geom_traits`, `point_map`, ...) may follow them. CGAL's names cannot
+/// be followed by ours: start the chain with the package's names.
+/// The full list is in `internal/parameters_interface.h`.
+#ifndef CGAL_SPHERICAL_WAVELET_PARAMETERS_H
+#define CGAL_SPHERICAL_WAVELET_PARAMETERS_H
+
+#include <CGAL/Named_function_parameters.h>
+
+namespace CGAL {
+namespace Spherical_wavelet {
+
+namespace internal_np {
+#define CGAL_SW_add_named_parameter(X, Y, Z) enum X { Y };
+#include <CGAL/Spherical_wavelet/internal/parameters_interface.h>
+#undef CGAL_SW_add_named_parameter
+} // namespace internal_np
+
+/// A CGAL named-parameter pack that also offers the package's own names as
+/// member functions. It *is a* `CGAL::Named_function_parameters`, so
+/// `CGAL::parameters::get_parameter()` reads it and CGAL's names chain after it.
+template <typename T, typename Tag, typename Base = CGAL::internal_np::No_property>
+struct Named_parameters : CGAL::Named_function_parameters<T, Tag, Base> {
+  using Cgal_base = CGAL::Named_function_parameters<T, Tag, Base>;
+  using self = Named_parameters<T, Tag, Base>;
+  Named_parameters(const T& v) : Cgal_base(v) {}
+  Named_parameters(const T& v, const Base& b) : Cgal_base(v, b) {}
+
+#define CGAL_SW_add_named_parameter(X, Y, Z)                                     \
+  template <typename K>                                                          \
+  Named_parameters<K, internal_np::X, self> Z(const K& k) const {                \
+    return Named_parameters<K, internal_np::X, self>(k, *this);                  \
+  }
+#include <CGAL/Spherical_wavelet/internal/parameters_interface.h>
+#undef CGAL_SW_add_named_parameter
+};
+
+namespace parameters {
+
+using CGAL::parameters::choose_parameter;
+using CGAL::parameters::default_values;
+using CGAL::parameters::get_parameter;
+using CGAL::parameters::Default_named_parameters;
+using CGAL::parameters::is_default_parameter;
+
+#define CGAL_SW_add_named_parameter(X, Y, Z)                                     \
+  template <typename K>                                                          \
+  Named_parameters<K, internal_np::X> Z(const K& k) {                            \
+    return Named_parameters<K, internal_np::X>(k);                               \
+  }
+#include <CGAL/Spherical_wavelet/internal/parameters_interface.h>
+#undef CGAL_SW_add_named_parameter
+
+} // namespace parameters
+} // namespace Spherical_wavelet
+} // namespace CGAL
+
+#endif

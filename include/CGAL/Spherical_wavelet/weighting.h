@@ -1,0 +1,170 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+// Copyright (c) 2026 Spherical_wavelet developers.
+/// \file weighting.h
+/// \brief Weighting policies of the bio-Haar transform: the facet measure α
+/// of eqs 12/16 (DESIGN §3).
+///
+/// A model of the concept `WeightingPolicy` provides
+/// \code
+///   static constexpr bool is_uniform;     // true: w = 1/4, no areas needed (eqs 13/17)
+///   std::string name() const;
+///   // α of every facet of `level` (size F_level); only called when !is_uniform
+///   std::vector<double> facet_areas(const Icosahedral_hierarchy& h, int level) const;
+/// \endcode
+/// The transform normalises α over the 4 children of each parent, so any
+/// positive measure gives a perfect-reconstruction transform.
+///
+/// | policy                  | α(T)                                         | cost (level 10) |
+/// |-------------------------|----------------------------------------------|-----------------|
+/// | `Uniform`               | 1 (eq. 13 / 17)                              | none            |
+/// | `Planar_area`           | flat triangle area                           | 1×              |
+/// | `Spherical_area`        | spherical excess in doubles, edge form       | 1×              |
+/// | `Exact_spherical_area`  | spherical excess at `precision` bits, rounded once | see benchmark |
+/// | `Face_area_map<PMap>`   | user values on the finest level, summed upwards | —            |
+#ifndef CGAL_SPHERICAL_WAVELET_WEIGHTING_H
+#define CGAL_SPHERICAL_WAVELET_WEIGHTING_H
+
+#include <CGAL/Spherical_wavelet/Icosahedral_hierarchy.h>
+#include <CGAL/Spherical_wavelet/errors.h>
+#include <CGAL/Spherical_wavelet/internal/spherical_area_double.h>
+#include <CGAL/Spherical_wavelet/internal/spherical_area_mpfr.h>
+
+#include <boost/property_map/property_map.hpp>
+
+#include <cmath>
+#include <cstddef>
+#include <string>
+#include <vector>
+
+namespace CGAL {
+namespace Spherical_wavelet {
+
+/// Uniform weights 1/4 (eqs 13 and 17 of the paper).
+struct Uniform {
+  static constexpr bool is_uniform = true;
+  std::string name() const { return "uniform"; }
+  std::vector<double> facet_areas(const Icosahedral_hierarchy&, int level) const {
+    return std::vector<double>(number_of_facets(level), 1.0);
+  }
+};
+
+/// Area of the flat triangle through the facet's 3 vertices. An approximation:
+/// the 4 children's flat areas do not sum to the parent's (22 % off at level 0,
+/// about 4× less per level).
+struct Planar_area {
+  static constexpr bool is_uniform = false;
+  std::string name() const { return "planar"; }
+  std::vector<double> facet_areas(const Icosahedral_hierarchy& h, int level) const {
+    std::vector<double> a(number_of_facets(level));
+    const auto& V = h.vertices();
+    const auto& F = h.facets(level);
+    for (std::size_t k = 0; k < a.size(); ++k)
+      a[k] = internal::planar_triangle_area(V[F[k][0]], V[F[k][1]], V[F[k][2]]);
+    return a;
+  }
+};
+
+/// Spherical excess in doubles (eq. 12/16 with the closed formula of
+/// Van Oosterom–Strackee, edge form of the numerator). Relative error measured
+/// ≤ 1e-13 to level 10 (test `Weighting.SphericalDoubleVsMpfr`).
+struct Spherical_area {
+  static constexpr bool is_uniform = false;
+  std::string name() const { return "spherical"; }
+  std::vector<double> facet_areas(const Icosahedral_hierarchy& h, int level) const {
+    std::vector<double> a(number_of_facets(level));
+    const auto& V = h.vertices();
+    const auto& F = h.facets(level);
+    for (std::size_t k = 0; k < a.size(); ++k)
+      a[k] = internal::spherical_triangle_area(V[F[k][0]], V[F[k][1]], V[F[k][2]]);
+    return a;
+  }
+};
+
+/// \brief Spherical excess with the vertices and the area evaluated in MPFR at
+/// `precision` bits (default 128), rounded once to the nearest double.
+///
+/// Error bound: the MPFR evaluation of a level-j facet has a relative error below
+/// 2^{-(precision − 2j − 8)} (each of the j normalised midpoints and the final
+/// triple product lose at most a few bits, and the cancellation in the triple
+/// product of a small triangle costs ≤ 2 bits per level); so the returned double
+/// is within 0.5 ulp + 2^{-(precision − 2j − 8)}·α of the true area: with 128 bits
+/// and j ≤ 13, the correctly rounded value except when the true area lies within
+/// 2^-84 relative of a rounding boundary. The test suite checks it against 256 bits.
+///
+/// Cost: the subdivided icosahedron is invariant under its 60 rotations, which act
+/// simply transitively on (facet, first vertex) pairs of level 0; since subdivision
+/// is a rule on ordered triples, facet `f·4^j + i` of level j has the same area as
+/// facet `i` of root facet 0. Only F_j/20 facets are evaluated, by a depth-first walk
+/// that computes each node's midpoints once.
+struct Exact_spherical_area {
+  static constexpr bool is_uniform = false;
+  int precision = 128;
+  Exact_spherical_area() = default;
+  explicit Exact_spherical_area(int bits) : precision(bits) {
+    if (bits < 64 || bits > 4096)
+      throw Invalid_input("Exact_spherical_area: precision " + std::to_string(bits) + " not in [64, 4096] bits");
+  }
+  std::string name() const { return "exact"; }
+
+  /// Exact area of a single facet k of `level`, without building the level.
+  double facet_area(const Icosahedral_hierarchy& h, int level, std::size_t k) const {
+    internal::Mpfr_spherical_area eval(precision);
+    mpfr_t r;
+    mpfr_init2(r, precision);
+    eval.area(h.facet(0, k >> (2 * level)), level, k, r);
+    const double d = mpfr_get_d(r, MPFR_RNDN);
+    mpfr_clear(r);
+    return d;
+  }
+
+  std::vector<double> facet_areas(const Icosahedral_hierarchy& h, int level) const {
+    const std::size_t per_root = std::size_t(1) << (2 * level);
+    std::vector<double> a(number_of_facets(level));
+    internal::exact_subtree_areas(h.facet(0, 0), level, precision, a.data());
+    for (std::size_t f = 1; f < 20; ++f)
+      std::copy(a.begin(), a.begin() + per_root, a.begin() + f * per_root);
+    return a;
+  }
+};
+
+/// \brief User-supplied measure: a readable property map from the hierarchical
+/// facet index (`std::size_t`, or a `Surface_mesh::Face_index` of the finest-level
+/// mesh, whose index equals it) of level `finest_level` to a positive `double`.
+/// Coarser levels get the sums of their children, so the measure is additive
+/// like an area.
+template <class FaceAreaMap>
+struct Face_area_map {
+  static constexpr bool is_uniform = false;
+  FaceAreaMap map;
+  int finest_level;
+  Face_area_map(FaceAreaMap m, int finest) : map(m), finest_level(finest) {}
+  std::string name() const { return "user"; }
+  std::vector<double> facet_areas(const Icosahedral_hierarchy&, int level) const {
+    if (level > finest_level)
+      throw Invalid_input("Face_area_map: level " + std::to_string(level) + " is finer than the map's level " +
+                          std::to_string(finest_level));
+    using Key = typename boost::property_traits<FaceAreaMap>::key_type;
+    std::vector<double> a(number_of_facets(finest_level));
+    for (std::size_t k = 0; k < a.size(); ++k) {
+      a[k] = double(get(map, Key(k)));
+      if (!(a[k] > 0) || !std::isfinite(a[k]))
+        throw Invalid_input("Face_area_map: facet " + std::to_string(k) + " has a non-positive or non-finite weight");
+    }
+    for (int j = finest_level; j > level; --j) {
+      std::vector<double> p(number_of_facets(j - 1));
+      for (std::size_t k = 0; k < p.size(); ++k) p[k] = a[4 * k] + a[4 * k + 1] + a[4 * k + 2] + a[4 * k + 3];
+      a.swap(p);
+    }
+    return a;
+  }
+};
+
+template <class FaceAreaMap>
+Face_area_map<FaceAreaMap> make_face_area_map(FaceAreaMap m, int finest_level) {
+  return Face_area_map<FaceAreaMap>(m, finest_level);
+}
+
+} // namespace Spherical_wavelet
+} // namespace CGAL
+
+#endif

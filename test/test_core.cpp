@@ -1,0 +1,480 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+// Tests of the core: Icosahedral_hierarchy.h, hierarchy_meshes.h, weighting.h,
+// Multiresolution_coefficients.h, bio_haar_transform.h.
+#include <CGAL/Spherical_wavelet/Icosahedral_hierarchy.h>
+#include <CGAL/Spherical_wavelet/bio_haar_transform.h>
+#include <CGAL/Spherical_wavelet/hierarchy_meshes.h>
+#include <CGAL/Spherical_wavelet/weighting.h>
+
+#include <CGAL/Simple_cartesian.h>
+#include <CGAL/Surface_mesh.h>
+#include <CGAL/boost/graph/helpers.h>
+
+#include <Eigen/Core>
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <cmath>
+#include <map>
+#include <random>
+#include <set>
+
+namespace SW = CGAL::Spherical_wavelet;
+using K = CGAL::Simple_cartesian<double>;
+using Point = K::Point_3;
+using Vector = K::Vector_3;
+using Mesh = CGAL::Surface_mesh<Point>;
+using SW::number_of_facets;
+using SW::number_of_vertices;
+
+namespace {
+const double kPi = 3.14159265358979323846;
+
+const SW::Icosahedral_hierarchy& hier6() {
+  static SW::Icosahedral_hierarchy h(6);
+  return h;
+}
+
+double norm(const SW::Icosahedral_hierarchy::Vertex& v) { return std::sqrt(v[0] * v[0] + v[1] * v[1] + v[2] * v[2]); }
+
+double mpfr_area(const SW::Icosahedral_hierarchy& h, int level, std::size_t k, int prec) {
+  SW::internal::Mpfr_spherical_area eval(prec);
+  mpfr_t r;
+  mpfr_init2(r, prec);
+  eval.area(h.facet(0, k >> (2 * level)), level, k, r);
+  double d = mpfr_get_d(r, MPFR_RNDN);
+  mpfr_clear(r);
+  return d;
+}
+} // namespace
+
+// ---------------------------------------------------------------- hierarchy
+
+TEST(Hierarchy, CountsAndEuler) {
+  const auto& h = hier6();
+  for (int j = 0; j <= 6; ++j) {
+    EXPECT_EQ(h.facets(j).size(), 20u << (2 * j));
+    EXPECT_EQ(number_of_vertices(j), (10u << (2 * j)) + 2);
+    // χ = V − E + F = 2 for a sphere
+    EXPECT_EQ(long(number_of_vertices(j)) - long(SW::number_of_edges(j)) + long(number_of_facets(j)), 2);
+    // every vertex index of level j is below V_j: vertices of level j are a prefix
+    std::uint32_t mx = 0;
+    for (auto& f : h.facets(j)) mx = std::max({mx, f[0], f[1], f[2]});
+    EXPECT_EQ(mx + 1, number_of_vertices(j));
+  }
+  EXPECT_EQ(h.vertices().size(), number_of_vertices(6));
+}
+
+TEST(Hierarchy, VerticesOnUnitSphereAndMidpointsCreatedOnce) {
+  const auto& h = hier6();
+  for (auto& v : h.vertices()) EXPECT_NEAR(norm(v), 1.0, 1e-15);
+  // no duplicate vertex positions: each edge midpoint created once
+  std::set<std::array<long long, 3>> seen;
+  for (auto& v : h.vertices())
+    seen.insert({std::llround(v[0] * 1e9), std::llround(v[1] * 1e9), std::llround(v[2] * 1e9)});
+  EXPECT_EQ(seen.size(), h.vertices().size());
+}
+
+TEST(Hierarchy, OutwardOrientationAndChildrenRule) {
+  const auto& h = hier6();
+  const auto& V = h.vertices();
+  for (int j = 0; j <= 6; ++j)
+    for (auto& f : h.facets(j)) {
+      const auto &a = V[f[0]], &b = V[f[1]], &c = V[f[2]];
+      const auto n = SW::internal::cross(SW::internal::sub(b, a), SW::internal::sub(c, a));
+      EXPECT_GT(SW::internal::dot(n, a), 0.0);
+    }
+  for (int j = 0; j < 6; ++j)
+    for (std::size_t k = 0; k < h.facets(j).size(); ++k) {
+      const auto& p = h.facet(j, k);
+      for (int i = 0; i < 3; ++i) EXPECT_EQ(h.facet(j + 1, 4 * k + 1 + i)[0], p[i]); // corner child at v_i
+      const auto& c0 = h.facet(j + 1, 4 * k);
+      // centre child's vertices are the midpoints, shared with the corner children
+      EXPECT_EQ(h.facet(j + 1, 4 * k + 1)[1], c0[0]);
+      EXPECT_EQ(h.facet(j + 1, 4 * k + 2)[1], c0[1]);
+      EXPECT_EQ(h.facet(j + 1, 4 * k + 3)[1], c0[2]);
+      EXPECT_EQ(SW::Icosahedral_hierarchy::parent(4 * k + 3), k);
+    }
+}
+
+TEST(Hierarchy, NeighboursShareTheirEdgeReversed) {
+  const auto& h = hier6();
+  for (int j = 0; j <= 6; ++j)
+    for (std::size_t k = 0; k < h.facets(j).size(); ++k)
+      for (int e = 0; e < 3; ++e) {
+        const std::size_t g = h.neighbours(j, k)[e];
+        ASSERT_NE(g, k);
+        const int e2 = h.edge_towards(j, g, k);
+        ASSERT_GE(e2, 0) << "neighbour relation not symmetric at level " << j;
+        EXPECT_EQ(h.facet(j, k)[e], h.facet(j, g)[(e2 + 1) % 3]);
+        EXPECT_EQ(h.facet(j, k)[(e + 1) % 3], h.facet(j, g)[e2]);
+      }
+}
+
+TEST(Hierarchy, VertexFacetsCounterClockwise) {
+  const auto& h = hier6();
+  for (int j : {0, 1, 4}) {
+    const auto vf = h.vertex_facets(j);
+    std::vector<int> count(number_of_facets(j), 0);
+    for (std::size_t v = 0; v < number_of_vertices(j); ++v) {
+      ASSERT_EQ(vf.valence(v), v < 12 ? 5u : 6u);
+      const std::size_t n = vf.valence(v);
+      for (std::size_t i = 0; i < n; ++i) {
+        const std::uint32_t f = vf.begin(v)[i], g = vf.begin(v)[(i + 1) % n];
+        ++count[f];
+        EXPECT_GE(SW::Icosahedral_hierarchy::corner_of(h.facet(j, f), std::uint32_t(v)), 0);
+        EXPECT_GE(h.edge_towards(j, f, g), 0); // consecutive facets are edge-neighbours
+        // counter-clockwise: (centroid_f − v) × (centroid_g − v) points outwards
+        auto cf = h.facet_direction(j, f), cg = h.facet_direction(j, g);
+        const auto& p = h.vertex(v);
+        auto n3 = SW::internal::cross(SW::internal::sub(cf, p), SW::internal::sub(cg, p));
+        EXPECT_GT(SW::internal::dot(n3, p), 0.0);
+      }
+    }
+    for (int c : count) EXPECT_EQ(c, 3);
+  }
+}
+
+TEST(Hierarchy, MemoryGuardFailsUpFront) {
+  try {
+    SW::Icosahedral_hierarchy h(12, SW::parameters::memory_limit(std::uint64_t(1) << 20));
+    FAIL() << "expected Memory_limit_exceeded";
+  } catch (const SW::Memory_limit_exceeded& e) {
+    EXPECT_NE(std::string(e.what()).find("needs"), std::string::npos);
+    EXPECT_NE(std::string(e.what()).find(std::to_string(SW::Icosahedral_hierarchy::memory_needed(12))),
+              std::string::npos);
+  }
+  EXPECT_THROW(SW::Icosahedral_hierarchy(-1), SW::Invalid_input);
+  EXPECT_THROW(SW::Icosahedral_hierarchy(14), SW::Invalid_input);
+  // the estimate is what is needed: level 10 ≈ 0.9 GiB, fits on this kind of machine
+  EXPECT_LT(SW::Icosahedral_hierarchy::memory_needed(10), std::uint64_t(2) << 30);
+}
+
+TEST(Hierarchy, SurfaceMeshExportKeepsIndices) {
+  const auto& h = hier6();
+  Mesh m;
+  SW::level_to_face_graph(h, 3, m);
+  EXPECT_EQ(num_faces(m), number_of_facets(3));
+  EXPECT_EQ(num_vertices(m), number_of_vertices(3));
+  EXPECT_TRUE(CGAL::is_closed(m));
+  EXPECT_TRUE(CGAL::is_triangle_mesh(m));
+  for (auto f : faces(m)) {
+    auto hd = halfedge(f, m);
+    std::set<std::uint32_t> a, b;
+    for (int i = 0; i < 3; ++i, hd = next(hd, m)) a.insert(std::uint32_t(target(hd, m)));
+    for (auto v : h.facet(3, std::size_t(f))) b.insert(v);
+    EXPECT_EQ(a, b);
+  }
+  Mesh dome;
+  SW::dome_to_face_graph(h, 3, dome);
+  EXPECT_EQ(num_vertices(dome), number_of_facets(3));
+  EXPECT_EQ(num_faces(dome), number_of_vertices(3));
+  EXPECT_TRUE(CGAL::is_closed(dome));
+  int pentagons = 0;
+  for (auto f : faces(dome)) {
+    auto d = degree(f, dome);
+    EXPECT_TRUE(d == 5 || d == 6);
+    pentagons += (d == 5);
+  }
+  EXPECT_EQ(pentagons, 12);
+  // each dome vertex (node) has exactly 3 neighbours (paper §3.2)
+  for (auto v : vertices(dome)) EXPECT_EQ(degree(v, dome), 3u);
+}
+
+// ---------------------------------------------------------------- weights
+
+TEST(Weighting, LevelSumsTo4Pi) {
+  const auto& h = hier6();
+  for (int j = 0; j <= 6; ++j) {
+    auto s = SW::Spherical_area().facet_areas(h, j);
+    auto e = SW::Exact_spherical_area().facet_areas(h, j);
+    double ss = 0, se = 0;
+    for (double x : s) ss += x;
+    for (double x : e) se += x;
+    EXPECT_NEAR(ss, 4 * kPi, 1e-12) << j;
+    EXPECT_NEAR(se, 4 * kPi, 1e-12) << j;
+  }
+}
+
+TEST(Weighting, ChildrenSumToParent) {
+  const auto& h = hier6();
+  double worst_double = 0, worst_exact_ulps = 0;
+  for (int j = 0; j < 6; ++j) {
+    auto pe = SW::Exact_spherical_area().facet_areas(h, j), ce = SW::Exact_spherical_area().facet_areas(h, j + 1);
+    auto pd = SW::Spherical_area().facet_areas(h, j), cd = SW::Spherical_area().facet_areas(h, j + 1);
+    for (std::size_t k = 0; k < pe.size(); ++k) {
+      const double se = ce[4 * k] + ce[4 * k + 1] + ce[4 * k + 2] + ce[4 * k + 3];
+      const double sd = cd[4 * k] + cd[4 * k + 1] + cd[4 * k + 2] + cd[4 * k + 3];
+      // the double sum of 4 correctly rounded children is within 2 ulps of the correctly rounded parent
+      const double ulp = std::nextafter(pe[k], 1e9) - pe[k];
+      worst_exact_ulps = std::max(worst_exact_ulps, std::abs(se - pe[k]) / ulp);
+      worst_double = std::max(worst_double, std::abs(sd - pd[k]) / pd[k]);
+    }
+  }
+  EXPECT_LE(worst_exact_ulps, 2.0);
+  EXPECT_LT(worst_double, 1e-13);
+  std::printf("children-sum vs parent: exact %.2f ulp, spherical double %.2e relative\n", worst_exact_ulps,
+              worst_double);
+}
+
+TEST(Weighting, PlanarChildrenDoNotSumToParent) {
+  const auto& h = hier6();
+  // planar areas lose about 4x per level (22 % of the total at level 0)
+  double prev = 0;
+  for (int j = 0; j < 6; ++j) {
+    auto p = SW::Planar_area().facet_areas(h, j), c = SW::Planar_area().facet_areas(h, j + 1);
+    double worst = 0;
+    for (std::size_t k = 0; k < p.size(); ++k)
+      worst = std::max(worst, std::abs(c[4 * k] + c[4 * k + 1] + c[4 * k + 2] + c[4 * k + 3] - p[k]) / p[k]);
+    EXPECT_GT(worst, 1e-6) << j;
+    if (j > 0) EXPECT_LT(worst, prev / 2.5) << j;
+    prev = worst;
+  }
+  double total0 = 0;
+  for (double x : SW::Planar_area().facet_areas(h, 0)) total0 += x;
+  EXPECT_NEAR(1.0 - total0 / (4 * kPi), 0.2, 0.05); // flat icosahedron ≈ 76 % of the sphere
+}
+
+TEST(Weighting, ExactAgreesWithHigherPrecisionOnDeepFacets) {
+  const auto& h = hier6();
+  std::mt19937_64 rng(42);
+  SW::Exact_spherical_area ex(128);
+  double worst_double_rel = 0;
+  for (int j = 0; j <= 12; ++j) {
+    std::uniform_int_distribution<std::size_t> pick(0, number_of_facets(j) - 1);
+    for (int t = 0; t < 40; ++t) {
+      const std::size_t k = pick(rng);
+      const double e128 = ex.facet_area(h, j, k);
+      const double e256 = mpfr_area(h, j, k, 256);
+      EXPECT_EQ(e128, e256) << "level " << j << " facet " << k; // rounded once, same double
+      if (j <= 6) {
+        const auto& f = h.facet(j, k);
+        const double d = SW::internal::spherical_triangle_area(h.vertex(f[0]), h.vertex(f[1]), h.vertex(f[2]));
+        worst_double_rel = std::max(worst_double_rel, std::abs(d - e256) / e256);
+      }
+    }
+  }
+  EXPECT_LT(worst_double_rel, 1e-13);
+  // level-wise exact areas equal single-facet evaluations (symmetry used by facet_areas)
+  auto a5 = ex.facet_areas(h, 5);
+  for (std::size_t k : {std::size_t(0), std::size_t(12345), number_of_facets(5) - 1})
+    EXPECT_EQ(a5[k], ex.facet_area(h, 5, k));
+  EXPECT_THROW(SW::Exact_spherical_area(8), SW::Invalid_input);
+}
+
+TEST(Weighting, UserFaceAreaMapIsSummedUpwards) {
+  const auto& h = hier6();
+  Mesh m;
+  SW::level_to_face_graph(h, 3, m);
+  auto [w, created] = m.add_property_map<Mesh::Face_index, double>("f:sw_weight", 1.0);
+  ASSERT_TRUE(created);
+  for (auto f : faces(m)) w[f] = 1.0 + double(std::size_t(f) % 7);
+  auto policy = SW::make_face_area_map(w, 3);
+  auto a1 = policy.facet_areas(h, 1);
+  double expect = 0;
+  for (std::size_t k = 0; k < 16; ++k) expect += 1.0 + double(k % 7);
+  EXPECT_DOUBLE_EQ(a1[0], expect);
+  EXPECT_THROW(policy.facet_areas(h, 4), SW::Invalid_input);
+  SW::Transform_weights tw(h, policy, 3);
+  EXPECT_FALSE(tw.is_uniform());
+}
+
+// ---------------------------------------------------------------- transform
+
+namespace {
+template <class T>
+T random_value(std::mt19937_64& rng);
+template <>
+double random_value<double>(std::mt19937_64& rng) {
+  return std::normal_distribution<double>(0, 1)(rng);
+}
+template <>
+Point random_value<Point>(std::mt19937_64& rng) {
+  std::normal_distribution<double> n(0, 1);
+  return Point(n(rng), n(rng), n(rng));
+}
+template <>
+Vector random_value<Vector>(std::mt19937_64& rng) {
+  std::normal_distribution<double> n(0, 1);
+  return Vector(n(rng), n(rng), n(rng));
+}
+template <>
+std::array<double, 5> random_value<std::array<double, 5>>(std::mt19937_64& rng) {
+  std::normal_distribution<double> n(0, 1);
+  return {n(rng), n(rng), n(rng), n(rng), n(rng)};
+}
+template <>
+Eigen::Vector4d random_value<Eigen::Vector4d>(std::mt19937_64& rng) {
+  std::normal_distribution<double> n(0, 1);
+  return Eigen::Vector4d(n(rng), n(rng), n(rng), n(rng));
+}
+double magnitude(double x) { return std::abs(x); }
+double magnitude(const Point& p) { return std::sqrt(CGAL::to_double((p - CGAL::ORIGIN).squared_length())); }
+double magnitude(const Vector& p) { return std::sqrt(p.squared_length()); }
+double magnitude(const std::array<double, 5>& a) {
+  double s = 0;
+  for (double x : a) s += x * x;
+  return std::sqrt(s);
+}
+double magnitude(const Eigen::Vector4d& v) { return v.norm(); }
+template <class T>
+double difference(const T& a, const T& b) {
+  using VT = SW::Value_traits<T>;
+  return magnitude(VT::sub(a, b));
+}
+
+template <class T>
+void check_perfect_reconstruction(const SW::Transform_weights& w, int J) {
+  std::mt19937_64 rng(7);
+  std::vector<T> f(number_of_facets(J));
+  for (auto& x : f) x = random_value<T>(rng);
+  for (int c : {0, 2}) {
+    auto m = SW::analyze(f, w, c);
+    ASSERT_EQ(m.size(), f.size()); // critically sampled
+    auto g = SW::synthesize(m, w);
+    double err = 0, mag = 0;
+    for (std::size_t k = 0; k < f.size(); ++k) {
+      err = std::max(err, difference(f[k], g[k]));
+      mag = std::max(mag, magnitude(f[k]));
+    }
+    EXPECT_LE(err / mag, 1e-12) << w.name() << " coarsest " << c;
+  }
+}
+} // namespace
+
+template <class T>
+class TransformTyped : public ::testing::Test {};
+using ValueTypes = ::testing::Types<double, Point, Vector, std::array<double, 5>, Eigen::Vector4d>;
+TYPED_TEST_SUITE(TransformTyped, ValueTypes);
+
+TYPED_TEST(TransformTyped, PerfectReconstructionEveryPolicy) {
+  const auto& h = hier6();
+  const int J = 5;
+  check_perfect_reconstruction<TypeParam>(SW::Transform_weights(J), J);
+  check_perfect_reconstruction<TypeParam>(SW::Transform_weights(h, SW::Planar_area(), J), J);
+  check_perfect_reconstruction<TypeParam>(SW::Transform_weights(h, SW::Spherical_area(), J), J);
+  check_perfect_reconstruction<TypeParam>(SW::Transform_weights(h, SW::Exact_spherical_area(), J), J);
+}
+
+TEST(Transform, ConstantFunctionHasZeroDetails) {
+  const auto& h = hier6();
+  for (const SW::Transform_weights& w : {SW::Transform_weights(6), SW::Transform_weights(h, SW::Spherical_area())}) {
+    std::vector<Point> f(number_of_facets(6), Point(1.5, -2, 3));
+    auto m = SW::analyze(f, w);
+    for (int j = 0; j < 6; ++j)
+      for (const Point* d = m.details_begin(j); d != m.details_end(j); ++d) EXPECT_LT(magnitude(*d), 1e-14);
+    for (std::size_t k = 0; k < 20; ++k) EXPECT_LT(difference(m.scaling(k), Point(1.5, -2, 3)), 1e-14);
+  }
+}
+
+TEST(Transform, AreaWeightedIntegralIsPreservedOnlyWithAreaWeights) {
+  const auto& h = hier6();
+  const int J = 6;
+  // A rough function: for a smooth one the uniform drift nearly cancels
+  // ((3/4)(α_corner − α_centre)(λ_c0 − mean of corners) per parent, second order).
+  std::mt19937_64 rng(11);
+  std::vector<double> f(number_of_facets(J));
+  for (std::size_t k = 0; k < f.size(); ++k) {
+    auto d = h.facet_direction(J, k);
+    f[k] = 1.0 + d[2] * d[2] + std::uniform_real_distribution<double>(0, 1)(rng);
+  }
+  auto drift = [&](const auto& policy) {
+    SW::Transform_weights w(h, policy, J);
+    auto m = SW::analyze(f, w);
+    double base = 0, worst = 0;
+    for (int j = J; j >= 0; --j) {
+      auto lj = SW::synthesize(m, j, w);
+      auto a = SW::Exact_spherical_area().facet_areas(h, j);
+      double I = 0;
+      for (std::size_t k = 0; k < lj.size(); ++k) I += a[k] * lj[k];
+      if (j == J) base = I;
+      worst = std::max(worst, std::abs(I - base) / std::abs(base));
+    }
+    return worst;
+  };
+  const double exact = drift(SW::Exact_spherical_area());
+  const double sph = drift(SW::Spherical_area());
+  const double unif = drift(SW::Uniform());
+  std::printf("integral drift over levels 6..0: exact %.2e, spherical %.2e, uniform %.2e\n", exact, sph, unif);
+  EXPECT_LT(exact, 1e-13);
+  EXPECT_LT(sph, 1e-12);
+  EXPECT_GT(unif, 1e-5); // uniform weights ignore the facets' unequal areas
+}
+
+TEST(Transform, HandComputedTwoLevels) {
+  // Level 0 -> 1 -> 2 for one root facet, literally eqs 12, 14, 15, 16.
+  const auto& h = hier6();
+  SW::Transform_weights w(h, SW::Spherical_area(), 2);
+  std::vector<double> f(number_of_facets(2));
+  for (std::size_t k = 0; k < f.size(); ++k) f[k] = double((k * 37) % 11) - 3.0;
+  auto a1 = SW::Spherical_area().facet_areas(h, 1);
+  auto a2 = SW::Spherical_area().facet_areas(h, 2);
+  // eq. 12 at level 1 for parent p, then again at level 0
+  std::vector<double> l1(number_of_facets(1));
+  for (std::size_t p = 0; p < l1.size(); ++p) {
+    double s = 0, A = 0;
+    for (int l = 0; l < 4; ++l) {
+      s += a2[4 * p + l] * f[4 * p + l];
+      A += a2[4 * p + l];
+    }
+    l1[p] = s / A;
+  }
+  double s = 0, A = 0;
+  for (int l = 0; l < 4; ++l) {
+    s += a1[l] * l1[l];
+    A += a1[l];
+  }
+  const double l0 = s / A;
+  auto m = SW::analyze(f, w);
+  EXPECT_NEAR(m.scaling(0), l0, 1e-14);
+  for (int l = 1; l <= 3; ++l) {
+    EXPECT_NEAR(m.detail(0, 0, l), l1[l] - l0, 1e-14);     // eq. 14
+    EXPECT_NEAR(m.detail(1, 0, l), f[l] - l1[0], 1e-14);   // eq. 14, level 1
+    EXPECT_NEAR(m.coefficient(1, 0, l), f[l] - l1[0], 1e-14);
+  }
+  // eq. 15 + 16: λ_c0 = (λ − Σ_{l≥1} w_l λ_cl) / w_0
+  auto l1s = SW::synthesize(m, 1, w);
+  double w0 = a1[0] / A, rest = 0;
+  for (int l = 1; l <= 3; ++l) rest += a1[l] / A * (m.detail(0, 0, l) + m.scaling(0));
+  EXPECT_NEAR(l1s[0], (m.scaling(0) - rest) / w0, 1e-13);
+  EXPECT_NEAR(l1s[0], l1[0], 1e-13);
+  // uniform: eq. 13 / 17
+  auto mu = SW::analyze(f, SW::Transform_weights(2));
+  EXPECT_NEAR(mu.detail(1, 0, 2), f[2] - (f[0] + f[1] + f[2] + f[3]) / 4, 1e-14);
+}
+
+TEST(Transform, PartialReconstructionAndZeroedDetails) {
+  const int J = 5;
+  SW::Transform_weights w(J);
+  std::mt19937_64 rng(3);
+  std::vector<double> f(number_of_facets(J));
+  for (auto& x : f) x = random_value<double>(rng);
+  auto m = SW::analyze(f, w);
+  // λ_j from synthesis equals the direct analysis to level j
+  auto m3 = SW::analyze(f, w, 3);
+  auto l3 = SW::synthesize(m, 3, w);
+  for (std::size_t k = 0; k < l3.size(); ++k) EXPECT_NEAR(l3[k], m3.scaling(k), 1e-13);
+  // zeroing the finest details gives, at level J, each parent's value repeated
+  auto z = m;
+  z.zero_details(J - 1);
+  auto g = SW::synthesize(z, w);
+  auto l4 = SW::synthesize(m, J - 1, w);
+  for (std::size_t k = 0; k < g.size(); ++k) EXPECT_NEAR(g[k], l4[k / 4], 1e-13);
+  EXPECT_THROW(z.zero_details(J), SW::Invalid_input);
+  EXPECT_THROW(m.coefficient(1, 0, 0), SW::Invalid_input);
+  EXPECT_THROW(m.coefficient(0, 0, 4), SW::Invalid_input);
+  EXPECT_THROW(SW::synthesize(m, J + 1, w), SW::Invalid_input);
+  std::vector<double> bad(100);
+  EXPECT_THROW(SW::analyze(bad, w), SW::Invalid_input);
+}
+
+TEST(Transform, ParallelEqualsSequential) {
+  const auto& h = hier6();
+  SW::Transform_weights w(h, SW::Spherical_area());
+  std::mt19937_64 rng(9);
+  std::vector<Point> f(number_of_facets(6));
+  for (auto& x : f) x = random_value<Point>(rng);
+  auto a = SW::analyze(f, w, 0, false), b = SW::analyze(f, w, 0, true);
+  EXPECT_TRUE(a.data() == b.data());
+  EXPECT_TRUE(SW::synthesize(a, w, false) == SW::synthesize(a, w, true));
+}
