@@ -478,3 +478,14 @@ TEST(Transform, ParallelEqualsSequential) {
   EXPECT_TRUE(a.data() == b.data());
   EXPECT_TRUE(SW::synthesize(a, w, false) == SW::synthesize(a, w, true));
 }
+
+TEST(Transform, WeightsByName) {
+  const auto& h = hier6();
+  EXPECT_TRUE(SW::make_transform_weights(h, "uniform", 3).is_uniform());
+  for (const char* n : {"planar", "spherical", "exact"}) {
+    auto w = SW::make_transform_weights(h, n, 3);
+    EXPECT_FALSE(w.is_uniform());
+    EXPECT_EQ(w.name(), n);
+  }
+  EXPECT_THROW(SW::make_transform_weights(h, "bogus", 3), SW::Invalid_input);
+}

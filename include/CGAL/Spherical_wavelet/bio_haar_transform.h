@@ -33,6 +33,7 @@
 
 #include <cstddef>
 #include <iterator>
+#include <type_traits>
 #include <string>
 #include <vector>
 
@@ -89,9 +90,21 @@ private:
 };
 
 /// Convenience: `Transform_weights(h, policy)`.
-template <class Policy>
+template <class Policy, std::enable_if_t<std::is_class<Policy>::value, int> = 0>
 Transform_weights make_transform_weights(const Icosahedral_hierarchy& h, const Policy& policy, int finest_level = -1) {
   return Transform_weights(h, policy, finest_level);
+}
+
+/// \brief Weights of a built-in policy chosen at run time by its `name()`:
+/// "uniform", "planar", "spherical" or "exact" (exact at 128 bits).
+/// \throws Invalid_input on any other name.
+inline Transform_weights make_transform_weights(const Icosahedral_hierarchy& h, const std::string& name,
+                                                int finest_level = -1) {
+  if (name == "uniform") return Transform_weights(h, Uniform(), finest_level);
+  if (name == "planar") return Transform_weights(h, Planar_area(), finest_level);
+  if (name == "spherical") return Transform_weights(h, Spherical_area(), finest_level);
+  if (name == "exact") return Transform_weights(h, Exact_spherical_area(), finest_level);
+  throw Invalid_input("unknown weighting '" + name + "' (expected uniform, planar, spherical or exact)");
 }
 
 namespace internal {
