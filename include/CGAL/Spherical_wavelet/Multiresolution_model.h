@@ -1,0 +1,122 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+// Copyright (c) 2026 Spherical_wavelet developers.
+/// \file Multiresolution_model.h
+/// \brief The multiresolution model of an object: the bio-Haar coefficients of
+/// the fitted node positions (and of optional per-node attribute channels such
+/// as colour or normal), the weighting used, and the bounding information of the
+/// input (DESIGN §1: cloud → fitted dome → coefficients → surfaces / filters / labels).
+///
+/// \code
+///   auto dome  = fit_geodesic_dome(points);                        // fit_geodesic_dome.h
+///   auto model = make_multiresolution_model(dome, "spherical");
+///   auto lambda3 = model.level_points(3);                           // λ_3: node positions of level 3
+/// \endcode
+#ifndef CGAL_SPHERICAL_WAVELET_MULTIRESOLUTION_MODEL_H
+#define CGAL_SPHERICAL_WAVELET_MULTIRESOLUTION_MODEL_H
+
+#include <CGAL/Spherical_wavelet/Icosahedral_hierarchy.h>
+#include <CGAL/Spherical_wavelet/Multiresolution_coefficients.h>
+#include <CGAL/Spherical_wavelet/bio_haar_transform.h>
+#include <CGAL/Spherical_wavelet/errors.h>
+
+#include <CGAL/Simple_cartesian.h>
+
+#include <array>
+#include <cmath>
+#include <map>
+#include <memory>
+#include <string>
+#include <vector>
+
+namespace CGAL {
+namespace Spherical_wavelet {
+
+/// Per-node attribute values (colour in [0,1]³, unit normal, ...).
+using Channel_value = std::array<double, 3>;
+
+/// \brief A multiresolution model. Plain data: copyable, comparable, written
+/// and read by `model_io.h`.
+template <class K = CGAL::Simple_cartesian<double>>
+struct Multiresolution_model {
+  using Kernel = K;
+  using Point_3 = typename K::Point_3;
+
+  /// Coefficients of the node positions (coarsest level 0 .. finest level J).
+  Multiresolution_coefficients<Point_3> geometry;
+  /// Weighting policy name: "uniform", "planar", "spherical" or "exact".
+  std::string weighting = "spherical";
+  /// Extra channels analysed with the same transform, by name ("color", "normal").
+  std::map<std::string, Multiresolution_coefficients<Channel_value>> channels;
+  /// Centre and radius of the initial enclosing sphere of the fit.
+  std::array<double, 3> centre{{0, 0, 0}};
+  double radius = 1;
+  /// Bounding box of the input cloud (xmin, ymin, zmin, xmax, ymax, zmax).
+  std::array<double, 6> bbox{{0, 0, 0, 0, 0, 0}};
+  /// Number of input points the model was fitted to.
+  std::size_t input_points = 0;
+
+  int finest_level() const { return geometry.finest_level(); }
+  int coarsest_level() const { return geometry.coarsest_level(); }
+  double bbox_diagonal() const {
+    const double dx = bbox[3] - bbox[0], dy = bbox[4] - bbox[1], dz = bbox[5] - bbox[2];
+    return std::sqrt(dx * dx + dy * dy + dz * dz);
+  }
+
+  /// The child weights of the model's policy (built on first use, cached; the
+  /// areas depend only on the hierarchy).
+  const Transform_weights& weights() const {
+    if (!cache_ || cache_->weights.finest_level() != finest_level() || cache_->weights.name() != weighting) {
+      auto c = std::make_shared<Cache>();
+      if (weighting == "uniform") c->weights = Transform_weights(finest_level());
+      else {
+        Icosahedral_hierarchy h(finest_level());
+        c->weights = make_transform_weights(h, weighting, finest_level());
+      }
+      cache_ = c;
+    }
+    return cache_->weights;
+  }
+
+  /// λ_j of the geometry: the F_j node positions of level j.
+  std::vector<Point_3> level_points(int level) const { return synthesize(geometry, level, weights()); }
+  /// λ_j of a channel.
+  std::vector<Channel_value> level_channel(const std::string& name, int level) const {
+    auto it = channels.find(name);
+    if (it == channels.end()) throw Invalid_input("model has no channel '" + name + "'");
+    return synthesize(it->second, level, weights());
+  }
+
+private:
+  struct Cache {
+    Transform_weights weights;
+  };
+  mutable std::shared_ptr<Cache> cache_;
+};
+
+/// \brief Builds a model from node values at level J (critically sampled).
+/// \param nodes F_J node positions
+/// \param weighting policy name ("uniform", "planar", "spherical", "exact")
+/// \param channels optional per-node attributes, each F_J values
+template <class K>
+Multiresolution_model<K> make_multiresolution_model(
+    const std::vector<typename K::Point_3>& nodes, const std::string& weighting,
+    const std::map<std::string, std::vector<Channel_value>>& channels = {}) {
+  const int J = internal::level_of_size(nodes.size(), "make_multiresolution_model");
+  Multiresolution_model<K> m;
+  m.weighting = weighting;
+  m.geometry = Multiresolution_coefficients<typename K::Point_3>(0, J);
+  const Transform_weights& w = m.weights();
+  m.geometry = analyze(nodes, w);
+  for (const auto& [name, values] : channels) {
+    if (values.size() != nodes.size())
+      throw Invalid_input("make_multiresolution_model: channel '" + name + "' has " + std::to_string(values.size()) +
+                          " values for " + std::to_string(nodes.size()) + " nodes");
+    m.channels[name] = analyze(values, w);
+  }
+  return m;
+}
+
+} // namespace Spherical_wavelet
+} // namespace CGAL
+
+#endif
