@@ -47,8 +47,11 @@ constexpr std::size_t number_of_edges(int level) { return std::size_t(30) << (2 
 struct Vertex_facets {
   std::vector<std::uint64_t> offsets; ///< size V_j + 1
   std::vector<std::uint32_t> facets;  ///< size 3·F_j
+  /// Number of facets around vertex v: 5 for v < 12, else 6.
   std::size_t valence(std::size_t v) const { return std::size_t(offsets[v + 1] - offsets[v]); }
+  /// First facet of vertex v's row (the lowest-index incident facet).
   const std::uint32_t* begin(std::size_t v) const { return facets.data() + offsets[v]; }
+  /// Past the last facet of vertex v's row.
   const std::uint32_t* end(std::size_t v) const { return facets.data() + offsets[v + 1]; }
 };
 
@@ -59,9 +62,9 @@ struct Vertex_facets {
 /// `Memory_limit_exceeded` naming the bytes needed.
 class Icosahedral_hierarchy {
 public:
-  using Vertex = std::array<double, 3>;
-  using Facet = std::array<std::uint32_t, 3>;
-  using Neighbours = std::array<std::uint32_t, 3>;
+  using Vertex = std::array<double, 3>;        ///< a point of the unit sphere
+  using Facet = std::array<std::uint32_t, 3>;  ///< 3 vertex indices, counter-clockwise seen from outside
+  using Neighbours = std::array<std::uint32_t, 3>; ///< facet across edge e = (v_e, v_{e+1 mod 3})
 
   /// Builds levels 0..`max_level`.
   /// \param max_level J, in [0, `maximum_supported_level`]
@@ -92,18 +95,26 @@ public:
            (max_level > 0 ? number_of_facets(max_level - 1) * 3 * sizeof(std::uint32_t) : 0);
   }
 
+  /// J, the finest level built.
   int max_level() const { return int(facets_.size()) - 1; }
 
   /// All vertices of level J; those of level j are the first V_j.
   const std::vector<Vertex>& vertices() const { return vertices_; }
+  /// Vertex v (of every level ≥ the one that created it).
   const Vertex& vertex(std::size_t v) const { return vertices_[v]; }
 
+  /// The F_level facets of `level`, in hierarchical order.
   const std::vector<Facet>& facets(int level) const { return facets_[level]; }
+  /// Facet k of `level`.
   const Facet& facet(int level, std::size_t k) const { return facets_[level][k]; }
+  /// Edge-neighbours of every facet of `level`.
   const std::vector<Neighbours>& neighbours(int level) const { return neighbours_[level]; }
+  /// Edge-neighbours of facet k of `level`: `[e]` is across edge (v_e, v_{e+1 mod 3}).
   const Neighbours& neighbours(int level, std::size_t k) const { return neighbours_[level][k]; }
 
+  /// Parent (level j−1) of facet k of level j: k / 4.
   static std::size_t parent(std::size_t k) { return k >> 2; }
+  /// Child l (0 = centre, 1 + i = corner at vertex i) of facet k: 4k + l.
   static std::size_t child(std::size_t k, int l) { return 4 * k + std::size_t(l); }
 
   /// Unit direction of facet k of level j: the normalised centroid of its corners

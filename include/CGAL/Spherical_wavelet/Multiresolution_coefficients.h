@@ -25,10 +25,12 @@
 namespace CGAL {
 namespace Spherical_wavelet {
 
+/// \brief Coefficients of the bio-Haar transform of F_J values of type `T`, in the flat
+/// layout above; produced by `analyze()`, consumed by `synthesize()`.
 template <class T>
 class Multiresolution_coefficients {
 public:
-  using Value = T;
+  using Value = T; ///< the value type (a model of what `Value_traits<T>` needs)
 
   Multiresolution_coefficients() = default;
   /// Zero coefficients for levels `coarsest_level`..`finest_level`.
@@ -41,16 +43,21 @@ public:
     data_.assign(number_of_facets(finest_level), Value_traits<T>::zero());
   }
 
+  /// c, the level of the scaling coefficients.
   int coarsest_level() const { return coarsest_; }
+  /// J, the level of the data.
   int finest_level() const { return finest_; }
+  /// Number of coefficients: F_J (critically sampled).
   std::size_t size() const { return data_.size(); }
 
   /// Scaling coefficient λ_c,k of the coarsest level.
   T& scaling(std::size_t k) { return data_[k]; }
+  /// \copydoc scaling(std::size_t)
   const T& scaling(std::size_t k) const { return data_[k]; }
 
   /// Detail γ_j,k,l, l in {1, 2, 3}, coarsest ≤ j < finest.
   T& detail(int j, std::size_t k, int l) { return data_[detail_index(j, k, l)]; }
+  /// \copydoc detail(int, std::size_t, int)
   const T& detail(int j, std::size_t k, int l) const { return data_[detail_index(j, k, l)]; }
 
   /// Access by (level, facet, slot): slot 0 is the scaling coefficient (only
@@ -58,14 +65,18 @@ public:
   T& coefficient(int level, std::size_t facet, int slot) {
     return slot == 0 ? data_.at(check_scaling(level, facet)) : data_.at(detail_index(level, facet, slot));
   }
+  /// \copydoc coefficient(int, std::size_t, int)
   const T& coefficient(int level, std::size_t facet, int slot) const {
     return slot == 0 ? data_.at(check_scaling(level, facet)) : data_.at(detail_index(level, facet, slot));
   }
 
   /// The details of level j as a contiguous range of 3·F_j values.
   T* details_begin(int j) { return data_.data() + number_of_facets(j); }
+  /// Past the details of level j.
   T* details_end(int j) { return data_.data() + number_of_facets(j + 1); }
+  /// \copydoc details_begin(int)
   const T* details_begin(int j) const { return data_.data() + number_of_facets(j); }
+  /// \copydoc details_end(int)
   const T* details_end(int j) const { return data_.data() + number_of_facets(j + 1); }
 
   /// Sets every detail of level j to zero (used by denoising).
@@ -74,9 +85,12 @@ public:
     std::fill(details_begin(j), details_end(j), Value_traits<T>::zero());
   }
 
+  /// All F_J coefficients in the flat layout (e.g. to store or stream them).
   std::vector<T>& data() { return data_; }
+  /// \copydoc data()
   const std::vector<T>& data() const { return data_; }
 
+  /// Index in `data()` of the first detail of level j: F_j.
   static std::size_t detail_offset(int j) { return number_of_facets(j); }
 
 private:

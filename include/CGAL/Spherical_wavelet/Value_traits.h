@@ -23,40 +23,55 @@
 namespace CGAL {
 namespace Spherical_wavelet {
 
+/// Generic case: `T` has `+`, `-` and `double * T`.
 template <class T>
 struct Value_traits {
+  /// The additive identity.
   static T zero() { return T() * 0.0; }
+  /// a + b.
   static T add(const T& a, const T& b) { return a + b; }
+  /// a − b.
   static T sub(const T& a, const T& b) { return a - b; }
+  /// s · a.
   static T scale(double s, const T& a) { return s * a; }
 };
 
+/// `double`: plain arithmetic.
 template <>
 struct Value_traits<double> {
+  /// The additive identity.
   static double zero() { return 0.0; }
+  /// a + b.
   static double add(double a, double b) { return a + b; }
+  /// a − b.
   static double sub(double a, double b) { return a - b; }
+  /// s · a.
   static double scale(double s, double a) { return s * a; }
 };
 
+/// `std::array<FT, N>`: component-wise.
 template <class FT, std::size_t N>
 struct Value_traits<std::array<FT, N>> {
-  using T = std::array<FT, N>;
+  using T = std::array<FT, N>; ///< the value type
+  /// The additive identity.
   static T zero() {
     T r;
     r.fill(FT(0));
     return r;
   }
+  /// a + b.
   static T add(const T& a, const T& b) {
     T r;
     for (std::size_t i = 0; i < N; ++i) r[i] = a[i] + b[i];
     return r;
   }
+  /// a − b.
   static T sub(const T& a, const T& b) {
     T r;
     for (std::size_t i = 0; i < N; ++i) r[i] = a[i] - b[i];
     return r;
   }
+  /// s · a.
   static T scale(double s, const T& a) {
     T r;
     for (std::size_t i = 0; i < N; ++i) r[i] = FT(s) * a[i];
@@ -64,12 +79,17 @@ struct Value_traits<std::array<FT, N>> {
   }
 };
 
+/// `CGAL::Point_3<K>`: coordinates treated as the vector from the origin.
 template <class K>
 struct Value_traits<CGAL::Point_3<K>> {
-  using T = CGAL::Point_3<K>;
+  using T = CGAL::Point_3<K>; ///< the value type
+  /// The additive identity.
   static T zero() { return T(0, 0, 0); }
+  /// a + b.
   static T add(const T& a, const T& b) { return T(a.x() + b.x(), a.y() + b.y(), a.z() + b.z()); }
+  /// a − b.
   static T sub(const T& a, const T& b) { return T(a.x() - b.x(), a.y() - b.y(), a.z() - b.z()); }
+  /// s · a.
   static T scale(double s, const T& a) { return T(s * a.x(), s * a.y(), s * a.z()); }
 };
 

@@ -54,6 +54,10 @@ public:
   /// Uniform weights (eqs 13, 17) to level `finest_level`; needs no hierarchy.
   explicit Transform_weights(int finest_level) : finest_(finest_level), name_("uniform") {}
 
+  /// Weights of `policy` (a `WeightingPolicy`, weighting.h) for levels 1..`finest_level`
+  /// (default: the hierarchy's J), each child's α divided by the sum over its siblings.
+  /// \throws Invalid_input if `finest_level` > J or the policy gives a weight that is
+  ///         not positive and finite.
   template <class Policy>
   Transform_weights(const Icosahedral_hierarchy& h, const Policy& policy, int finest_level = -1)
       : finest_(finest_level < 0 ? h.max_level() : finest_level), name_(policy.name()) {
@@ -75,8 +79,11 @@ public:
     }
   }
 
+  /// The finest level the weights cover.
   int finest_level() const { return finest_; }
+  /// True for eqs 13/17 (w = 1/4, nothing stored).
   bool is_uniform() const { return child_.empty(); }
+  /// The policy's `name()`: "uniform", "planar", "spherical", "exact" or "user".
   const std::string& name() const { return name_; }
   /// w of the 4 children of parent k of level j−1 (nullptr when uniform).
   const double* child_weights(int child_level, std::size_t parent) const {

@@ -20,6 +20,7 @@ namespace CGAL {
 namespace Spherical_wavelet {
 
 namespace internal_np {
+/// One tag per name of internal/parameters_interface.h.
 #define CGAL_SW_add_named_parameter(X, Y, Z) enum X { Y };
 #include <CGAL/Spherical_wavelet/internal/parameters_interface.h>
 #undef CGAL_SW_add_named_parameter
@@ -30,11 +31,14 @@ namespace internal_np {
 /// `CGAL::parameters::get_parameter()` reads it and CGAL's names chain after it.
 template <typename T, typename Tag, typename Base = CGAL::internal_np::No_property>
 struct Named_parameters : CGAL::Named_function_parameters<T, Tag, Base> {
-  using Cgal_base = CGAL::Named_function_parameters<T, Tag, Base>;
-  using self = Named_parameters<T, Tag, Base>;
+  using Cgal_base = CGAL::Named_function_parameters<T, Tag, Base>; ///< the CGAL pack it extends
+  using self = Named_parameters<T, Tag, Base>;                      ///< this type
+  /// A pack holding only `v` under `Tag`.
   Named_parameters(const T& v) : Cgal_base(v) {}
+  /// `v` under `Tag`, chained in front of `b`.
   Named_parameters(const T& v, const Base& b) : Cgal_base(v, b) {}
 
+/// One chaining member per name: `.Z(value)` adds the name to the pack.
 #define CGAL_SW_add_named_parameter(X, Y, Z)                                     \
   template <typename K>                                                          \
   Named_parameters<K, internal_np::X, self> Z(const K& k) const {                \
@@ -52,6 +56,7 @@ using CGAL::parameters::get_parameter;
 using CGAL::parameters::Default_named_parameters;
 using CGAL::parameters::is_default_parameter;
 
+/// One free function per name: `parameters::Z(value)` starts a pack.
 #define CGAL_SW_add_named_parameter(X, Y, Z)                                     \
   template <typename K>                                                          \
   Named_parameters<K, internal_np::X> Z(const K& k) {                            \

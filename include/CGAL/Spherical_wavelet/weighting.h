@@ -41,8 +41,10 @@ namespace Spherical_wavelet {
 
 /// Uniform weights 1/4 (eqs 13 and 17 of the paper).
 struct Uniform {
-  static constexpr bool is_uniform = true;
+  static constexpr bool is_uniform = true; ///< the transform skips the areas
+  /// "uniform"
   std::string name() const { return "uniform"; }
+  /// F_level ones (unused by the transform: `is_uniform`).
   std::vector<double> facet_areas(const Icosahedral_hierarchy&, int level) const {
     return std::vector<double>(number_of_facets(level), 1.0);
   }
@@ -52,8 +54,10 @@ struct Uniform {
 /// the 4 children's flat areas do not sum to the parent's (22 % off at level 0,
 /// about 4× less per level).
 struct Planar_area {
-  static constexpr bool is_uniform = false;
+  static constexpr bool is_uniform = false; ///< needs areas
+  /// "planar"
   std::string name() const { return "planar"; }
+  /// Flat areas of the F_level facets of `level`.
   std::vector<double> facet_areas(const Icosahedral_hierarchy& h, int level) const {
     std::vector<double> a(number_of_facets(level));
     const auto& V = h.vertices();
@@ -66,10 +70,13 @@ struct Planar_area {
 
 /// Spherical excess in doubles (eq. 12/16 with the closed formula of
 /// Van Oosterom–Strackee, edge form of the numerator). Relative error measured
-/// ≤ 1e-13 to level 10 (test `Weighting.SphericalDoubleVsMpfr`).
+/// ≤ 1e-13 to level 10 (DESIGN §3 table); the test
+/// `Weighting.ExactAgreesWithHigherPrecisionOnDeepFacets` checks < 1e-13 on levels 0..6.
 struct Spherical_area {
-  static constexpr bool is_uniform = false;
+  static constexpr bool is_uniform = false; ///< needs areas
+  /// "spherical"
   std::string name() const { return "spherical"; }
+  /// Spherical areas (doubles) of the F_level facets of `level`.
   std::vector<double> facet_areas(const Icosahedral_hierarchy& h, int level) const {
     std::vector<double> a(number_of_facets(level));
     const auto& V = h.vertices();
@@ -134,11 +141,15 @@ struct Exact_spherical_area {
 /// like an area.
 template <class FaceAreaMap>
 struct Face_area_map {
-  static constexpr bool is_uniform = false;
-  FaceAreaMap map;
-  int finest_level;
+  static constexpr bool is_uniform = false; ///< needs areas
+  FaceAreaMap map;  ///< facet index of `finest_level` → weight
+  int finest_level; ///< the level the map's keys index
+  /// Wraps `m`, whose keys are the facets of level `finest`.
   Face_area_map(FaceAreaMap m, int finest) : map(m), finest_level(finest) {}
+  /// "user"
   std::string name() const { return "user"; }
+  /// The map's values at `finest_level`, summed over descendants for a coarser `level`.
+  /// \throws Invalid_input if `level` > `finest_level` or a value is not positive and finite.
   std::vector<double> facet_areas(const Icosahedral_hierarchy&, int level) const {
     if (level > finest_level)
       throw Invalid_input("Face_area_map: level " + std::to_string(level) + " is finer than the map's level " +
@@ -159,6 +170,7 @@ struct Face_area_map {
   }
 };
 
+/// Convenience: `Face_area_map<FaceAreaMap>(m, finest_level)`.
 template <class FaceAreaMap>
 Face_area_map<FaceAreaMap> make_face_area_map(FaceAreaMap m, int finest_level) {
   return Face_area_map<FaceAreaMap>(m, finest_level);
