@@ -1,0 +1,178 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+// Copyright (c) 2026 Spherical_wavelet developers.
+/// \file fit_report.h
+/// \brief How well each level of a model approximates the cloud it was fitted
+/// to: per level j, the distance from every input point to the closed surface
+/// of level j (DESIGN §5), summarised as mean, RMS, 99th percentile and max,
+/// absolute and relative to the cloud's bounding-box diagonal.
+///
+/// \code
+///   Fit_report r = compute_fit_report(model, cloud.points);
+///   print_fit_report(std::cout, r);
+/// \endcode
+///
+/// Distances come from a CGAL `AABB_tree` over the level's `Surface_mesh`
+/// (`AABB_face_graph_triangle_primitive`, one `squared_distance` per point),
+/// queried in parallel with TBB when the package is built with it. The result
+/// does not depend on the thread count: every distance is computed
+/// independently and the sums are taken in point order afterwards.
+///
+/// This header pulls in `Surface_mesh` and the AABB tree (slow to compile);
+/// the report type and its table are in the light `fit_report_table.h`.
+#ifndef CGAL_SPHERICAL_WAVELET_FIT_REPORT_H
+#define CGAL_SPHERICAL_WAVELET_FIT_REPORT_H
+
+#include <CGAL/Spherical_wavelet/Icosahedral_hierarchy.h>
+#include <CGAL/Spherical_wavelet/Multiresolution_model.h>
+#include <CGAL/Spherical_wavelet/errors.h>
+#include <CGAL/Spherical_wavelet/fit_report_table.h>
+#include <CGAL/Spherical_wavelet/hierarchy_meshes.h>
+#include <CGAL/Spherical_wavelet/parameters.h>
+
+#include <CGAL/AABB_face_graph_triangle_primitive.h>
+#include <CGAL/AABB_traits.h>
+#include <CGAL/AABB_tree.h>
+#include <CGAL/Simple_cartesian.h>
+#include <CGAL/Surface_mesh.h>
+#include <CGAL/property_map.h>
+
+#include <algorithm>
+#include <cmath>
+#include <cstddef>
+#include <iterator>
+#include <limits>
+#include <vector>
+
+#ifdef CGAL_LINKED_WITH_TBB
+#include <tbb/blocked_range.h>
+#include <tbb/parallel_for.h>
+#endif
+
+namespace CGAL {
+namespace Spherical_wavelet {
+
+namespace internal {
+
+using Report_kernel = CGAL::Simple_cartesian<double>;
+using Report_mesh = CGAL::Surface_mesh<Report_kernel::Point_3>;
+
+/// Summary of a set of distances; `d` is reordered (nth_element).
+inline Level_fit_error summarise_distances(std::vector<double>& d) {
+  Level_fit_error e;
+  if (d.empty()) return e;
+  double s = 0, s2 = 0, mx = 0;
+  for (double x : d) { // in point order: the same sums whatever the thread count
+    s += x;
+    s2 += x * x;
+    mx = std::max(mx, x);
+  }
+  const double n = double(d.size());
+  e.mean = s / n;
+  e.rms = std::sqrt(s2 / n);
+  e.max = mx;
+  // Nearest-rank 99th percentile: the ⌈0.99·n⌉-th smallest value.
+  std::size_t rank = std::size_t(std::ceil(0.99 * n));
+  rank = std::min(std::max<std::size_t>(rank, 1), d.size());
+  std::nth_element(d.begin(), d.begin() + std::ptrdiff_t(rank - 1), d.end());
+  e.p99 = d[rank - 1];
+  return e;
+}
+
+/// Distance from each point to the triangle mesh `mesh`.
+inline std::vector<double> distances_to_mesh(const std::vector<Report_kernel::Point_3>& points,
+                                             const Report_mesh& mesh, bool parallel) {
+  using Primitive = CGAL::AABB_face_graph_triangle_primitive<Report_mesh>;
+  using Tree = CGAL::AABB_tree<CGAL::AABB_traits<Report_kernel, Primitive>>;
+  Tree tree(faces(mesh).first, faces(mesh).second, mesh);
+  tree.build();
+  // Build the internal kd-tree now: it is otherwise built lazily by the first
+  // query, under a lock, which would serialise the parallel loop's start.
+  tree.accelerate_distance_queries();
+  std::vector<double> d(points.size());
+  auto run = [&](std::size_t b, std::size_t e) {
+    for (std::size_t i = b; i < e; ++i) d[i] = std::sqrt(tree.squared_distance(points[i]));
+  };
+#ifdef CGAL_LINKED_WITH_TBB
+  if (parallel && points.size() >= 2048) {
+    tbb::parallel_for(tbb::blocked_range<std::size_t>(0, points.size(), 1024),
+                      [&](const tbb::blocked_range<std::size_t>& r) { run(r.begin(), r.end()); });
+    return d;
+  }
+#else
+  (void)parallel;
+#endif
+  run(0, points.size());
+  return d;
+}
+
+} // namespace internal
+
+/// \brief The fit report of `model` against `points`: for every level j from
+/// `coarsest_level` to `finest_level` of the model, the closed level-j surface
+/// (`surface_from_facet_values` of the level-j node positions) and the distance
+/// of every point to it.
+///
+/// \param model  the model
+/// \param points the input cloud (a range of points with `x()`, `y()`, `z()`
+///               or, with `CGAL::parameters::point_map(pm)`, of anything `pm` maps to a point)
+/// \param np     optional: `point_map` (CGAL's), `level(j)`: measure only levels
+///               ≤ j (default: all); the package's `number_of_threads(1)` runs
+///               on one thread (default: in parallel with TBB when available;
+///               cap the threads with `tbb::global_control`)
+/// \returns one row per level, coarsest first; the diagonal is the points' bounding box's
+/// \throws Invalid_input when `points` is empty or holds a non-finite coordinate
+/// \throws Memory_limit_exceeded when the model's hierarchy does not fit in memory
+template <class K, class PointRange, class NamedParameters = parameters::Default_named_parameters>
+Fit_report compute_fit_report(const Multiresolution_model<K>& model, const PointRange& points,
+                              const NamedParameters& np = parameters::default_values()) {
+  using parameters::choose_parameter;
+  using parameters::get_parameter;
+  using P = internal::Report_kernel::Point_3;
+  using Range_value = typename std::iterator_traits<decltype(std::begin(points))>::value_type;
+  const auto pmap = choose_parameter(get_parameter(np, CGAL::internal_np::point_map),
+                                     CGAL::Identity_property_map<Range_value>());
+  const int finest = choose_parameter(get_parameter(np, internal_np::level), model.finest_level());
+  const int threads = choose_parameter(get_parameter(np, internal_np::number_of_threads), -1);
+  if (finest < model.coarsest_level() || finest > model.finest_level())
+    throw Invalid_input("compute_fit_report: level " + std::to_string(finest) + " not in [" +
+                        std::to_string(model.coarsest_level()) + ", " + std::to_string(model.finest_level()) + "]");
+
+  std::vector<P> pts;
+  double lo[3] = {std::numeric_limits<double>::infinity(), std::numeric_limits<double>::infinity(),
+                  std::numeric_limits<double>::infinity()};
+  double hi[3] = {-lo[0], -lo[1], -lo[2]};
+  for (const auto& item : points) {
+    const auto& p = get(pmap, item);
+    const P q(CGAL::to_double(p.x()), CGAL::to_double(p.y()), CGAL::to_double(p.z()));
+    for (int c = 0; c < 3; ++c) {
+      if (!std::isfinite(q[c]))
+        throw Invalid_input("compute_fit_report: point " + std::to_string(pts.size()) + " is not finite");
+      lo[c] = std::min(lo[c], q[c]);
+      hi[c] = std::max(hi[c], q[c]);
+    }
+    pts.push_back(q);
+  }
+  if (pts.empty()) throw Invalid_input("compute_fit_report: no points");
+
+  Fit_report report;
+  report.number_of_points = pts.size();
+  report.bbox_diagonal = std::sqrt((hi[0] - lo[0]) * (hi[0] - lo[0]) + (hi[1] - lo[1]) * (hi[1] - lo[1]) +
+                                   (hi[2] - lo[2]) * (hi[2] - lo[2]));
+  const Icosahedral_hierarchy h(finest);
+  for (int j = model.coarsest_level(); j <= finest; ++j) {
+    internal::Report_mesh mesh;
+    surface_from_facet_values(h, j, model.level_points(j), mesh);
+    std::vector<double> d = internal::distances_to_mesh(pts, mesh, threads != 1);
+    Level_fit_error e = internal::summarise_distances(d);
+    e.level = j;
+    e.faces = mesh.number_of_faces();
+    e.set_relative(report.bbox_diagonal);
+    report.levels.push_back(e);
+  }
+  return report;
+}
+
+} // namespace Spherical_wavelet
+} // namespace CGAL
+
+#endif

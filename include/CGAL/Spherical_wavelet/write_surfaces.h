@@ -1,0 +1,232 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+// Copyright (c) 2026 Spherical_wavelet developers.
+/// \file write_surfaces.h
+/// \brief Writing the geometry of a model at any level j: the closed triangle
+/// surface (DESIGN §5, paper Figs 5, 7) or the wireframe dome (Figs 6, 8), as
+/// OFF, PLY or OBJ with CGAL's mesh writers (`CGAL::IO::write_OFF`, `write_PLY`, `write_OBJ`).
+///
+/// \code
+///   write_level_mesh("kitten_3.ply", model, 3);                          // closed surface
+///   write_level_mesh("dome_3.off", model, 3, {Level_mesh_kind::dome});   // wireframe dome
+///   write_all_levels("out", model);                                      // out/level_0.off ...
+/// \endcode
+///
+/// Text formats are written with 17 significant digits (round-trip exact
+/// doubles), PLY in binary. When the model has a "color" channel (RGB in
+/// [0, 1]) and the format can hold it (OFF, PLY), vertices carry colours.
+/// Every file is written atomically: a temporary sibling with the same
+/// extension, renamed over the target once complete.
+///
+/// This header includes CGAL's mesh IO (slow to compile): keep it out of light headers.
+#ifndef CGAL_SPHERICAL_WAVELET_WRITE_SURFACES_H
+#define CGAL_SPHERICAL_WAVELET_WRITE_SURFACES_H
+
+#include <CGAL/Spherical_wavelet/Icosahedral_hierarchy.h>
+#include <CGAL/Spherical_wavelet/Multiresolution_model.h>
+#include <CGAL/Spherical_wavelet/errors.h>
+#include <CGAL/Spherical_wavelet/hierarchy_meshes.h>
+#include <CGAL/Spherical_wavelet/internal/atomic_file.h>
+
+#include <CGAL/IO/Color.h>
+#include <CGAL/Simple_cartesian.h>
+#include <CGAL/Surface_mesh.h>
+#include <CGAL/IO/io.h>
+#include <CGAL/boost/graph/IO/OBJ.h>
+#include <CGAL/boost/graph/IO/OFF.h>
+#include <CGAL/boost/graph/IO/PLY.h>
+
+#include <algorithm>
+#include <cctype>
+#include <cerrno>
+#include <cmath>
+#include <cstring>
+#include <fstream>
+#include <string>
+#include <sys/stat.h>
+#include <vector>
+
+namespace CGAL {
+namespace Spherical_wavelet {
+
+/// What to build at a level.
+enum class Level_mesh_kind {
+  surface, ///< closed triangle surface: vertex = mean of its 5 or 6 facets' nodes (face k = facet k)
+  dome     ///< wireframe dome: node k at λ_j,k, 12 pentagons and hexagons (vertex k = node k)
+};
+
+/// Options of `write_level_mesh` / `write_all_levels`.
+struct Level_mesh_options {
+  Level_mesh_kind kind = Level_mesh_kind::surface;
+  bool colors = true;      ///< write the "color" channel as vertex colours when present and the format allows
+  bool binary_ply = true;  ///< PLY in binary (false: ASCII PLY)
+};
+
+/// The mesh type the writers build (`Surface_mesh` of double points).
+using Level_surface_mesh = CGAL::Surface_mesh<CGAL::Simple_cartesian<double>::Point_3>;
+
+/// The file extensions `write_level_mesh` accepts, lower case, without the dot.
+inline const std::vector<std::string>& level_mesh_extensions() {
+  static const std::vector<std::string> e{"off", "ply", "obj"};
+  return e;
+}
+
+namespace internal {
+
+inline std::string lower_extension(const std::string& file) {
+  const std::size_t slash = file.find_last_of('/');
+  const std::size_t dot = file.find_last_of('.');
+  if (dot == std::string::npos || (slash != std::string::npos && dot < slash)) return std::string();
+  std::string e = file.substr(dot + 1);
+  for (char& c : e) c = char(std::tolower((unsigned char)c));
+  return e;
+}
+
+/// Throws File_error unless `file` ends in an accepted extension.
+inline void check_mesh_extension(const std::string& file) {
+  const std::string e = lower_extension(file);
+  const auto& ok = level_mesh_extensions();
+  if (std::find(ok.begin(), ok.end(), e) == ok.end())
+    throw File_error("cannot write '" + file + "': unknown mesh format " + (e.empty() ? "(no extension)" : "'." + e + "'") +
+                     " (accepted: .off, .ply, .obj)");
+}
+
+inline CGAL::IO::Color to_color(const Channel_value& c) {
+  auto u = [](double x) {
+    if (!(x > 0)) return (unsigned char)0; // also NaN
+    if (x >= 1) return (unsigned char)255;
+    return (unsigned char)std::lround(x * 255.0);
+  };
+  return CGAL::IO::Color(u(c[0]), u(c[1]), u(c[2]));
+}
+
+} // namespace internal
+
+/// \brief Builds the level-`level` mesh of `model` into `mesh` (cleared first).
+/// \param model model whose geometry (and "color" channel when `options.colors`) is used
+/// \param level j, coarsest ≤ j ≤ finest level of the model
+/// \param h     a hierarchy with `h.max_level() ≥ level` (reuse one for many levels)
+/// \param mesh  output; with colours, a vertex property "v:color" (`CGAL::IO::Color`)
+///              that CGAL's OFF and PLY writers pick up
+/// \throws Invalid_input when `level` is out of range
+template <class K>
+void make_level_mesh(const Multiresolution_model<K>& model, int level, const Icosahedral_hierarchy& h,
+                     Level_surface_mesh& mesh, const Level_mesh_options& options = Level_mesh_options()) {
+  if (level < model.coarsest_level() || level > model.finest_level())
+    throw Invalid_input("level " + std::to_string(level) + " is not in the model's levels " +
+                        std::to_string(model.coarsest_level()) + ".." + std::to_string(model.finest_level()));
+  mesh.clear();
+  const auto nodes = model.level_points(level);
+  if (options.kind == Level_mesh_kind::surface) surface_from_facet_values(h, level, nodes, mesh);
+  else dome_to_face_graph(h, level, nodes, mesh);
+
+  const auto it = model.channels.find("color");
+  if (!options.colors || it == model.channels.end()) return;
+  const std::vector<Channel_value> col = model.level_channel("color", level);
+  // The same rule as the geometry: a surface vertex takes the mean of its facets'
+  // colours, a dome vertex is a node and takes the node's.
+  std::vector<std::array<double, 3>> vcol;
+  if (options.kind == Level_mesh_kind::surface) vcol = surface_vertices_from_facet_values(h, level, col);
+  else vcol.assign(col.begin(), col.end());
+  auto cmap = mesh.add_property_map<Level_surface_mesh::Vertex_index, CGAL::IO::Color>("v:color").first;
+  std::size_t i = 0;
+  for (auto v : vertices(mesh)) cmap[v] = internal::to_color(vcol[i++]); // vertex index = creation order
+}
+
+/// \brief Writes the level-`level` surface or dome of `model` to `file`.
+///
+/// The format follows the extension: `.off`, `.ply` or `.obj` (any case).
+/// \param file    output path
+/// \param model   the model
+/// \param level   j in the model's levels
+/// \param h       a hierarchy with `h.max_level() ≥ level`
+/// \param options surface or dome, colours, PLY mode
+/// \throws File_error for an unknown extension (the message lists the accepted
+///         ones; nothing is created), or when writing fails (the target is left
+///         untouched and no temporary file remains)
+/// \throws Invalid_input when `level` is out of range
+template <class K>
+void write_level_mesh(const std::string& file, const Multiresolution_model<K>& model, int level,
+                      const Icosahedral_hierarchy& h, const Level_mesh_options& options = Level_mesh_options()) {
+  internal::check_mesh_extension(file);
+  Level_surface_mesh mesh;
+  make_level_mesh(model, level, h, mesh, options);
+  internal::Atomic_output out(file); // same extension as the target
+  const std::string ext = internal::lower_extension(file);
+  bool ok = false;
+  {
+    // Stream writers, called directly: for a Surface_mesh they are CGAL's
+    // Surface_mesh overloads, which write the "v:color" property (the
+    // file-name entry point `write_polygon_mesh` reaches only the generic BGL
+    // writers here, without colours), and failures come back to us instead of
+    // being printed by CGAL on std::cerr.
+    std::ofstream os(out.path(), std::ios::binary | std::ios::trunc);
+    if (!os) throw File_error("cannot create '" + file + "': " + std::strerror(errno));
+    const auto np = CGAL::parameters::stream_precision(17);
+    errno = 0;
+    if (ext == "ply") {
+      CGAL::IO::set_mode(os, options.binary_ply ? CGAL::IO::BINARY : CGAL::IO::ASCII);
+      ok = CGAL::IO::write_PLY(os, mesh, np);
+    } else if (ext == "obj") {
+      ok = CGAL::IO::write_OBJ(os, mesh, np);
+    } else {
+      ok = CGAL::IO::write_OFF(os, mesh, np);
+    }
+    os.flush();
+    ok = ok && bool(os);
+  }
+  if (!ok) throw File_error("error while writing '" + file + "'" + (errno ? std::string(": ") + std::strerror(errno) : ""));
+  out.commit();
+}
+
+/// \brief As above, building the hierarchy of the model's finest level.
+template <class K>
+void write_level_mesh(const std::string& file, const Multiresolution_model<K>& model, int level,
+                      const Level_mesh_options& options = Level_mesh_options()) {
+  internal::check_mesh_extension(file); // before the (possibly large) hierarchy
+  const Icosahedral_hierarchy h(std::clamp(level, 0, model.finest_level())); // out of range: make_level_mesh says so
+  write_level_mesh(file, model, level, h, options);
+}
+
+/// \brief Writes every level of `model`, coarsest to finest, into `directory`
+/// (created if missing) as `level_<j>.<extension>` (`dome_<j>.<extension>` for domes).
+/// \param directory  output directory
+/// \param model      the model
+/// \param extension  "off", "ply" or "obj"
+/// \param options    surface or dome, colours, PLY mode
+/// \returns the paths written, coarsest level first
+/// \throws File_error for an unknown extension, a directory that cannot be
+///         created, or a file that cannot be written (the files already
+///         written stay; each file is complete or absent)
+template <class K>
+std::vector<std::string> write_all_levels(const std::string& directory, const Multiresolution_model<K>& model,
+                                          const std::string& extension = "off",
+                                          const Level_mesh_options& options = Level_mesh_options()) {
+  const std::string prefix = options.kind == Level_mesh_kind::dome ? "dome_" : "level_";
+  const std::string dir = directory.empty() ? std::string(".") : directory;
+  internal::check_mesh_extension(dir + "/" + prefix + "0." + extension);
+  struct stat st;
+  if (::stat(dir.c_str(), &st) == 0) {
+    if (!S_ISDIR(st.st_mode)) throw File_error("cannot write into '" + dir + "': not a directory");
+  } else {
+    // Create each missing component (mkdir -p).
+    for (std::size_t pos = 1; pos <= dir.size(); ++pos) {
+      if (pos != dir.size() && dir[pos] != '/') continue;
+      const std::string part = dir.substr(0, pos);
+      if (::mkdir(part.c_str(), 0777) != 0 && errno != EEXIST)
+        throw File_error("cannot create directory '" + part + "': " + std::strerror(errno));
+    }
+  }
+  const Icosahedral_hierarchy h(model.finest_level());
+  std::vector<std::string> written;
+  for (int j = model.coarsest_level(); j <= model.finest_level(); ++j) {
+    const std::string f = dir + "/" + prefix + std::to_string(j) + "." + extension;
+    write_level_mesh(f, model, j, h, options);
+    written.push_back(f);
+  }
+  return written;
+}
+
+} // namespace Spherical_wavelet
+} // namespace CGAL
+
+#endif
