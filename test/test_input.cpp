@@ -5,6 +5,8 @@
 #include <CGAL/Spherical_wavelet/synthetic_shapes.h>
 #include <CGAL/Spherical_wavelet/validate_point_cloud.h>
 
+#include <CGAL/bounding_box.h>
+
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -15,7 +17,6 @@
 #include <fstream>
 #include <limits>
 #include <string>
-#include <tuple>
 #include <vector>
 
 #include <unistd.h>
@@ -593,7 +594,8 @@ TEST(Modifiers, GaussianNoiseLevel) {
 TEST(Modifiers, Spikes) {
   SY::Torus<K> t(1.0, 0.3);
   auto c = t.sample(10000, 1);
-  const double diagonal = std::sqrt(2.6 * 2.6 * 2 + 0.6 * 0.6); // bounding box of the torus, ≈
+  K::Iso_cuboid_3 box = CGAL::bounding_box(c.points.begin(), c.points.end());
+  const double diagonal = std::sqrt(CGAL::squared_distance(box.min(), box.max()));
   const auto spiked = SY::add_spikes(c, 0.01, 0.02, 4);
   ASSERT_EQ(spiked.size(), 100u);
   EXPECT_TRUE(std::is_sorted(spiked.begin(), spiked.end()));
@@ -602,8 +604,8 @@ TEST(Modifiers, Spikes) {
   for (std::size_t i = 0; i < c.size(); ++i) {
     const double d = t.distance(c.points[i]);
     if (is_spike[i]) {
-      EXPECT_GE(d, 0.5 * 0.02 * diagonal * 0.999);
-      EXPECT_LE(d, 0.02 * diagonal * 1.001);
+      EXPECT_GE(d, 0.5 * 0.02 * diagonal * (1 - 1e-12));
+      EXPECT_LE(d, 0.02 * diagonal * (1 + 1e-12));
     } else {
       EXPECT_LT(d, 1e-12);
     }
