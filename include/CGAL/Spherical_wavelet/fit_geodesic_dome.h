@@ -1,0 +1,544 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+// Copyright (c) 2026 Spherical_wavelet developers.
+/// \file fit_geodesic_dome.h
+/// \brief Deformable fitting of the geodesic dome to a point cloud (paper §4,
+/// DESIGN §6): the first stage of the pipeline, cloud → fitted dome.
+///
+/// \code
+///   namespace SWP = CGAL::Spherical_wavelet::parameters;
+///   auto dome = CGAL::Spherical_wavelet::fit_geodesic_dome(points, SWP::level(6));
+///   auto dome2 = CGAL::Spherical_wavelet::fit_geodesic_dome<CGAL::Parallel_if_available_tag>(points);
+/// \endcode
+///
+/// Algorithm. The dome of level J has one node per facet (F_J = 20·4^J), each with
+/// exactly 3 neighbours. Nodes start on a sphere around the centre of mass that
+/// encloses the cloud (node k at centre + R·direction of facet k), then move by
+/// \code
+///   P_t+1 = P_t + F_a + F_c + d·(P_t − P_t−1)
+///   F_a = a·(q − P_t)                 q: the point matched to the node
+///   F_c = c·(mean of the 3 neighbours − P_t)
+/// \endcode
+/// Matching is `Matching::Directional` (eq. 11: d_φ = |n × l| + w·|l| for
+/// |l| < |P − centre|, with n the normal of the plane through the node's
+/// neighbours, l = q − P), found exactly by a kd-tree search whose pruning uses a
+/// lower bound of d_φ over each box; or `Matching::Euclidean` (the nearest point,
+/// paper Fig. 4b), for comparison. All nodes move at once (Jacobi), so the result
+/// does not depend on the number of threads.
+///
+/// Coarse to fine (default on): the dome is fitted at `coarse_level`, subdivided
+/// (synthesis with zero details: the 4 children start at their parent's position,
+/// spread by a few curvature-only steps) and fitted again, up to level J.
+///
+/// Stopping rule per level: the mean node-to-match distance relative to the
+/// cloud's bounding-box diagonal falls below `tolerance`, or has not improved by
+/// 0.1 % for 8 iterations, or `max_iterations` is reached.
+#ifndef CGAL_SPHERICAL_WAVELET_FIT_GEODESIC_DOME_H
+#define CGAL_SPHERICAL_WAVELET_FIT_GEODESIC_DOME_H
+
+#include <CGAL/Spherical_wavelet/Icosahedral_hierarchy.h>
+#include <CGAL/Spherical_wavelet/Multiresolution_model.h>
+#include <CGAL/Spherical_wavelet/errors.h>
+#include <CGAL/Spherical_wavelet/internal/directional_distance.h>
+#include <CGAL/Spherical_wavelet/parameters.h>
+#include <CGAL/Spherical_wavelet/validate_point_cloud.h>
+
+#include <CGAL/Kd_tree.h>
+#include <CGAL/K_neighbor_search.h>
+#include <CGAL/Kernel_traits.h>
+#include <CGAL/Orthogonal_k_neighbor_search.h>
+#include <CGAL/Search_traits_3.h>
+#include <CGAL/Search_traits_adapter.h>
+#include <CGAL/Simple_cartesian.h>
+#include <CGAL/property_map.h>
+#include <CGAL/boost/graph/named_params_helper.h>
+#include <CGAL/tags.h>
+
+#ifdef CGAL_LINKED_WITH_TBB
+#include <tbb/blocked_range.h>
+#include <tbb/parallel_for.h>
+#endif
+
+#include <algorithm>
+#include <array>
+#include <cmath>
+#include <cstddef>
+#include <limits>
+#include <random>
+#include <string>
+#include <type_traits>
+#include <utility>
+#include <memory>
+#include <vector>
+
+namespace CGAL {
+namespace Spherical_wavelet {
+
+/// How a node chooses its point (DESIGN §6).
+enum class Matching {
+  Directional, ///< eq. 11, exact minimum of the directional distance (default)
+  Euclidean    ///< nearest point (paper Fig. 4b)
+};
+
+/// Why a level's iterations stopped.
+enum class Stop_reason { Converged, Stalled, Max_iterations };
+
+inline const char* to_string(Stop_reason r) {
+  return r == Stop_reason::Converged ? "converged" : r == Stop_reason::Stalled ? "stalled" : "max-iterations";
+}
+
+/// What happened at one level of the fit.
+struct Fit_level_report {
+  int level = 0;
+  std::size_t nodes = 0;
+  int iterations = 0;
+  double mean_error = 0;  ///< mean node-to-match distance / bbox diagonal, last iteration
+  std::size_t unmatched = 0; ///< nodes without a point in range (directional matching)
+  Stop_reason reason = Stop_reason::Max_iterations;
+};
+
+/// \brief Progress and cancellation, in the style of
+/// `Surface_mesh_simplification`'s visitor: derive and override what you need.
+/// Returning false from `on_iteration` cancels the fit (it throws `Cancelled`).
+struct Fit_visitor_base {
+  void on_level_started(int /*level*/, std::size_t /*nodes*/) {}
+  bool on_iteration(int /*level*/, int /*iteration*/, double /*mean_error*/) { return true; }
+  void on_level_finished(const Fit_level_report&) {}
+};
+
+/// \brief The result of the fit: node positions of level `level` (the finest
+/// scaling coefficients λ_J,k) and what is needed to go on.
+template <class K>
+struct Fitted_dome {
+  using Point_3 = typename K::Point_3;
+  int level = 0;
+  std::vector<Point_3> nodes;        ///< F_J node positions, hierarchical order
+  std::vector<std::size_t> matches;  ///< matched point per node (npos: none in range)
+  std::vector<std::size_t> nearest;  ///< nearest input point per node (attributes)
+  Point_3 centre;                    ///< centre of mass of the cloud
+  double radius = 0;                 ///< radius of the initial enclosing sphere
+  std::array<double, 6> bbox{{0, 0, 0, 0, 0, 0}};
+  std::size_t input_points = 0;
+  std::vector<Fit_level_report> history; ///< one entry per fitted level, coarse to fine
+  static constexpr std::size_t npos = std::size_t(-1);
+};
+
+/// Points per node kept when fitting the coarse levels of coarse-to-fine.
+constexpr int coarse_points_per_node = 16;
+
+/// Default points-per-node ratio r of the automatic level (nodes ≈ points / r).
+constexpr double default_points_per_node = 4.0;
+
+/// \brief The level chosen automatically for n points: the J whose F_J = 20·4^J is
+/// closest (in log scale) to n / r, clamped to [1, max_level].
+inline int automatic_level(std::size_t n, double points_per_node = default_points_per_node, int max_level = 9) {
+  if (!(points_per_node > 0)) throw Invalid_input("points_per_node must be positive");
+  const double target = double(n) / points_per_node / 20.0;
+  int J = target <= 1 ? 0 : int(std::lround(std::log(target) / std::log(4.0)));
+  return std::max(1, std::min(J, max_level));
+}
+
+namespace internal {
+
+using Fit_point = std::array<double, 3>;
+
+template <bool parallel, class F>
+void fit_for(std::size_t n, const F& f) {
+#ifdef CGAL_LINKED_WITH_TBB
+  if (parallel && n >= 512) {
+    tbb::parallel_for(tbb::blocked_range<std::size_t>(0, n, 256), [&](const tbb::blocked_range<std::size_t>& r) {
+      for (std::size_t i = r.begin(); i != r.end(); ++i) f(i);
+    });
+    return;
+  }
+#endif
+  for (std::size_t i = 0; i < n; ++i) f(i);
+}
+
+/// Kd-tree over the cloud's points (or a subset of them), index-based
+/// (DESIGN §6, CGAL_NOTES). Query results are local indices; `point(i)` and
+/// `original(i)` map them back.
+class Cloud_searcher {
+  using SK = CGAL::Simple_cartesian<double>;
+  using Base_traits = CGAL::Search_traits_3<SK>;
+  using PMap = CGAL::Pointer_property_map<SK::Point_3>::const_type; // read-only view of sk_
+  using Traits = CGAL::Search_traits_adapter<std::size_t, PMap, Base_traits>;
+  using Euclid = CGAL::Orthogonal_k_neighbor_search<Traits>;
+  using Euclid_distance = typename Euclid::Distance;
+  using Tree = typename Euclid::Tree;
+  using Dir_distance = Directional_distance<std::vector<Fit_point>>;
+  using Dir_search = CGAL::K_neighbor_search<Traits, Dir_distance, typename Euclid::Splitter, Tree>;
+
+public:
+  /// \param subset indices into `all` to index (empty: all points)
+  template <bool parallel = false>
+  static Cloud_searcher make(const std::vector<Fit_point>& all, const std::vector<std::size_t>& subset = {}) {
+    Cloud_searcher c;
+    if (subset.empty()) {
+      c.pts_ = all;
+    } else {
+      c.ids_ = subset;
+      c.pts_.reserve(subset.size());
+      for (std::size_t i : subset) c.pts_.push_back(all[i]);
+    }
+    c.sk_.reserve(c.pts_.size());
+    for (const auto& p : c.pts_) c.sk_.emplace_back(p[0], p[1], p[2]);
+    std::vector<std::size_t> idx(c.pts_.size());
+    for (std::size_t i = 0; i < idx.size(); ++i) idx[i] = i;
+    c.tree_.reset(new Tree(idx.begin(), idx.end(), typename Tree::Splitter(),
+                           Traits(CGAL::make_property_map(std::as_const(c.sk_)))));
+    // build before any concurrent query (CGAL_NOTES)
+#ifdef CGAL_LINKED_WITH_TBB
+    if (parallel) c.tree_->template build<CGAL::Parallel_tag>();
+    else
+#endif
+      c.tree_->build();
+    return c;
+  }
+
+  std::size_t size() const { return pts_.size(); }
+  const Fit_point& point(std::size_t i) const { return pts_[i]; }
+  std::size_t original(std::size_t i) const { return ids_.empty() ? i : ids_[i]; }
+
+  std::size_t nearest(const Fit_point& p) const {
+    Euclid s(*tree_, SK::Point_3(p[0], p[1], p[2]), 1, 0, true,
+             Euclid_distance(CGAL::make_property_map(sk_)));
+    return s.begin()->first;
+  }
+
+  /// Exact minimiser of eq. 11 (SIZE_MAX when no point is in range).
+  std::size_t directional(const Directional_query& q) const {
+    Dir_search s(*tree_, q, 1, 0, true, Dir_distance(&pts_));
+    auto it = s.begin();
+    if (it == s.end() || !(it->second < Dir_distance::infinity())) return std::size_t(-1);
+    return it->first;
+  }
+
+private:
+  std::vector<Fit_point> pts_;
+  std::vector<std::size_t> ids_;
+  std::vector<SK::Point_3> sk_;
+  std::unique_ptr<Tree> tree_;
+};
+
+inline double dist(const Fit_point& a, const Fit_point& b) {
+  const double x = a[0] - b[0], y = a[1] - b[1], z = a[2] - b[2];
+  return std::sqrt(x * x + y * y + z * z);
+}
+
+/// Unit normal of the plane through a node's 3 neighbours (counter-clockwise
+/// around it), oriented away from the centre; the radial direction when the
+/// neighbours are degenerate (e.g. just after subdivision).
+inline void node_normal(const Fit_point& p, const Fit_point& a, const Fit_point& b, const Fit_point& c,
+                        const Fit_point& centre, double* n) {
+  const double u[3] = {b[0] - a[0], b[1] - a[1], b[2] - a[2]}, v[3] = {c[0] - a[0], c[1] - a[1], c[2] - a[2]};
+  const double R[3] = {p[0] - centre[0], p[1] - centre[1], p[2] - centre[2]};
+  n[0] = u[1] * v[2] - u[2] * v[1];
+  n[1] = u[2] * v[0] - u[0] * v[2];
+  n[2] = u[0] * v[1] - u[1] * v[0];
+  double len = std::sqrt(n[0] * n[0] + n[1] * n[1] + n[2] * n[2]);
+  const double scale = (u[0] * u[0] + u[1] * u[1] + u[2] * u[2]) + (v[0] * v[0] + v[1] * v[1] + v[2] * v[2]);
+  if (!(len > 1e-12 * scale)) {
+    for (int i = 0; i < 3; ++i) n[i] = R[i];
+    len = std::sqrt(R[0] * R[0] + R[1] * R[1] + R[2] * R[2]);
+    if (!(len > 0)) {
+      n[0] = 0, n[1] = 0, n[2] = 1;
+      return;
+    }
+  }
+  if (n[0] * R[0] + n[1] * R[1] + n[2] * R[2] < 0) len = -len;
+  for (int i = 0; i < 3; ++i) n[i] /= len;
+}
+
+struct Fit_settings {
+  double normal_smoothing = 0.3;   // fraction of F_c's normal component kept (1: the paper)
+  Matching matching = Matching::Directional;
+  double directional_weight = 0.2; // eq. 11's 0.2
+  double a = 0.5;                  // approximation force
+  double c = 0.2;                  // curvature force
+  double d = 0.3;                  // damping (momentum)
+  int max_iterations = 150;
+  double tolerance = 1e-3;
+  int smoothing_after_subdivision = 3;
+  int patience = 8; // iterations without 0.1 % progress before 'stalled'
+};
+
+/// Iterates the dome of `level` until a stopping rule holds.
+template <bool parallel, class Visitor>
+Fit_level_report fit_level(const Icosahedral_hierarchy& h, int level, const Cloud_searcher& search, const Fit_point& centre, double diag,
+                           const Fit_settings& s, std::vector<Fit_point>& P, std::vector<std::size_t>& match,
+                           Visitor& visitor) {
+  const std::size_t n = P.size();
+  const auto& N = h.neighbours(level);
+  std::vector<Fit_point> prev = P, next(n);
+  std::vector<double> err(n);
+  match.assign(n, std::size_t(-1));
+  Fit_level_report rep;
+  rep.level = level;
+  rep.nodes = n;
+  visitor.on_level_started(level, n);
+  double best = std::numeric_limits<double>::max();
+  int since_best = 0;
+  for (int it = 1; it <= s.max_iterations; ++it) {
+    fit_for<parallel>(n, [&](std::size_t k) {
+      const Fit_point& p = P[k];
+      const Fit_point &a = P[N[k][0]], &b = P[N[k][1]], &c = P[N[k][2]];
+      std::size_t m;
+      if (s.matching == Matching::Euclidean) {
+        m = search.nearest(p);
+      } else {
+        Directional_query q;
+        q.p = p;
+        q.w = s.directional_weight;
+        const Fit_point R = {p[0] - centre[0], p[1] - centre[1], p[2] - centre[2]};
+        q.range = std::sqrt(R[0] * R[0] + R[1] * R[1] + R[2] * R[2]);
+        double nn[3];
+        node_normal(p, a, b, c, centre, nn);
+        q.n = {nn[0], nn[1], nn[2]};
+        m = (q.range > 0) ? search.directional(q) : std::size_t(-1);
+      }
+      match[k] = m == std::size_t(-1) ? m : search.original(m);
+      Fit_point f{0, 0, 0};
+      if (m != std::size_t(-1)) {
+        const Fit_point& t = search.point(m);
+        err[k] = dist(t, p);
+        for (int i = 0; i < 3; ++i) f[i] += s.a * (t[i] - p[i]); // F_a
+      } else {
+        err[k] = -1;
+      }
+      // F_c: towards the neighbours' mean; its component along the node's normal is
+      // scaled by normal_smoothing (1 = the paper's Laplacian, which also shrinks tips)
+      double lap[3], nrm[3];
+      node_normal(p, a, b, c, centre, nrm);
+      for (int i = 0; i < 3; ++i) lap[i] = (a[i] + b[i] + c[i]) / 3.0 - p[i];
+      const double ln = lap[0] * nrm[0] + lap[1] * nrm[1] + lap[2] * nrm[2];
+      for (int i = 0; i < 3; ++i) {
+        f[i] += s.c * (lap[i] - (1.0 - s.normal_smoothing) * ln * nrm[i]);
+        next[k][i] = p[i] + f[i] + s.d * (p[i] - prev[k][i]);  // damping term
+      }
+    });
+    double sum = 0;
+    std::size_t cnt = 0;
+    for (double e : err)
+      if (e >= 0) {
+        sum += e;
+        ++cnt;
+      }
+    rep.unmatched = n - cnt;
+    rep.iterations = it;
+    rep.mean_error = cnt ? sum / double(cnt) / diag : 1.0;
+    prev.swap(P);  // prev = P_t
+    P.swap(next);  // P = P_t+1
+    if (!visitor.on_iteration(level, it, rep.mean_error)) throw Cancelled("fit cancelled by the visitor");
+    if (rep.mean_error < s.tolerance && rep.unmatched == 0) {
+      rep.reason = Stop_reason::Converged;
+      break;
+    }
+    if (rep.mean_error < best * (1 - 1e-3)) {
+      best = rep.mean_error;
+      since_best = 0;
+    } else if (++since_best >= s.patience) {
+      rep.reason = Stop_reason::Stalled;
+      break;
+    }
+  }
+  visitor.on_level_finished(rep);
+  return rep;
+}
+
+} // namespace internal
+
+/// \brief Fits the geodesic dome to a point cloud.
+///
+/// \tparam ConcurrencyTag `CGAL::Sequential_tag`, `CGAL::Parallel_tag` or
+///         `CGAL::Parallel_if_available_tag` (TBB); results are identical.
+/// \param points a range of points (any CGAL kernel), read through `point_map`
+/// \param np optional named parameters (package names from `parameters.h` first):
+///  - `level(J)`: dome level (default: `automatic_level(n, points_per_node)`)
+///  - `points_per_node(r)`: ratio for the automatic level (default 4: best measured on
+///    noisy and irregular clouds, see doc/fitting.md)
+///  - `matching(Matching)`: `Directional` (default) or `Euclidean`
+///  - `directional_weight(w)`: weight of |l| in eq. 11 (default 0.2)
+///  - `approximation_force(a)` (default 0.5), `curvature_force(c)` (0.2), `damping(d)` (0.3)
+///  - `max_iterations(n)` per level (default 150), `tolerance(t)` (default 1e-3,
+///    relative to the bounding-box diagonal)
+///  - `coarse_to_fine(bool)` (default true), `coarse_level(j)` (default min(J, 3))
+///  - `visitor(v)`: a `Fit_visitor_base`-like object (by reference: wrap in std::ref)
+///  - `memory_limit(bytes)`: for the hierarchy (default: what the machine has)
+///  - CGAL's `point_map(pm)`
+/// \returns the fitted dome of level J
+/// \throws Invalid_input on a bad cloud (empty, non-finite, < 4 distinct points,
+///  coincident, collinear, coplanar) or bad parameters; Memory_limit_exceeded if
+///  level J does not fit; Cancelled if the visitor stops the fit.
+template <class ConcurrencyTag = CGAL::Sequential_tag, class PointRange,
+          class NamedParameters = parameters::Default_named_parameters>
+auto fit_geodesic_dome(const PointRange& points, const NamedParameters& np = parameters::default_values()) {
+  using parameters::choose_parameter;
+  using parameters::get_parameter;
+  using CGAL::parameters::get_parameter_reference;
+  using PointMap = typename CGAL::GetPointMap<PointRange, NamedParameters>::const_type;
+  PointMap pmap = choose_parameter<PointMap>(get_parameter(np, CGAL::internal_np::point_map));
+  using Point = typename boost::property_traits<PointMap>::value_type;
+  using K = typename CGAL::Kernel_traits<Point>::Kernel;
+
+#ifdef CGAL_LINKED_WITH_TBB
+  constexpr bool parallel = !std::is_same<ConcurrencyTag, CGAL::Sequential_tag>::value;
+#else
+  static_assert(!std::is_same<ConcurrencyTag, CGAL::Parallel_tag>::value,
+                "Parallel_tag requires TBB; use Parallel_if_available_tag");
+  constexpr bool parallel = false;
+#endif
+
+  std::vector<internal::Fit_point> cloud;
+  {
+    std::vector<CGAL::Simple_cartesian<double>::Point_3> xyz;
+    xyz.reserve(points.size());
+    for (const auto& it : points) {
+      const Point& p = get(pmap, it);
+      xyz.emplace_back(CGAL::to_double(p.x()), CGAL::to_double(p.y()), CGAL::to_double(p.z()));
+    }
+    validate_point_cloud(xyz);
+    cloud.reserve(xyz.size());
+    for (const auto& p : xyz) cloud.push_back({p.x(), p.y(), p.z()});
+  }
+
+  internal::Fit_settings s;
+  s.matching = choose_parameter(get_parameter(np, internal_np::matching), Matching::Directional);
+  s.directional_weight = choose_parameter(get_parameter(np, internal_np::directional_weight), 0.2);
+  s.a = choose_parameter(get_parameter(np, internal_np::approximation_force), 0.5);
+  s.c = choose_parameter(get_parameter(np, internal_np::curvature_force), 0.2);
+  s.d = choose_parameter(get_parameter(np, internal_np::damping), 0.3);
+  s.normal_smoothing = choose_parameter(get_parameter(np, internal_np::normal_smoothing), 0.3);
+  if (const char* e = std::getenv("SW_PATIENCE")) s.patience = std::atoi(e);
+  s.max_iterations = choose_parameter(get_parameter(np, internal_np::max_iterations), 150);
+  s.tolerance = choose_parameter(get_parameter(np, internal_np::tolerance), 1e-3);
+  const double ppn = choose_parameter(get_parameter(np, internal_np::points_per_node), default_points_per_node);
+  const int J = choose_parameter(get_parameter(np, internal_np::level), automatic_level(cloud.size(), ppn));
+  const bool c2f = choose_parameter(get_parameter(np, internal_np::coarse_to_fine), true);
+  int J0 = choose_parameter(get_parameter(np, internal_np::coarse_level), std::min(J, 3));
+  const std::uint64_t mem = choose_parameter(get_parameter(np, internal_np::memory_limit), std::uint64_t(0));
+  Fit_visitor_base default_visitor;
+  auto&& visitor = choose_parameter(get_parameter_reference(np, internal_np::visitor), default_visitor);
+
+  if (J < 0 || J > maximum_supported_level)
+    throw Invalid_input("fit_geodesic_dome: level " + std::to_string(J) + " not in [0, " +
+                        std::to_string(maximum_supported_level) + "]");
+  if (!(s.a > 0 && s.a <= 1) || !(s.c >= 0 && s.c <= 1) || !(s.d >= 0 && s.d < 1) || !(s.directional_weight > 0) ||
+      s.max_iterations < 1 || !(s.tolerance > 0))
+    throw Invalid_input("fit_geodesic_dome: parameters out of range (need 0 < approximation_force <= 1, "
+                        "0 <= curvature_force <= 1, 0 <= damping < 1, directional_weight > 0, "
+                        "max_iterations >= 1, tolerance > 0)");
+  if (!c2f) J0 = J;
+  J0 = std::max(0, std::min(J0, J));
+
+  Icosahedral_hierarchy h(J, parameters::memory_limit(mem));
+
+  Fitted_dome<K> out;
+  out.level = J;
+  out.input_points = cloud.size();
+  internal::Fit_point c{0, 0, 0};
+  out.bbox = {cloud[0][0], cloud[0][1], cloud[0][2], cloud[0][0], cloud[0][1], cloud[0][2]};
+  for (const auto& p : cloud)
+    for (int i = 0; i < 3; ++i) {
+      c[i] += p[i];
+      out.bbox[i] = std::min(out.bbox[i], p[i]);
+      out.bbox[3 + i] = std::max(out.bbox[3 + i], p[i]);
+    }
+  for (int i = 0; i < 3; ++i) c[i] /= double(cloud.size());
+  double R = 0;
+  for (const auto& p : cloud) R = std::max(R, internal::dist(p, c));
+  R *= 1.05; // strictly enclosing
+  const double diag = std::sqrt((out.bbox[3] - out.bbox[0]) * (out.bbox[3] - out.bbox[0]) +
+                                (out.bbox[4] - out.bbox[1]) * (out.bbox[4] - out.bbox[1]) +
+                                (out.bbox[5] - out.bbox[2]) * (out.bbox[5] - out.bbox[2]));
+
+  // Coarse levels are fitted to a random subset of the cloud (at most
+  // coarse_points_per_node points per node): they cannot resolve more, and the
+  // first iterations, far from the cloud, are the most expensive queries.
+  std::vector<std::size_t> order(cloud.size());
+  for (std::size_t i = 0; i < order.size(); ++i) order[i] = i;
+  {
+    std::mt19937_64 rng(0x5eed);
+    for (std::size_t i = order.size(); i > 1; --i) std::swap(order[i - 1], order[rng() % i]);
+  }
+  std::unique_ptr<internal::Cloud_searcher> full, coarse;
+  auto searcher_for_level = [&](int j) -> const internal::Cloud_searcher& {
+    const std::size_t m = std::size_t(coarse_points_per_node) * number_of_facets(j);
+    if (j == J || m >= cloud.size()) {
+      if (!full) full.reset(new internal::Cloud_searcher(internal::Cloud_searcher::make<parallel>(cloud)));
+      return *full;
+    }
+    std::vector<std::size_t> sub(order.begin(), order.begin() + std::ptrdiff_t(m));
+    std::sort(sub.begin(), sub.end()); // keep the input's spatial coherence
+    coarse.reset(new internal::Cloud_searcher(internal::Cloud_searcher::make<parallel>(cloud, sub)));
+    return *coarse;
+  };
+  // initial dome: node k at centre + R·direction of facet k
+  std::vector<internal::Fit_point> P(number_of_facets(J0));
+  for (std::size_t k = 0; k < P.size(); ++k) {
+    const auto d = h.facet_direction(J0, k);
+    P[k] = {c[0] + R * d[0], c[1] + R * d[1], c[2] + R * d[2]};
+  }
+  std::vector<std::size_t> match;
+  for (int j = J0; j <= J; ++j) {
+    if (j > J0) {
+      // subdivide: synthesis with zero details (children = parent), then a few
+      // curvature-only steps to separate the coincident children
+      std::vector<internal::Fit_point> Q(4 * P.size());
+      for (std::size_t k = 0; k < Q.size(); ++k) Q[k] = P[k / 4];
+      const auto& N = h.neighbours(j);
+      std::vector<internal::Fit_point> T(Q.size());
+      for (int it = 0; it < s.smoothing_after_subdivision; ++it) {
+        internal::fit_for<parallel>(Q.size(), [&](std::size_t k) {
+          for (int i = 0; i < 3; ++i)
+            T[k][i] = 0.5 * Q[k][i] + 0.5 * (Q[N[k][0]][i] + Q[N[k][1]][i] + Q[N[k][2]][i]) / 3.0;
+        });
+        Q.swap(T);
+      }
+      P.swap(Q);
+    }
+    const internal::Cloud_searcher& search = searcher_for_level(j);
+    out.history.push_back(internal::fit_level<parallel>(h, j, search, c, diag, s, P, match, visitor));
+    if (j == J) {
+      out.nearest.resize(P.size());
+      internal::fit_for<parallel>(P.size(), [&](std::size_t k) { out.nearest[k] = search.nearest(P[k]); });
+    }
+  }
+
+  out.centre = typename K::Point_3(c[0], c[1], c[2]);
+  out.radius = R;
+  out.nodes.reserve(P.size());
+  for (const auto& p : P) out.nodes.emplace_back(p[0], p[1], p[2]);
+  out.matches = match;
+  return out;
+}
+
+/// \brief Per-node attribute from per-point values (colour, normal): the value
+/// of each node's nearest input point.
+template <class K, class T>
+std::vector<T> node_attributes(const Fitted_dome<K>& dome, const std::vector<T>& per_point) {
+  if (per_point.size() != dome.input_points)
+    throw Invalid_input("node_attributes: " + std::to_string(per_point.size()) + " values for " +
+                        std::to_string(dome.input_points) + " input points");
+  std::vector<T> r(dome.nearest.size());
+  for (std::size_t k = 0; k < r.size(); ++k) r[k] = per_point[dome.nearest[k]];
+  return r;
+}
+
+/// \brief The model of a fitted dome: analysis of its nodes (and channels) with
+/// the named weighting, plus the dome's bounding information.
+template <class K>
+Multiresolution_model<K> make_multiresolution_model(
+    const Fitted_dome<K>& dome, const std::string& weighting,
+    const std::map<std::string, std::vector<Channel_value>>& channels = {}) {
+  Multiresolution_model<K> m = make_multiresolution_model<K>(dome.nodes, weighting, channels);
+  m.centre = {CGAL::to_double(dome.centre.x()), CGAL::to_double(dome.centre.y()), CGAL::to_double(dome.centre.z())};
+  m.radius = dome.radius;
+  m.bbox = dome.bbox;
+  m.input_points = dome.input_points;
+  return m;
+}
+
+} // namespace Spherical_wavelet
+} // namespace CGAL
+
+#endif

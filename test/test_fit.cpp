@@ -1,0 +1,282 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+// Tests of fit_geodesic_dome.h (and internal/directional_distance.h): synthetic
+// shapes with known truth, fixed seeds.
+#include <CGAL/Spherical_wavelet/fit_geodesic_dome.h>
+#include <CGAL/Spherical_wavelet/hierarchy_meshes.h>
+#include <CGAL/Spherical_wavelet/synthetic_shapes.h>
+
+#include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
+#include <CGAL/Simple_cartesian.h>
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <cstdio>
+#include <limits>
+#include <random>
+
+namespace SW = CGAL::Spherical_wavelet;
+namespace SY = CGAL::Spherical_wavelet::synthetic;
+namespace SWP = CGAL::Spherical_wavelet::parameters;
+using K = CGAL::Simple_cartesian<double>;
+using Point = K::Point_3;
+
+namespace {
+
+struct Errors {
+  double node_mean, node_max, vert_mean, vert_max; // relative to the bounding radius
+};
+
+template <class Shape>
+Errors errors_to_truth(const Shape& shape, const SW::Fitted_dome<K>& dome) {
+  SW::Icosahedral_hierarchy h(dome.level);
+  const auto V = SW::surface_vertices_from_facet_values(h, dome.level, dome.nodes);
+  const double R = shape.bounding_radius();
+  Errors e{0, 0, 0, 0};
+  for (const auto& p : dome.nodes) {
+    const double d = shape.distance(p);
+    e.node_mean += d;
+    e.node_max = std::max(e.node_max, d);
+  }
+  for (const auto& v : V) {
+    const double d = shape.distance(Point(v[0], v[1], v[2]));
+    e.vert_mean += d;
+    e.vert_max = std::max(e.vert_max, d);
+  }
+  e.node_mean /= double(dome.nodes.size()) * R;
+  e.vert_mean /= double(V.size()) * R;
+  e.node_max /= R;
+  e.vert_max /= R;
+  return e;
+}
+
+template <class Shape>
+Errors fit_and_measure(const Shape& shape, std::size_t n, double noise, bool half, int level = -1,
+                       SW::Matching m = SW::Matching::Directional) {
+  auto cloud = shape.sample(n, 5);
+  if (noise > 0) SY::add_gaussian_noise(cloud, noise, 6);
+  if (half) SY::subsample_half(cloud);
+  auto dome = level < 0 ? SW::fit_geodesic_dome(cloud.points, SWP::matching(m))
+                        : SW::fit_geodesic_dome(cloud.points, SWP::matching(m).level(level));
+  Errors e = errors_to_truth(shape, dome);
+  std::printf("%-12s n=%zu L%d noise %.3f half %d: node mean %.2e max %.2e | surface vertices mean %.2e max %.2e\n",
+              shape.name().c_str(), cloud.size(), dome.level, noise, int(half), e.node_mean, e.node_max, e.vert_mean,
+              e.vert_max);
+  return e;
+}
+
+} // namespace
+
+// Bounds: about twice the values measured when the test was written (printed above
+// each check by the test itself), all relative to the shape's bounding radius.
+TEST(FitShapes, Sphere) {
+  auto e = fit_and_measure(SY::Sphere<K>(1.0), 20000, 0, false);
+  EXPECT_LT(e.node_mean, 2e-4);
+  EXPECT_LT(e.vert_mean, 3e-3);
+  EXPECT_LT(e.vert_max, 6e-3);
+}
+
+TEST(FitShapes, Ellipsoid) {
+  auto e = fit_and_measure(SY::Ellipsoid<K>(1.0, 0.6, 0.3), 20000, 0, false);
+  EXPECT_LT(e.node_mean, 2e-4);
+  EXPECT_LT(e.vert_mean, 2e-3);
+  EXPECT_LT(e.vert_max, 2e-2);
+}
+
+TEST(FitShapes, Superquadric) {
+  auto e = fit_and_measure(SY::Superquadric<K>(), 20000, 0, false);
+  EXPECT_LT(e.node_mean, 5e-4);
+  EXPECT_LT(e.vert_mean, 3e-3);
+  EXPECT_LT(e.vert_max, 3e-2);
+}
+
+TEST(FitShapes, VaseAndAmphora) {
+  auto v = fit_and_measure(SY::Surface_of_revolution<K>::vase(), 20000, 0, false);
+  EXPECT_LT(v.node_mean, 4e-4);
+  EXPECT_LT(v.vert_mean, 3e-3);
+  auto a = fit_and_measure(SY::Surface_of_revolution<K>::amphora(), 20000, 0, false);
+  EXPECT_LT(a.node_mean, 4e-4);
+  EXPECT_LT(a.vert_mean, 3e-3);
+}
+
+TEST(FitShapes, HalfSubsampledTenTimesLikeFig7) {
+  auto e = fit_and_measure(SY::Ellipsoid<K>(1.0, 0.6, 0.3), 40000, 0, true);
+  EXPECT_LT(e.node_mean, 5e-4);
+  EXPECT_LT(e.vert_mean, 3e-3);
+  EXPECT_LT(e.vert_max, 3e-2);
+}
+
+TEST(FitShapes, NoisyCloudStaysWithinNoiseLevel) {
+  // σ = 0.5 % of the bounding-box diagonal (≈ 0.0115 for this ellipsoid, ≈ 1.1 % of R)
+  auto e = fit_and_measure(SY::Ellipsoid<K>(1.0, 0.6, 0.3), 50000, 0.005, true);
+  EXPECT_LT(e.vert_mean, 1e-2);
+  EXPECT_LT(e.vert_max, 5e-2);
+}
+
+TEST(FitShapes, TorusIsApproximatedNotCrashed) {
+  // genus 1: the dome (genus 0) cannot follow the hole; it must still be finite and near.
+  SY::Torus<K> t(1.0, 0.35);
+  auto cloud = t.sample(10000, 3);
+  auto dome = SW::fit_geodesic_dome(cloud.points);
+  for (const auto& p : dome.nodes) ASSERT_TRUE(std::isfinite(p.x()) && std::isfinite(p.y()) && std::isfinite(p.z()));
+  auto e = errors_to_truth(t, dome);
+  std::printf("torus: node mean %.2e max %.2e\n", e.node_mean, e.node_max);
+  EXPECT_LT(e.node_mean, 0.05);
+}
+
+TEST(FitMatching, DirectionalSpreadsNodesOnTheArrowTipBetterThanEuclidean) {
+  // Paper Fig. 4. Measures: (a) the coefficient of variation of the dome's edge
+  // lengths (node spacing; Euclidean matching piles nodes near the tip, making many
+  // very short edges), (b) the mean node distance to the true surface.
+  SY::Arrow_tip<K> tip;
+  auto cloud = tip.sample(20000, 5);
+  double cv[2], truth[2];
+  for (int m = 0; m < 2; ++m) {
+    auto dome = SW::fit_geodesic_dome(
+        cloud.points, SWP::level(4).matching(m == 0 ? SW::Matching::Directional : SW::Matching::Euclidean));
+    SW::Icosahedral_hierarchy h(4);
+    double s1 = 0, s2 = 0;
+    std::size_t ne = 0;
+    for (std::size_t k = 0; k < dome.nodes.size(); ++k)
+      for (int e = 0; e < 3; ++e) {
+        const std::size_t g = h.neighbours(4, k)[e];
+        if (g < k) continue;
+        const double l = std::sqrt(CGAL::squared_distance(dome.nodes[k], dome.nodes[g]));
+        s1 += l;
+        s2 += l * l;
+        ++ne;
+      }
+    const double mu = s1 / double(ne);
+    cv[m] = std::sqrt(s2 / double(ne) - mu * mu) / mu;
+    truth[m] = errors_to_truth(tip, dome).node_mean;
+  }
+  std::printf("arrow tip: edge-length CV directional %.3f euclidean %.3f; node-truth mean %.2e vs %.2e\n", cv[0],
+              cv[1], truth[0], truth[1]);
+  EXPECT_LT(cv[0], 0.85 * cv[1]);
+  EXPECT_LT(truth[0], 0.5 * truth[1]);
+}
+
+TEST(FitMatching, DirectionalSearchIsExact) {
+  // the kd-tree minimum of eq. 11 equals brute force on random queries
+  std::mt19937_64 rng(17);
+  std::uniform_real_distribution<double> u(-1, 1);
+  std::vector<SW::internal::Fit_point> pts(3000);
+  for (auto& p : pts) p = {u(rng), u(rng), 0.3 * u(rng)};
+  auto search = SW::internal::Cloud_searcher::make(pts);
+  SW::internal::Directional_distance<std::vector<SW::internal::Fit_point>> dist(&pts);
+  int checked = 0;
+  for (int t = 0; t < 300; ++t) {
+    SW::internal::Directional_query q;
+    q.p = {2 * u(rng), 2 * u(rng), 2 * u(rng)};
+    double n[3] = {u(rng), u(rng), u(rng)}, l = std::sqrt(n[0] * n[0] + n[1] * n[1] + n[2] * n[2]);
+    q.n = {n[0] / l, n[1] / l, n[2] / l};
+    q.w = 0.2;
+    q.range = 1.0 + std::abs(u(rng));
+    double best = std::numeric_limits<double>::max();
+    for (std::size_t i = 0; i < pts.size(); ++i) best = std::min(best, dist.transformed_distance(q, i));
+    const std::size_t m = search.directional(q);
+    if (best == dist.infinity()) {
+      EXPECT_EQ(m, std::size_t(-1));
+    } else {
+      ASSERT_NE(m, std::size_t(-1));
+      EXPECT_EQ(dist.transformed_distance(q, m), best);
+      ++checked;
+    }
+  }
+  EXPECT_GT(checked, 100);
+}
+
+TEST(FitConvergence, ReportsAndStoppingRules) {
+  SY::Sphere<K> s(2.0);
+  auto cloud = s.sample(8000, 1);
+  std::vector<double> errs;
+  struct V : SW::Fit_visitor_base {
+    std::vector<double>* e;
+    int levels = 0;
+    void on_level_started(int, std::size_t) { ++levels; }
+    bool on_iteration(int, int, double err) {
+      e->push_back(err);
+      return true;
+    }
+  } vis;
+  vis.e = &errs;
+  auto dome = SW::fit_geodesic_dome(cloud.points, SWP::level(4).coarse_level(2).visitor(std::ref(vis)));
+  ASSERT_EQ(dome.history.size(), 3u); // levels 2, 3, 4
+  EXPECT_EQ(vis.levels, 3);
+  EXPECT_EQ(dome.history.front().level, 2);
+  EXPECT_EQ(dome.history.back().level, 4);
+  EXPECT_GT(errs.front(), 10 * errs.back()); // starts on the enclosing sphere, ends on the cloud
+  EXPECT_NE(dome.history.back().reason, SW::Stop_reason::Max_iterations);
+  EXPECT_EQ(dome.nodes.size(), SW::number_of_facets(4));
+  // max_iterations is honoured
+  auto d1 = SW::fit_geodesic_dome(cloud.points, SWP::level(3).max_iterations(2).coarse_to_fine(false));
+  ASSERT_EQ(d1.history.size(), 1u);
+  EXPECT_EQ(d1.history[0].iterations, 2);
+  EXPECT_EQ(d1.history[0].reason, SW::Stop_reason::Max_iterations);
+}
+
+TEST(FitConvergence, CancellationThrows) {
+  SY::Sphere<K> s(1.0);
+  auto cloud = s.sample(2000, 1);
+  struct Stop : SW::Fit_visitor_base {
+    bool on_iteration(int, int it, double) { return it < 3; }
+  } stop;
+  EXPECT_THROW(SW::fit_geodesic_dome(cloud.points, SWP::level(3).visitor(std::ref(stop))), SW::Cancelled);
+}
+
+TEST(FitDeterminism, SameBytesAnyThreadCount) {
+  SY::Surface_of_revolution<K> vase = SY::Surface_of_revolution<K>::vase();
+  auto cloud = vase.sample(20000, 8);
+  auto a = SW::fit_geodesic_dome(cloud.points, SWP::level(4));
+  auto b = SW::fit_geodesic_dome(cloud.points, SWP::level(4));
+  auto c = SW::fit_geodesic_dome<CGAL::Parallel_if_available_tag>(cloud.points, SWP::level(4));
+  ASSERT_EQ(a.nodes.size(), c.nodes.size());
+  for (std::size_t k = 0; k < a.nodes.size(); ++k) {
+    EXPECT_EQ(a.nodes[k], b.nodes[k]);
+    EXPECT_EQ(a.nodes[k], c.nodes[k]);
+  }
+  EXPECT_EQ(a.matches, c.matches);
+}
+
+TEST(FitInput, RejectsBadCloudsAndParameters) {
+  std::vector<Point> empty;
+  EXPECT_THROW(SW::fit_geodesic_dome(empty), SW::Invalid_input);
+  std::vector<Point> planar;
+  for (int i = 0; i < 100; ++i) planar.emplace_back(i % 10, i / 10, 0.0);
+  EXPECT_THROW(SW::fit_geodesic_dome(planar), SW::Invalid_input);
+  auto cloud = SY::Sphere<K>(1.0).sample(500, 2).points;
+  cloud[10] = Point(std::numeric_limits<double>::quiet_NaN(), 0, 0);
+  EXPECT_THROW(SW::fit_geodesic_dome(cloud), SW::Invalid_input);
+  auto ok = SY::Sphere<K>(1.0).sample(500, 2).points;
+  EXPECT_THROW(SW::fit_geodesic_dome(ok, SWP::damping(1.5)), SW::Invalid_input);
+  EXPECT_THROW(SW::fit_geodesic_dome(ok, SWP::level(14)), SW::Invalid_input);
+  EXPECT_THROW(SW::fit_geodesic_dome(ok, SWP::level(9).memory_limit(std::uint64_t(1) << 20)),
+               SW::Memory_limit_exceeded);
+}
+
+TEST(FitLevel, AutomaticLevelFollowsPointsPerNode) {
+  EXPECT_EQ(SW::automatic_level(10), 1);
+  EXPECT_EQ(SW::automatic_level(20 * 4 * 256), 4);    // 81920 / 4 = 20·4^4 ... exactly F_4
+  EXPECT_EQ(SW::automatic_level(20 * 16 * 256, 16), 4);
+  EXPECT_EQ(SW::automatic_level(std::size_t(1) << 40), 9);
+  EXPECT_THROW(SW::automatic_level(100, 0.0), SW::Invalid_input);
+}
+
+TEST(FitModel, ModelOfADomeReconstructsItsNodes) {
+  using EK = CGAL::Exact_predicates_inexact_constructions_kernel;
+  auto c = SY::Ellipsoid<EK>(1.0, 0.8, 0.6).sample(5000, 4);
+  std::vector<SW::Channel_value> colour(c.size());
+  for (std::size_t i = 0; i < c.size(); ++i) colour[i] = {c.points[i].x() > 0 ? 1.0 : 0.0, 0.5, 0.25};
+  auto dome = SW::fit_geodesic_dome(c.points, SWP::level(3));
+  auto model = SW::make_multiresolution_model(dome, "spherical", {{"color", SW::node_attributes(dome, colour)}});
+  EXPECT_EQ(model.finest_level(), 3);
+  EXPECT_EQ(model.input_points, c.size());
+  auto back = model.level_points(3);
+  for (std::size_t k = 0; k < back.size(); ++k) EXPECT_LT(std::sqrt(CGAL::squared_distance(back[k], dome.nodes[k])), 1e-12);
+  auto col = model.level_channel("color", 3);
+  for (std::size_t k = 0; k < col.size(); ++k) {
+    const double expect = dome.nodes[k].x() > 0.05 ? 1.0 : dome.nodes[k].x() < -0.05 ? 0.0 : col[k][0];
+    EXPECT_NEAR(col[k][0], expect, 1e-9);
+  }
+  EXPECT_THROW(model.level_channel("normal", 3), SW::Invalid_input);
+}
