@@ -109,6 +109,13 @@ inline std::uint32_t crc32(const void* data, std::size_t n) {
   return c.value();
 }
 
+inline bool host_is_little_endian() {
+  const std::uint32_t one = 1;
+  unsigned char c;
+  std::memcpy(&c, &one, 1);
+  return c == 1;
+}
+
 inline std::uint64_t f64_bits(double x) {
   std::uint64_t u;
   std::memcpy(&u, &x, 8);
@@ -212,6 +219,33 @@ public:
   }
   std::int32_t i32(const char* what) { return std::int32_t(u32(what)); }
   double f64(const char* what) { return bits_f64(u64(what)); }
+  /// `count` doubles into `out`: the bulk path for the coefficients (a memcpy
+  /// per buffer on little-endian hosts instead of a call per value).
+  void f64s(double* out, std::size_t count, const char* what) {
+    require(std::uint64_t(count) * 8, what);
+    while (count > 0) {
+      if (pos_ == len_) refill();
+      const std::size_t k = std::min(count, (len_ - pos_) / 8);
+      if (k == 0) { // a value straddles two buffers
+        *out++ = f64(what);
+        --count;
+        continue;
+      }
+      if (host_is_little_endian()) {
+        std::memcpy(out, buf_.data() + pos_, 8 * k);
+      } else {
+        for (std::size_t i = 0; i < k; ++i) {
+          std::uint64_t v = 0;
+          for (int b = 0; b < 8; ++b) v |= std::uint64_t(buf_[pos_ + 8 * i + std::size_t(b)]) << (8 * b);
+          out[i] = bits_f64(v);
+        }
+      }
+      pos_ += 8 * k;
+      offset_ += 8 * k;
+      out += k;
+      count -= k;
+    }
+  }
   std::string str(const char* what, std::uint32_t max_length) {
     const std::uint32_t n = u32(what);
     if (n > max_length)
@@ -457,21 +491,29 @@ Multiresolution_model<K> read_model(const std::string& file, std::optional<Fit_r
   auto defer = [&](const std::string& what) {
     if (deferred.empty()) deferred = what;
   };
+  // Coefficients are read in blocks of doubles, then turned into values.
+  constexpr std::size_t block = 4096; // values per block
+  std::vector<double> tmp(3 * block);
+  auto read_values = [&](const auto& dst, const std::string& label) {
+    for (std::size_t i0 = 0; i0 < n; i0 += block) {
+      const std::size_t k = std::min<std::size_t>(block, std::size_t(n) - i0);
+      r.f64s(tmp.data(), 3 * k, "coefficients");
+      for (std::size_t i = 0; i < k; ++i) {
+        const double* v = tmp.data() + 3 * i;
+        if (!std::isfinite(v[0]) || !std::isfinite(v[1]) || !std::isfinite(v[2]))
+          defer(label + " coefficient " + std::to_string(i0 + i) + " is not finite");
+        dst(i0 + i, v);
+      }
+    }
+  };
   m.geometry = Multiresolution_coefficients<typename K::Point_3>(c, J);
-  for (std::uint64_t i = 0; i < n; ++i) {
-    const double x = r.f64("coefficients"), y = r.f64("coefficients"), z = r.f64("coefficients");
-    if (!std::isfinite(x) || !std::isfinite(y) || !std::isfinite(z))
-      defer("geometry coefficient " + std::to_string(i) + " is not finite");
-    m.geometry.data()[i] = typename K::Point_3(x, y, z);
-  }
+  auto& g = m.geometry.data();
+  read_values([&](std::size_t i, const double* v) { g[i] = typename K::Point_3(v[0], v[1], v[2]); }, "geometry");
   for (const std::string& name : names) {
     if (m.channels.count(name)) defer("channel '" + name + "' appears twice");
     Multiresolution_coefficients<Channel_value> ch(c, J);
-    for (std::uint64_t i = 0; i < n; ++i)
-      for (double& x : ch.data()[i]) {
-        x = r.f64("channel coefficients");
-        if (!std::isfinite(x)) defer("channel '" + name + "' coefficient " + std::to_string(i) + " is not finite");
-      }
+    auto& d = ch.data();
+    read_values([&](std::size_t i, const double* v) { d[i] = {v[0], v[1], v[2]}; }, "channel '" + name + "'");
     m.channels[name] = std::move(ch);
   }
 
