@@ -72,7 +72,7 @@ inline const std::vector<std::string>& level_mesh_extensions() {
 
 namespace internal {
 
-inline std::string lower_extension(const std::string& file) {
+inline std::string mesh_file_extension(const std::string& file) {
   const std::size_t slash = file.find_last_of('/');
   const std::size_t dot = file.find_last_of('.');
   if (dot == std::string::npos || (slash != std::string::npos && dot < slash)) return std::string();
@@ -83,7 +83,7 @@ inline std::string lower_extension(const std::string& file) {
 
 /// Throws File_error unless `file` ends in an accepted extension.
 inline void check_mesh_extension(const std::string& file) {
-  const std::string e = lower_extension(file);
+  const std::string e = mesh_file_extension(file);
   const auto& ok = level_mesh_extensions();
   if (std::find(ok.begin(), ok.end(), e) == ok.end())
     throw File_error("cannot write '" + file + "': unknown mesh format " + (e.empty() ? "(no extension)" : "'." + e + "'") +
@@ -151,7 +151,7 @@ void write_level_mesh(const std::string& file, const Multiresolution_model<K>& m
   Level_surface_mesh mesh;
   make_level_mesh(model, level, h, mesh, options);
   internal::Atomic_output out(file); // same extension as the target
-  const std::string ext = internal::lower_extension(file);
+  const std::string ext = internal::mesh_file_extension(file);
   bool ok = false;
   {
     // Stream writers, called directly: for a Surface_mesh they are CGAL's

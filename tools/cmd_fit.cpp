@@ -1,0 +1,174 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+// `spherical_wavelet fit`: point cloud → fitted geodesic dome → multiresolution
+// model file (with the fit report stored in it), the main job of the tool.
+#include "commands.h"
+#include "progress.h"
+
+#include <CGAL/Spherical_wavelet/fit_geodesic_dome.h>
+#include <CGAL/Spherical_wavelet/fit_report.h>
+#include <CGAL/Spherical_wavelet/model_io.h>
+#include <CGAL/Spherical_wavelet/read_point_cloud.h>
+
+#include <CGAL/tags.h>
+
+#ifdef CGAL_LINKED_WITH_TBB
+#include <tbb/global_control.h>
+#endif
+
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+#include <functional>
+#include <iostream>
+#include <map>
+#include <memory>
+#include <string>
+#include <vector>
+
+namespace {
+
+using namespace sw_tool;
+namespace SW = CGAL::Spherical_wavelet;
+using K = CGAL::Simple_cartesian<double>;
+
+const char* const usage =
+    "usage: spherical_wavelet fit CLOUD -o MODEL [options]\n"
+    "\n"
+    "Fits the geodesic dome to a point cloud (.xyz, .pwn, .ply, .off; normals and\n"
+    "colours kept when present), analyses the node positions (and the colour and\n"
+    "normal of each node's nearest point, as extra channels) with the bio-Haar\n"
+    "transform, writes the model file atomically, and prints the fit report: per\n"
+    "level, the distance from the points to that level's closed surface.\n"
+    "\n"
+    "options:\n"
+    "  -o, --output MODEL      model file to write (e.g. kitten.swm)\n"
+    "  --level J               finest level, 0..13 (default: automatic, about 4\n"
+    "                          points per node: 20*4^J ~ points/4)\n"
+    "  --matching M            directional (default; paper eq. 11) or euclidean\n"
+    "  --weighting W           uniform, planar, spherical (default) or exact\n"
+    "  --threads N             at most N threads (default: all cores; the result\n"
+    "                          does not depend on N)\n"
+    "  --no-report             do not compute the fit report (faster on big clouds)\n"
+    "  --quiet                 no progress bar, no report: only errors\n"
+    "  -h, --help              this help\n"
+    "\n"
+    "A progress bar is drawn on stderr when it is a terminal.\n"
+    "exit status: 0 success, 1 bad input or I/O error, 2 usage error\n";
+
+/// Progress of the fit from the fitting visitor: the work of a level grows
+/// with its node count, so each level weighs F_j in the bar.
+struct Progress_visitor {
+  Progress_bar* bar;
+  int coarse, finest, max_iterations;
+  double total = 0, done = 0; // in nodes
+  int level = 0;
+  Progress_visitor(Progress_bar* b, int j0, int J, int max_it) : bar(b), coarse(j0), finest(J), max_iterations(max_it) {
+    for (int j = j0; j <= J; ++j) total += double(SW::number_of_facets(j));
+  }
+  void on_level_started(int j, std::size_t) { level = j; }
+  bool on_iteration(int j, int it, double err) {
+    const double f = (done + double(SW::number_of_facets(j)) * std::min(1.0, double(it) / max_iterations)) / total;
+    char s[160];
+    std::snprintf(s, sizeof s, "fitting level %d of %d, iteration %d, mean error %.2e", j, finest, it, err);
+    bar->update(0.9 * f, s);
+    return true;
+  }
+  void on_level_finished(const SW::Fit_level_report& r) { done += double(SW::number_of_facets(r.level)); }
+};
+
+SW::Matching parse_matching(const std::string& s) {
+  if (s == "directional") return SW::Matching::Directional;
+  if (s == "euclidean") return SW::Matching::Euclidean;
+  throw Usage_error("--matching expects directional or euclidean, got '" + s + "'");
+}
+
+int run(const std::vector<std::string>& argv) {
+  std::vector<std::string> a = argv;
+  for (auto& s : a)
+    if (s == "-o") s = "--output";
+  const Args args(a, {"--output", "--level", "--matching", "--weighting", "--threads"}, {"--quiet", "--no-report"});
+  // Every option is checked before the (possibly long) reading and fitting.
+  if (args.positional.empty()) throw Usage_error("missing CLOUD (see --help)");
+  if (args.positional.size() > 1) throw Usage_error("unexpected argument '" + args.positional[1] + "'");
+  if (!args.has("--output")) throw Usage_error("missing -o MODEL");
+  const std::string out = args.get("--output");
+  if (out.empty()) throw Usage_error("-o needs a file name");
+  const SW::Matching matching = parse_matching(args.get("--matching", "directional"));
+  const std::string weighting = args.get("--weighting", "spherical");
+  if (!SW::internal::model_io::is_known_weighting(weighting))
+    throw Usage_error("--weighting expects uniform, planar, spherical or exact, got '" + weighting + "'");
+  const int level_opt = args.get_int("--level", -1);
+  if (args.has("--level") && (level_opt < 0 || level_opt > SW::maximum_supported_level))
+    throw Usage_error("--level expects 0.." + std::to_string(SW::maximum_supported_level) + ", got " +
+                      std::to_string(level_opt));
+  const int threads = args.get_int("--threads", 0);
+  if (args.has("--threads") && threads < 1) throw Usage_error("--threads expects a count >= 1");
+  const bool quiet = args.has("--quiet");
+  const bool with_report = !args.has("--no-report");
+
+#ifdef CGAL_LINKED_WITH_TBB
+  std::unique_ptr<tbb::global_control> cap;
+  if (threads > 0) cap.reset(new tbb::global_control(tbb::global_control::max_allowed_parallelism, std::size_t(threads)));
+#endif
+
+  const auto t0 = std::chrono::steady_clock::now();
+  Progress_bar bar(!quiet);
+  bar.update(0, "reading " + args.positional[0], true);
+  const SW::Point_cloud<K> cloud = SW::read_point_cloud<K>(args.positional[0]);
+
+  const int J = args.has("--level") ? level_opt : SW::automatic_level(cloud.size());
+  constexpr int max_iterations = 150; // fit_geodesic_dome's default, for the bar only
+  Progress_visitor visitor(&bar, std::min(J, 3), J, max_iterations);
+  namespace SWP = SW::parameters;
+  const SW::Fitted_dome<K> dome = SW::fit_geodesic_dome<CGAL::Parallel_if_available_tag>(
+      cloud.points, SWP::level(J).matching(matching).visitor(std::ref(visitor)));
+
+  bar.update(0.9, "analysing (" + weighting + " weighting)", true);
+  std::map<std::string, std::vector<SW::Channel_value>> channels;
+  if (cloud.has_colors()) channels["color"] = SW::node_attributes(dome, cloud.colors);
+  if (cloud.has_normals()) {
+    // Unit normals, so that the channel's coarse levels average directions, not lengths.
+    std::vector<SW::Channel_value> n;
+    n.reserve(cloud.size());
+    for (const auto& v : cloud.normals) {
+      const double l = std::sqrt(v.squared_length());
+      n.push_back(l > 0 ? SW::Channel_value{v.x() / l, v.y() / l, v.z() / l} : SW::Channel_value{0, 0, 0});
+    }
+    channels["normal"] = SW::node_attributes(dome, n);
+  }
+  const auto model = SW::make_multiresolution_model(dome, weighting, channels);
+
+  std::optional<SW::Fit_report> report;
+  if (with_report) {
+    bar.update(0.93, "measuring the distance from the points to every level", true);
+    report = SW::compute_fit_report(model, cloud.points);
+  }
+  bar.update(0.99, "writing " + out, true);
+  SW::write_model(out, model, report ? &*report : nullptr);
+  bar.clear();
+  const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  if (quiet) return 0;
+
+  std::printf("fitted level %d (%zu nodes) to %zu points with %s matching in %.2f s\n", J, dome.nodes.size(),
+              cloud.size(), matching == SW::Matching::Directional ? "directional" : "euclidean", seconds);
+  for (const auto& h : dome.history)
+    std::printf("  level %2d: %8zu nodes, %3d iterations, %-14s mean node-to-match error %.3e of the diagonal\n",
+                h.level, h.nodes, h.iterations, SW::to_string(h.reason), h.mean_error);
+  std::string ch;
+  for (const auto& [name, v] : channels) {
+    (void)v;
+    ch += (ch.empty() ? "" : ", ") + name;
+  }
+  std::printf("model written to %s (%s weighting, channels: %s)\n", out.c_str(), weighting.c_str(),
+              ch.empty() ? "none" : ch.c_str());
+  if (report) {
+    std::fflush(stdout);
+    SW::print_fit_report(std::cout, *report);
+    std::cout.flush();
+  }
+  return 0;
+}
+
+const Register_command reg("fit", {"fit a point cloud and write its multiresolution model", usage, run});
+
+} // namespace

@@ -1,0 +1,91 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+// `spherical_wavelet surface`: the closed surface (or wireframe dome) of a
+// model at one level, or at every level, as OFF / PLY / OBJ.
+#include "commands.h"
+
+#include <CGAL/Spherical_wavelet/model_io.h>
+#include <CGAL/Spherical_wavelet/write_surfaces.h>
+
+#include <cstdio>
+#include <string>
+#include <vector>
+
+namespace {
+
+using namespace sw_tool;
+namespace SW = CGAL::Spherical_wavelet;
+
+const char* const usage =
+    "usage: spherical_wavelet surface MODEL [--level J] -o OUT.{off,ply,obj} [options]\n"
+    "       spherical_wavelet surface MODEL --all-levels DIR [--format off|ply|obj] [options]\n"
+    "\n"
+    "Writes the geometry of a model (made by `spherical_wavelet fit`) at level J:\n"
+    "the closed triangle surface (vertex = mean of the nodes of its 5 or 6 facets;\n"
+    "20*4^J faces), or with --wireframe the geodesic dome (one vertex per node,\n"
+    "pentagons and hexagons). The format follows OUT's extension. Text formats keep\n"
+    "17 significant digits; PLY is binary. A model with a colour channel gives\n"
+    "coloured vertices in OFF and PLY. Files are written atomically.\n"
+    "\n"
+    "options:\n"
+    "  --level J          level to write (default: the model's finest)\n"
+    "  -o, --output OUT   output file, .off, .ply or .obj\n"
+    "  --all-levels DIR   write every level into DIR (created if missing) as\n"
+    "                     DIR/level_J.EXT (DIR/dome_J.EXT with --wireframe)\n"
+    "  --format EXT       extension for --all-levels: off (default), ply or obj\n"
+    "  --wireframe        the dome instead of the closed surface\n"
+    "  --no-color         do not write vertex colours\n"
+    "  --ascii            ASCII PLY instead of binary\n"
+    "  --quiet            print nothing on success\n"
+    "  -h, --help         this help\n"
+    "\n"
+    "exit status: 0 success, 1 bad or unreadable model / output error, 2 usage error\n";
+
+int run(const std::vector<std::string>& argv) {
+  std::vector<std::string> a = argv;
+  for (auto& s : a)
+    if (s == "-o") s = "--output";
+  const Args args(a, {"--level", "--output", "--all-levels", "--format"}, {"--wireframe", "--no-color", "--ascii", "--quiet"});
+  if (args.positional.empty()) throw Usage_error("missing MODEL (see --help)");
+  if (args.positional.size() > 1) throw Usage_error("unexpected argument '" + args.positional[1] + "'");
+  const bool all = args.has("--all-levels"), one = args.has("--output");
+  if (all == one) throw Usage_error(all ? "give either -o OUT or --all-levels DIR, not both"
+                                        : "missing -o OUT.{off,ply,obj} or --all-levels DIR");
+  if (all && args.has("--level")) throw Usage_error("--level and --all-levels exclude each other");
+  if (one && args.has("--format")) throw Usage_error("--format goes with --all-levels (-o takes the format from OUT)");
+  const std::string format = args.get("--format", "off");
+  if (format != "off" && format != "ply" && format != "obj")
+    throw Usage_error("--format expects off, ply or obj, got '" + format + "'");
+  const int level_opt = args.get_int("--level", -1);
+  if (args.has("--level") && level_opt < 0) throw Usage_error("--level expects a level >= 0");
+
+  SW::Level_mesh_options opt;
+  opt.kind = args.has("--wireframe") ? SW::Level_mesh_kind::dome : SW::Level_mesh_kind::surface;
+  opt.colors = !args.has("--no-color");
+  opt.binary_ply = !args.has("--ascii");
+  const bool quiet = args.has("--quiet");
+
+  // An unknown output extension fails before the (possibly large) model is read.
+  if (one) SW::internal::check_mesh_extension(args.get("--output"));
+
+  const auto model = SW::read_model<>(args.positional[0]);
+  if (one) {
+    const int level = args.has("--level") ? level_opt : model.finest_level();
+    if (level < model.coarsest_level() || level > model.finest_level())
+      throw Usage_error("--level " + std::to_string(level) + ": the model has levels " +
+                        std::to_string(model.coarsest_level()) + ".." + std::to_string(model.finest_level()));
+    const std::string out = args.get("--output");
+    SW::write_level_mesh(out, model, level, opt);
+    if (!quiet)
+      std::printf("wrote %s: level %d %s\n", out.c_str(), level,
+                  opt.kind == SW::Level_mesh_kind::dome ? "dome" : "surface");
+  } else {
+    const auto files = SW::write_all_levels(args.get("--all-levels"), model, format, opt);
+    if (!quiet)
+      for (const auto& f : files) std::printf("wrote %s\n", f.c_str());
+  }
+  return 0;
+}
+
+const Register_command reg("surface", {"write a level's closed surface or dome as OFF/PLY/OBJ", usage, run});
+
+} // namespace
