@@ -46,6 +46,13 @@ int run(const std::vector<std::string>& argv) {
 
   std::optional<SW::Fit_report> report;
   const auto m = SW::read_model<>(file, &report);
+  // Everything that can fail happens before the first line is printed: an
+  // error is then the only output.
+  const bool recomputed = args.has("--cloud");
+  if (recomputed) {
+    const auto cloud = SW::read_point_cloud<>(args.get("--cloud"));
+    report = SW::compute_fit_report(m, cloud.points);
+  }
   struct stat st;
   const long long bytes = ::stat(file.c_str(), &st) == 0 ? (long long)st.st_size : -1;
 
@@ -67,9 +74,7 @@ int run(const std::vector<std::string>& argv) {
               m.radius);
   if (args.has("--no-report")) return 0;
 
-  if (args.has("--cloud")) {
-    const auto cloud = SW::read_point_cloud<>(args.get("--cloud"));
-    report = SW::compute_fit_report(m, cloud.points);
+  if (recomputed) {
     std::printf("fit report    recomputed against %s\n", args.get("--cloud").c_str());
   } else if (report) {
     std::printf("fit report    stored in the model\n");

@@ -1,0 +1,314 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+// Tests of the command-line tool `spherical_wavelet` (built as bin/spherical_wavelet):
+// exit codes, one-line error messages, --help, and the fit / surface / info
+// commands on files the test writes. Runs the real binary.
+#include <CGAL/Spherical_wavelet/Multiresolution_model.h>
+#include <CGAL/Spherical_wavelet/model_io.h>
+
+#include <CGAL/Simple_cartesian.h>
+
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <iterator>
+#include <map>
+#include <optional>
+#include <random>
+#include <set>
+#include <sstream>
+#include <string>
+#include <sys/wait.h>
+#include <unistd.h>
+#include <vector>
+
+namespace SW = CGAL::Spherical_wavelet;
+namespace fs = std::filesystem;
+using K = CGAL::Simple_cartesian<double>;
+
+namespace {
+
+const std::string tool = SW_BINARY_DIR "/bin/spherical_wavelet";
+
+struct Result {
+  int code = -1;
+  std::string out, err;
+  /// Number of lines of stderr.
+  long err_lines() const { return long(std::count(err.begin(), err.end(), '\n')); }
+};
+
+std::string slurp(const std::string& f) {
+  std::ifstream is(f, std::ios::binary);
+  return std::string(std::istreambuf_iterator<char>(is), std::istreambuf_iterator<char>());
+}
+
+std::string quote(const std::string& s) {
+  std::string q = "'";
+  for (char c : s) q += (c == '\'') ? std::string("'\\''") : std::string(1, c);
+  return q + "'";
+}
+
+/// A scratch directory per test.
+class Cli_test : public ::testing::Test {
+protected:
+  void SetUp() override {
+    static int n = 0;
+    dir_ = fs::temp_directory_path() / ("sw_test_cli_" + std::to_string(::getpid()) + "_" + std::to_string(n++));
+    fs::remove_all(dir_);
+    fs::create_directories(dir_);
+  }
+  void TearDown() override {
+    std::error_code ec;
+    fs::remove_all(dir_, ec);
+  }
+  std::string file(const std::string& name) const { return (dir_ / name).string(); }
+  std::set<std::string> entries(const std::string& sub = "") const {
+    std::set<std::string> s;
+    for (auto& e : fs::directory_iterator(sub.empty() ? dir_ : dir_ / sub)) s.insert(e.path().filename().string());
+    return s;
+  }
+
+  /// Runs the tool with `args` (each quoted), in the scratch directory, stdin closed.
+  Result run(const std::vector<std::string>& args) const {
+    std::string cmd = "cd " + quote(dir_.string()) + " && " + quote(tool);
+    for (const auto& a : args) cmd += " " + quote(a);
+    cmd += " </dev/null >" + quote(file(".out")) + " 2>" + quote(file(".err"));
+    const int st = std::system(cmd.c_str());
+    Result r;
+    r.code = WIFEXITED(st) ? WEXITSTATUS(st) : -1;
+    r.out = slurp(file(".out"));
+    r.err = slurp(file(".err"));
+    fs::remove(file(".out"));
+    fs::remove(file(".err"));
+    return r;
+  }
+
+  /// Expects failure with exit code `code` and exactly one line on stderr
+  /// containing `part`, nothing on stdout.
+  void expect_error(const std::vector<std::string>& args, int code, const std::string& part) const {
+    const Result r = run(args);
+    std::string joined;
+    for (const auto& a : args) joined += a + " ";
+    EXPECT_EQ(r.code, code) << joined << "\n" << r.err;
+    EXPECT_EQ(r.err_lines(), 1) << joined << "\n" << r.err;
+    EXPECT_NE(r.err.find(part), std::string::npos) << joined << "\nexpected '" << part << "' in: " << r.err;
+    EXPECT_NE(r.err.find("spherical_wavelet"), std::string::npos) << r.err;
+    EXPECT_TRUE(r.out.empty()) << joined << "\n" << r.out;
+  }
+
+  /// A level-`J` model of a sphere with a colour channel, written to `name`.
+  std::string write_sphere_model(const std::string& name, int J = 3) const {
+    SW::Icosahedral_hierarchy h(J);
+    std::vector<K::Point_3> nodes;
+    std::map<std::string, std::vector<SW::Channel_value>> ch;
+    for (std::size_t k = 0; k < SW::number_of_facets(J); ++k) {
+      const auto d = h.facet_direction(J, k);
+      nodes.emplace_back(2 * d[0], 2 * d[1], 2 * d[2]);
+      ch["color"].push_back({0.5 + 0.5 * d[0], 0.5, 0.25});
+    }
+    auto m = SW::make_multiresolution_model<K>(nodes, "spherical", ch);
+    m.bbox = {-2, -2, -2, 2, 2, 2};
+    m.input_points = 777;
+    m.radius = 2.1;
+    SW::write_model(file(name), m);
+    return file(name);
+  }
+
+  /// A noisy-free ellipsoid cloud as .xyz text.
+  std::string write_cloud(const std::string& name, std::size_t n = 4000) const {
+    std::mt19937 rng(3);
+    std::normal_distribution<double> g;
+    std::ofstream os(file(name));
+    os.precision(17);
+    for (std::size_t i = 0; i < n; ++i) {
+      double x = g(rng), y = g(rng), z = g(rng);
+      const double s = std::sqrt(x * x + y * y + z * z);
+      os << 2 * x / s << " " << 1.2 * y / s << " " << z / s << "\n";
+    }
+    return file(name);
+  }
+
+private:
+  fs::path dir_;
+};
+
+} // namespace
+
+TEST_F(Cli_test, NoArgumentsUnknownCommandHelp) {
+  Result r = run({});
+  EXPECT_EQ(r.code, 2);
+  EXPECT_NE(r.err.find("usage: spherical_wavelet COMMAND"), std::string::npos) << r.err;
+
+  expect_error({"frobnicate"}, 2, "unknown command 'frobnicate'");
+
+  r = run({"--help"});
+  EXPECT_EQ(r.code, 0);
+  for (const char* c : {"fit", "surface", "info"}) EXPECT_NE(r.out.find(std::string("  ") + c), std::string::npos) << c;
+  EXPECT_TRUE(r.err.empty());
+
+  for (const char* c : {"fit", "surface", "info"}) {
+    r = run({c, "--help"});
+    EXPECT_EQ(r.code, 0) << c;
+    EXPECT_EQ(r.out.rfind(std::string("usage: spherical_wavelet ") + c, 0), 0u) << r.out;
+    EXPECT_NE(r.out.find("exit status"), std::string::npos) << c;
+    EXPECT_TRUE(r.err.empty()) << r.err;
+  }
+}
+
+TEST_F(Cli_test, InfoPrintsTheModel) {
+  write_sphere_model("m.swm");
+  const Result r = run({"info", "m.swm"});
+  ASSERT_EQ(r.code, 0) << r.err;
+  EXPECT_TRUE(r.err.empty()) << r.err;
+  EXPECT_NE(r.out.find("levels        0..3"), std::string::npos) << r.out;
+  EXPECT_NE(r.out.find("weighting     spherical"), std::string::npos) << r.out;
+  EXPECT_NE(r.out.find("channels      color"), std::string::npos) << r.out;
+  EXPECT_NE(r.out.find("input points  777"), std::string::npos) << r.out;
+  EXPECT_NE(r.out.find("none stored"), std::string::npos) << r.out;
+}
+
+TEST_F(Cli_test, InfoErrors) {
+  expect_error({"info"}, 2, "missing MODEL");
+  expect_error({"info", "absent.swm"}, 1, "cannot open model file 'absent.swm'");
+  expect_error({"info", "m.swm", "--bogus"}, 2, "unknown option --bogus");
+  expect_error({"info", "a.swm", "b.swm"}, 2, "unexpected argument 'b.swm'");
+  // Corrupted: a flipped byte in the coefficients.
+  const std::string m = write_sphere_model("m.swm");
+  std::string b = slurp(m);
+  b[b.size() / 2] ^= 0x20;
+  std::ofstream(file("bad.swm"), std::ios::binary) << b;
+  expect_error({"info", "bad.swm"}, 1, "checksum mismatch");
+  // Truncated.
+  std::ofstream(file("short.swm"), std::ios::binary) << slurp(m).substr(0, 500);
+  expect_error({"info", "short.swm"}, 1, "truncated");
+  // Not a model at all, and a directory.
+  std::ofstream(file("text.swm")) << "hello\n";
+  expect_error({"info", "text.swm"}, 1, "not a Spherical_wavelet model file");
+  fs::create_directory(file("d.swm"));
+  expect_error({"info", "d.swm"}, 1, "is a directory");
+  // Cloud for the report: missing file.
+  expect_error({"info", "m.swm", "--cloud", "nothing.xyz"}, 1, "nothing.xyz");
+}
+
+TEST_F(Cli_test, SurfaceOneLevelEveryFormat) {
+  write_sphere_model("m.swm");
+  for (const char* ext : {"off", "ply", "obj"}) {
+    const std::string out = std::string("s.") + ext;
+    const Result r = run({"surface", "m.swm", "--level", "2", "-o", out});
+    ASSERT_EQ(r.code, 0) << r.err;
+    EXPECT_TRUE(r.err.empty()) << r.err;
+    EXPECT_NE(r.out.find("wrote s."), std::string::npos);
+    EXPECT_TRUE(fs::is_regular_file(file(out)));
+  }
+  // OFF with colours: "COFF", V = 10*4^2+2 = 162, F = 320.
+  std::istringstream off(slurp(file("s.off")));
+  std::string head;
+  std::size_t nv = 0, nf = 0;
+  off >> head >> nv >> nf;
+  EXPECT_EQ(head, "COFF");
+  EXPECT_EQ(nv, 162u);
+  EXPECT_EQ(nf, 320u);
+  // The dome: 320 vertices, 162 faces; default level is the finest (3).
+  Result r = run({"surface", "m.swm", "-o", "d.off", "--wireframe", "--no-color", "--quiet"});
+  ASSERT_EQ(r.code, 0) << r.err;
+  EXPECT_TRUE(r.out.empty());
+  std::istringstream dome(slurp(file("d.off")));
+  dome >> head >> nv >> nf;
+  EXPECT_EQ(head, "OFF");
+  EXPECT_EQ(nv, 1280u);
+  EXPECT_EQ(nf, 642u);
+  EXPECT_EQ(entries(), (std::set<std::string>{"m.swm", "s.off", "s.ply", "s.obj", "d.off"})); // no temporaries
+}
+
+TEST_F(Cli_test, SurfaceAllLevels) {
+  write_sphere_model("m.swm", 2);
+  Result r = run({"surface", "m.swm", "--all-levels", "out/levels"});
+  ASSERT_EQ(r.code, 0) << r.err;
+  EXPECT_EQ(entries("out/levels"), (std::set<std::string>{"level_0.off", "level_1.off", "level_2.off"}));
+  r = run({"surface", "m.swm", "--all-levels", "out/levels", "--wireframe", "--format", "ply"});
+  ASSERT_EQ(r.code, 0) << r.err;
+  EXPECT_EQ(entries("out/levels").size(), 6u);
+  EXPECT_TRUE(fs::is_regular_file(file("out/levels/dome_2.ply")));
+}
+
+TEST_F(Cli_test, SurfaceErrors) {
+  write_sphere_model("m.swm", 2);
+  expect_error({"surface"}, 2, "missing MODEL");
+  expect_error({"surface", "m.swm"}, 2, "missing -o OUT");
+  expect_error({"surface", "m.swm", "-o", "x.off", "--all-levels", "d"}, 2, "not both");
+  expect_error({"surface", "m.swm", "-o", "x.stl"}, 1, "unknown mesh format '.stl' (accepted: .off, .ply, .obj)");
+  expect_error({"surface", "m.swm", "-o", "noext"}, 1, "accepted: .off, .ply, .obj");
+  expect_error({"surface", "m.swm", "--level", "abc", "-o", "x.off"}, 2, "--level expects an integer, got 'abc'");
+  expect_error({"surface", "m.swm", "--level", "5", "-o", "x.off"}, 2, "the model has levels 0..2");
+  expect_error({"surface", "m.swm", "--level", "-1", "-o", "x.off"}, 2, "--level");
+  expect_error({"surface", "m.swm", "-o"}, 2, "needs a value");
+  expect_error({"surface", "m.swm", "--all-levels", "d", "--format", "stl"}, 2, "--format expects off, ply or obj");
+  expect_error({"surface", "absent.swm", "-o", "x.off"}, 1, "cannot open model file");
+  expect_error({"surface", "m.swm", "-o", "no/such/dir/x.off"}, 1, "x.off");
+  // A failed write leaves the existing target untouched.
+  std::ofstream(file("keep.off")) << "old";
+  fs::create_directory(file("keep_dir.off"));
+  expect_error({"surface", "m.swm", "-o", "keep_dir.off"}, 1, "keep_dir.off");
+  EXPECT_EQ(slurp(file("keep.off")), "old");
+  EXPECT_EQ(entries(), (std::set<std::string>{"m.swm", "keep.off", "keep_dir.off"}));
+}
+
+TEST_F(Cli_test, FitThenInfoThenSurface) {
+  write_cloud("c.xyz");
+  Result r = run({"fit", "c.xyz", "-o", "c.swm", "--level", "3", "--weighting", "uniform", "--threads", "1"});
+  ASSERT_EQ(r.code, 0) << r.err;
+  EXPECT_TRUE(r.err.empty()) << r.err; // stderr is not a terminal: no progress bar
+  EXPECT_NE(r.out.find("fitted level 3 (1280 nodes) to 4000 points"), std::string::npos) << r.out;
+  EXPECT_NE(r.out.find("p99/diag"), std::string::npos) << r.out;
+  // The model reads back, with the stored report.
+  std::optional<SW::Fit_report> rep;
+  const auto m = SW::read_model<K>(file("c.swm"), &rep);
+  EXPECT_EQ(m.finest_level(), 3);
+  EXPECT_EQ(m.weighting, "uniform");
+  EXPECT_EQ(m.input_points, 4000u);
+  ASSERT_TRUE(rep.has_value());
+  ASSERT_EQ(rep->levels.size(), 4u);
+  EXPECT_LT(rep->levels[3].relative_mean, rep->levels[0].relative_mean);
+  EXPECT_LT(rep->levels[3].relative_mean, 0.02);
+
+  r = run({"info", "c.swm"});
+  ASSERT_EQ(r.code, 0) << r.err;
+  EXPECT_NE(r.out.find("stored in the model"), std::string::npos) << r.out;
+  EXPECT_NE(r.out.find("p99/diag"), std::string::npos) << r.out;
+  r = run({"info", "c.swm", "--cloud", "c.xyz"});
+  ASSERT_EQ(r.code, 0) << r.err;
+  EXPECT_NE(r.out.find("recomputed against c.xyz"), std::string::npos) << r.out;
+
+  // Quiet: nothing at all on success; the same model bytes whatever the thread count.
+  r = run({"fit", "c.xyz", "-o", "c2.swm", "--level", "3", "--weighting", "uniform", "--quiet"});
+  ASSERT_EQ(r.code, 0) << r.err;
+  EXPECT_TRUE(r.out.empty() && r.err.empty()) << r.out << r.err;
+  EXPECT_EQ(slurp(file("c.swm")), slurp(file("c2.swm")));
+
+  r = run({"surface", "c.swm", "--level", "3", "-o", "c3.ply"});
+  ASSERT_EQ(r.code, 0) << r.err;
+}
+
+TEST_F(Cli_test, FitErrors) {
+  write_cloud("c.xyz", 500);
+  expect_error({"fit"}, 2, "missing CLOUD");
+  expect_error({"fit", "c.xyz"}, 2, "missing -o MODEL");
+  expect_error({"fit", "c.xyz", "-o", "m.swm", "--matching", "closest"}, 2,
+               "--matching expects directional or euclidean, got 'closest'");
+  expect_error({"fit", "c.xyz", "-o", "m.swm", "--weighting", "cubic"}, 2, "--weighting expects");
+  expect_error({"fit", "c.xyz", "-o", "m.swm", "--level", "99"}, 2, "--level expects 0..13");
+  expect_error({"fit", "c.xyz", "-o", "m.swm", "--level", "2.5"}, 2, "expects an integer");
+  expect_error({"fit", "c.xyz", "-o", "m.swm", "--threads", "0"}, 2, "--threads");
+  expect_error({"fit", "absent.xyz", "-o", "m.swm"}, 1, "absent.xyz");
+  std::ofstream(file("bad.stl")) << "solid\n";
+  expect_error({"fit", "bad.stl", "-o", "m.swm"}, 1, "bad.stl");
+  std::ofstream(file("flat.xyz")) << "0 0 0\n1 0 0\n0 1 0\n1 1 0\n2 1 0\n";
+  expect_error({"fit", "flat.xyz", "-o", "m.swm", "--quiet"}, 1, "flat.xyz");
+  expect_error({"fit", "c.xyz", "-o", "no/such/dir/m.swm", "--level", "1", "--quiet"}, 1, "m.swm");
+  // No output was left behind by any failure.
+  EXPECT_EQ(entries(), (std::set<std::string>{"c.xyz", "bad.stl", "flat.xyz"}));
+}
