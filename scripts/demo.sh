@@ -1,19 +1,42 @@
 #!/usr/bin/env bash
 # SPDX-License-Identifier: GPL-3.0-or-later
-# The demo for the core: installs dependencies, builds the teaching examples in
-# build/ (Release) and prints their tables (a function analysed and synthesised
-# level by level; the four weightings compared). To be replaced by the full
-# point-cloud pipeline.
+# The main job, end to end: installs what it needs (with CGAL's data set),
+# builds the command-line tool, fits a multiresolution model to CGAL's
+# points_3/kitten.xyz (or to CLOUD given as argument), writes every level's
+# surface to out/, prints the fit report, and renders a PNG strip of the levels
+# J..0 (out/levels.png; skipped with a note when no renderer is available).
+# Usage: scripts/demo.sh [CLOUD]
 set -euo pipefail
 cd "$(dirname "$0")/.."
-./scripts/install_deps.sh
+./scripts/install_deps.sh --demo
 jobs=$(nproc 2>/dev/null || echo 2)
-cmake -S . -B build -DCMAKE_BUILD_TYPE=Release
-# only the examples: the demo needs nothing else
-cmake --build build -j"$jobs" --target hierarchy_to_off transform_function compare_weightings
+cmake -S . -B build -DCMAKE_BUILD_TYPE=Release >/dev/null
+cmake --build build -j"$jobs" --target spherical_wavelet
+sw=./build/bin/spherical_wavelet
+
+cloud=${1:-}
+if [[ -z "$cloud" ]]; then
+  archive=/usr/share/doc/libcgal-dev/data.tar.gz
+  mkdir -p build/data
+  if [[ ! -f build/data/data/points_3/kitten.xyz ]]; then
+    tar xzf "$archive" -C build/data data/points_3/kitten.xyz
+  fi
+  cloud=build/data/data/points_3/kitten.xyz
+fi
+
+mkdir -p out
+name=$(basename "${cloud%.*}")
+echo "== fit: $cloud"
+"$sw" fit "$cloud" -o "out/$name.swm"
 echo
-echo "== transform_function: a function on the sphere, level by level (spherical-area weights)"
-./build/bin/transform_function
+echo "== surfaces of every level -> out/"
+"$sw" surface "out/$name.swm" --all-levels out
 echo
-echo "== compare_weightings: uniform, planar, spherical, exact on the same data"
-./build/bin/compare_weightings
+"$sw" info "out/$name.swm"
+
+# picture: finest level first, as in the paper's figures
+levels=()
+for f in $(ls out/level_*.off 2>/dev/null | sort -t_ -k2 -n -r); do levels+=("$f"); done
+if ((${#levels[@]})); then
+  ./scripts/render_levels.sh out/levels.png "${levels[@]}"
+fi
