@@ -13,6 +13,7 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <functional>
 #include <limits>
@@ -213,6 +214,12 @@ void check_shape(const Expectation& e, unsigned trials, unsigned seed) {
     EXPECT_EQ(r.shape, e.shape);
     EXPECT_GE(r.coverage, e.min_coverage);
     EXPECT_LE(r.coverage, e.max_coverage);
+    if (e.shape == Section_shape::polygon) { // a box: mostly 4 corners (noise may cut one)
+      std::vector<int> sides(8, 0);
+      for (const auto& s : r.slices)
+        if (s.shape == Section_shape::polygon) ++sides[std::size_t(s.sides)];
+      EXPECT_EQ(std::max_element(sides.begin(), sides.end()) - sides.begin(), 4);
+    }
     // the MEA is the local axis (a sphere has none)
     if (e.make == &sphere) continue;
     const Vector a = pose.axis();
@@ -224,20 +231,30 @@ void check_shape(const Expectation& e, unsigned trials, unsigned seed) {
 
 // ---------------------------------------------------------------- whole shapes
 
-TEST(LabelShape, Cylinder) { check_shape({"cylinder", cylinder, Trend::constant, Section_shape::circle, 0.9, 1}, 4, 11); }
+TEST(LabelShape, Cylinder) {
+  check_shape({"cylinder", cylinder, Trend::constant, Section_shape::circle, 0.9, 1}, 4, 11);
+}
 TEST(LabelShape, ConeTowardsApexIsDecreasing) {
   check_shape({"cone", cone, Trend::decreasing, Section_shape::circle, 0.8, 1}, 4, 12);
 }
-TEST(LabelShape, Sphere) { check_shape({"sphere", sphere, Trend::convex, Section_shape::circle, 0.85, 1}, 4, 13); }
+TEST(LabelShape, Sphere) {
+  check_shape({"sphere", sphere, Trend::convex, Section_shape::circle, 0.85, 1}, 4, 13);
+}
 TEST(LabelShape, Ellipsoid) {
   check_shape({"ellipsoid", ellipsoid, Trend::convex, Section_shape::ellipse, 0.85, 1}, 4, 14);
 }
-TEST(LabelShape, Hourglass) { check_shape({"hourglass", hourglass, Trend::concave, Section_shape::circle, 0.9, 1}, 4, 15); }
-TEST(LabelShape, Vase) { check_shape({"vase", vase, Trend::convex, Section_shape::circle, 0.5, 0.9}, 4, 16); }
+TEST(LabelShape, Hourglass) {
+  check_shape({"hourglass", hourglass, Trend::concave, Section_shape::circle, 0.9, 1}, 4, 15);
+}
+TEST(LabelShape, Vase) {
+  check_shape({"vase", vase, Trend::convex, Section_shape::circle, 0.5, 0.9}, 4, 16);
+}
 TEST(LabelShape, AmphoraDecreasesOverTwoThirds) {
   check_shape({"amphora", amphora, Trend::decreasing, Section_shape::circle, 0.5, 0.9}, 4, 17);
 }
-TEST(LabelShape, BoxIsPolygonLike) { check_shape({"box", box, Trend::constant, Section_shape::polygon, 0.9, 1}, 4, 18); }
+TEST(LabelShape, BoxIsPolygonLike) {
+  check_shape({"box", box, Trend::constant, Section_shape::polygon, 0.9, 1}, 4, 18);
+}
 
 TEST(LabelShape, ConeOrientationConvention) {
   std::mt19937 g(21);
@@ -423,7 +440,8 @@ TEST(LabelSection, PolygonsWithTheirSides) {
 TEST(LabelSection, ConcaveOutlineIsIrregular) {
   std::mt19937 g(34);
   // a plus sign: its hull bridges four deep bays
-  const std::vector<P2> plus{{1, 0}, {2, 0}, {2, 1}, {3, 1}, {3, 2}, {2, 2}, {2, 3}, {1, 3}, {1, 2}, {0, 2}, {0, 1}, {1, 1}};
+  const std::vector<P2> plus{{1, 0}, {2, 0}, {2, 1}, {3, 1}, {3, 2}, {2, 2},
+                             {2, 3}, {1, 3}, {1, 2}, {0, 2}, {0, 1}, {1, 1}};
   EXPECT_EQ(tag(outline(plus, 400, 0.01, g)).shape, Section_shape::irregular);
 }
 

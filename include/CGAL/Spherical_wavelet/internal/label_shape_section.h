@@ -34,7 +34,7 @@ enum class Section_shape {
 struct Section_rules {
   static constexpr double ellipse_tolerance = 0.05; ///< max RMS radial deviation of an ellipse
   static constexpr double circle_ratio = 0.9;       ///< min minor/major axis ratio of a circle
-  static constexpr double polygon_tolerance = 0.15; ///< corner-finding tolerance (Douglas–Peucker)
+  static constexpr double polygon_tolerance = 0.2;  ///< corner-finding tolerance (Douglas–Peucker)
   static constexpr double max_gap = 0.3;            ///< deepest point-free bay under a hull edge
   static constexpr int max_polygon_sides = 6;
   static constexpr int radial_samples = 64;         ///< directions of the radial deviation
