@@ -42,7 +42,8 @@ struct Shape_run {
   Trend trend = Trend::constant;
   Section_shape shape = Section_shape::sparse; ///< most frequent tag of its slices (not sparse if any)
   double coverage = 0;                         ///< length / number of slices of the axis
-  double amplitude = 0;                        ///< max - min size of its slices (and the next run's first) / largest size
+  /// max - min size of its slices and of the next run's first, / the largest size
+  double amplitude = 0;
   std::size_t length() const { return last_slice - first_slice + 1; }
 };
 
@@ -177,7 +178,8 @@ inline bool merge_step(std::vector<Shape_run>& runs) {
       const double bal = double(std::min(l.length(), r.length())) / double(sides);
       const double amp = std::min(l.amplitude, r.amplitude) / std::max(l.amplitude, r.amplitude);
       if (bal < Trend_rules::balance || !(amp >= Trend_rules::amplitude_balance) || len - sides > sides) continue;
-      if (len > best_len || (len == best_len && bal > best_balance)) best_i = i, best_n = n, best_len = len, best_balance = bal;
+      if (len > best_len || (len == best_len && bal > best_balance))
+        best_i = i, best_n = n, best_len = len, best_balance = bal;
     }
   }
   if (best_n == 0) return false;
