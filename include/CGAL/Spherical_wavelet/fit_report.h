@@ -34,13 +34,16 @@
 #include <CGAL/AABB_tree.h>
 #include <CGAL/Simple_cartesian.h>
 #include <CGAL/Surface_mesh.h>
+#include <CGAL/Spatial_sort_traits_adapter_3.h>
 #include <CGAL/property_map.h>
+#include <CGAL/spatial_sort.h>
 
 #include <algorithm>
 #include <cmath>
 #include <cstddef>
 #include <iterator>
 #include <limits>
+#include <utility>
 #include <vector>
 
 #ifdef CGAL_LINKED_WITH_TBB
@@ -80,7 +83,8 @@ inline Level_fit_error summarise_distances(std::vector<double>& d) {
 
 /// Distance from each point to the triangle mesh `mesh`.
 inline std::vector<double> distances_to_mesh(const std::vector<Report_kernel::Point_3>& points,
-                                             const Report_mesh& mesh, bool parallel) {
+                                             const std::vector<std::size_t>& order, const Report_mesh& mesh,
+                                             bool parallel) {
   using Primitive = CGAL::AABB_face_graph_triangle_primitive<Report_mesh>;
   using Tree = CGAL::AABB_tree<CGAL::AABB_traits<Report_kernel, Primitive>>;
   Tree tree(faces(mesh).first, faces(mesh).second, mesh);
@@ -90,7 +94,10 @@ inline std::vector<double> distances_to_mesh(const std::vector<Report_kernel::Po
   tree.accelerate_distance_queries();
   std::vector<double> d(points.size());
   auto run = [&](std::size_t b, std::size_t e) {
-    for (std::size_t i = b; i < e; ++i) d[i] = std::sqrt(tree.squared_distance(points[i]));
+    for (std::size_t r = b; r < e; ++r) {
+      const std::size_t i = order[r];
+      d[i] = std::sqrt(tree.squared_distance(points[i]));
+    }
   };
 #ifdef CGAL_LINKED_WITH_TBB
   if (parallel && points.size() >= 2048) {
@@ -158,11 +165,20 @@ Fit_report compute_fit_report(const Multiresolution_model<K>& model, const Point
   report.number_of_points = pts.size();
   report.bbox_diagonal = std::sqrt((hi[0] - lo[0]) * (hi[0] - lo[0]) + (hi[1] - lo[1]) * (hi[1] - lo[1]) +
                                    (hi[2] - lo[2]) * (hi[2] - lo[2]));
+  // Queries in a spatially coherent order (Hilbert curve) keep the tree's hot
+  // nodes in cache; results are stored by point index, so they do not change.
+  std::vector<std::size_t> order(pts.size());
+  for (std::size_t i = 0; i < order.size(); ++i) order[i] = i;
+  {
+    using Pmap = CGAL::Pointer_property_map<P>::const_type;
+    using Traits = CGAL::Spatial_sort_traits_adapter_3<internal::Report_kernel, Pmap>;
+    CGAL::spatial_sort(order.begin(), order.end(), Traits(CGAL::make_property_map(std::as_const(pts))));
+  }
   const Icosahedral_hierarchy h(finest);
   for (int j = model.coarsest_level(); j <= finest; ++j) {
     internal::Report_mesh mesh;
     surface_from_facet_values(h, j, model.level_points(j), mesh);
-    std::vector<double> d = internal::distances_to_mesh(pts, mesh, threads != 1);
+    std::vector<double> d = internal::distances_to_mesh(pts, order, mesh, threads != 1);
     Level_fit_error e = internal::summarise_distances(d);
     e.level = j;
     e.faces = mesh.number_of_faces();
