@@ -9,6 +9,7 @@
 #include <CGAL/Spherical_wavelet/denoise.h>
 #include <CGAL/Spherical_wavelet/fit_geodesic_dome.h>
 #include <CGAL/Spherical_wavelet/hierarchy_meshes.h>
+#include <CGAL/Spherical_wavelet/model_io.h>
 #include <CGAL/Spherical_wavelet/synthetic_shapes.h>
 
 #include <CGAL/Simple_cartesian.h>
@@ -18,11 +19,17 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <cstdlib>
+#include <cstring>
+#include <filesystem>
+#include <fstream>
 #include <functional>
 #include <map>
 #include <memory>
 #include <random>
 #include <string>
+#include <sys/wait.h>
+#include <unistd.h>
 #include <vector>
 
 namespace SW = CGAL::Spherical_wavelet;
@@ -481,4 +488,79 @@ TEST(DenoiseErrors, BadLevelsAndThresholds) {
   ASSERT_EQ(rep[0].levels.size(), 2u);
   EXPECT_DOUBLE_EQ(rep[0].levels[0].threshold, 1e-3);
   EXPECT_GT(rep[0].levels[1].zeroed, 0u);
+}
+
+// ---------------------------------------------------------------------------
+// The command line: `spherical_wavelet denoise` gives the API's result, bitwise.
+
+namespace {
+
+struct Tool_run {
+  int code = -1;
+  std::string err;
+};
+
+/// Runs `spherical_wavelet denoise ARGS`: exit code and stderr.
+Tool_run run_tool(const std::string& args, const std::string& dir) {
+  const std::string err = dir + "/stderr.txt";
+  const std::string cmd = std::string(SW_BINARY_DIR) + "/bin/spherical_wavelet denoise " + args + " > /dev/null 2> " + err;
+  const int st = std::system(cmd.c_str());
+  Tool_run r;
+  r.code = WIFEXITED(st) ? WEXITSTATUS(st) : -1;
+  std::ifstream is(err);
+  r.err.assign(std::istreambuf_iterator<char>(is), std::istreambuf_iterator<char>());
+  return r;
+}
+
+} // namespace
+
+TEST(DenoiseCli, SameAsTheApiAndOneLineErrors) {
+  namespace fs = std::filesystem;
+  if (!fs::exists(std::string(SW_BINARY_DIR) + "/bin/spherical_wavelet")) GTEST_SKIP() << "tool not built";
+  const fs::path dir = fs::temp_directory_path() / ("sw_test_denoise_" + std::to_string(::getpid()));
+  fs::create_directories(dir);
+  const std::string d = dir.string(), in = d + "/in.swm", out = d + "/out.swm";
+  SW::Icosahedral_hierarchy h(4);
+  const Model m = SW::make_multiresolution_model<K>(
+      synthetic_nodes(h, 4, 0.01, 7), "spherical",
+      {{"color", std::vector<SW::Channel_value>(SW::number_of_facets(4), {0.25, 0.5, 0.75})}});
+  SW::write_model(in, m);
+  auto same = [](const Model& a, const Model& b) {
+    return a.geometry.data().size() == b.geometry.data().size() &&
+           std::memcmp(a.geometry.data().data(), b.geometry.data().data(), a.geometry.size() * sizeof(Point)) == 0 &&
+           a.channels.at("color").data() == b.channels.at("color").data();
+  };
+  {
+    ASSERT_EQ(run_tool(in + " -o " + out + " --zero-levels 2,3", d).code, 0);
+    Model api = m;
+    SW::zero_detail_levels(api, {2, 3});
+    EXPECT_TRUE(same(SW::read_model<K>(out), api));
+  }
+  {
+    ASSERT_EQ(run_tool(in + " -o " + out + " --threshold auto --soft", d).code, 0);
+    Model api = m;
+    SW::denoise(api, SWP::threshold(SW::Universal_threshold()).soft_threshold(true));
+    EXPECT_TRUE(same(SW::read_model<K>(out), api));
+  }
+  {
+    ASSERT_EQ(run_tool(in + " -o " + out + " --threshold 0.002 --levels 1,3 --scaling halving", d).code, 0);
+    Model api = m;
+    SW::denoise(api, SWP::threshold(0.002).threshold_levels(std::vector<int>{1, 3}).level_scaling(
+                         SW::Level_scaling::Halving));
+    EXPECT_TRUE(same(SW::read_model<K>(out), api));
+  }
+  // usage errors (2) and bad input (1), each one line on stderr; the output is left alone
+  const auto before = fs::last_write_time(out);
+  for (const std::string bad : {"--zero-levels 4", "--zero-levels 1,x", "--threshold -2", "--threshold auto --factor 0",
+                                "--soft --zero-levels 1", "", "--threshold 0.1 --factor 2", "--scaling odd --threshold auto"}) {
+    const Tool_run r = run_tool(in + " -o " + out + " " + bad, d);
+    EXPECT_NE(r.code, 0) << bad;
+    EXPECT_EQ(std::count(r.err.begin(), r.err.end(), '\n'), 1) << bad << ": " << r.err;
+  }
+  EXPECT_EQ(run_tool(in + " -o " + out + " --zero-levels 4", d).code, 1); // level without details: bad input
+  EXPECT_EQ(run_tool(in + " -o " + out + " --zero-levels 1,x", d).code, 2);
+  EXPECT_EQ(run_tool(d + "/missing.swm -o " + out + " --zero-levels 1", d).code, 1);
+  EXPECT_EQ(fs::last_write_time(out), before);
+  EXPECT_EQ(run_tool("--help", d).code, 0);
+  fs::remove_all(dir);
 }
