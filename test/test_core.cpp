@@ -15,6 +15,8 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstring>
+#include <list>
 #include <map>
 #include <random>
 #include <set>
@@ -488,4 +490,107 @@ TEST(Transform, WeightsByName) {
     EXPECT_EQ(w.name(), n);
   }
   EXPECT_THROW(SW::make_transform_weights(h, "bogus", 3), SW::Invalid_input);
+}
+
+// ---------------------------------------------------------------- fast paths
+// The fused transform (bio_haar_transform.h) against the level-by-level steps, and
+// the certified exact areas (spherical_area_mpfr.h) against pure MPFR.
+
+namespace {
+/// Bitwise equality of two arrays of trivially copyable values.
+template <class T>
+bool same_bits(const T* a, const T* b, std::size_t n) {
+  return std::memcmp(static_cast<const void*>(a), static_cast<const void*>(b), n * sizeof(T)) == 0;
+}
+
+/// The transform one level at a time (eqs 12–17 through analysis_step), as the
+/// original implementation did it.
+template <class T>
+std::vector<T> stepwise_analysis(std::vector<T> fine, const SW::Transform_weights& w, int c) {
+  const int J = SW::internal::level_of_size(fine.size(), "test");
+  std::vector<T> out(fine.size()), coarse;
+  for (int j = J - 1; j >= c; --j) {
+    coarse.resize(number_of_facets(j));
+    SW::internal::analysis_step<T>(fine.data(), coarse.size(), w, j + 1, coarse.data(), out.data() + number_of_facets(j),
+                                   false);
+    fine.swap(coarse);
+  }
+  std::copy(fine.begin(), fine.end(), out.begin());
+  return out;
+}
+
+template <class T>
+std::vector<T> stepwise_synthesis(const SW::Multiresolution_coefficients<T>& m, int level,
+                                  const SW::Transform_weights& w) {
+  const T* in = m.data().data();
+  std::vector<T> cur(in, in + number_of_facets(m.coarsest_level())), next;
+  for (int j = m.coarsest_level(); j < level; ++j) {
+    next.resize(number_of_facets(j + 1));
+    SW::internal::synthesis_step<T>(cur.data(), in + number_of_facets(j), number_of_facets(j), w, j + 1, next.data(),
+                                    false);
+    cur.swap(next);
+  }
+  return cur;
+}
+
+template <class T>
+void check_fused_equals_stepwise(const SW::Transform_weights& w, int J) {
+  std::mt19937_64 rng(100 + J);
+  std::vector<T> f(number_of_facets(J));
+  for (auto& x : f) x = random_value<T>(rng);
+  for (int c : {0, J / 2, J - 1, J}) {
+    if (c < 0) continue;
+    const std::vector<T> ref = stepwise_analysis(f, w, c);
+    for (bool par : {false, true}) {
+      auto m = SW::analyze(f, w, c, par);
+      ASSERT_TRUE(same_bits(m.data().data(), ref.data(), ref.size())) << w.name() << " J " << J << " c " << c;
+      for (int L = c; L <= J; ++L) {
+        const std::vector<T> g = stepwise_synthesis(m, L, w);
+        ASSERT_TRUE(same_bits(SW::synthesize(m, L, w, par).data(), g.data(), g.size()))
+            << w.name() << " J " << J << " c " << c << " L " << L;
+      }
+    }
+  }
+}
+} // namespace
+
+TEST(FastPaths, FusedTransformEqualsStepwiseBitwise) {
+  const auto& h = hier6();
+  for (int J = 0; J <= 7; ++J) {
+    check_fused_equals_stepwise<Point>(SW::Transform_weights(J), J);
+    check_fused_equals_stepwise<double>(SW::Transform_weights(J), J);
+  }
+  for (int J = 0; J <= 6; ++J) {
+    check_fused_equals_stepwise<Point>(SW::Transform_weights(h, SW::Spherical_area(), J), J);
+    check_fused_equals_stepwise<std::array<double, 5>>(SW::Transform_weights(h, SW::Exact_spherical_area(), J), J);
+  }
+}
+
+TEST(FastPaths, IntoVariantsReuseStorageAndAgree) {
+  const auto& h = hier6();
+  const SW::Transform_weights w(h, SW::Spherical_area());
+  std::mt19937_64 rng(5);
+  std::vector<Point> f(number_of_facets(6));
+  for (auto& x : f) x = random_value<Point>(rng);
+  SW::Multiresolution_coefficients<Point> m;
+  SW::analyze_into(f, w, m);
+  const Point* storage = m.data().data();
+  SW::analyze_into(f.begin(), f.end(), w, m); // same levels: no reallocation
+  EXPECT_EQ(m.data().data(), storage);
+  EXPECT_TRUE(m.data() == SW::analyze(f, w).data());
+  std::vector<Point> g;
+  SW::synthesize_into(m, 6, w, g);
+  const Point* gs = g.data();
+  SW::synthesize_into(m, 6, w, g, true);
+  EXPECT_EQ(g.data(), gs);
+  EXPECT_TRUE(g == SW::synthesize(m, w));
+  SW::analyze_into(f, w, m, 2); // other levels: reshaped
+  EXPECT_EQ(m.coarsest_level(), 2);
+  EXPECT_TRUE(m.data() == SW::analyze(f, w, 2).data());
+  // a single-pass range is copied once, same result
+  std::list<Point> l(f.begin(), f.end());
+  EXPECT_TRUE(SW::analyze(l.begin(), l.end(), w).data() == SW::analyze(f, w).data());
+  std::vector<Point> bad(7);
+  EXPECT_THROW(SW::analyze_into(bad, w, m), SW::Invalid_input);
+  EXPECT_THROW(SW::synthesize_into(m, 7, w, g), SW::Invalid_input);
 }

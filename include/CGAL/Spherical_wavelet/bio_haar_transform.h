@@ -31,11 +31,13 @@
 #include <CGAL/Spherical_wavelet/errors.h>
 #include <CGAL/Spherical_wavelet/weighting.h>
 
+#include <algorithm>
 #include <cstddef>
 #include <iterator>
-#include <type_traits>
 #include <string>
+#include <type_traits>
 #include <vector>
+
 
 #ifdef CGAL_LINKED_WITH_TBB
 #include <tbb/blocked_range.h>
@@ -122,18 +124,102 @@ inline int level_of_size(std::size_t n, const char* who) {
   throw Invalid_input(std::string(who) + ": " + std::to_string(n) + " values is not 20·4^j for any level j");
 }
 
+/// Calls f(b, e) on [0, n), split over TBB threads when `parallel` and n ≥ `min_parallel`.
+/// Every item is computed by the same code whatever the split, so the result is
+/// the same bitwise with or without threads.
 template <class F>
-void for_range(std::size_t n, bool parallel, const F& f) {
+void for_range(std::size_t n, bool parallel, const F& f, std::size_t grain = 2048, std::size_t min_parallel = 4096) {
 #ifdef CGAL_LINKED_WITH_TBB
-  if (parallel && n >= 4096) {
-    tbb::parallel_for(tbb::blocked_range<std::size_t>(0, n, 2048),
+  if (parallel && n >= min_parallel && n > grain) {
+    tbb::parallel_for(tbb::blocked_range<std::size_t>(0, n, grain),
                       [&](const tbb::blocked_range<std::size_t>& r) { f(r.begin(), r.end()); });
     return;
   }
 #else
   (void)parallel;
+  (void)grain;
+  (void)min_parallel;
 #endif
   f(std::size_t(0), n);
+}
+
+/// Depth B of the fused transform: a subtree of 4^B finest values (B = 4: 256
+/// values, 6 KiB of `Point_3`) goes through all its B levels while in L1, so each
+/// value crosses the memory bus once (DESIGN §4: one streaming pass). Measured at
+/// level 10 (benchmark/README.md): B = 4 beats 3, 5 and 6, whose working set
+/// (input block + details + λ) no longer fits in L1 with the output lines.
+/// Non-temporal stores for the details were tried and lost (1.4× slower here).
+constexpr int fused_block_depth = 4;
+
+/// Analysis of parents p0 … p0+n−1 of level `fine_level`−1 (eqs 12/13, 14):
+/// `fine` (any random-access iterator) points at their 4n children; writes
+/// coarse[i] and details[3i … 3i+2] for parent p0+i.
+template <class T, class VT, class FineIt>
+void analysis_kernel(FineIt fine, std::size_t p0, std::size_t n, const Transform_weights& w, int fine_level,
+                     T* coarse, T* details) {
+  if (w.is_uniform()) {
+    for (std::size_t k = 0; k < n; ++k) {
+      const auto& c0 = fine[4 * k];
+      const auto& c1 = fine[4 * k + 1];
+      const auto& c2 = fine[4 * k + 2];
+      const auto& c3 = fine[4 * k + 3];
+      // eq. 13: mean of the 4 children
+      const T l = VT::scale(0.25, VT::add(VT::add(c0, c1), VT::add(c2, c3)));
+      coarse[k] = l;
+      details[3 * k] = VT::sub(c1, l); // eq. 14
+      details[3 * k + 1] = VT::sub(c2, l);
+      details[3 * k + 2] = VT::sub(c3, l);
+    }
+  } else {
+    const double* W = w.child_weights(fine_level, p0);
+    for (std::size_t k = 0; k < n; ++k) {
+      const auto& c0 = fine[4 * k];
+      const auto& c1 = fine[4 * k + 1];
+      const auto& c2 = fine[4 * k + 2];
+      const auto& c3 = fine[4 * k + 3];
+      const double* wl = W + 4 * k;
+      // eq. 12: area-weighted mean of the 4 children
+      const T l = VT::add(VT::add(VT::scale(wl[0], c0), VT::scale(wl[1], c1)),
+                          VT::add(VT::scale(wl[2], c2), VT::scale(wl[3], c3)));
+      coarse[k] = l;
+      details[3 * k] = VT::sub(c1, l); // eq. 14
+      details[3 * k + 1] = VT::sub(c2, l);
+      details[3 * k + 2] = VT::sub(c3, l);
+    }
+  }
+}
+
+/// Synthesis of the children of parents p0 … p0+n−1 of level `fine_level`−1
+/// (eqs 15, 16/17): inverse of analysis_kernel; writes fine[0 … 4n−1].
+template <class T, class VT>
+void synthesis_kernel(const T* coarse, const T* details, std::size_t p0, std::size_t n, const Transform_weights& w,
+                      int fine_level, T* fine) {
+  if (w.is_uniform()) {
+    for (std::size_t k = 0; k < n; ++k) {
+      const T& l = coarse[k];
+      const T* d = details + 3 * k;
+      T* c = fine + 4 * k;
+      c[1] = VT::add(d[0], l); // eq. 15
+      c[2] = VT::add(d[1], l);
+      c[3] = VT::add(d[2], l);
+      // eq. 17: λ_c0 = 4λ − Σ_{l≥1} λ_cl, written as λ − Σ γ to keep the rounding small
+      c[0] = VT::sub(l, VT::add(VT::add(d[0], d[1]), d[2]));
+    }
+  } else {
+    const double* W = w.child_weights(fine_level, p0);
+    for (std::size_t k = 0; k < n; ++k) {
+      const T& l = coarse[k];
+      const T* d = details + 3 * k;
+      const double* wl = W + 4 * k;
+      T* c = fine + 4 * k;
+      c[1] = VT::add(d[0], l); // eq. 15
+      c[2] = VT::add(d[1], l);
+      c[3] = VT::add(d[2], l);
+      // eq. 16: λ_c0 = (λ − Σ w_l λ_cl)/w_0 = λ − (Σ_{l≥1} w_l γ_l)/w_0, since Σ w = 1
+      const T s = VT::add(VT::add(VT::scale(wl[1], d[0]), VT::scale(wl[2], d[1])), VT::scale(wl[3], d[2]));
+      c[0] = VT::sub(l, VT::scale(1.0 / wl[0], s));
+    }
+  }
 }
 
 /// One analysis step (eqs 12/13, 14): `fine` has 4·n values; writes n values to
@@ -142,25 +228,7 @@ template <class T, class VT = Value_traits<T>>
 void analysis_step(const T* fine, std::size_t n, const Transform_weights& w, int fine_level, T* coarse, T* details,
                    bool parallel) {
   for_range(n, parallel, [&](std::size_t b, std::size_t e) {
-    if (w.is_uniform()) {
-      for (std::size_t k = b; k < e; ++k) {
-        const T* c = fine + 4 * k;
-        // eq. 13: mean of the 4 children
-        const T l = VT::scale(0.25, VT::add(VT::add(c[0], c[1]), VT::add(c[2], c[3])));
-        coarse[k] = l;
-        for (int i = 1; i < 4; ++i) details[3 * k + i - 1] = VT::sub(c[i], l); // eq. 14
-      }
-    } else {
-      for (std::size_t k = b; k < e; ++k) {
-        const T* c = fine + 4 * k;
-        const double* wl = w.child_weights(fine_level, k);
-        // eq. 12: area-weighted mean of the 4 children
-        const T l = VT::add(VT::add(VT::scale(wl[0], c[0]), VT::scale(wl[1], c[1])),
-                            VT::add(VT::scale(wl[2], c[2]), VT::scale(wl[3], c[3])));
-        coarse[k] = l;
-        for (int i = 1; i < 4; ++i) details[3 * k + i - 1] = VT::sub(c[i], l); // eq. 14
-      }
-    }
+    analysis_kernel<T, VT>(fine + 4 * b, b, e - b, w, fine_level, coarse + b, details + 3 * b);
   });
 }
 
@@ -169,32 +237,134 @@ template <class T, class VT = Value_traits<T>>
 void synthesis_step(const T* coarse, const T* details, std::size_t n, const Transform_weights& w, int fine_level,
                     T* fine, bool parallel) {
   for_range(n, parallel, [&](std::size_t b, std::size_t e) {
-    if (w.is_uniform()) {
-      for (std::size_t k = b; k < e; ++k) {
-        const T& l = coarse[k];
-        const T* d = details + 3 * k;
-        T* c = fine + 4 * k;
-        c[1] = VT::add(d[0], l); // eq. 15
-        c[2] = VT::add(d[1], l);
-        c[3] = VT::add(d[2], l);
-        // eq. 17: λ_c0 = 4λ − Σ_{l≥1} λ_cl, written as λ − Σ γ to keep the rounding small
-        c[0] = VT::sub(l, VT::add(VT::add(d[0], d[1]), d[2]));
-      }
-    } else {
-      for (std::size_t k = b; k < e; ++k) {
-        const T& l = coarse[k];
-        const T* d = details + 3 * k;
-        const double* wl = w.child_weights(fine_level, k);
-        T* c = fine + 4 * k;
-        c[1] = VT::add(d[0], l); // eq. 15
-        c[2] = VT::add(d[1], l);
-        c[3] = VT::add(d[2], l);
-        // eq. 16: λ_c0 = (λ − Σ w_l λ_cl)/w_0 = λ − (Σ_{l≥1} w_l γ_l)/w_0, since Σ w = 1
-        const T s = VT::add(VT::add(VT::scale(wl[1], d[0]), VT::scale(wl[2], d[1])), VT::scale(wl[3], d[2]));
-        c[0] = VT::sub(l, VT::scale(1.0 / wl[0], s));
-      }
-    }
+    synthesis_kernel<T, VT>(coarse + b, details + 3 * b, b, e - b, w, fine_level, fine + 4 * b);
   });
+}
+
+/// Blocks of 4^B values handed to one TBB task at a time (8192 values).
+constexpr std::size_t fused_grain_blocks = 32;
+
+/// \brief Fused analysis from level J (values at `fine`, random access) down to
+/// level c, into the flat coefficient layout `out` (Multiresolution_coefficients).
+///
+/// Level J is cut into the subtrees of depth B = min(fused_block_depth, J − c)
+/// rooted at level t = J − B. Each subtree goes through its B steps in cache;
+/// its details go straight to their slots, its λ_t to a
+/// small array that the same procedure takes from level t to c. The arithmetic
+/// per parent is that of analysis_step, so the result is the same bitwise.
+template <class T, class VT, class FineIt>
+void fused_analysis(FineIt fine, int J, int c, const Transform_weights& w, T* out, bool parallel) {
+  if (J == c) {
+    std::copy(fine, fine + std::ptrdiff_t(number_of_facets(J)), out);
+    return;
+  }
+  const int B = std::min(fused_block_depth, J - c);
+  const int t = J - B;
+  const std::size_t blocks = number_of_facets(t);
+  const std::size_t span = std::size_t(1) << (2 * B); // level-J values per block
+  std::vector<T> top_storage;
+  T* top = out; // λ_t is the result's scaling part when t is the coarsest level
+  if (t > c) {
+    top_storage.resize(blocks);
+    top = top_storage.data();
+  }
+  for_range(
+      blocks, parallel,
+      [&](std::size_t b, std::size_t e) {
+        // λ ping-pongs between A (4^{B−1} values) and C (4^{B−2})
+        std::vector<T> A(span / 4), C(std::max<std::size_t>(span / 16, 1));
+        for (std::size_t k = b; k < e; ++k) {
+          const T* cur = nullptr;
+          for (int s = 0; s < B; ++s) {
+            const int j = J - 1 - s;                                // coarse level of this step
+            const std::size_t n = span >> (2 * (s + 1)), p0 = k * n; // its parents in this block
+            T* coarse = (s == B - 1) ? top + k : (s % 2 == 0 ? A.data() : C.data());
+            T* det = out + number_of_facets(j) + 3 * p0; // γ_j of these parents, contiguous
+            if (s == 0) analysis_kernel<T, VT>(fine + std::ptrdiff_t(4 * p0), p0, n, w, j + 1, coarse, det);
+            else analysis_kernel<T, VT>(cur, p0, n, w, j + 1, coarse, det);
+            cur = coarse;
+          }
+        }
+      },
+      fused_grain_blocks, 2 * fused_grain_blocks);
+  if (t > c) fused_analysis<T, VT>(top_storage.data(), t, c, w, out, parallel);
+}
+
+/// \brief Fused synthesis of λ_L (written to `out`, F_L values) from the flat
+/// coefficients `in` of coarsest level c: λ_t (t = L − B) first, by the same
+/// procedure, then each depth-B subtree from its λ_t,k through B steps in cache.
+template <class T, class VT>
+void fused_synthesis(const T* in, int c, int L, const Transform_weights& w, T* out, bool parallel) {
+  if (L == c) {
+    std::copy(in, in + number_of_facets(c), out);
+    return;
+  }
+  const int B = std::min(fused_block_depth, L - c);
+  const int t = L - B;
+  const std::size_t blocks = number_of_facets(t);
+  const std::size_t span = std::size_t(1) << (2 * B);
+  std::vector<T> top_storage;
+  const T* top = in;
+  if (t > c) {
+    top_storage.resize(blocks);
+    fused_synthesis<T, VT>(in, c, t, w, top_storage.data(), parallel);
+    top = top_storage.data();
+  }
+  for_range(
+      blocks, parallel,
+      [&](std::size_t b, std::size_t e) {
+        // step s writes 4^{s+1} values, the last one to `out`, the others
+        // alternately to X (4^{B−1}) and Y (4^{B−2}) so that no step overwrites its input
+        std::vector<T> X(span / 4), Y(std::max<std::size_t>(span / 16, 1));
+        for (std::size_t k = b; k < e; ++k) {
+          const T* cur = top + k;
+          for (int s = 0; s < B; ++s) {
+            const int j = t + s;                                 // coarse level of this step
+            const std::size_t n = std::size_t(1) << (2 * s), p0 = k * n;
+            T* fine = (s == B - 1) ? out + 4 * p0 : ((B - 1 - s) % 2 == 1 ? X.data() : Y.data());
+            synthesis_kernel<T, VT>(cur, in + number_of_facets(j) + 3 * p0, p0, n, w, j + 1, fine);
+            cur = fine;
+          }
+        }
+      },
+      fused_grain_blocks, 2 * fused_grain_blocks);
+}
+
+/// The analysis behind `analyze` and `analyze_into`, after the checks.
+template <class T, class VT, class It>
+void analyze_checked(It first, int J, int coarsest, const Transform_weights& w, Multiresolution_coefficients<T>& m,
+                     bool parallel) {
+  fused_analysis<T, VT>(first, J, coarsest, w, m.data().data(), parallel);
+}
+
+inline void check_analysis(int J, int coarsest, const Transform_weights& w) {
+  if (coarsest < 0 || coarsest > J)
+    throw Invalid_input("analyze: coarsest level " + std::to_string(coarsest) + " not in [0, " + std::to_string(J) + "]");
+  if (!w.is_uniform() && w.finest_level() < J)
+    throw Invalid_input("analyze: weights cover levels to " + std::to_string(w.finest_level()) + ", data is level " +
+                        std::to_string(J));
+}
+
+template <class T>
+void check_synthesis(const Multiresolution_coefficients<T>& m, int level, const Transform_weights& w) {
+  if (level < m.coarsest_level() || level > m.finest_level())
+    throw Invalid_input("synthesize: level " + std::to_string(level) + " not in [" +
+                        std::to_string(m.coarsest_level()) + ", " + std::to_string(m.finest_level()) + "]");
+  if (!w.is_uniform() && w.finest_level() < level)
+    throw Invalid_input("synthesize: weights cover levels to " + std::to_string(w.finest_level()) +
+                        ", asked for level " + std::to_string(level));
+}
+
+/// Random-access input is read in place; anything else is copied once.
+template <class T, class VT, class InputIterator, class F>
+void with_random_access(InputIterator first, InputIterator last, const F& f) {
+  using Cat = typename std::iterator_traits<InputIterator>::iterator_category;
+  if constexpr (std::is_base_of<std::random_access_iterator_tag, Cat>::value) {
+    f(first, std::size_t(last - first));
+  } else {
+    const std::vector<T> copy(first, last);
+    f(copy.begin(), copy.size());
+  }
 }
 
 } // namespace internal
@@ -203,36 +373,22 @@ void synthesis_step(const T* coarse, const T* details, std::size_t n, const Tran
 /// \param first,last the F_J scaling coefficients λ_J (J is inferred from the size)
 /// \param w child weights covering level J
 /// \param coarsest the coarsest level c of the result (0 ≤ c ≤ J)
-/// \param parallel use TBB when the package was built with it
+/// \param parallel use TBB when the package was built with it (same result bitwise)
 /// \throws Invalid_input on a size that is not 20·4^J or weights not covering J
+///
+/// Cost: one pass over the data (levels are fused in cache-sized subtrees).
+/// `analyze_into` reuses the caller's storage instead of allocating the result.
 template <class InputIterator, class T = typename std::iterator_traits<InputIterator>::value_type,
           class VT = Value_traits<T>>
 Multiresolution_coefficients<T> analyze(InputIterator first, InputIterator last, const Transform_weights& w,
                                         int coarsest = 0, bool parallel = false) {
-  std::vector<T> fine(first, last);
-  const int J = internal::level_of_size(fine.size(), "analyze");
-  if (coarsest < 0 || coarsest > J)
-    throw Invalid_input("analyze: coarsest level " + std::to_string(coarsest) + " not in [0, " + std::to_string(J) + "]");
-  if (!w.is_uniform() && w.finest_level() < J)
-    throw Invalid_input("analyze: weights cover levels to " + std::to_string(w.finest_level()) + ", data is level " +
-                        std::to_string(J));
-  Multiresolution_coefficients<T> m(coarsest, J);
-  T* out = m.data().data();
-  if (J == coarsest) {
-    std::copy(fine.begin(), fine.end(), out);
-    return m;
-  }
-  // λ_j ping-pongs between two buffers; details go straight to their slots.
-  std::vector<T> coarse(number_of_facets(J - 1));
-  for (int j = J - 1; j >= coarsest; --j) {
-    const std::size_t n = number_of_facets(j);
-    T* dst = (j == coarsest) ? out : coarse.data();
-    internal::analysis_step<T, VT>(fine.data(), n, w, j + 1, dst, out + number_of_facets(j), parallel);
-    if (j != coarsest) {
-      fine.resize(n);
-      std::copy(coarse.begin(), coarse.begin() + std::ptrdiff_t(n), fine.begin());
-    }
-  }
+  Multiresolution_coefficients<T> m;
+  internal::with_random_access<T, VT>(first, last, [&](auto it, std::size_t n) {
+    const int J = internal::level_of_size(n, "analyze");
+    internal::check_analysis(J, coarsest, w);
+    m = Multiresolution_coefficients<T>(coarsest, J);
+    internal::analyze_checked<T, VT>(it, J, coarsest, w, m, parallel);
+  });
   return m;
 }
 
@@ -242,27 +398,47 @@ auto analyze(const Range& values, const Transform_weights& w, int coarsest = 0, 
   return analyze(std::begin(values), std::end(values), w, coarsest, parallel);
 }
 
+/// \brief `analyze` into existing coefficients `m`, whose storage is reused when
+/// it already has levels `coarsest`..J (no allocation, no page faults: the fast
+/// path for repeated transforms). The input must not overlap `m`.
+template <class InputIterator, class T, class VT = Value_traits<T>>
+void analyze_into(InputIterator first, InputIterator last, const Transform_weights& w,
+                  Multiresolution_coefficients<T>& m, int coarsest = 0, bool parallel = false) {
+  internal::with_random_access<T, VT>(first, last, [&](auto it, std::size_t n) {
+    const int J = internal::level_of_size(n, "analyze");
+    internal::check_analysis(J, coarsest, w);
+    if (m.coarsest_level() != coarsest || m.finest_level() != J || m.size() != n)
+      m = Multiresolution_coefficients<T>(coarsest, J);
+    internal::analyze_checked<T, VT>(it, J, coarsest, w, m, parallel);
+  });
+}
+
+/// `analyze_into` for a container of F_J values.
+template <class Range, class T>
+void analyze_into(const Range& values, const Transform_weights& w, Multiresolution_coefficients<T>& m,
+                  int coarsest = 0, bool parallel = false) {
+  analyze_into(std::begin(values), std::end(values), w, m, coarsest, parallel);
+}
+
+/// \brief Synthesis into `out` (resized to F_level; its storage is reused when it
+/// already has that size): the scaling coefficients λ_j of level `level`.
+template <class T, class VT = Value_traits<T>>
+void synthesize_into(const Multiresolution_coefficients<T>& m, int level, const Transform_weights& w,
+                     std::vector<T>& out, bool parallel = false) {
+  internal::check_synthesis(m, level, w);
+  out.resize(number_of_facets(level));
+  internal::fused_synthesis<T, VT>(m.data().data(), m.coarsest_level(), level, w, out.data(), parallel);
+}
+
 /// \brief Synthesis: the scaling coefficients λ_j of level `level` (coarsest ≤ j ≤ J)
-/// from the coefficients (partial reconstruction for j < J).
+/// from the coefficients (partial reconstruction for j < J). One pass over the
+/// data; `synthesize_into` reuses the caller's storage.
 template <class T, class VT = Value_traits<T>>
 std::vector<T> synthesize(const Multiresolution_coefficients<T>& m, int level, const Transform_weights& w,
                           bool parallel = false) {
-  if (level < m.coarsest_level() || level > m.finest_level())
-    throw Invalid_input("synthesize: level " + std::to_string(level) + " not in [" +
-                        std::to_string(m.coarsest_level()) + ", " + std::to_string(m.finest_level()) + "]");
-  if (!w.is_uniform() && w.finest_level() < level)
-    throw Invalid_input("synthesize: weights cover levels to " + std::to_string(w.finest_level()) +
-                        ", asked for level " + std::to_string(level));
-  const T* in = m.data().data();
-  std::vector<T> cur(in, in + number_of_facets(m.coarsest_level()));
-  std::vector<T> next;
-  for (int j = m.coarsest_level(); j < level; ++j) {
-    const std::size_t n = number_of_facets(j);
-    next.resize(4 * n);
-    internal::synthesis_step<T, VT>(cur.data(), in + number_of_facets(j), n, w, j + 1, next.data(), parallel);
-    cur.swap(next);
-  }
-  return cur;
+  std::vector<T> out;
+  synthesize_into<T, VT>(m, level, w, out, parallel);
+  return out;
 }
 
 /// The finest level λ_J of a set of coefficients.
