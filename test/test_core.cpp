@@ -594,3 +594,102 @@ TEST(FastPaths, IntoVariantsReuseStorageAndAgree) {
   EXPECT_THROW(SW::analyze_into(bad, w, m), SW::Invalid_input);
   EXPECT_THROW(SW::synthesize_into(m, 7, w, g), SW::Invalid_input);
 }
+
+namespace {
+/// |dd value − 256-bit MPFR area| for facet k of `level`, and the dd bound ρ.
+std::pair<double, double> dd_error_and_bound(const SW::Icosahedral_hierarchy& h, int level, std::size_t k) {
+  const auto& root = h.facet(0, k >> (2 * level));
+  const SW::internal::Dd_spherical_area dd;
+  SW::internal::Dd3 v[3];
+  dd.facet_vertices(root, level, k, v);
+  const SW::internal::Dd_area a = dd.triangle(v[0], v[1], v[2], level);
+  SW::internal::Mpfr_spherical_area eval(256);
+  mpfr_t r;
+  mpfr_init2(r, 256);
+  eval.area(root, level, k, r);
+  mpfr_sub_d(r, r, a.value.hi, MPFR_RNDN); // exact at 256 bits: the terms are within 2^-70 relative
+  mpfr_sub_d(r, r, a.value.lo, MPFR_RNDN);
+  const double err = std::abs(mpfr_get_d(r, MPFR_RNDN));
+  mpfr_clear(r);
+  return {err, a.bound};
+}
+} // namespace
+
+TEST(FastPaths, ExactAreasEqualPureMpfrOnEveryFacetOfLevels0To6) {
+  const auto& h = hier6();
+  const SW::Exact_spherical_area ex;
+  for (int j = 0; j <= 6; ++j) {
+    const std::vector<double> a = ex.facet_areas(h, j); // certified double-double path
+    std::size_t differ = 0;
+    for (std::size_t k = 0; k < a.size(); ++k) differ += a[k] != ex.facet_area(h, j, k); // pure MPFR
+    EXPECT_EQ(differ, 0u) << "level " << j;
+    // and the walk took no MPFR fallback (the bound decides every facet)
+    std::vector<double> b(std::size_t(1) << (2 * j));
+    EXPECT_EQ(SW::internal::exact_subtree_areas(h.facet(0, 0), j, 128, b.data()), 0u) << j;
+  }
+}
+
+TEST(FastPaths, ExactAreasEqualPureMpfrOnRandomDeepFacets) {
+  const auto& h = hier6();
+  const SW::Exact_spherical_area ex;
+  std::mt19937_64 rng(2024);
+  for (int j = 7; j <= SW::maximum_supported_level; ++j) {
+    std::uniform_int_distribution<std::size_t> pick(0, number_of_facets(j) - 1);
+    int fallbacks = 0;
+    for (int t = 0; t < 150; ++t) {
+      const std::size_t k = pick(rng);
+      bool used_mpfr = true;
+      const double fast = SW::internal::exact_facet_area(h.facet(0, k >> (2 * j)), j, k, 128, &used_mpfr);
+      EXPECT_EQ(fast, ex.facet_area(h, j, k)) << "level " << j << " facet " << k;
+      fallbacks += used_mpfr;
+    }
+    EXPECT_EQ(fallbacks, 0) << j;
+  }
+  // walk vs pure MPFR walk on a whole root facet at level 7
+  std::vector<double> a(1u << 14), b(1u << 14);
+  SW::internal::exact_subtree_areas(h.facet(0, 0), 7, 128, a.data());
+  SW::internal::mpfr_subtree_areas(h.facet(0, 0), 7, 128, b.data());
+  EXPECT_TRUE(a == b);
+}
+
+TEST(FastPaths, DoubleDoubleBoundHoldsAgainst256Bits) {
+  const auto& h = hier6();
+  std::mt19937_64 rng(77);
+  std::printf("level: max |dd - mpfr256| / bound, max bound / area\n");
+  for (int j = 0; j <= SW::maximum_supported_level; ++j) {
+    std::uniform_int_distribution<std::size_t> pick(0, number_of_facets(j) - 1);
+    double worst = 0, rel_bound = 0;
+    for (int t = 0; t < 60; ++t) {
+      const std::size_t k = pick(rng);
+      const auto [err, bound] = dd_error_and_bound(h, j, k);
+      ASSERT_LT(err, bound) << "level " << j << " facet " << k;
+      worst = std::max(worst, err / bound);
+      rel_bound = std::max(rel_bound, bound / SW::Exact_spherical_area().facet_area(h, j, k));
+    }
+    std::printf("  %2d: %.1e, 2^%.1f\n", j, worst, std::log2(rel_bound));
+    EXPECT_LT(rel_bound, std::ldexp(1.0, -75)); // far below the half ulp 2^-53 it has to decide
+  }
+}
+
+TEST(FastPaths, CertifiedRoundingRefusesWhatItCannotDecide) {
+  using SW::internal::Dd;
+  using SW::internal::Dd_area;
+  double out = 0;
+  const double y = 0.1;
+  const double half_ulp = 0.5 * (std::nextafter(y, 1.0) - y);
+  EXPECT_TRUE(SW::internal::dd_certified_round(Dd_area{Dd{y, 0.25 * half_ulp}, 1e-30}, 0.0, out));
+  EXPECT_EQ(out, y);
+  // exactly halfway between two doubles, or closer to the boundary than the bound
+  EXPECT_FALSE(SW::internal::dd_certified_round(Dd_area{Dd{y, half_ulp}, 1e-30}, 0.0, out));
+  EXPECT_FALSE(SW::internal::dd_certified_round(Dd_area{Dd{y, -half_ulp}, 1e-30}, 0.0, out));
+  EXPECT_FALSE(SW::internal::dd_certified_round(Dd_area{Dd{y, 0.9 * half_ulp}, 0.2 * half_ulp}, 0.0, out));
+  // the MPFR tolerance counts as well: at 64 bits a level-3 facet is never decided
+  EXPECT_FALSE(SW::internal::dd_certified_round(Dd_area{Dd{y, 0.0}, 1e-30},
+                                                SW::internal::mpfr_relative_error_bound(64, 3), out));
+  EXPECT_FALSE(SW::internal::dd_certified_round(Dd_area{Dd{y, 0.0}, HUGE_VAL}, 0.0, out));
+  // so a low precision falls back to MPFR and still gives its doubles
+  const auto& h = hier6();
+  const SW::Exact_spherical_area ex64(64);
+  const std::vector<double> a = ex64.facet_areas(h, 3);
+  for (std::size_t k = 0; k < a.size(); k += 7) EXPECT_EQ(a[k], ex64.facet_area(h, 3, k));
+}

@@ -19,7 +19,7 @@
 /// | `Uniform`               | 1 (eq. 13 / 17)                              | none            |
 /// | `Planar_area`           | flat triangle area                           | 1×              |
 /// | `Spherical_area`        | spherical excess in doubles, edge form       | 1×              |
-/// | `Exact_spherical_area`  | spherical excess at `precision` bits, rounded once | see benchmark |
+/// | `Exact_spherical_area`  | spherical excess at `precision` bits, rounded once | ≈ 0.3× (certified double-double, MPFR fallback) |
 /// | `Face_area_map<PMap>`   | user values on the finest level, summed upwards | —            |
 #ifndef CGAL_SPHERICAL_WAVELET_WEIGHTING_H
 #define CGAL_SPHERICAL_WAVELET_WEIGHTING_H
@@ -90,19 +90,33 @@ struct Spherical_area {
 /// \brief Spherical excess with the vertices and the area evaluated in MPFR at
 /// `precision` bits (default 128), rounded once to the nearest double.
 ///
-/// Error bound: the MPFR evaluation of a level-j facet has a relative error below
-/// 2^{-(precision − 2j − 8)} (each of the j normalised midpoints and the final
+/// Error bound of the MPFR evaluation: a level-j facet has a relative error below
+/// β = 2^{-(precision − 2j − 8)} (each of the j normalised midpoints and the final
 /// triple product lose at most a few bits, and the cancellation in the triple
 /// product of a small triangle costs ≤ 2 bits per level); so the returned double
-/// is within 0.5 ulp + 2^{-(precision − 2j − 8)}·α of the true area: with 128 bits
-/// and j ≤ 13, the correctly rounded value except when the true area lies within
-/// 2^-84 relative of a rounding boundary. The test suite checks it against 256 bits.
+/// is within 0.5 ulp + β·α of the true area: with 128 bits and j ≤ 13, the
+/// correctly rounded value except when the true area lies within 2^-84 relative of
+/// a rounding boundary. The test suite checks it against 256 bits.
+///
+/// Fast path (`facet_areas`), same doubles bitwise: the vertices and the area are
+/// first evaluated in double-double (internal/spherical_area_mpfr.h) with a rigorous
+/// bound ρ on the error, ρ/α ≤ 4(Δnum/num + Δden/den + 57·2^-106) where, with the
+/// vertex error e_j ≤ (8 + 80j)·2^-106 and L the facet's chord perimeter,
+/// Δnum ≤ e(1+e)(L + 6e) + 3e² + 54·2^-106·|b−a||c−a| and Δden ≤ 6e + 3e² + 78·2^-106
+/// (about 2^-83 relative at level 10, 2^-79 at level 13). When every value within
+/// ρ + βα of the double-double result rounds to the same double, that double is both
+/// the correctly rounded area and the rounding of the MPFR value, and is returned;
+/// otherwise (never seen at levels 0..13 with 128 bits; always when β ≥ 1 ulp, e.g. at
+/// 64 bits) the facet is evaluated in MPFR. ≈ 0.3 µs a facet instead of ≈ 6 µs.
+/// The certificate is checked against `facet_area` (pure MPFR) on every facet of
+/// levels 0..6 and random facets of levels 7..13 (test_core, `FastPaths`).
 ///
 /// Cost: the subdivided icosahedron is invariant under its 60 rotations, which act
 /// simply transitively on (facet, first vertex) pairs of level 0; since subdivision
 /// is a rule on ordered triples, facet `f·4^j + i` of level j has the same area as
 /// facet `i` of root facet 0. Only F_j/20 facets are evaluated, by a depth-first walk
-/// that computes each node's midpoints once.
+/// that computes each node's midpoints once. Level 10 takes ≈ 0.3× the time of
+/// `Spherical_area` (benchmark/README.md).
 struct Exact_spherical_area {
   static constexpr bool is_uniform = false;
   int precision = 128;
@@ -113,7 +127,8 @@ struct Exact_spherical_area {
   }
   std::string name() const { return "exact"; }
 
-  /// Exact area of a single facet k of `level`, without building the level.
+  /// Exact area of a single facet k of `level`, without building the level:
+  /// pure MPFR (the reference of the fast path).
   double facet_area(const Icosahedral_hierarchy& h, int level, std::size_t k) const {
     internal::Mpfr_spherical_area eval(precision);
     mpfr_t r;
@@ -124,6 +139,7 @@ struct Exact_spherical_area {
     return d;
   }
 
+  /// Exact areas of every facet of `level` (the certified fast path, see above).
   std::vector<double> facet_areas(const Icosahedral_hierarchy& h, int level) const {
     const std::size_t per_root = std::size_t(1) << (2 * level);
     std::vector<double> a(number_of_facets(level));
