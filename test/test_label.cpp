@@ -535,6 +535,8 @@ TEST(LabelShape, RejectsBadInput) {
   EXPECT_THROW(SW::label_shape(good, SWP::number_of_slices(400).min_points_per_slice(40)), SW::Invalid_input);
   EXPECT_THROW(SW::label_shape(good, SWP::trend_tolerance(0.0)), SW::Invalid_input);
   EXPECT_THROW(SW::label_shape(good, SWP::min_points_per_slice(2)), SW::Invalid_input);
+  EXPECT_THROW(SW::label_shape(good, SWP::min_points_per_slice(-1)), SW::Invalid_input);
+  EXPECT_THROW(SW::label_shape(good, SWP::number_of_slices(-5)), SW::Invalid_input);
   EXPECT_THROW(SW::label_shape(good, SWP::reference_direction(Vector(0, std::nan(""), 1))), SW::Invalid_input);
   const auto model = SW::make_multiresolution_model<K>(dome_nodes(cylinder(), 3, pose, g), "uniform");
   EXPECT_THROW(SW::label_shape(model, SWP::level(4)), SW::Invalid_input);

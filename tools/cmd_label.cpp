@@ -145,8 +145,8 @@ int run_label(const std::vector<std::string>& argv) {
   }
   const std::optional<int> level = a.has("--level") ? std::optional<int>(a.get_int("--level", 0)) : std::nullopt;
   const int slices = a.get_int("--slices", 0);
-  const int min_points = a.get_int("--min-points", 10);
-  const double tolerance = a.get_double("--tolerance", 0.25);
+  const int min_points = a.get_int("--min-points", int(SW::default_min_points_per_slice));
+  const double tolerance = a.get_double("--tolerance", SW::default_trend_tolerance);
   if (a.has("--slices") && slices < 3) throw sw_tool::Usage_error("--slices must be at least 3");
   if (min_points < 3) throw sw_tool::Usage_error("--min-points must be at least 3");
   if (!(tolerance > 0)) throw sw_tool::Usage_error("--tolerance must be positive");

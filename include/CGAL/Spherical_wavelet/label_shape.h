@@ -32,10 +32,16 @@
 #include <cmath>
 #include <cstddef>
 #include <string>
+#include <type_traits>
 #include <vector>
 
 namespace CGAL {
 namespace Spherical_wavelet {
+
+/// Default `trend_tolerance` of `label_shape()`.
+constexpr double default_trend_tolerance = 0.25;
+/// Default `min_points_per_slice` of `label_shape()`.
+constexpr std::size_t default_min_points_per_slice = 10;
 
 /// Result of `label_shape()`. Computed in double precision whatever the kernel.
 struct Shape_label {
@@ -193,6 +199,15 @@ inline void slice_and_tag(const std::vector<std::array<double, 3>>& p, const std
     if (double(s.number_of_points) < floor) s.shape = Section_shape::sparse;
 }
 
+/// A count given as a named parameter of any integer type; negative ones are refused
+/// here, before the conversion to `std::size_t` would make them huge.
+template <class T>
+std::size_t count_parameter(T v, const char* name) {
+  if constexpr (std::is_signed_v<T>)
+    if (v < 0) throw Invalid_input(std::string("label_shape: ") + name + " must not be negative");
+  return std::size_t(v);
+}
+
 /// The pipeline on points in doubles; `reference` (may be zero) orients the axis.
 inline Shape_label label_points(const std::vector<std::array<double, 3>>& p, std::size_t requested_slices,
                                 double tolerance, std::size_t min_points, const std::array<double, 3>& reference) {
@@ -307,9 +322,13 @@ Shape_label label_shape(const PointRange& points, const NamedParameters& np = pa
   }
   const Vector_3 ref = choose_parameter(get_parameter(np, internal_np::reference_direction), Vector_3(0, 0, 0));
   return internal::label_points(
-      xyz, choose_parameter(get_parameter(np, internal_np::number_of_slices), std::size_t(0)),
-      choose_parameter(get_parameter(np, internal_np::trend_tolerance), 0.25),
-      choose_parameter(get_parameter(np, internal_np::min_points_per_slice), std::size_t(10)),
+      xyz,
+      internal::count_parameter(choose_parameter(get_parameter(np, internal_np::number_of_slices), std::size_t(0)),
+                                "number_of_slices"),
+      choose_parameter(get_parameter(np, internal_np::trend_tolerance), default_trend_tolerance),
+      internal::count_parameter(
+          choose_parameter(get_parameter(np, internal_np::min_points_per_slice), default_min_points_per_slice),
+          "min_points_per_slice"),
       {CGAL::to_double(ref.x()), CGAL::to_double(ref.y()), CGAL::to_double(ref.z())});
 }
 

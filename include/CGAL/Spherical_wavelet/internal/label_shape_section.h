@@ -15,6 +15,8 @@
 #include <cmath>
 #include <cstddef>
 #include <iterator>
+#include <tuple>
+#include <utility>
 #include <vector>
 
 namespace CGAL {
@@ -80,37 +82,55 @@ inline double segment_distance(const Point_2d& p, const Point_2d& a, const Point
   return std::hypot(p[0] - a[0] - t * dx, p[1] - a[1] - t * dy);
 }
 
-/// Corners of a closed polygon: Douglas–Peucker from its two farthest-apart
-/// vertices, then corners closer than `tol` to the chord of their neighbours are
-/// dropped (the start vertex of the recursion need not be a corner).
-inline std::vector<Point_2d> polygon_corners(const std::vector<Point_2d>& hull, double tol) {
-  const std::size_t m = hull.size();
-  std::size_t i0 = 0, i1 = 0;
-  double far = -1;
-  for (std::size_t i = 0; i < m; ++i)
-    for (std::size_t j = i + 1; j < m; ++j) {
-      const double d = std::hypot(hull[i][0] - hull[j][0], hull[i][1] - hull[j][1]);
-      if (d > far) far = d, i0 = i, i1 = j;
-    }
-  std::vector<char> keep(m, 0);
-  keep[i0] = keep[i1] = 1;
-  // explicit stack of chains (first, last), indices taken modulo m
-  std::vector<std::pair<std::size_t, std::size_t>> todo{{i0, i1}, {i1, i0 + m}};
+/// Douglas–Peucker on indices a..b: marks in `keep` every index the recursion
+/// keeps, `deviation(k, a, b)` being the distance of k from the chord a–b.
+template <class Deviation>
+void douglas_peucker(std::size_t a, std::size_t b, double tol, const Deviation& deviation, std::vector<char>& keep) {
+  std::vector<std::pair<std::size_t, std::size_t>> todo{{a, b}}; // explicit stack: no deep recursion
   while (!todo.empty()) {
-    auto [a, b] = todo.back();
+    std::tie(a, b) = todo.back();
     todo.pop_back();
     double worst = tol;
     std::size_t w = a;
     for (std::size_t k = a + 1; k < b; ++k) {
-      const double d = segment_distance(hull[k % m], hull[a % m], hull[b % m]);
+      const double d = deviation(k, a, b);
       if (d > worst) worst = d, w = k;
     }
     if (w != a) {
-      keep[w % m] = 1;
+      keep[w] = 1;
       todo.push_back({a, w});
       todo.push_back({w, b});
     }
   }
+}
+
+/// Corners of a closed polygon (centred on the origin): Douglas–Peucker from two
+/// far-apart vertices, then corners closer than `tol` to the chord of their neighbours are
+/// dropped (the start vertex of the recursion need not be a corner).
+inline std::vector<Point_2d> polygon_corners(const std::vector<Point_2d>& hull, double tol) {
+  const std::size_t m = hull.size();
+  // far-apart start vertices in O(m): farthest from the centre, then farthest from it
+  const auto farthest = [&](const Point_2d& from) {
+    std::size_t best = 0;
+    for (std::size_t i = 1; i < m; ++i)
+      if (std::hypot(hull[i][0] - from[0], hull[i][1] - from[1]) >
+          std::hypot(hull[best][0] - from[0], hull[best][1] - from[1]))
+        best = i;
+    return best;
+  };
+  std::size_t i0 = farthest({0, 0}), i1 = farthest(hull[i0]);
+  if (i1 < i0) std::swap(i0, i1);
+  // indices beyond m wrap around, so the second chain is i1..i0 + m
+  std::vector<char> wrapped(2 * m, 0);
+  const auto deviation = [&](std::size_t k, std::size_t a, std::size_t b) {
+    return segment_distance(hull[k % m], hull[a % m], hull[b % m]);
+  };
+  douglas_peucker(i0, i1, tol, deviation, wrapped);
+  douglas_peucker(i1, i0 + m, tol, deviation, wrapped);
+  std::vector<char> keep(m, 0);
+  keep[i0] = keep[i1] = 1;
+  for (std::size_t k = 0; k < 2 * m; ++k)
+    if (wrapped[k]) keep[k % m] = 1;
   std::vector<Point_2d> corners;
   for (std::size_t i = 0; i < m; ++i)
     if (keep[i]) corners.push_back(hull[i]);
@@ -207,7 +227,10 @@ inline Slice_label classify_section(const std::vector<Point_2d>& pts, std::size_
   // is far from every point: no convex primitive describes it.
   double gap = 0;
   for (std::size_t i = 0; i < m; ++i) {
-    const Point_2d mid{(q[i][0] + q[(i + 1) % m][0]) / 2, (q[i][1] + q[(i + 1) % m][1]) / 2};
+    const Point_2d &a = q[i], &b = q[(i + 1) % m];
+    // the edge's ends are points, so only an edge longer than 2 x max_gap can qualify
+    if (std::hypot(b[0] - a[0], b[1] - a[1]) <= 2 * Section_rules::max_gap) continue;
+    const Point_2d mid{(a[0] + b[0]) / 2, (a[1] + b[1]) / 2};
     double near = HUGE_VAL;
     for (const Point_2d& p : all) near = std::min(near, std::hypot(p[0] - mid[0], p[1] - mid[1]));
     gap = std::max(gap, near);

@@ -82,22 +82,9 @@ inline std::vector<Shape_run> primitive_runs(const std::vector<std::size_t>& sli
   const double eps = profile_tolerance(x);
   std::vector<char> corner(n, 0);
   corner[0] = corner[n - 1] = 1;
-  std::vector<std::pair<std::size_t, std::size_t>> todo{{0, n - 1}};
-  while (!todo.empty()) {
-    auto [a, b] = todo.back();
-    todo.pop_back();
-    double worst = eps;
-    std::size_t w = a;
-    for (std::size_t k = a + 1; k < b; ++k) {
-      const double line = x[a] + (x[b] - x[a]) * (u[k] - u[a]) / (u[b] - u[a]);
-      if (std::abs(x[k] - line) > worst) worst = std::abs(x[k] - line), w = k;
-    }
-    if (w != a) {
-      corner[w] = 1;
-      todo.push_back({a, w});
-      todo.push_back({w, b});
-    }
-  }
+  douglas_peucker(0, n - 1, eps, [&](std::size_t k, std::size_t a, std::size_t b) {
+    return std::abs(x[k] - (x[a] + (x[b] - x[a]) * (u[k] - u[a]) / (u[b] - u[a])));
+  }, corner);
   std::vector<std::size_t> cuts;
   for (std::size_t i = 0; i < n; ++i)
     if (corner[i]) cuts.push_back(i);
