@@ -291,6 +291,15 @@ TEST_F(Cli_test, FitThenInfoThenSurface) {
 
   r = run({"surface", "c.swm", "--level", "3", "-o", "c3.ply"});
   ASSERT_EQ(r.code, 0) << r.err;
+
+  // label reads a model: the nodes of one level (default min(4, J) = 3 here)
+  r = run({"label", "c.swm", "--json"});
+  ASSERT_EQ(r.code, 0) << r.err;
+  EXPECT_NE(r.out.find("\"label\""), std::string::npos) << r.out;
+  r = run({"label", "c.swm", "--level", "2"});
+  ASSERT_EQ(r.code, 0) << r.err;
+  EXPECT_NE(r.out.find("level 2 (320 nodes) of c.swm"), std::string::npos) << r.out;
+  expect_error({"label", "c.swm", "--level", "7"}, 2, "not in the model's levels 0..3");
 }
 
 TEST_F(Cli_test, FitErrors) {

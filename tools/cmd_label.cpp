@@ -4,6 +4,7 @@
 #include "commands.h"
 
 #include <CGAL/Spherical_wavelet/label_shape.h>
+#include <CGAL/Spherical_wavelet/model_io.h>
 #include <CGAL/Spherical_wavelet/read_point_cloud.h>
 
 #include <CGAL/Simple_cartesian.h>
@@ -31,9 +32,8 @@ struct Label_input {
 /// Loader of one kind of input; `level` is the --level option if given.
 using Label_loader = std::function<Label_input(const std::string& file, const std::optional<int>& level)>;
 
-/// Loaders by lower-case file extension. A MODEL loader registers its extension
-/// here (e.g. from model_io.h: the points `model.level_points(level)`, default
-/// `SW::default_label_level`); until then, only point clouds are read.
+/// Loaders by lower-case file extension: point clouds, and models (`.swm`, the
+/// node positions of one level, default `SW::default_label_level`).
 std::map<std::string, Label_loader>& label_loaders() {
   static std::map<std::string, Label_loader> loaders = [] {
     std::map<std::string, Label_loader> m;
@@ -45,6 +45,17 @@ std::map<std::string, Label_loader>& label_loaders() {
       return in;
     };
     for (const char* ext : {"xyz", "pwn", "ply", "off"}) m[ext] = cloud;
+    m["swm"] = [](const std::string& file, const std::optional<int>& level) {
+      const SW::Multiresolution_model<K> model = SW::read_model<K>(file);
+      const int j = level ? *level : std::min(SW::default_label_level, model.finest_level());
+      if (j < 0 || j > model.finest_level())
+        throw sw_tool::Usage_error("--level " + std::to_string(j) + " is not in the model's levels 0.." +
+                                   std::to_string(model.finest_level()));
+      Label_input in;
+      in.points = model.level_points(j);
+      in.what = "level " + std::to_string(j) + " (" + std::to_string(in.points.size()) + " nodes) of " + file;
+      return in;
+    };
     return m;
   }();
   return loaders;
@@ -166,15 +177,16 @@ int run_label(const std::vector<std::string>& argv) {
 const sw_tool::Register_command registered(
     "label",
     {"global shape label of a cloud (trend of its slices along the main axis)",
-     "usage: spherical_wavelet label CLOUD [options]\n"
+     "usage: spherical_wavelet label MODEL|CLOUD [options]\n"
      "\n"
      "Global shape label (paper 6.3): the cloud is aligned on its maximum elongation\n"
      "axis, cut into slices, each slice tagged in 2-D (circle, ellipse, polygon,\n"
      "irregular, sparse), and consecutive slices grouped into runs by the trend of their\n"
      "size. Prints the trend covering most of the axis and the runs. Rules: doc/labelling.md.\n"
      "\n"
-     "  CLOUD            .xyz, .pwn, .ply or .off point cloud (MODEL input: not yet)\n"
-     "  --level j        level of a MODEL input to label (default 4)\n"
+     "  MODEL            a .swm model (from `fit`): the nodes of one level are labelled\n"
+     "  CLOUD            .xyz, .pwn, .ply or .off point cloud\n"
+     "  --level j        level of a MODEL input to label (default min(4, finest level))\n"
      "  --slices N       number of slices, >= 3 (default: adaptive, about sqrt(n/2))\n"
      "  --tolerance t    slope that starts a trend, in largest size per axis length (0.25)\n"
      "  --min-points m   fewer points make a slice sparse (10)\n"
