@@ -481,6 +481,17 @@ TEST(DenoiseErrors, BadLevelsAndThresholds) {
   Model m0 = SW::make_multiresolution_model<K>(synthetic_nodes(h, 0, 0.01, 5), "uniform");
   EXPECT_THROW(SW::zero_detail_levels(m0, {0}), SW::Invalid_input);
   EXPECT_NO_THROW(SW::denoise(m0, SWP::threshold(SW::Universal_threshold()))); // no detail level: nothing to do
+  // the automatic levels never go below level 3: a level-3 model is left alone,
+  // unless levels are forced
+  {
+    Model a = m;
+    const auto r = SW::denoise(a, SWP::threshold(SW::Universal_threshold()));
+    EXPECT_TRUE(r[0].levels.empty());
+    EXPECT_EQ(a.geometry.data(), m.geometry.data());
+    const auto r2 = SW::denoise(a, SWP::threshold(SW::Universal_threshold()).threshold_levels(std::vector<int>{2}));
+    ASSERT_EQ(r2[0].levels.size(), 1u);
+    EXPECT_GT(r2[0].levels[0].zeroed, 0u);
+  }
   // a fixed threshold, hard: exactly the normal components at or below it go
   Model f = m;
   auto rep = SW::denoise(f, SWP::threshold(1e-3).level_scaling(SW::Level_scaling::None).threshold_levels(

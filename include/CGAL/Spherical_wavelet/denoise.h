@@ -31,15 +31,17 @@
 ///   n_j = 3·F_j details at level j, σ_j from the median absolute value of the
 ///   details (MAD / 0.6745 for the scalar normal components; for d-vectors,
 ///   median |γ| / median of χ_d, 1.5382 for d = 3: one rotation-invariant σ).
-/// - **Which levels** (automatic unless `threshold_levels` is given): the finest
-///   detail level J−1, then coarser levels while they still look like noise:
-///   σ̂_j not above the σ̂ of the level above it (averaging never makes noise
-///   grow toward coarse levels, the shape's signal grows ×4 a level) and, for
-///   the geometry, |mean γ·n| ≤ 0.1·σ̂_j (curvature puts children on one side of
-///   their parent's plane, noise does not). On 15 fitted noisy shapes (J = 4..6)
-///   it picks the best set of finest levels 13 times, never makes things worse,
-///   and is within 6 points of the best otherwise; thresholding one level too
-///   coarse can cost +500 %.
+/// - **Which levels** (automatic unless `threshold_levels` is given): from the
+///   finest detail level J−1 towards coarser ones, while they still look like
+///   noise: for the geometry |mean γ·n| ≤ 0.1·σ̂_j (curvature puts children on
+///   one side of their parent's plane, noise does not), and σ̂_j not above the σ̂
+///   of the level above it (averaging never makes noise grow toward coarse
+///   levels, the shape's signal grows ×4 a level); never below level 3 (level 2
+///   was shape on every cloud measured). If even J−1 fails, or J ≤ 3, nothing is
+///   thresholded automatically (`threshold_levels` still forces any level).
+///   On 15 fitted noisy shapes (J = 4..6) this picks the best set of finest
+///   levels 14 times and is within 6 points of the best otherwise, never making
+///   things worse; thresholding one level too coarse can cost +500 %.
 /// - **Level scaling** of σ_j: by default each level's own MAD
 ///   (`Level_scaling::Per_level`). For white noise the details' noise halves per
 ///   coarser level (each parent averages 4 children; `Halving`), but the fitted
@@ -359,9 +361,17 @@ struct Level_stats {
   double bias = 0;
 };
 
-/// Bias above which a level is taken as signal (shape), not noise: measured on
-/// 15 fitted noisy shapes (doc/denoising.md), noise-dominated levels show ≤ 0.07,
-/// the first signal-dominated level ≥ 0.08.
+/// The automatic choice never goes below this level: on every cloud measured
+/// (15 synthetic shapes at J = 4..6, CGAL's kitten at J = 3, 4) the details of
+/// level 2 (320 parents, cells of about 11°) were the object's shape, and
+/// thresholding them cost 7 % to 500 %, although the noise tests below do not
+/// always see it (the kitten's saddles hide the curvature bias).
+constexpr int lowest_automatic_level = 3;
+
+/// Bias above which a level is taken as signal (shape), not noise: on 15 fitted
+/// noisy shapes (doc/denoising.md) the noise-dominated levels showed ≤ 0.07 and
+/// the first signal-dominated level of the convex ones ≥ 0.08; saddle-rich
+/// shapes can hide it (the kitten's level 2: 0.03), hence also the level floor.
 constexpr double signal_bias = 0.1;
 
 /// σ̂ and bias of the normal components of levels `lowest`..`highest` (one
@@ -400,19 +410,20 @@ std::vector<Level_stats> vector_stats(const Multiresolution_coefficients<T>& m, 
   return st;
 }
 
-/// The automatic levels: the finest level not zeroed, then coarser ones while
-/// the level still looks like noise: σ̂_j ≤ σ̂ of the level above (averaging
-/// never makes noise larger toward coarse levels; shape signal grows 4× a
-/// level) and, for the geometry, bias_j ≤ `signal_bias`. Stops at the first
-/// level that fails.
+/// The automatic levels: from the finest level not zeroed towards coarser ones,
+/// while the level still looks like noise: for the geometry bias_j ≤
+/// `signal_bias`, and below the first level σ̂_j ≤ σ̂ of the level above it
+/// (averaging never makes noise larger toward coarse levels; shape signal grows
+/// 4× a level). Stops at the first level that fails, so that a model whose
+/// finest details are already shape (a coarse fit) is left alone.
 inline std::vector<int> automatic_levels(const std::vector<Level_stats>& st, int c, int J,
                                          const std::vector<int>& skip) {
   std::vector<int> r;
   const Level_stats* above = nullptr;
-  for (int j = J - 1; j >= c; --j) {
+  for (int j = J - 1; j >= std::max(c, lowest_automatic_level); --j) {
     if (std::binary_search(skip.begin(), skip.end(), j)) continue;
     const Level_stats& s = st[std::size_t(j)];
-    if (above && (s.sigma > above->sigma || s.bias > signal_bias)) break;
+    if (s.bias > signal_bias || (above && s.sigma > above->sigma)) break;
     r.push_back(j);
     above = &s;
   }
