@@ -31,13 +31,19 @@
 #include <CGAL/Spherical_wavelet/errors.h>
 #include <CGAL/Spherical_wavelet/weighting.h>
 
+#include <CGAL/Point_3.h>
+
 #include <algorithm>
 #include <cstddef>
 #include <iterator>
 #include <string>
 #include <type_traits>
+#include <utility>
 #include <vector>
 
+#ifdef __SSE2__
+#include <emmintrin.h>
+#endif
 
 #ifdef CGAL_LINKED_WITH_TBB
 #include <tbb/blocked_range.h>
@@ -151,12 +157,126 @@ void for_range(std::size_t n, bool parallel, const F& f, std::size_t grain = 204
 /// Non-temporal stores for the details were tried and lost (1.4× slower here).
 constexpr int fused_block_depth = 4;
 
+/// \brief Whether T is a `CGAL::Point_3` stored as 3 contiguous doubles (x, y, z),
+/// e.g. of `Simple_cartesian<double>` or `Epick`: then the transform runs the
+/// SSE2 kernels below on the raw coordinates.
+template <class T>
+struct Is_packed_double_point3 : std::false_type {};
+template <class K>
+struct Is_packed_double_point3<CGAL::Point_3<K>>
+    : std::integral_constant<bool, std::is_same<typename K::FT, double>::value &&
+                                       sizeof(CGAL::Point_3<K>) == 3 * sizeof(double) &&
+                                       std::is_standard_layout<CGAL::Point_3<K>>::value &&
+                                       std::is_trivially_copyable<CGAL::Point_3<K>>::value &&
+                                       std::is_same<decltype(std::declval<const CGAL::Point_3<K>&>().x()),
+                                                    const double&>::value> {};
+
+#ifdef __SSE2__
+/// \brief Point_3 kernels on raw coordinates: (x, y) in one SSE2 register, z in
+/// another, 4 points per parent. Each lane does exactly the IEEE operations of the
+/// generic kernels in the same order (eqs 12–17), so the results are the same
+/// bitwise; they only avoid the scalar code the compiler makes of the 3-double points
+/// (about 40 instructions per parent instead of 57).
+struct Packed_point3 {
+  /// eqs 12/13, 14 for n parents: `f` 12n doubles, `W` 4n weights (null: uniform),
+  /// `coarse` 3n, `det` 9n.
+  static void analysis(const double* f, std::size_t n, const double* W, double* coarse, double* det) {
+    const __m128d quarter = _mm_set1_pd(0.25);
+    for (std::size_t k = 0; k < n; ++k, f += 12, coarse += 3, det += 9) {
+      const __m128d xy0 = _mm_loadu_pd(f), xy1 = _mm_loadu_pd(f + 3), xy2 = _mm_loadu_pd(f + 6),
+                    xy3 = _mm_loadu_pd(f + 9);
+      const __m128d z0 = _mm_load_sd(f + 2), z1 = _mm_load_sd(f + 5), z2 = _mm_load_sd(f + 8), z3 = _mm_load_sd(f + 11);
+      __m128d lxy, lz;
+      if (W) {
+        // eq. 12: (w0 c0 + w1 c1) + (w2 c2 + w3 c3)
+        const __m128d w01 = _mm_loadu_pd(W + 4 * k), w23 = _mm_loadu_pd(W + 4 * k + 2);
+        const __m128d w0 = _mm_unpacklo_pd(w01, w01), w1 = _mm_unpackhi_pd(w01, w01);
+        const __m128d w2 = _mm_unpacklo_pd(w23, w23), w3 = _mm_unpackhi_pd(w23, w23);
+        lxy = _mm_add_pd(_mm_add_pd(_mm_mul_pd(w0, xy0), _mm_mul_pd(w1, xy1)),
+                         _mm_add_pd(_mm_mul_pd(w2, xy2), _mm_mul_pd(w3, xy3)));
+        lz = _mm_add_sd(_mm_add_sd(_mm_mul_sd(w0, z0), _mm_mul_sd(w1, z1)),
+                        _mm_add_sd(_mm_mul_sd(w2, z2), _mm_mul_sd(w3, z3)));
+      } else {
+        // eq. 13: 0.25 ((c0 + c1) + (c2 + c3))
+        lxy = _mm_mul_pd(quarter, _mm_add_pd(_mm_add_pd(xy0, xy1), _mm_add_pd(xy2, xy3)));
+        lz = _mm_mul_sd(quarter, _mm_add_sd(_mm_add_sd(z0, z1), _mm_add_sd(z2, z3)));
+      }
+      _mm_storeu_pd(coarse, lxy);
+      _mm_store_sd(coarse + 2, lz);
+      // eq. 14: γ_l = c_l − λ
+      _mm_storeu_pd(det, _mm_sub_pd(xy1, lxy));
+      _mm_store_sd(det + 2, _mm_sub_sd(z1, lz));
+      _mm_storeu_pd(det + 3, _mm_sub_pd(xy2, lxy));
+      _mm_store_sd(det + 5, _mm_sub_sd(z2, lz));
+      _mm_storeu_pd(det + 6, _mm_sub_pd(xy3, lxy));
+      _mm_store_sd(det + 8, _mm_sub_sd(z3, lz));
+    }
+  }
+
+  /// eqs 15, 16/17 for n parents: `coarse` 3n, `det` 9n, `W` 4n (null: uniform), `f` 12n.
+  static void synthesis(const double* coarse, const double* det, std::size_t n, const double* W, double* f) {
+    for (std::size_t k = 0; k < n; ++k, f += 12, coarse += 3, det += 9) {
+      const __m128d lxy = _mm_loadu_pd(coarse), lz = _mm_load_sd(coarse + 2);
+      const __m128d dxy0 = _mm_loadu_pd(det), dxy1 = _mm_loadu_pd(det + 3), dxy2 = _mm_loadu_pd(det + 6);
+      const __m128d dz0 = _mm_load_sd(det + 2), dz1 = _mm_load_sd(det + 5), dz2 = _mm_load_sd(det + 8);
+      // eq. 15: λ_cl = γ_l + λ
+      _mm_storeu_pd(f + 3, _mm_add_pd(dxy0, lxy));
+      _mm_store_sd(f + 5, _mm_add_sd(dz0, lz));
+      _mm_storeu_pd(f + 6, _mm_add_pd(dxy1, lxy));
+      _mm_store_sd(f + 8, _mm_add_sd(dz1, lz));
+      _mm_storeu_pd(f + 9, _mm_add_pd(dxy2, lxy));
+      _mm_store_sd(f + 11, _mm_add_sd(dz2, lz));
+      if (W) {
+        // eq. 16: λ_c0 = λ − (1/w0)((w1 γ1 + w2 γ2) + w3 γ3)
+        const __m128d w01 = _mm_loadu_pd(W + 4 * k), w23 = _mm_loadu_pd(W + 4 * k + 2);
+        const __m128d w1 = _mm_unpackhi_pd(w01, w01), w2 = _mm_unpacklo_pd(w23, w23), w3 = _mm_unpackhi_pd(w23, w23);
+        const __m128d r = _mm_set1_pd(1.0 / W[4 * k]);
+        const __m128d sxy = _mm_add_pd(_mm_add_pd(_mm_mul_pd(w1, dxy0), _mm_mul_pd(w2, dxy1)), _mm_mul_pd(w3, dxy2));
+        const __m128d sz = _mm_add_sd(_mm_add_sd(_mm_mul_sd(w1, dz0), _mm_mul_sd(w2, dz1)), _mm_mul_sd(w3, dz2));
+        _mm_storeu_pd(f, _mm_sub_pd(lxy, _mm_mul_pd(r, sxy)));
+        _mm_store_sd(f + 2, _mm_sub_sd(lz, _mm_mul_sd(r, sz)));
+      } else {
+        // eq. 17: λ_c0 = λ − ((γ1 + γ2) + γ3)
+        _mm_storeu_pd(f, _mm_sub_pd(lxy, _mm_add_pd(_mm_add_pd(dxy0, dxy1), dxy2)));
+        _mm_store_sd(f + 2, _mm_sub_sd(lz, _mm_add_sd(_mm_add_sd(dz0, dz1), dz2)));
+      }
+    }
+  }
+};
+#endif
+
+/// Whether the packed Point_3 kernels apply: T as above, default Value_traits,
+/// input given by pointer.
+template <class T, class VT, class It>
+constexpr bool use_packed_point3() {
+#ifdef __SSE2__
+  return Is_packed_double_point3<T>::value && std::is_same<VT, Value_traits<T>>::value &&
+         std::is_pointer<It>::value;
+#else
+  return false;
+#endif
+}
+
+/// Raw coordinates of an array of packed points (standard layout: the object's
+/// address is that of its first coordinate).
+template <class T>
+const double* coordinates(const T* p) { return reinterpret_cast<const double*>(p); }
+template <class T>
+double* coordinates(T* p) { return reinterpret_cast<double*>(p); }
+
 /// Analysis of parents p0 … p0+n−1 of level `fine_level`−1 (eqs 12/13, 14):
 /// `fine` (any random-access iterator) points at their 4n children; writes
 /// coarse[i] and details[3i … 3i+2] for parent p0+i.
 template <class T, class VT, class FineIt>
 void analysis_kernel(FineIt fine, std::size_t p0, std::size_t n, const Transform_weights& w, int fine_level,
                      T* coarse, T* details) {
+#ifdef __SSE2__
+  if constexpr (use_packed_point3<T, VT, FineIt>()) {
+    Packed_point3::analysis(coordinates(fine), n, w.child_weights(fine_level, p0), coordinates(coarse),
+                            coordinates(details));
+    return;
+  }
+#endif
   if (w.is_uniform()) {
     for (std::size_t k = 0; k < n; ++k) {
       const auto& c0 = fine[4 * k];
@@ -194,6 +314,13 @@ void analysis_kernel(FineIt fine, std::size_t p0, std::size_t n, const Transform
 template <class T, class VT>
 void synthesis_kernel(const T* coarse, const T* details, std::size_t p0, std::size_t n, const Transform_weights& w,
                       int fine_level, T* fine) {
+#ifdef __SSE2__
+  if constexpr (use_packed_point3<T, VT, const T*>()) {
+    Packed_point3::synthesis(coordinates(coarse), coordinates(details), n, w.child_weights(fine_level, p0),
+                             coordinates(fine));
+    return;
+  }
+#endif
   if (w.is_uniform()) {
     for (std::size_t k = 0; k < n; ++k) {
       const T& l = coarse[k];
@@ -355,15 +482,21 @@ void check_synthesis(const Multiresolution_coefficients<T>& m, int level, const 
                         ", asked for level " + std::to_string(level));
 }
 
-/// Random-access input is read in place; anything else is copied once.
+/// Random-access input is read in place (through a pointer when it is a
+/// `std::vector`'s or a pointer); anything else is copied once.
 template <class T, class VT, class InputIterator, class F>
 void with_random_access(InputIterator first, InputIterator last, const F& f) {
   using Cat = typename std::iterator_traits<InputIterator>::iterator_category;
-  if constexpr (std::is_base_of<std::random_access_iterator_tag, Cat>::value) {
+  if constexpr (std::is_same<InputIterator, typename std::vector<T>::const_iterator>::value ||
+                std::is_same<InputIterator, typename std::vector<T>::iterator>::value ||
+                std::is_same<InputIterator, T*>::value) {
+    const std::size_t n = std::size_t(last - first);
+    f(static_cast<const T*>(n ? &*first : nullptr), n);
+  } else if constexpr (std::is_base_of<std::random_access_iterator_tag, Cat>::value) {
     f(first, std::size_t(last - first));
   } else {
     const std::vector<T> copy(first, last);
-    f(copy.begin(), copy.size());
+    f(static_cast<const T*>(copy.data()), copy.size());
   }
 }
 
