@@ -575,3 +575,63 @@ TEST(DenoiseCli, SameAsTheApiAndOneLineErrors) {
   EXPECT_EQ(run_tool("--help", d).code, 0);
   fs::remove_all(dir);
 }
+
+// ---------------------------------------------------------------------------
+// The table of doc/denoising.md (15 fits, about a minute; not run by default):
+//   ./bin/test_denoise --gtest_also_run_disabled_tests --gtest_filter='*AutomaticLevelsTable*'
+
+namespace {
+
+template <class Shape>
+void table_row(const char* name, const Shape& s, double noise, int L, std::size_t n) {
+  auto cloud = s.sample(n, 5);
+  SY::add_gaussian_noise(cloud, noise, 6);
+  const Model model = SW::make_multiresolution_model(SW::fit_geodesic_dome(cloud.points, SWP::level(L)), "spherical");
+  const SW::Icosahedral_hierarchy h(L);
+  auto err = [&](const Model& m) {
+    const auto V = SW::surface_vertices_from_facet_values(h, L, m.level_points(L));
+    double t = 0;
+    for (const auto& v : V) t += s.distance(Point(v[0], v[1], v[2]));
+    return t / double(V.size()) / s.bounding_radius();
+  };
+  const double raw = err(model);
+  auto rel = [&](const std::function<void(Model&)>& f) {
+    Model m = model;
+    f(m);
+    return 100 * (err(m) / raw - 1);
+  };
+  double best = 1e9;
+  int best_k = 0;
+  for (int k = 1; k <= std::min(L, 4); ++k) {
+    std::vector<int> lv;
+    for (int j = L - k; j < L; ++j) lv.push_back(j);
+    const double e = rel([&](Model& m) { SW::denoise(m, SWP::threshold(SW::Universal_threshold()).threshold_levels(lv)); });
+    if (e < best) best = e, best_k = k;
+  }
+  Model m = model;
+  const auto rep = SW::denoise(m, SWP::threshold(SW::Universal_threshold()));
+  std::string lv;
+  for (const auto& l : rep[0].levels) lv += (lv.empty() ? "" : ",") + std::to_string(l.level);
+  const double hard = 100 * (err(m) / raw - 1);
+  const double soft =
+      rel([&](Model& mm) { SW::denoise(mm, SWP::threshold(SW::Universal_threshold()).soft_threshold(true)); });
+  const double z1 = rel([&](Model& mm) { SW::zero_detail_levels(mm, {L - 1}); });
+  const double z2 = rel([&](Model& mm) { SW::zero_detail_levels(mm, {L - 2, L - 1}); });
+  std::printf("| %s | %.1f %% | %d | %zu | %.2e | %+.0f %% | %+.0f %% | %s | %+.0f %% | %+.0f %% | %d..%d: %+.0f %% |\n", name,
+              noise * 100, L, n, raw, z1, z2, lv.empty() ? "none" : lv.c_str(), hard, soft, L - best_k, L - 1, best);
+  std::fflush(stdout);
+}
+
+} // namespace
+
+TEST(DenoiseFigures, DISABLED_AutomaticLevelsTable) {
+  std::printf("| shape | noise | J | points | error | zero J-1 | zero J-2,J-1 | auto levels | auto hard | auto soft | "
+              "best finest levels (hard) |\n|---|---|---|---|---|---|---|---|---|---|---|\n");
+  for (auto [L, n] : {std::pair<int, std::size_t>{4, 20000}, {5, 50000}, {6, 100000}}) {
+    table_row("ellipsoid", SY::Ellipsoid<K>(1.0, 0.6, 0.3), 0.005, L, n);
+    table_row("ellipsoid", SY::Ellipsoid<K>(1.0, 0.6, 0.3), 0.002, L, n);
+    table_row("vase", SY::Surface_of_revolution<K>::vase(), 0.005, L, n);
+    table_row("vase", SY::Surface_of_revolution<K>::vase(), 0.002, L, n);
+    table_row("superquadric", SY::Superquadric<K>(), 0.005, L, n);
+  }
+}
