@@ -1,0 +1,426 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+// Tests of selective_fusion.h (paper §6.2): rugosity, fusion by threshold and by
+// face budget, balance, the crack-free surface and the adaptive dome, on fitted
+// synthetic shapes with fixed seeds.
+#include <CGAL/Spherical_wavelet/fit_geodesic_dome.h>
+#include <CGAL/Spherical_wavelet/hierarchy_meshes.h>
+#include <CGAL/Spherical_wavelet/selective_fusion.h>
+#include <CGAL/Spherical_wavelet/synthetic_shapes.h>
+
+#include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
+#include <CGAL/Polygon_mesh_processing/orientation.h>
+#include <CGAL/Polygon_mesh_processing/self_intersections.h>
+#include <CGAL/Polygon_mesh_processing/shape_predicates.h>
+#include <CGAL/Simple_cartesian.h>
+#include <CGAL/Surface_mesh.h>
+#include <CGAL/boost/graph/helpers.h>
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <cstdio>
+#include <map>
+#include <memory>
+#include <string>
+
+namespace SW = CGAL::Spherical_wavelet;
+namespace SY = CGAL::Spherical_wavelet::synthetic;
+namespace SWP = CGAL::Spherical_wavelet::parameters;
+namespace PMP = CGAL::Polygon_mesh_processing;
+using K = CGAL::Simple_cartesian<double>;
+using EK = CGAL::Exact_predicates_inexact_constructions_kernel;
+using Mesh = CGAL::Surface_mesh<EK::Point_3>;
+using Model = SW::Multiresolution_model<K>;
+
+namespace {
+
+constexpr int kLevel = 5; // 20,480 facets: every check below runs in well under a second
+
+struct Fitted {
+  Model model;
+  std::unique_ptr<SW::Icosahedral_hierarchy> h;
+  bool full_self_intersects = false;
+};
+
+/// One fitted model per shape, built on first use (4 points per node, seed 5).
+template <class Shape>
+const Fitted& fitted(const Shape& shape) {
+  static std::map<std::string, std::unique_ptr<Fitted>> cache;
+  auto& f = cache[shape.name()];
+  if (!f) {
+    f.reset(new Fitted);
+    const auto cloud = shape.sample(4 * SW::number_of_facets(kLevel), 5);
+    const auto dome = SW::fit_geodesic_dome(cloud.points, SWP::level(kLevel));
+    f->model = SW::make_multiresolution_model(dome, "spherical");
+    f->h.reset(new SW::Icosahedral_hierarchy(kLevel));
+    Mesh full;
+    SW::surface_from_facet_values(*f->h, kLevel, f->model.level_points(kLevel), full);
+    f->full_self_intersects = PMP::does_self_intersect(full);
+    if (f->full_self_intersects)
+      std::printf("%s: the full-resolution surface self-intersects (not required of the simplified ones)\n",
+                  shape.name().c_str());
+  }
+  return *f;
+}
+
+/// Level of the active facet holding each level-J facet.
+std::vector<int> owner_levels(const SW::Adaptive_facets& a) {
+  const int J = a.finest_level;
+  std::vector<int> owner(SW::number_of_facets(J), -1);
+  for (const auto& f : a.facets) {
+    const std::size_t n = std::size_t(1) << (2 * (J - f.level));
+    for (std::size_t t = f.index * n; t < (f.index + 1) * n; ++t) owner[t] = f.level;
+  }
+  return owner;
+}
+
+/// Independent of the header's own test: active facets sharing (part of) an edge are
+/// those holding two level-J facets adjacent across an edge.
+int max_level_jump(const SW::Icosahedral_hierarchy& h, const SW::Adaptive_facets& a) {
+  const auto owner = owner_levels(a);
+  int worst = 0;
+  for (std::size_t t = 0; t < owner.size(); ++t)
+    for (std::uint32_t u : h.neighbours(a.finest_level, t)) worst = std::max(worst, std::abs(owner[t] - owner[u]));
+  return worst;
+}
+
+/// Every property the surface must have; prints a line, fails the test on any miss.
+void check_surface(const Fitted& f, const SW::Adaptive_facets& a, const std::string& what,
+                   SW::Vertex_placement placement = SW::Vertex_placement::offset) {
+  Mesh m;
+  const std::size_t n = SW::adaptive_surface(f.model, *f.h, a, m, placement);
+  const long V = long(m.number_of_vertices()), E = long(m.number_of_edges()), F = long(m.number_of_faces());
+  std::size_t isolated = 0, degenerate = 0;
+  for (auto v : m.vertices()) isolated += m.is_isolated(v);
+  for (auto fc : m.faces()) degenerate += PMP::is_degenerate_triangle_face(fc, m);
+  const bool self = PMP::does_self_intersect(m);
+  std::printf("%-34s active %6zu  faces %6ld  V-E+F %ld  self-intersections %d\n", what.c_str(), a.facets.size(), F,
+              V - E + F, int(self));
+  EXPECT_EQ(std::size_t(F), n) << what;
+  EXPECT_EQ(std::size_t(F), a.surface_faces) << what;
+  EXPECT_TRUE(CGAL::is_valid_polygon_mesh(m)) << what;
+  EXPECT_TRUE(CGAL::is_triangle_mesh(m)) << what;
+  EXPECT_TRUE(CGAL::is_closed(m)) << what;
+  EXPECT_EQ(V - E + F, 2) << what;
+  EXPECT_EQ(isolated, 0u) << what;
+  EXPECT_EQ(degenerate, 0u) << what;
+  EXPECT_TRUE(PMP::is_outward_oriented(m)) << what;
+  if (!f.full_self_intersects) {
+    EXPECT_FALSE(self) << what;
+  }
+  EXPECT_LE(max_level_jump(*f.h, a), 1) << what;
+  EXPECT_TRUE(SW::is_balanced(*f.h, a)) << what;
+}
+
+const SY::Box<K> box(1.0, 0.6, 0.4);
+
+} // namespace
+
+TEST(Rugosity, ZeroOnFlatPartsAndInvariantUnderSimilarities) {
+  const Fitted& f = fitted(box);
+  const auto r = SW::rugosity_levels(f.model, *f.h);
+  // a parent whose nodes and neighbours all lie on one face of the box is flat
+  const auto lam = f.model.level_points(kLevel - 1);
+  const auto& N = f.h->neighbours(kLevel - 1);
+  const double e[3] = {1.0, 0.6, 0.4};
+  std::size_t flat = 0;
+  double worst = 0;
+  for (std::size_t k = 0; k < lam.size(); ++k) {
+    auto inner = [&](const K::Point_3& p) { // on the face x = +1, well inside it
+      return std::abs(p.x() - e[0]) < 1e-6 && std::abs(p.y()) < e[1] - 0.15 && std::abs(p.z()) < e[2] - 0.15;
+    };
+    if (!inner(lam[k]) || !inner(lam[N[k][0]]) || !inner(lam[N[k][1]]) || !inner(lam[N[k][2]])) continue;
+    ++flat;
+    worst = std::max(worst, r[kLevel - 1][k]);
+  }
+  std::printf("flat parents on the x = +1 face: %zu, largest rugosity %.2e\n", flat, worst);
+  EXPECT_GT(flat, 20u);
+  EXPECT_LT(worst, 1e-4); // the fit leaves the nodes ~1e-6 off the plane; edges give 1e-2 .. 0.2
+  double edge = 0;
+  for (double x : r[kLevel - 1]) edge = std::max(edge, x);
+  EXPECT_GT(edge, 1e-2);
+
+  // scale ×7, rotate, translate: the same rugosities
+  Model g = f.model;
+  const double c = std::cos(0.7), s = std::sin(0.7);
+  auto level_J = f.model.level_points(kLevel);
+  for (auto& p : level_J) p = K::Point_3(7 * (c * p.x() - s * p.y()) + 3, 7 * (s * p.x() + c * p.y()) - 1, 7 * p.z() + 2);
+  g = SW::make_multiresolution_model<K>(level_J, "spherical");
+  const auto r2 = SW::rugosity_levels(g, *f.h);
+  double dev = 0;
+  for (int j = 0; j < kLevel; ++j)
+    for (std::size_t k = 0; k < r[j].size(); ++k)
+      dev = std::max(dev, std::abs(r2[j][k] - r[j][k]) / std::max(1e-3, r[j][k]));
+  EXPECT_LT(dev, 1e-6);
+}
+
+TEST(Rugosity, SphereScalesWithFacetSize) {
+  // exact sphere nodes: ρ ≈ c·s/R at every level, so it doubles from level j to j−1
+  SW::Icosahedral_hierarchy h(6);
+  std::vector<K::Point_3> nodes(SW::number_of_facets(6));
+  for (std::size_t k = 0; k < nodes.size(); ++k) {
+    const auto d = h.facet_direction(6, k);
+    nodes[k] = K::Point_3(2 * d[0], 2 * d[1], 2 * d[2]);
+  }
+  const auto m = SW::make_multiresolution_model<K>(nodes, "spherical");
+  const auto r = SW::rugosity_levels(m, h);
+  double mean[6];
+  for (int j = 1; j < 6; ++j) {
+    mean[j] = 0;
+    for (double x : r[j]) mean[j] += x;
+    mean[j] /= double(r[j].size());
+    std::printf("sphere: level %d mean rugosity %.3e\n", j, mean[j]);
+    EXPECT_GT(mean[j], 0);
+  }
+  for (int j = 2; j < 6; ++j) EXPECT_NEAR(mean[j - 1] / mean[j], 2.0, 0.3);
+  // magnitude keeps the tangential spread: nearly constant, useless to find flat parts
+  const auto rm = SW::rugosity_levels(m, h, SW::Rugosity_measure::magnitude);
+  EXPECT_GT(rm[5][0], 0.2);
+}
+
+TEST(SelectiveFusion, BoxFusesItsFlatFacesAndKeepsItsEdges) {
+  const Fitted& f = fitted(box);
+  const auto a = SW::selective_fusion(f.model, *f.h, SWP::threshold(0.01));
+  // classify the level-J facets by their node: near an edge or corner of the box
+  // (two coordinates within 0.03, about 1.5 node spacings, of their extremes) or
+  // on a face (at least 0.2 from any edge)
+  const auto owner = owner_levels(a);
+  const auto lam = f.model.level_points(kLevel);
+  const double e[3] = {1.0, 0.6, 0.4};
+  std::size_t face_n = 0, face_fine = 0, edge_n = 0, edge_fine = 0;
+  double face_level = 0, edge_level = 0;
+  for (std::size_t t = 0; t < lam.size(); ++t) {
+    int near = 0, inside = 0;
+    for (int c = 0; c < 3; ++c) {
+      const double gap = e[c] - std::abs(lam[t][c]);
+      near += gap < 0.03;
+      inside += gap > 0.2;
+    }
+    if (near >= 2) {
+      ++edge_n;
+      edge_fine += owner[t] == kLevel;
+      edge_level += owner[t];
+    } else if (inside == 2) {
+      ++face_n;
+      face_fine += owner[t] == kLevel;
+      face_level += owner[t];
+    }
+  }
+  const double face_frac = double(face_fine) / double(face_n), edge_frac = double(edge_fine) / double(edge_n);
+  face_level /= double(face_n);
+  edge_level /= double(edge_n);
+  std::printf("box, threshold 0.01: %zu of 20480 facets active; still at level %d: %.1f %% of %zu on faces, "
+              "%.1f %% of %zu at edges; mean active level %.2f on faces, %.2f at edges; per level:",
+              a.facets.size(), kLevel, 100 * face_frac, face_n, 100 * edge_frac, edge_n, face_level, edge_level);
+  for (int j = 0; j <= kLevel; ++j) std::printf(" %zu", a.count(j));
+  std::printf("\n");
+  EXPECT_LT(face_frac, 0.01);
+  EXPECT_GT(edge_frac, 0.85);
+  EXPECT_GT(edge_level - face_level, 2.0);
+  check_surface(f, a, "box threshold 0.01");
+}
+
+TEST(SelectiveFusion, StepsBoundTheCoarsestLevel) {
+  // paper §6.2: one step from level J reaches at most level J−1, two steps J−2
+  const Fitted& f = fitted(box);
+  for (int steps = 0; steps <= 3; ++steps) {
+    const auto a = SW::selective_fusion(f.model, *f.h, SWP::threshold(0.01).fusion_steps(steps));
+    int lowest = kLevel;
+    for (const auto& x : a.facets) lowest = std::min(lowest, x.level);
+    EXPECT_EQ(lowest, kLevel - steps) << steps << " steps";
+    check_surface(f, a, "box 0.01, " + std::to_string(steps) + " steps");
+  }
+  const auto none = SW::selective_fusion(f.model, *f.h, SWP::threshold(0.0));
+  EXPECT_EQ(none.facets.size(), SW::number_of_facets(kLevel));
+}
+
+TEST(SelectiveFusion, HigherThresholdGivesFewerFaces) {
+  for (int shape = 0; shape < 2; ++shape) {
+    const Fitted& f = shape == 0 ? fitted(box) : fitted(SY::Ellipsoid<K>(1.0, 0.6, 0.3));
+    std::size_t previous = SW::number_of_facets(kLevel) + 1;
+    for (double T : {0.0, 0.001, 0.003, 0.01, 0.03, 0.1, 0.3}) {
+      const auto a = SW::selective_fusion(f.model, *f.h, SWP::threshold(T));
+      std::printf("%s threshold %.3f: %zu faces\n", shape == 0 ? "box" : "ellipsoid", T, a.surface_faces);
+      EXPECT_LE(a.surface_faces, previous) << "threshold " << T;
+      previous = a.surface_faces;
+    }
+    EXPECT_LT(previous, SW::number_of_facets(kLevel) / 5);
+  }
+}
+
+TEST(SelectiveFusion, TargetFacesIsReached) {
+  const Fitted& f = fitted(SY::Ellipsoid<K>(1.0, 0.6, 0.3));
+  for (std::size_t N : {20480u, 12000u, 5000u, 2000u, 700u, 200u}) {
+    const auto a = SW::selective_fusion(f.model, *f.h, SWP::target_faces(N));
+    EXPECT_TRUE(a.target_reached) << N;
+    EXPECT_LE(a.surface_faces, N);
+    EXPECT_GE(a.surface_faces + 6, N); // one fusion removes at most 6 triangles
+    check_surface(f, a, "ellipsoid target " + std::to_string(N));
+  }
+  // unreachable with one step: as far as it goes, and says so
+  const auto b = SW::selective_fusion(f.model, *f.h, SWP::target_faces(100).fusion_steps(1));
+  EXPECT_FALSE(b.target_reached);
+  EXPECT_GT(b.surface_faces, 100u);
+}
+
+TEST(SelectiveFusion, SurfacesOfOtherShapesAreClosedAndClean) {
+  const Fitted* shapes[] = {&fitted(SY::Superquadric<K>()), &fitted(SY::Surface_of_revolution<K>::vase()),
+                            &fitted(SY::Surface_of_revolution<K>::amphora()), &fitted(SY::Arrow_tip<K>())};
+  const char* names[] = {"superquadric", "vase", "amphora", "arrow tip"};
+  for (int i = 0; i < 4; ++i) {
+    for (double T : {0.005, 0.05})
+      check_surface(*shapes[i], SW::selective_fusion(shapes[i]->model, *shapes[i]->h, SWP::threshold(T)),
+                    std::string(names[i]) + " threshold " + std::to_string(T));
+    for (std::size_t N : {4000u, 1000u, 300u})
+      check_surface(*shapes[i], SW::selective_fusion(shapes[i]->model, *shapes[i]->h, SWP::target_faces(N)),
+                    std::string(names[i]) + " target " + std::to_string(N));
+  }
+}
+
+TEST(SelectiveFusion, EveryPlacementGivesAValidSurface) {
+  const Fitted& f = fitted(SY::Surface_of_revolution<K>::vase());
+  const auto a = SW::selective_fusion(f.model, *f.h, SWP::target_faces(1500));
+  check_surface(f, a, "vase 1500 finest_level", SW::Vertex_placement::finest_level);
+  check_surface(f, a, "vase 1500 coarsest_active_level", SW::Vertex_placement::coarsest_active_level);
+  check_surface(f, a, "vase 1500 offset", SW::Vertex_placement::offset);
+}
+
+TEST(SelectiveFusion, NothingFusedIsTheLevelJSurface) {
+  const Fitted& f = fitted(box);
+  const auto a = SW::selective_fusion(f.model, *f.h, SWP::threshold(0.0));
+  ASSERT_EQ(a.surface_faces, SW::number_of_facets(kLevel));
+  const auto full = SW::surface_vertices_from_facet_values(*f.h, kLevel, f.model.level_points(kLevel));
+  for (auto placement : {SW::Vertex_placement::finest_level, SW::Vertex_placement::offset}) {
+    Mesh m;
+    std::vector<std::uint32_t> ids;
+    SW::adaptive_surface(f.model, *f.h, a, m, placement, &ids);
+    ASSERT_EQ(ids.size(), m.number_of_vertices());
+    double worst = 0;
+    std::size_t i = 0;
+    for (auto v : m.vertices()) {
+      const auto& p = m.point(v);
+      const auto& q = full[ids[i++]];
+      worst = std::max({worst, std::abs(p.x() - q[0]), std::abs(p.y() - q[1]), std::abs(p.z() - q[2])});
+    }
+    EXPECT_EQ(worst, 0.0);
+  }
+}
+
+TEST(SelectiveFusion, FusedFlatAreasStayFlat) {
+  // vertices of coarse facets inside the face x = +1 stay on that plane as well as
+  // the full-resolution surface's own vertices there do
+  const Fitted& f = fitted(box);
+  const auto a = SW::selective_fusion(f.model, *f.h, SWP::threshold(0.01));
+  Mesh m;
+  std::vector<std::uint32_t> ids;
+  SW::adaptive_surface(f.model, *f.h, a, m, SW::Vertex_placement::offset, &ids);
+  const auto full = SW::surface_vertices_from_facet_values(*f.h, kLevel, f.model.level_points(kLevel));
+  auto inside = [](double x, double y, double z) { return x > 0.9 && std::abs(y) < 0.45 && std::abs(z) < 0.25; };
+  double full_worst = 0;
+  for (const auto& q : full)
+    if (inside(q[0], q[1], q[2])) full_worst = std::max(full_worst, std::abs(q[0] - 1.0));
+  std::vector<int> coarse(f.h->vertices().size(), SW::maximum_supported_level);
+  for (const auto& x : a.facets)
+    for (auto v : f.h->facet(x.level, x.index)) coarse[v] = std::min(coarse[v], x.level);
+  double worst = 0;
+  std::size_t n = 0, i = 0;
+  for (auto v : m.vertices()) {
+    const auto& p = m.point(v);
+    const std::uint32_t hv = ids[i++];
+    if (coarse[hv] > kLevel - 2 || !inside(p.x(), p.y(), p.z())) continue;
+    ++n;
+    worst = std::max(worst, std::abs(p.x() - 1.0));
+  }
+  std::printf("box: %zu vertices of level <= %d facets inside the face x = +1: largest |x - 1| = %.2e "
+              "(full-resolution vertices there: %.2e)\n", n, kLevel - 2, worst, full_worst);
+  EXPECT_GT(n, 5u);
+  EXPECT_LE(worst, full_worst);
+  EXPECT_LT(worst, 1e-5);
+}
+
+TEST(Balance, RefinementRestoresTheRuleAndIsIdempotent) {
+  const Fitted& f = fitted(box);
+  // unbalanced on purpose: level-0 facet 0 whole, everything else at level J
+  SW::Adaptive_facets a;
+  a.finest_level = kLevel;
+  a.facets.push_back({0, 0});
+  const std::size_t per0 = SW::number_of_facets(kLevel) / 20;
+  for (std::size_t t = per0; t < SW::number_of_facets(kLevel); ++t) a.facets.push_back({kLevel, std::uint32_t(t)});
+  EXPECT_FALSE(SW::is_balanced(*f.h, a));
+  Mesh m;
+  EXPECT_THROW(SW::adaptive_surface(f.model, *f.h, a, m), SW::Invalid_input);
+  SW::balance_active_facets(*f.h, a);
+  EXPECT_TRUE(SW::is_balanced(*f.h, a));
+  EXPECT_LE(max_level_jump(*f.h, a), 1);
+  // facet 0 had to be split into a graded ring: levels 2, 3, 4 appear
+  EXPECT_EQ(a.count(0) + a.count(1), 0u);
+  EXPECT_GT(a.count(2), 0u);
+  EXPECT_GT(a.count(3), 0u);
+  EXPECT_GT(a.count(4), 0u);
+  const auto b = a;
+  SW::balance_active_facets(*f.h, a);
+  EXPECT_EQ(a.facets.size(), b.facets.size());
+  EXPECT_TRUE(a.facets == b.facets);
+  check_surface(f, a, "balanced by refinement");
+}
+
+TEST(Balance, RejectsSetsThatAreNotPartitions) {
+  const Fitted& f = fitted(box);
+  SW::Adaptive_facets a;
+  a.finest_level = kLevel;
+  for (std::size_t k = 0; k < 20; ++k) a.facets.push_back({0, std::uint32_t(k)});
+  EXPECT_TRUE(SW::is_balanced(*f.h, a));
+  auto hole = a;
+  hole.facets.pop_back();
+  EXPECT_THROW(SW::is_balanced(*f.h, hole), SW::Invalid_input);
+  auto overlap = a;
+  overlap.facets.push_back({1, 4});
+  EXPECT_THROW(SW::is_balanced(*f.h, overlap), SW::Invalid_input);
+  auto bad = a;
+  bad.facets.push_back({kLevel + 1, 0});
+  EXPECT_THROW(SW::is_balanced(*f.h, bad), SW::Invalid_input);
+  // level-0 everywhere: the icosahedron through the level-J surface's 12 vertices
+  SW::balance_active_facets(*f.h, a); // also counts the surface's faces
+  EXPECT_EQ(a.facets.size(), 20u);
+  check_surface(f, a, "20 level-0 facets");
+}
+
+TEST(AdaptiveDome, IsTheClosedDualOfTheActiveSet) {
+  const Fitted& f = fitted(box);
+  const auto a = SW::selective_fusion(f.model, *f.h, SWP::threshold(0.01));
+  Mesh d;
+  SW::adaptive_dome(f.model, *f.h, a, d);
+  EXPECT_EQ(d.number_of_vertices(), a.facets.size());
+  EXPECT_TRUE(CGAL::is_valid_polygon_mesh(d));
+  EXPECT_TRUE(CGAL::is_closed(d));
+  EXPECT_EQ(long(d.number_of_vertices()) - long(d.number_of_edges()) + long(d.number_of_faces()), 2);
+  // node i is λ of active facet i at its level
+  std::map<int, std::vector<K::Point_3>> lam;
+  std::size_t i = 0;
+  for (auto v : d.vertices()) {
+    const auto& x = a.facets[i++];
+    if (!lam.count(x.level)) lam[x.level] = f.model.level_points(x.level);
+    const auto& q = lam[x.level][x.index];
+    EXPECT_DOUBLE_EQ(d.point(v).x(), q.x());
+    EXPECT_DOUBLE_EQ(d.point(v).z(), q.z());
+  }
+  // with nothing fused it is the level-J dome: 12 pentagons, the rest hexagons
+  Mesh d2;
+  SW::adaptive_dome(f.model, *f.h, SW::selective_fusion(f.model, *f.h, SWP::threshold(0.0)), d2);
+  EXPECT_EQ(d2.number_of_faces(), SW::number_of_vertices(kLevel));
+  std::size_t pent = 0;
+  for (auto fc : d2.faces()) {
+    const auto r = CGAL::halfedges_around_face(d2.halfedge(fc), d2);
+    pent += std::distance(r.begin(), r.end()) == 5;
+  }
+  EXPECT_EQ(pent, 12u);
+}
+
+TEST(SelectiveFusion, RejectsBadParameters) {
+  const Fitted& f = fitted(box);
+  EXPECT_THROW(SW::selective_fusion(f.model, *f.h), SW::Invalid_input);
+  EXPECT_THROW(SW::selective_fusion(f.model, *f.h, SWP::threshold(-1.0)), SW::Invalid_input);
+  EXPECT_THROW(SW::selective_fusion(f.model, *f.h, SWP::threshold(0.1).fusion_steps(-1)), SW::Invalid_input);
+  SW::Icosahedral_hierarchy small(2);
+  EXPECT_THROW(SW::selective_fusion(f.model, small, SWP::threshold(0.1)), SW::Invalid_input);
+}

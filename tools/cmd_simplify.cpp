@@ -1,0 +1,177 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+// `spherical_wavelet simplify`: selective fusion (paper §6.2) of a model into an
+// adaptive set of facets across levels, written as a closed crack-free surface or
+// as the adaptive dome.
+#include "commands.h"
+
+#include <CGAL/Spherical_wavelet/model_io.h>
+#include <CGAL/Spherical_wavelet/selective_fusion.h>
+#include <CGAL/Spherical_wavelet/write_surfaces.h>
+
+#include <algorithm>
+#include <cerrno>
+#include <cmath>
+#include <cstdio>
+#include <cstring>
+#include <fstream>
+#include <string>
+#include <vector>
+
+namespace {
+
+using namespace sw_tool;
+namespace SW = CGAL::Spherical_wavelet;
+namespace SWP = CGAL::Spherical_wavelet::parameters;
+
+const char* const usage =
+    "usage: spherical_wavelet simplify MODEL -o OUT.{off,ply,obj} (--threshold T | --target-faces N)\n"
+    "                                  [--steps K] [--wireframe] [options]\n"
+    "\n"
+    "Selective fusion (paper section 6.2): starting from the model's finest level J,\n"
+    "a parent facet whose 4 children are all leaves and whose rugosity is below the\n"
+    "threshold replaces them; step s fuses at level J-s. Flat areas end coarse,\n"
+    "curved ones fine. Rugosity = mean distance of the 4 children's nodes to the\n"
+    "parent's tangent plane divided by the parent's size (0 on a plane, scale-free;\n"
+    "doc/simplification.md). With --target-faces, the smoothest parents are fused\n"
+    "first until the surface has at most N triangles.\n"
+    "\n"
+    "The output is closed and crack-free: neighbouring facets are at most one level\n"
+    "apart and a coarse facet next to finer ones is split at their edge midpoints.\n"
+    "With --wireframe it is the adaptive dome instead (one vertex per active facet,\n"
+    "at its node). The format follows OUT's extension; text formats keep 17 digits,\n"
+    "PLY is binary; a model with colours gives coloured vertices (OFF, PLY).\n"
+    "The file is written atomically.\n"
+    "\n"
+    "options:\n"
+    "  -o, --output OUT     output file, .off, .ply or .obj\n"
+    "  --threshold T        fuse parents with rugosity < T (>= 0; e.g. 0.01)\n"
+    "  --target-faces N     fuse, smoothest first, down to at most N triangles\n"
+    "  --steps K            at most K fusion steps: level J-K is the coarsest\n"
+    "                       (default: down to the model's coarsest level)\n"
+    "  --wireframe          write the adaptive dome instead of the surface\n"
+    "  --measure M          rugosity: relative (children's deviation from the\n"
+    "                       parent's plane / parent's size; default with\n"
+    "                       --threshold) or absolute (/ the model's bounding-box\n"
+    "                       diagonal; default with --target-faces)\n"
+    "  --placement P        surface vertices: offset (default), finest or coarsest\n"
+    "  --no-color           do not write vertex colours\n"
+    "  --ascii              ASCII PLY instead of binary\n"
+    "  --quiet              print nothing on success\n"
+    "  -h, --help           this help\n"
+    "\n"
+    "exit status: 0 success, 1 bad or unreadable model / output error, 2 usage error\n";
+
+template <class Mesh>
+void write_mesh(const std::string& file, const Mesh& mesh, bool binary_ply) {
+  SW::internal::Atomic_output out(file); // same extension as the target
+  const std::string ext = SW::internal::mesh_file_extension(file);
+  bool ok = false;
+  {
+    // the stream writers of Surface_mesh: they write "v:color", and report failure to us
+    std::ofstream os(out.path(), std::ios::binary | std::ios::trunc);
+    if (!os) throw SW::File_error("cannot create '" + file + "': " + std::strerror(errno));
+    const auto np = CGAL::parameters::stream_precision(17);
+    errno = 0;
+    if (ext == "ply") {
+      CGAL::IO::set_mode(os, binary_ply ? CGAL::IO::BINARY : CGAL::IO::ASCII);
+      ok = CGAL::IO::write_PLY(os, mesh, np);
+    } else if (ext == "obj") {
+      ok = CGAL::IO::write_OBJ(os, mesh, np);
+    } else {
+      ok = CGAL::IO::write_OFF(os, mesh, np);
+    }
+    os.flush();
+    ok = ok && bool(os);
+  }
+  if (!ok)
+    throw SW::File_error("error while writing '" + file + "'" + (errno ? std::string(": ") + std::strerror(errno) : ""));
+  out.commit();
+}
+
+int run(const std::vector<std::string>& argv) {
+  std::vector<std::string> a = argv;
+  for (auto& s : a)
+    if (s == "-o") s = "--output";
+  const Args args(a, {"--output", "--threshold", "--target-faces", "--steps", "--placement", "--measure"},
+                  {"--wireframe", "--no-color", "--ascii", "--quiet"});
+  if (args.positional.empty()) throw Usage_error("missing MODEL (see --help)");
+  if (args.positional.size() > 1) throw Usage_error("unexpected argument '" + args.positional[1] + "'");
+  if (!args.has("--output")) throw Usage_error("missing -o OUT.{off,ply,obj}");
+  const bool by_threshold = args.has("--threshold"), by_target = args.has("--target-faces");
+  if (by_threshold == by_target)
+    throw Usage_error(by_threshold ? "give either --threshold or --target-faces, not both"
+                                   : "missing --threshold T or --target-faces N");
+  const double T = args.get_double("--threshold", 0);
+  if (by_threshold && !(T >= 0 && std::isfinite(T))) throw Usage_error("--threshold expects a number >= 0");
+  const int N = args.get_int("--target-faces", 0);
+  if (by_target && N < 1) throw Usage_error("--target-faces expects a positive number of triangles");
+  const int steps = args.get_int("--steps", -1);
+  if (args.has("--steps") && steps < 0) throw Usage_error("--steps expects a number >= 0");
+  const std::string pl = args.get("--placement", "offset");
+  SW::Vertex_placement placement = SW::Vertex_placement::offset;
+  if (pl == "finest") placement = SW::Vertex_placement::finest_level;
+  else if (pl == "coarsest") placement = SW::Vertex_placement::coarsest_active_level;
+  else if (pl != "offset") throw Usage_error("--placement expects offset, finest or coarsest, got '" + pl + "'");
+  const std::string me = args.get("--measure", by_target ? "absolute" : "relative");
+  if (me != "relative" && me != "absolute")
+    throw Usage_error("--measure expects relative or absolute, got '" + me + "'");
+  const SW::Rugosity_measure measure = me == "absolute" ? SW::Rugosity_measure::absolute : SW::Rugosity_measure::relative;
+  const bool wireframe = args.has("--wireframe"), quiet = args.has("--quiet");
+  const std::string out = args.get("--output");
+
+  // An unknown output extension fails before the (possibly large) model is read.
+  SW::internal::check_mesh_extension(out);
+  const auto model = SW::read_model<>(args.positional[0]);
+  const int J = model.finest_level();
+  const int K = args.has("--steps") ? steps : J;
+  const SW::Icosahedral_hierarchy h(J);
+  const auto rugosity = SW::rugosity_levels(model, h, measure, std::max(0, J - K));
+  const SW::Adaptive_facets facets =
+      by_target ? SW::selective_fusion(h, J, rugosity, SWP::target_faces(std::size_t(N)).fusion_steps(K))
+                : SW::selective_fusion(h, J, rugosity, SWP::threshold(T).fusion_steps(K));
+
+  SW::Level_surface_mesh mesh;
+  const auto color = model.channels.find("color");
+  const bool colors = !args.has("--no-color") && color != model.channels.end();
+  if (wireframe) {
+    SW::adaptive_dome(model, h, facets, mesh);
+    if (colors) { // a node takes its facet's colour at the facet's level (vertex i = facet i)
+      auto cmap = mesh.add_property_map<SW::Level_surface_mesh::Vertex_index, CGAL::IO::Color>("v:color").first;
+      std::vector<SW::Channel_value> col;
+      int level = -1;
+      for (std::size_t i = 0; i < facets.facets.size(); ++i) {
+        const auto& f = facets.facets[i]; // sorted by level: one synthesis per level
+        if (f.level != level) col = model.level_channel("color", level = f.level);
+        cmap[SW::Level_surface_mesh::Vertex_index(std::uint32_t(i))] = SW::internal::to_color(col[f.index]);
+      }
+    }
+  } else {
+    std::vector<std::uint32_t> ids;
+    SW::adaptive_surface(model, h, facets, mesh, placement, &ids);
+    if (colors) { // the level-J surface's colours: vertex = mean of its facets' colours
+      const auto vcol = SW::surface_vertices_from_facet_values(h, J, model.level_channel("color", J));
+      auto cmap = mesh.add_property_map<SW::Level_surface_mesh::Vertex_index, CGAL::IO::Color>("v:color").first;
+      std::size_t i = 0;
+      for (auto v : mesh.vertices()) cmap[v] = SW::internal::to_color(vcol[ids[i++]]);
+    }
+  }
+  write_mesh(out, mesh, !args.has("--ascii"));
+
+  if (!quiet) {
+    std::printf("wrote %s: %s, %zu %s from %zu level-%d facets; active facets per level:", out.c_str(),
+                wireframe ? "adaptive dome" : "surface", std::size_t(wireframe ? mesh.number_of_vertices()
+                                                                                : mesh.number_of_faces()),
+                wireframe ? "nodes" : "triangles", SW::number_of_facets(J), J);
+    for (int j = 0; j <= J; ++j)
+      if (facets.count(j)) std::printf(" %d:%zu", j, facets.count(j));
+    std::printf("\n");
+  }
+  if (by_target && !facets.target_reached)
+    std::fprintf(stderr, "spherical_wavelet simplify: note: %zu triangles, above the target %d (fusion stops at level %d)\n",
+                 facets.surface_faces, N, std::max(0, J - K));
+  return 0;
+}
+
+const Register_command reg("simplify", {"selective fusion: an adaptive closed surface (or dome) of a model", usage, run});
+
+} // namespace
