@@ -13,7 +13,9 @@
 /// - c: `tolerance` 1e-3 (default) vs 2e-4;
 /// - d: directional vs Euclidean matching: the arrow tip (paper Fig. 4) at several
 ///      levels, and the other shapes;
-/// - e: coarse-to-fine on / off at the same level.
+/// - e: coarse-to-fine on / off at the same level;
+/// - f: `directional_weight` (eq. 11's 0.2) vs 0.5, 1, 3: the weight of |l| decides
+///      how far beside its normal line a node may look, hence the coverage losses of d.
 ///
 /// Errors are relative to the bounding-box diagonal of the clean samples:
 /// s→t = surface → truth (`shape.distance` of 20,000 points sampled uniformly on the
@@ -90,6 +92,7 @@ struct Settings {
   double normal_smoothing = 0.3;
   double tolerance = 1e-3;
   bool coarse_to_fine = true;
+  double directional_weight = 0.2;
 };
 
 struct Result {
@@ -141,7 +144,8 @@ Result run(const Case& c, std::size_t n, const Settings& s) {
                         .matching(s.matching)
                         .normal_smoothing(s.normal_smoothing)
                         .tolerance(s.tolerance)
-                        .coarse_to_fine(s.coarse_to_fine));
+                        .coarse_to_fine(s.coarse_to_fine)
+                        .directional_weight(s.directional_weight));
   Result r;
   r.seconds = seconds_since(t0);
   r.level = J;
@@ -326,6 +330,24 @@ void section_e() {
       }
 }
 
+void section_f() {
+  std::printf("\n## (f) directional_weight: 0.2 (eq. 11, default) vs 0.5, 1, 3\n\n"
+              "Directional matching, n = 40,000 before degradation, automatic level; apex gap as in (d).\n\n");
+  std::printf("| shape, w | n | J | s→t mean | s→t max | t→s mean | t→s max | apex gap | its | s |\n"
+              "|---|---|---|---|---|---|---|---|---|---|\n");
+  for (const Case& c : shape_cases())
+    for (double w : {0.2, 0.5, 1.0, 3.0}) {
+      Settings s;
+      s.directional_weight = w;
+      const Result r = run(c, 40000, s);
+      std::printf("| %s, %.1f | %zu | %d | %.2e | %.2e | %.2e | %.2e | %s | %d | %.2f |\n", c.label.c_str(), w, r.points,
+                  r.level, r.st_mean, r.st_max, r.ts_mean, r.ts_max,
+                  c.shape.name == "arrow_tip" ? (std::to_string(r.apex_gap).substr(0, 5)).c_str() : "", r.iterations,
+                  r.seconds);
+      std::fflush(stdout);
+    }
+}
+
 } // namespace
 
 int main(int argc, char** argv) {
@@ -338,5 +360,6 @@ int main(int argc, char** argv) {
   if (on("c")) section_c();
   if (on("d")) section_d();
   if (on("e")) section_e();
+  if (on("f")) section_f();
   return 0;
 }
