@@ -252,7 +252,7 @@ inline void node_normal(const Fit_point& p, const Fit_point& a, const Fit_point&
 struct Fit_settings {
   double normal_smoothing = 0.3;   // fraction of F_c's normal component kept (1: the paper)
   Matching matching = Matching::Directional;
-  double directional_weight = 0.2; // eq. 11's 0.2
+  double directional_weight = 0.2; // eq. 11; 1.0 covers tips better, is worse on noise (doc/fitting.md §3)
   double a = 0.5;                  // approximation force
   double c = 0.2;                  // curvature force
   double d = 0.3;                  // damping (momentum)
@@ -408,7 +408,6 @@ auto fit_geodesic_dome(const PointRange& points, const NamedParameters& np = par
   s.c = choose_parameter(get_parameter(np, internal_np::curvature_force), 0.2);
   s.d = choose_parameter(get_parameter(np, internal_np::damping), 0.3);
   s.normal_smoothing = choose_parameter(get_parameter(np, internal_np::normal_smoothing), 0.3);
-  if (const char* e = std::getenv("SW_PATIENCE")) s.patience = std::atoi(e);
   s.max_iterations = choose_parameter(get_parameter(np, internal_np::max_iterations), 150);
   s.tolerance = choose_parameter(get_parameter(np, internal_np::tolerance), 1e-3);
   const double ppn = choose_parameter(get_parameter(np, internal_np::points_per_node), default_points_per_node);
