@@ -41,6 +41,6 @@ awk '
   }' "$@" > "$tmp/strip.off"
 n=$#
 xvfb-run -a f3d "$tmp/strip.off" --output="$out" --resolution=$((240 * n)),300 --up=+Y \
-  --camera-azimuth-angle=0 --camera-elevation-angle=10 --camera-view-angle=13 >/dev/null 2>&1 \
+  --camera-azimuth-angle=0 --camera-elevation-angle=10 --camera-view-angle=$((52 / n)) >/dev/null 2>&1 \
   || { echo "render_levels.sh: f3d failed: no picture" >&2; exit 0; }
 echo "render_levels.sh: wrote $out"
