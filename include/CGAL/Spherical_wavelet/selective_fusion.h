@@ -67,13 +67,14 @@
 /// capped at a tenth of the region's radius: coarse triangles straddle the
 /// full-resolution surface instead of cutting under it (with F_J/16 faces, the
 /// Hausdorff distance drops by 14–41 %, the mean distance by 40–64 % on curved
-/// shapes — on the box's rounded edges it grows by a third; doc/simplification.md). A vertex whose region is planar does not
-/// move, so fused flat areas stay exactly as flat as the full-resolution surface;
-/// nor does a vertex of level-J facets only (nothing fused: the level-J surface).
+/// shapes; on the box's rounded edges the mean grows by 40 %; see
+/// doc/simplification.md). A vertex whose region is planar does not move, so
+/// fused flat areas stay as flat as the full-resolution surface; nor does a
+/// vertex of level-J facets only (nothing fused: the level-J surface itself).
 /// `coarsest_active_level` puts v at the level-L surface position, L the coarsest
 /// level of an active facet with v as a corner (the wavelet approximation of
-/// level L); it shrinks curved parts (2–3× the error of `finest_level`), kept
-/// for comparison.
+/// level L); it shrinks curved parts (1.8–2.3× the Hausdorff distance of
+/// `finest_level`), kept for comparison.
 ///
 /// This header needs only BGL-level CGAL (Euler operations): no PMP, no AABB tree.
 #ifndef CGAL_SPHERICAL_WAVELET_SELECTIVE_FUSION_H
@@ -725,7 +726,7 @@ std::vector<std::array<double, 3>> adaptive_surface_vertices(const Multiresoluti
         }
       }
     }
-    constexpr double alpha = 0.5; // measured: 0.3..0.6 differ by < 15 %, 0.5 best (doc/simplification.md)
+    constexpr double alpha = 0.5; // of 0.3..0.6 the best or within 5 % of it in 8 of 9 cases (doc/simplification.md)
     for (std::size_t v = 0; v < P.size(); ++v) {
       if (!moves[v]) continue;
       const Quadric& q = QV[v];

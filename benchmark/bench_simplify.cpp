@@ -1,0 +1,390 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+// Copyright (c) 2026 Spherical_wavelet developers.
+/// \file bench_simplify.cpp
+/// \brief Selective fusion (paper §6.2, selective_fusion.h) against CGAL's
+/// `Surface_mesh_simplification::edge_collapse` with Lindstrom–Turk cost and
+/// placement, at the same face count, in the same run (issue 4 §2).
+///
+/// Clouds: a box (flat sides, sharp edges), an ellipsoid, the vase (synthetic,
+/// 4 points per node, level 6: 81,920 facets) and CGAL's kitten.xyz (real scan,
+/// 5,210 points, level 5: 20,480 facets; skipped when libcgal-demo's archive is
+/// missing). Each model is fitted once (untimed); its level-J surface is the
+/// full-resolution surface.
+///
+/// Per cloud and per mode (face budgets F/4, F/16, F/64, and threshold 0.01):
+/// - `BM_fusion/<cloud>/<mode>`: from the model to the crack-free surface:
+///   rugosity of every level (syntheses included), fusion, vertex placement,
+///   the `Surface_mesh`. Offset placement (the default).
+/// - `BM_edge_collapse/<cloud>/<mode>`: LT edge collapse of a copy of the
+///   full-resolution surface (the copy is not timed) down to the face count the
+///   fusion produced (`Count_stop_predicate` counts edges: 3F/2).
+/// Times in the table are the thread's CPU time per run (robust to a loaded
+/// machine; both methods are single-threaded); Google Benchmark's own columns are
+/// wall and process CPU time.
+/// Counters, from the first iteration (both methods are deterministic):
+/// `faces`; `haus` and `mean`: symmetric Hausdorff and mean distance to the
+/// full-resolution surface (200,000 uniform samples plus the vertices on each
+/// side, AABB trees), `cloud_max` / `cloud_mean`: input points → surface; all
+/// divided by the cloud's bounding-box diagonal; `selfint` = 1 when
+/// `PMP::does_self_intersect`. A markdown table with the ratios is printed at
+/// the end, then an untimed ablation (ranking measure × vertex placement at F/16).
+///
+/// \code
+///   ./bin/bench_simplify                           # everything (~3 min on 2 cores)
+///   ./bin/bench_simplify --benchmark_filter=box    # one cloud
+/// \endcode
+#include <CGAL/Spherical_wavelet/fit_geodesic_dome.h>
+#include <CGAL/Spherical_wavelet/hierarchy_meshes.h>
+#include <CGAL/Spherical_wavelet/selective_fusion.h>
+#include <CGAL/Spherical_wavelet/synthetic_shapes.h>
+
+#include <CGAL/AABB_face_graph_triangle_primitive.h>
+#include <CGAL/AABB_traits.h>
+#include <CGAL/AABB_tree.h>
+#include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
+#include <CGAL/IO/read_points.h>
+#include <CGAL/Polygon_mesh_processing/self_intersections.h>
+#include <CGAL/Surface_mesh.h>
+#include <CGAL/Surface_mesh_simplification/Policies/Edge_collapse/Count_stop_predicate.h>
+#include <CGAL/Surface_mesh_simplification/Policies/Edge_collapse/LindstromTurk.h>
+#include <CGAL/Surface_mesh_simplification/edge_collapse.h>
+
+#include <benchmark/benchmark.h>
+
+#include <algorithm>
+#include <cstdio>
+#include <cstdlib>
+#include <filesystem>
+#include <map>
+#include <memory>
+#include <random>
+#include <string>
+#include <time.h>
+#include <unistd.h>
+#include <vector>
+
+namespace SW = CGAL::Spherical_wavelet;
+namespace SY = CGAL::Spherical_wavelet::synthetic;
+namespace SWP = CGAL::Spherical_wavelet::parameters;
+namespace PMP = CGAL::Polygon_mesh_processing;
+namespace SMS = CGAL::Surface_mesh_simplification;
+using K = CGAL::Exact_predicates_inexact_constructions_kernel;
+using Point = K::Point_3;
+using Mesh = CGAL::Surface_mesh<Point>;
+using Model = SW::Multiresolution_model<K>;
+
+namespace {
+
+struct Case {
+  std::string name;
+  std::vector<Point> cloud;
+  double diag = 1;
+  Model model;
+  std::unique_ptr<SW::Icosahedral_hierarchy> h;
+  Mesh full;
+};
+
+double diagonal(const std::vector<Point>& p) {
+  double lo[3] = {1e300, 1e300, 1e300}, hi[3] = {-1e300, -1e300, -1e300};
+  for (const auto& q : p)
+    for (int c = 0; c < 3; ++c) lo[c] = std::min(lo[c], q[c]), hi[c] = std::max(hi[c], q[c]);
+  return std::sqrt((hi[0] - lo[0]) * (hi[0] - lo[0]) + (hi[1] - lo[1]) * (hi[1] - lo[1]) +
+                   (hi[2] - lo[2]) * (hi[2] - lo[2]));
+}
+
+std::vector<Point> kitten_points() {
+  const std::string archive = "/usr/share/doc/libcgal-dev/data.tar.gz";
+  std::vector<Point> pts;
+  if (!std::filesystem::exists(archive)) return pts;
+  const auto dir = std::filesystem::temp_directory_path() / ("sw_bench_simplify_" + std::to_string(::getpid()));
+  std::filesystem::create_directories(dir);
+  const std::string cmd = "tar -xzf " + archive + " -C " + dir.string() + " data/points_3/kitten.xyz 2>/dev/null";
+  if (std::system(cmd.c_str()) == 0) CGAL::IO::read_points((dir / "data/points_3/kitten.xyz").string(), std::back_inserter(pts));
+  std::filesystem::remove_all(dir);
+  return pts;
+}
+
+std::map<std::string, std::unique_ptr<Case>> cache; // the clouds fitted in this run
+
+const Case* get_case(const std::string& name) {
+  auto it = cache.find(name);
+  if (it != cache.end()) return it->second.get();
+  auto c = std::make_unique<Case>();
+  c->name = name;
+  int J = 6;
+  if (name == "box") c->cloud = SY::Box<K>(1.0, 0.6, 0.4).sample(4 * SW::number_of_facets(J), 5).points;
+  else if (name == "ellipsoid") c->cloud = SY::Ellipsoid<K>(1.0, 0.6, 0.3).sample(4 * SW::number_of_facets(J), 5).points;
+  else if (name == "vase") c->cloud = SY::Surface_of_revolution<K>::vase().sample(4 * SW::number_of_facets(J), 5).points;
+  else if (name == "kitten") {
+    c->cloud = kitten_points();
+    J = 5;
+  }
+  if (c->cloud.empty()) {
+    cache[name] = nullptr;
+    return nullptr;
+  }
+  c->diag = diagonal(c->cloud);
+  const auto dome = SW::fit_geodesic_dome(c->cloud, SWP::level(J));
+  c->model = SW::make_multiresolution_model(dome, "spherical");
+  c->h.reset(new SW::Icosahedral_hierarchy(J));
+  SW::surface_from_facet_values(*c->h, J, c->model.level_points(J), c->full);
+  return (cache[name] = std::move(c)).get();
+}
+
+/// CPU seconds of the calling thread: both methods run on one thread, and this
+/// clock ignores what else the (shared) machine is doing.
+double thread_seconds() {
+  timespec t;
+  clock_gettime(CLOCK_THREAD_CPUTIME_ID, &t);
+  return double(t.tv_sec) + 1e-9 * double(t.tv_nsec);
+}
+
+using Primitive = CGAL::AABB_face_graph_triangle_primitive<Mesh>;
+using Tree = CGAL::AABB_tree<CGAL::AABB_traits<K, Primitive>>;
+
+/// n uniform points on the mesh (area-weighted), fixed seed, plus its vertices.
+std::vector<Point> samples(const Mesh& m, std::size_t n) {
+  std::vector<std::array<Point, 3>> tri;
+  std::vector<double> cum;
+  double total = 0;
+  for (auto f : m.faces()) {
+    std::array<Point, 3> t;
+    int i = 0;
+    for (auto v : CGAL::vertices_around_face(m.halfedge(f), m)) t[std::size_t(i++)] = m.point(v);
+    total += std::sqrt(CGAL::to_double(CGAL::squared_area(t[0], t[1], t[2])));
+    tri.push_back(t);
+    cum.push_back(total);
+  }
+  std::vector<Point> out;
+  for (auto v : m.vertices()) out.push_back(m.point(v));
+  std::mt19937_64 rng(7);
+  auto u = [&] { return double(rng() >> 11) * 0x1.0p-53; };
+  for (std::size_t i = 0; i < n; ++i) {
+    const std::size_t k =
+        std::min(std::size_t(std::upper_bound(cum.begin(), cum.end(), u() * total) - cum.begin()), tri.size() - 1);
+    double a = u(), b = u();
+    if (a + b > 1) a = 1 - a, b = 1 - b;
+    const auto& t = tri[k];
+    out.push_back(t[0] + a * (t[1] - t[0]) + b * (t[2] - t[0]));
+  }
+  return out;
+}
+
+struct Errors {
+  double haus = 0, mean = 0, cloud_max = 0, cloud_mean = 0;
+  bool self = false;
+};
+
+void one_way(const std::vector<Point>& from, const Mesh& to, double& mx, double& mean) {
+  Tree t(faces(to).first, faces(to).second, to);
+  t.accelerate_distance_queries();
+  mx = 0;
+  mean = 0;
+  for (const auto& p : from) {
+    const double d = std::sqrt(CGAL::to_double(t.squared_distance(p)));
+    mx = std::max(mx, d);
+    mean += d;
+  }
+  mean /= double(from.size());
+}
+
+Errors errors(const Case& c, const Mesh& s) {
+  static std::map<const Case*, std::vector<Point>> full_samples;
+  auto& fs = full_samples[&c];
+  if (fs.empty()) fs = samples(c.full, 200000);
+  Errors e;
+  double m1, a1, m2, a2;
+  one_way(fs, s, m1, a1);
+  one_way(samples(s, 200000), c.full, m2, a2);
+  e.haus = std::max(m1, m2) / c.diag;
+  e.mean = 0.5 * (a1 + a2) / c.diag;
+  one_way(c.cloud, s, e.cloud_max, e.cloud_mean);
+  e.cloud_max /= c.diag;
+  e.cloud_mean /= c.diag;
+  e.self = PMP::does_self_intersect(s);
+  return e;
+}
+
+/// A mode: a face budget (> 0) or the threshold 0.01 (0).
+SW::Adaptive_facets fuse(const Case& c, std::size_t budget) {
+  return budget ? SW::selective_fusion(c.model, *c.h, SWP::target_faces(budget))
+                : SW::selective_fusion(c.model, *c.h, SWP::threshold(0.01));
+}
+
+struct Row {
+  std::string cloud, mode, method;
+  std::size_t faces = 0;
+  double seconds = 0;
+  Errors e;
+};
+std::vector<Row> rows; // one per benchmark, in run order (Google Benchmark calls a function several times)
+
+void record(const Row& r) {
+  for (auto& x : rows)
+    if (x.cloud == r.cloud && x.mode == r.mode && x.method == r.method) {
+      x.seconds = r.seconds; // the last call has the most iterations
+      return;
+    }
+  rows.push_back(r);
+}
+
+/// The errors of a benchmark's output, computed on its first call only.
+const Errors& errors_once(const Case& c, const std::string& key, const Mesh& s) {
+  static std::map<std::string, Errors> cache;
+  auto it = cache.find(key);
+  if (it == cache.end()) it = cache.emplace(key, errors(c, s)).first;
+  return it->second;
+}
+std::map<std::string, std::size_t> fusion_faces; // cloud/mode → faces, for edge collapse
+
+void set_counters(benchmark::State& state, const Row& r) {
+  state.counters["faces"] = double(r.faces);
+  state.counters["haus"] = r.e.haus;
+  state.counters["mean"] = r.e.mean;
+  state.counters["cloud_max"] = r.e.cloud_max;
+  state.counters["cloud_mean"] = r.e.cloud_mean;
+  state.counters["selfint"] = r.e.self;
+}
+
+void BM_fusion(benchmark::State& state, std::string cloud, std::size_t budget, std::string mode) {
+  const Case* c = get_case(cloud);
+  if (!c) {
+    state.SkipWithError("cloud not available");
+    return;
+  }
+  Mesh s;
+  double total = 0;
+  std::size_t n = 0;
+  for (auto _ : state) {
+    const double t0 = thread_seconds();
+    Mesh m;
+    const auto a = fuse(*c, budget);
+    SW::adaptive_surface(c->model, *c->h, a, m);
+    benchmark::DoNotOptimize(m.number_of_faces());
+    total += thread_seconds() - t0;
+    ++n;
+    if (n == 1) s = std::move(m);
+  }
+  Row r{cloud, mode, "fusion", s.number_of_faces(), total / double(n),
+        errors_once(*c, "fusion/" + cloud + "/" + mode, s)};
+  fusion_faces[cloud + "/" + mode] = r.faces;
+  set_counters(state, r);
+  record(r);
+}
+
+void BM_edge_collapse(benchmark::State& state, std::string cloud, std::size_t budget, std::string mode) {
+  const Case* c = get_case(cloud);
+  if (!c) {
+    state.SkipWithError("cloud not available");
+    return;
+  }
+  std::size_t target = fusion_faces.count(cloud + "/" + mode) ? fusion_faces[cloud + "/" + mode] : 0;
+  if (!target) { // run alone (filtered): compute the fusion's count untimed
+    Mesh m;
+    SW::adaptive_surface(c->model, *c->h, fuse(*c, budget), m);
+    target = m.number_of_faces();
+  }
+  Mesh s;
+  double total = 0;
+  std::size_t n = 0;
+  for (auto _ : state) {
+    state.PauseTiming();
+    Mesh m = c->full;
+    state.ResumeTiming();
+    const double t0 = thread_seconds();
+    SMS::Count_stop_predicate<Mesh> stop(3 * target / 2); // edges of a closed mesh with `target` faces
+    SMS::edge_collapse(m, stop,
+                       CGAL::parameters::get_cost(SMS::LindstromTurk_cost<Mesh>())
+                           .get_placement(SMS::LindstromTurk_placement<Mesh>()));
+    total += thread_seconds() - t0;
+    ++n;
+    if (n == 1) {
+      m.collect_garbage();
+      s = std::move(m);
+    }
+  }
+  Row r{cloud, mode, "edge collapse", s.number_of_faces(), total / double(n),
+        errors_once(*c, "collapse/" + cloud + "/" + mode, s)};
+  set_counters(state, r);
+  record(r);
+}
+
+void print_table() {
+  if (rows.empty()) return;
+  std::printf("\n| cloud | mode | method | faces | CPU ms | Hausdorff | mean | cloud max | cloud mean | self-int. |\n"
+              "|---|---|---|---:|---:|---:|---:|---:|---:|:-:|\n");
+  for (const auto& r : rows)
+    std::printf("| %s | %s | %s | %zu | %.1f | %.2e | %.2e | %.2e | %.2e | %s |\n", r.cloud.c_str(), r.mode.c_str(),
+                r.method.c_str(), r.faces, 1e3 * r.seconds, r.e.haus, r.e.mean, r.e.cloud_max, r.e.cloud_mean,
+                r.e.self ? "yes" : "no");
+  std::printf("\nfusion / edge collapse (error ratios; speed-up = edge collapse time / fusion time):\n\n"
+              "| cloud | mode | faces | speed-up | Hausdorff | mean | cloud max | cloud mean |\n"
+              "|---|---|---:|---:|---:|---:|---:|---:|\n");
+  for (const auto& f : rows) {
+    if (f.method != "fusion") continue;
+    for (const auto& e : rows)
+      if (e.method == "edge collapse" && e.cloud == f.cloud && e.mode == f.mode)
+        std::printf("| %s | %s | %zu | %.0f× | %.2f | %.2f | %.2f | %.2f |\n", f.cloud.c_str(), f.mode.c_str(), f.faces,
+                    e.seconds / f.seconds, f.e.haus / e.e.haus, f.e.mean / e.e.mean, f.e.cloud_max / e.e.cloud_max,
+                    f.e.cloud_mean / e.e.cloud_mean);
+  }
+}
+
+/// Untimed: ranking measure × vertex placement at the same budget F/16, for every
+/// cloud this run fitted (the choices behind selective_fusion.h's defaults).
+void print_ablation() {
+  bool header = false;
+  for (const std::string cloud : {"box", "ellipsoid", "vase", "kitten"}) {
+    auto it = cache.find(cloud);
+    if (it == cache.end() || !it->second) continue;
+    const Case& c = *it->second;
+    if (!header) {
+      std::printf("\nablation at the budget F/16 (errors relative to the diagonal):\n\n"
+                  "| cloud | ranking | placement | faces | Hausdorff | mean | cloud mean |\n"
+                  "|---|---|---|---:|---:|---:|---:|\n");
+      header = true;
+    }
+    const int J = c.model.finest_level();
+    for (auto measure : {SW::Rugosity_measure::absolute, SW::Rugosity_measure::relative}) {
+      const auto r = SW::rugosity_levels(c.model, *c.h, measure);
+      const auto a = SW::selective_fusion(*c.h, J, r, SWP::target_faces(SW::number_of_facets(J) / 16));
+      for (auto placement : {SW::Vertex_placement::offset, SW::Vertex_placement::finest_level,
+                             SW::Vertex_placement::coarsest_active_level}) {
+        Mesh m;
+        SW::adaptive_surface(c.model, *c.h, a, m, placement);
+        const Errors e = errors(c, m);
+        std::printf("| %s | %s | %s | %zu | %.2e | %.2e | %.2e |\n", cloud.c_str(),
+                    measure == SW::Rugosity_measure::absolute ? "absolute" : "relative",
+                    placement == SW::Vertex_placement::offset         ? "offset"
+                    : placement == SW::Vertex_placement::finest_level ? "finest_level"
+                                                                      : "coarsest_active_level",
+                    std::size_t(m.number_of_faces()), e.haus, e.mean, e.cloud_mean);
+      }
+    }
+  }
+}
+
+} // namespace
+
+int main(int argc, char** argv) {
+  for (const std::string cloud : {"box", "ellipsoid", "vase", "kitten"}) {
+    const std::size_t F = SW::number_of_facets(cloud == "kitten" ? 5 : 6);
+    const std::vector<std::pair<std::size_t, std::string>> modes = {
+        {F / 4, "F/4"}, {F / 16, "F/16"}, {F / 64, "F/64"}, {0, "T=0.01"}};
+    for (const auto& [budget, mode] : modes) {
+      benchmark::RegisterBenchmark(("BM_fusion/" + cloud + "/" + mode).c_str(), BM_fusion, cloud, budget, mode)
+          ->Unit(benchmark::kMillisecond)
+          ->MinTime(0.5);
+      benchmark::RegisterBenchmark(("BM_edge_collapse/" + cloud + "/" + mode).c_str(), BM_edge_collapse, cloud, budget,
+                                   mode)
+          ->Unit(benchmark::kMillisecond)
+          ->Iterations(1);
+    }
+  }
+  benchmark::Initialize(&argc, argv);
+  benchmark::RunSpecifiedBenchmarks();
+  benchmark::Shutdown();
+  print_table();
+  print_ablation();
+  return 0;
+}
