@@ -15,7 +15,8 @@
 ///    - `BM_analysis_alloc` / `BM_synthesis_alloc`: the value-returning API,
 ///      which also pays for allocating (page faults) and zeroing its result.
 /// 2. `BM_area_precompute`: every facet area of one level with
-///    `Exact_spherical_area` vs `Spherical_area` (doubles), `ratio` = exact / double.
+///    `Exact_spherical_area` vs `Spherical_area` (doubles), `ratio` = exact / double;
+///    `BM_area_precompute_mpfr`: the same with the pure MPFR evaluation it replaces.
 ///
 /// Run (see benchmark/README.md):
 /// \code
@@ -30,6 +31,7 @@
 #include <benchmark/benchmark.h>
 
 #include <chrono>
+#include <ctime>
 #include <cstring>
 #include <memory>
 #include <random>
@@ -44,6 +46,27 @@ constexpr int kMaxLevel = 10;
 
 using Clock = std::chrono::steady_clock;
 double seconds_since(Clock::time_point t) { return std::chrono::duration<double>(Clock::now() - t).count(); }
+
+/// CPU time of this thread: unlike the wall clock, not inflated when the shared
+/// machine preempts us (meaningful for the single-thread rows only).
+double thread_seconds() {
+  timespec t;
+  clock_gettime(CLOCK_THREAD_CPUTIME_ID, &t);
+  return double(t.tv_sec) + 1e-9 * double(t.tv_nsec);
+}
+
+/// Wall and thread-CPU seconds of one call of f.
+struct Lap {
+  double wall = 0, cpu = 0;
+};
+template <class F>
+Lap timed(const F& f) {
+  const double c = thread_seconds();
+  const auto t = Clock::now();
+  f();
+  benchmark::ClobberMemory();
+  return {seconds_since(t), thread_seconds() - c};
+}
 
 /// The hierarchy to level 10, built once (≈ 0.9 GiB).
 const SW::Icosahedral_hierarchy& hierarchy() {
@@ -72,23 +95,29 @@ const std::vector<Point>& values(int level) {
   return *cache[level];
 }
 
-/// Reports the memcpy baseline and the ratio (manual time = the transform's).
+/// Accumulates the memcpy and transform laps of every iteration and reports
+/// `ratio` = Σ transform / Σ memcpy (wall clock), `ratio_cpu` (thread CPU time,
+/// single-thread rows), the memcpy's own time and the transform's throughput.
 struct Timing {
-  double transform = 0, copy = 0;
-  void report(benchmark::State& state, std::size_t bytes) const {
-    state.counters["ratio"] = transform / copy;
-    state.counters["memcpy_ms"] = 1e3 * copy / double(state.iterations());
-    state.counters["GB/s"] = double(bytes) * double(state.iterations()) / transform * 1e-9;
-    state.SetBytesProcessed(std::int64_t(bytes) * std::int64_t(state.iterations()));
+  Lap transform, copy;
+  void add(benchmark::State& state, Lap c, Lap t) {
+    copy.wall += c.wall;
+    copy.cpu += c.cpu;
+    transform.wall += t.wall;
+    transform.cpu += t.cpu;
+    state.SetIterationTime(t.wall);
+  }
+  void report(benchmark::State& state, std::size_t bytes, bool parallel) const {
+    state.counters["ratio"] = transform.wall / copy.wall;
+    if (!parallel) state.counters["ratio_cpu"] = transform.cpu / copy.cpu;
+    state.counters["memcpy_ms"] = 1e3 * copy.wall / double(state.iterations());
+    state.counters["GB/s"] = double(bytes) * double(state.iterations()) / transform.wall * 1e-9;
   }
 };
 
-/// Copies `bytes` from `src` to `dst` and returns the seconds taken.
-double timed_memcpy(void* dst, const void* src, std::size_t bytes) {
-  const auto t = Clock::now();
-  std::memcpy(dst, src, bytes);
-  benchmark::ClobberMemory();
-  return seconds_since(t);
+/// The memcpy baseline: the same number of bytes, into a destination already touched.
+Lap timed_memcpy(void* dst, const void* src, std::size_t bytes) {
+  return timed([&] { std::memcpy(dst, src, bytes); });
 }
 
 // args: level, area weights (0/1), parallel (0/1)
@@ -98,20 +127,15 @@ void BM_analysis(benchmark::State& state) {
   const bool parallel = state.range(2) != 0;
   const std::vector<Point>& f = values(level);
   const std::size_t bytes = f.size() * sizeof(Point);
-  std::vector<Point> dst(f);
+  std::vector<Point> dst(f); // touched: no page faults in the timed copies
   SW::Multiresolution_coefficients<Point> m;
   SW::analyze_into(f, w, m, 0, parallel); // allocates and touches m once
   Timing t;
   for (auto _ : state) {
-    t.copy += timed_memcpy(dst.data(), f.data(), bytes);
-    const auto t0 = Clock::now();
-    SW::analyze_into(f, w, m, 0, parallel);
-    benchmark::ClobberMemory();
-    const double s = seconds_since(t0);
-    t.transform += s;
-    state.SetIterationTime(s);
+    const Lap c = timed_memcpy(dst.data(), f.data(), bytes);
+    t.add(state, c, timed([&] { SW::analyze_into(f, w, m, 0, parallel); }));
   }
-  t.report(state, bytes);
+  t.report(state, bytes, parallel);
 }
 
 void BM_synthesis(benchmark::State& state) {
@@ -125,35 +149,28 @@ void BM_synthesis(benchmark::State& state) {
   SW::synthesize_into(m, level, w, g, parallel);
   Timing t;
   for (auto _ : state) {
-    t.copy += timed_memcpy(dst.data(), m.data().data(), bytes);
-    const auto t0 = Clock::now();
-    SW::synthesize_into(m, level, w, g, parallel);
-    benchmark::ClobberMemory();
-    const double s = seconds_since(t0);
-    t.transform += s;
-    state.SetIterationTime(s);
+    const Lap c = timed_memcpy(dst.data(), m.data().data(), bytes);
+    t.add(state, c, timed([&] { SW::synthesize_into(m, level, w, g, parallel); }));
   }
-  t.report(state, bytes);
+  t.report(state, bytes, parallel);
 }
 
+/// The value-returning API: also allocates its result (page faults) and, for the
+/// coefficients, zero-fills it (Multiresolution_coefficients' constructor).
 void BM_analysis_alloc(benchmark::State& state) {
   const int level = int(state.range(0));
   const SW::Transform_weights& w = weights(state.range(1) != 0);
   const bool parallel = state.range(2) != 0;
   const std::vector<Point>& f = values(level);
   const std::size_t bytes = f.size() * sizeof(Point);
-  std::vector<Point> dst(f); // touched: no page faults in the timed copies
+  std::vector<Point> dst(f);
   Timing t;
   for (auto _ : state) {
-    t.copy += timed_memcpy(dst.data(), f.data(), bytes);
-    const auto t0 = Clock::now();
-    auto m = SW::analyze(f, w, 0, parallel);
-    benchmark::DoNotOptimize(m.data().data());
-    const double s = seconds_since(t0);
-    t.transform += s;
-    state.SetIterationTime(s);
+    const Lap c = timed_memcpy(dst.data(), f.data(), bytes);
+    SW::Multiresolution_coefficients<Point> m;
+    t.add(state, c, timed([&] { m = SW::analyze(f, w, 0, parallel); }));
   }
-  t.report(state, bytes);
+  t.report(state, bytes, parallel);
 }
 
 void BM_synthesis_alloc(benchmark::State& state) {
@@ -165,15 +182,11 @@ void BM_synthesis_alloc(benchmark::State& state) {
   std::vector<Point> dst(m.data());
   Timing t;
   for (auto _ : state) {
-    t.copy += timed_memcpy(dst.data(), m.data().data(), bytes);
-    const auto t0 = Clock::now();
-    auto g = SW::synthesize(m, w, parallel);
-    benchmark::DoNotOptimize(g.data());
-    const double s = seconds_since(t0);
-    t.transform += s;
-    state.SetIterationTime(s);
+    const Lap c = timed_memcpy(dst.data(), m.data().data(), bytes);
+    std::vector<Point> g;
+    t.add(state, c, timed([&] { g = SW::synthesize(m, w, parallel); }));
   }
-  t.report(state, bytes);
+  t.report(state, bytes, parallel);
 }
 
 void transform_args(benchmark::internal::Benchmark* b) {
@@ -194,23 +207,44 @@ BENCHMARK(BM_synthesis_alloc)->Apply(transform_args);
 void BM_area_precompute(benchmark::State& state) {
   const int level = int(state.range(0));
   const SW::Icosahedral_hierarchy& h = hierarchy();
-  double t_double = 0, t_exact = 0;
+  Lap d, e;
   for (auto _ : state) {
-    auto t0 = Clock::now();
-    std::vector<double> d = SW::Spherical_area().facet_areas(h, level);
-    benchmark::DoNotOptimize(d.data());
-    t_double += seconds_since(t0);
-    t0 = Clock::now();
-    std::vector<double> e = SW::Exact_spherical_area().facet_areas(h, level);
-    benchmark::DoNotOptimize(e.data());
-    const double s = seconds_since(t0);
-    t_exact += s;
-    state.SetIterationTime(s);
+    std::vector<double> a, b;
+    const Lap ld = timed([&] { a = SW::Spherical_area().facet_areas(h, level); });
+    const Lap le = timed([&] { b = SW::Exact_spherical_area().facet_areas(h, level); });
+    d.wall += ld.wall;
+    d.cpu += ld.cpu;
+    e.wall += le.wall;
+    e.cpu += le.cpu;
+    state.SetIterationTime(le.wall);
   }
-  state.counters["ratio"] = t_exact / t_double;
-  state.counters["double_ms"] = 1e3 * t_double / double(state.iterations());
+  state.counters["ratio"] = e.wall / d.wall;
+  state.counters["ratio_cpu"] = e.cpu / d.cpu;
+  state.counters["double_ms"] = 1e3 * d.wall / double(state.iterations());
 }
 BENCHMARK(BM_area_precompute)->ArgName("level")->DenseRange(6, kMaxLevel)->UseManualTime()->Unit(benchmark::kMillisecond);
+
+/// The reference the fast path replaces: every facet in MPFR (still with the 20-fold
+/// symmetry), levels 6..8 only (≈ 6 s at level 10).
+void BM_area_precompute_mpfr(benchmark::State& state) {
+  const int level = int(state.range(0));
+  const SW::Icosahedral_hierarchy& h = hierarchy();
+  Lap d, e;
+  for (auto _ : state) {
+    std::vector<double> a, b(std::size_t(1) << (2 * level));
+    const Lap ld = timed([&] { a = SW::Spherical_area().facet_areas(h, level); });
+    const Lap le = timed([&] { SW::internal::mpfr_subtree_areas(h.facet(0, 0), level, 128, b.data()); });
+    d.wall += ld.wall;
+    d.cpu += ld.cpu;
+    e.wall += le.wall;
+    e.cpu += le.cpu;
+    state.SetIterationTime(le.wall);
+  }
+  state.counters["ratio"] = e.wall / d.wall;
+  state.counters["ratio_cpu"] = e.cpu / d.cpu;
+  state.counters["double_ms"] = 1e3 * d.wall / double(state.iterations());
+}
+BENCHMARK(BM_area_precompute_mpfr)->ArgName("level")->DenseRange(6, 8)->UseManualTime()->Unit(benchmark::kMillisecond);
 
 } // namespace
 

@@ -368,93 +368,160 @@ void synthesis_step(const T* coarse, const T* details, std::size_t n, const Tran
   });
 }
 
-/// Blocks of 4^B values handed to one TBB task at a time (8192 values).
-constexpr std::size_t fused_grain_blocks = 32;
+/// Subtrees at least this large (finest values) split their children over TBB tasks.
+constexpr std::size_t fused_parallel_values = std::size_t(1) << 15;
 
-/// \brief Fused analysis from level J (values at `fine`, random access) down to
-/// level c, into the flat coefficient layout `out` (Multiresolution_coefficients).
+/// Depth of the block rooted at level r when the finest level is J: the full depth B
+/// at the bottom, where the data is, and the remainder (J − r) mod B at the top.
+inline int fused_depth(int r, int J) { return (J - r - 1) % fused_block_depth + 1; }
+
+/// Ping-pong buffers of one thread for the steps inside a block.
+template <class T>
+struct Fused_scratch {
+  std::vector<T> a, b;
+  Fused_scratch()
+      : a(std::size_t(1) << (2 * fused_block_depth - 2)),
+        b(std::size_t(1) << (2 * std::max(fused_block_depth - 2, 0))) {}
+};
+
+/// \brief Fused analysis (eqs 12/13, 14) from level J (values at `fine`, random
+/// access) into the flat coefficient layout `out` (Multiresolution_coefficients).
 ///
-/// Level J is cut into the subtrees of depth B = min(fused_block_depth, J − c)
-/// rooted at level t = J − B. Each subtree goes through its B steps in cache;
-/// its details go straight to their slots, its λ_t to a
-/// small array that the same procedure takes from level t to c. The arithmetic
-/// per parent is that of analysis_step, so the result is the same bitwise.
+/// Depth-first over the hierarchy: node (r, q) is a block of depth d = fused_depth(r):
+/// its 4^d values of level r + d are either input values (bottom blocks) or the λ of
+/// its 4^d child nodes, computed first into a small local array; the block then goes
+/// through its d steps in cache, writing its details straight to their slots and its
+/// λ_r,q to the caller. No level-sized temporary (whose allocation page-faults); the
+/// arithmetic per parent is that of analysis_step, so the result is the same bitwise
+/// whatever the block sizes or the threads.
+template <class T, class VT, class FineIt>
+struct Fused_analysis {
+  FineIt fine;
+  int J;
+  const Transform_weights& w;
+  T* out;
+  bool parallel;
+
+  /// The block rooted at (r, q), depth d, from the 4^d values `in` of level r + d.
+  template <class It>
+  void block(It in, int r, std::size_t q, int d, T* lambda, Fused_scratch<T>& sc) const {
+    const T* cur = nullptr;
+    for (int s = 0; s < d; ++s) {
+      const int j = r + d - 1 - s;                                   // coarse level of this step
+      const std::size_t n = std::size_t(1) << (2 * (d - 1 - s)), p0 = q * n; // its parents in this block
+      T* coarse = (s == d - 1) ? lambda : (s % 2 == 0 ? sc.a.data() : sc.b.data());
+      T* det = out + number_of_facets(j) + 3 * p0; // γ_j of these parents, contiguous
+      if (s == 0) analysis_kernel<T, VT>(in, p0, n, w, j + 1, coarse, det);
+      else analysis_kernel<T, VT>(cur, p0, n, w, j + 1, coarse, det);
+      cur = coarse;
+    }
+  }
+
+  /// λ_r,q of node (r, q) and the details of its subtree.
+  void node(int r, std::size_t q, T* lambda, Fused_scratch<T>& sc) const {
+    const int d = fused_depth(r, J);
+    const std::size_t span = std::size_t(1) << (2 * d);
+    if (r + d == J) {
+      block(fine + std::ptrdiff_t(q * span), r, q, d, lambda, sc);
+      return;
+    }
+    std::vector<T> below(span); // λ_{r+d} of the children
+    nodes(r + d, q * span, span, below.data(), sc);
+    block(static_cast<const T*>(below.data()), r, q, d, lambda, sc);
+  }
+
+  /// Nodes q0 … q0+n−1 of level r, their λ to lambda[0 … n−1].
+  void nodes(int r, std::size_t q0, std::size_t n, T* lambda, Fused_scratch<T>& sc) const {
+    const std::size_t values = n << (2 * (J - r));
+    if (!parallel || values < 2 * fused_parallel_values || n < 2) {
+      for (std::size_t i = 0; i < n; ++i) node(r, q0 + i, lambda + i, sc);
+      return;
+    }
+    const std::size_t grain = std::max<std::size_t>(1, fused_parallel_values >> (2 * (J - r)));
+    for_range(
+        n, true,
+        [&](std::size_t b, std::size_t e) {
+          Fused_scratch<T> own;
+          for (std::size_t i = b; i < e; ++i) node(r, q0 + i, lambda + i, own);
+        },
+        grain, 2);
+  }
+};
+
 template <class T, class VT, class FineIt>
 void fused_analysis(FineIt fine, int J, int c, const Transform_weights& w, T* out, bool parallel) {
   if (J == c) {
     std::copy(fine, fine + std::ptrdiff_t(number_of_facets(J)), out);
     return;
   }
-  const int B = std::min(fused_block_depth, J - c);
-  const int t = J - B;
-  const std::size_t blocks = number_of_facets(t);
-  const std::size_t span = std::size_t(1) << (2 * B); // level-J values per block
-  std::vector<T> top_storage;
-  T* top = out; // λ_t is the result's scaling part when t is the coarsest level
-  if (t > c) {
-    top_storage.resize(blocks);
-    top = top_storage.data();
-  }
-  for_range(
-      blocks, parallel,
-      [&](std::size_t b, std::size_t e) {
-        // λ ping-pongs between A (4^{B−1} values) and C (4^{B−2})
-        std::vector<T> A(span / 4), C(std::max<std::size_t>(span / 16, 1));
-        for (std::size_t k = b; k < e; ++k) {
-          const T* cur = nullptr;
-          for (int s = 0; s < B; ++s) {
-            const int j = J - 1 - s;                                // coarse level of this step
-            const std::size_t n = span >> (2 * (s + 1)), p0 = k * n; // its parents in this block
-            T* coarse = (s == B - 1) ? top + k : (s % 2 == 0 ? A.data() : C.data());
-            T* det = out + number_of_facets(j) + 3 * p0; // γ_j of these parents, contiguous
-            if (s == 0) analysis_kernel<T, VT>(fine + std::ptrdiff_t(4 * p0), p0, n, w, j + 1, coarse, det);
-            else analysis_kernel<T, VT>(cur, p0, n, w, j + 1, coarse, det);
-            cur = coarse;
-          }
-        }
-      },
-      fused_grain_blocks, 2 * fused_grain_blocks);
-  if (t > c) fused_analysis<T, VT>(top_storage.data(), t, c, w, out, parallel);
+  const Fused_analysis<T, VT, FineIt> f{fine, J, w, out, parallel};
+  Fused_scratch<T> sc;
+  f.nodes(c, 0, number_of_facets(c), out, sc); // λ_c is the scaling part of `out`
 }
 
-/// \brief Fused synthesis of λ_L (written to `out`, F_L values) from the flat
-/// coefficients `in` of coarsest level c: λ_t (t = L − B) first, by the same
-/// procedure, then each depth-B subtree from its λ_t,k through B steps in cache.
+/// \brief Fused synthesis (eqs 15, 16/17) of λ_L into `out` (F_L values) from the
+/// flat coefficients `in` of coarsest level c: depth-first from the top, node (r, q)
+/// takes λ_r,q through its d = fused_depth(r) steps in cache, to `out` at the bottom
+/// or to a small local array whose values seed its child nodes.
+template <class T, class VT>
+struct Fused_synthesis {
+  const T* in;
+  int L;
+  const Transform_weights& w;
+  T* out;
+  bool parallel;
+
+  /// The block rooted at (r, q), depth d, from λ_r,q to its 4^d values at `dst`.
+  void block(const T* lambda, int r, std::size_t q, int d, T* dst, Fused_scratch<T>& sc) const {
+    const T* cur = lambda;
+    for (int s = 0; s < d; ++s) {
+      const int j = r + s; // coarse level of this step
+      const std::size_t n = std::size_t(1) << (2 * s), p0 = q * n;
+      // the last step writes `dst`, the others alternately a and b, never their own input
+      T* fine = (s == d - 1) ? dst : ((d - 1 - s) % 2 == 1 ? sc.a.data() : sc.b.data());
+      synthesis_kernel<T, VT>(cur, in + number_of_facets(j) + 3 * p0, p0, n, w, j + 1, fine);
+      cur = fine;
+    }
+  }
+
+  void node(int r, std::size_t q, const T* lambda, Fused_scratch<T>& sc) const {
+    const int d = fused_depth(r, L);
+    const std::size_t span = std::size_t(1) << (2 * d);
+    if (r + d == L) {
+      block(lambda, r, q, d, out + q * span, sc);
+      return;
+    }
+    std::vector<T> below(span);
+    block(lambda, r, q, d, below.data(), sc);
+    nodes(r + d, q * span, span, below.data(), sc);
+  }
+
+  void nodes(int r, std::size_t q0, std::size_t n, const T* lambda, Fused_scratch<T>& sc) const {
+    const std::size_t values = n << (2 * (L - r));
+    if (!parallel || values < 2 * fused_parallel_values || n < 2) {
+      for (std::size_t i = 0; i < n; ++i) node(r, q0 + i, lambda + i, sc);
+      return;
+    }
+    const std::size_t grain = std::max<std::size_t>(1, fused_parallel_values >> (2 * (L - r)));
+    for_range(
+        n, true,
+        [&](std::size_t b, std::size_t e) {
+          Fused_scratch<T> own;
+          for (std::size_t i = b; i < e; ++i) node(r, q0 + i, lambda + i, own);
+        },
+        grain, 2);
+  }
+};
+
 template <class T, class VT>
 void fused_synthesis(const T* in, int c, int L, const Transform_weights& w, T* out, bool parallel) {
   if (L == c) {
     std::copy(in, in + number_of_facets(c), out);
     return;
   }
-  const int B = std::min(fused_block_depth, L - c);
-  const int t = L - B;
-  const std::size_t blocks = number_of_facets(t);
-  const std::size_t span = std::size_t(1) << (2 * B);
-  std::vector<T> top_storage;
-  const T* top = in;
-  if (t > c) {
-    top_storage.resize(blocks);
-    fused_synthesis<T, VT>(in, c, t, w, top_storage.data(), parallel);
-    top = top_storage.data();
-  }
-  for_range(
-      blocks, parallel,
-      [&](std::size_t b, std::size_t e) {
-        // step s writes 4^{s+1} values, the last one to `out`, the others
-        // alternately to X (4^{B−1}) and Y (4^{B−2}) so that no step overwrites its input
-        std::vector<T> X(span / 4), Y(std::max<std::size_t>(span / 16, 1));
-        for (std::size_t k = b; k < e; ++k) {
-          const T* cur = top + k;
-          for (int s = 0; s < B; ++s) {
-            const int j = t + s;                                 // coarse level of this step
-            const std::size_t n = std::size_t(1) << (2 * s), p0 = k * n;
-            T* fine = (s == B - 1) ? out + 4 * p0 : ((B - 1 - s) % 2 == 1 ? X.data() : Y.data());
-            synthesis_kernel<T, VT>(cur, in + number_of_facets(j) + 3 * p0, p0, n, w, j + 1, fine);
-            cur = fine;
-          }
-        }
-      },
-      fused_grain_blocks, 2 * fused_grain_blocks);
+  const Fused_synthesis<T, VT> f{in, L, w, out, parallel};
+  Fused_scratch<T> sc;
+  f.nodes(c, 0, number_of_facets(c), in, sc); // λ_c is the scaling part of `in`
 }
 
 /// The analysis behind `analyze` and `analyze_into`, after the checks.
