@@ -35,6 +35,7 @@
 
 #include <algorithm>
 #include <cstddef>
+#include <cstdint>
 #include <iterator>
 #include <string>
 #include <type_traits>
@@ -43,6 +44,10 @@
 
 #ifdef __SSE2__
 #include <emmintrin.h>
+#endif
+
+#if defined(__linux__)
+#include <sys/mman.h>
 #endif
 
 #ifdef CGAL_LINKED_WITH_TBB
@@ -524,6 +529,25 @@ void fused_synthesis(const T* in, int c, int L, const Transform_weights& w, T* o
   f.nodes(c, 0, number_of_facets(c), in, sc); // λ_c is the scaling part of `in`
 }
 
+/// \brief Resizes `v` to n values; a new large buffer is first advised to use
+/// transparent huge pages (Linux), since first-touch page faults in 4 KiB pages cost
+/// more than the transform itself (≈ 20 µs a page on the benchmark machine, i.e.
+/// ≈ 0.2 GB/s, against ≈ 10 GB/s for the transform).
+template <class T>
+void resize_result(std::vector<T>& v, std::size_t n) {
+#if defined(__linux__) && defined(MADV_HUGEPAGE)
+  constexpr std::size_t huge = std::size_t(2) << 20;
+  if (v.capacity() < n && n * sizeof(T) >= 4 * huge) {
+    std::vector<T>().swap(v);
+    v.reserve(n);
+    const std::uintptr_t b = reinterpret_cast<std::uintptr_t>(v.data()), e = b + n * sizeof(T);
+    const std::uintptr_t hb = (b + huge - 1) & ~(huge - 1), he = e & ~(huge - 1);
+    if (he > hb) madvise(reinterpret_cast<void*>(hb), he - hb, MADV_HUGEPAGE); // a hint: failure is harmless
+  }
+#endif
+  v.resize(n);
+}
+
 /// The analysis behind `analyze` and `analyze_into`, after the checks.
 template <class T, class VT, class It>
 void analyze_checked(It first, int J, int coarsest, const Transform_weights& w, Multiresolution_coefficients<T>& m,
@@ -626,7 +650,7 @@ template <class T, class VT = Value_traits<T>>
 void synthesize_into(const Multiresolution_coefficients<T>& m, int level, const Transform_weights& w,
                      std::vector<T>& out, bool parallel = false) {
   internal::check_synthesis(m, level, w);
-  out.resize(number_of_facets(level));
+  internal::resize_result(out, number_of_facets(level));
   internal::fused_synthesis<T, VT>(m.data().data(), m.coarsest_level(), level, w, out.data(), parallel);
 }
 
