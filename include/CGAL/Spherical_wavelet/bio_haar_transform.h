@@ -21,7 +21,11 @@
 ///   auto w = make_transform_weights(h, Spherical_area());
 ///   auto m = analyze(values.begin(), values.end(), w);      // J inferred from the size
 ///   std::vector<T> level3 = synthesize(m, 3, w);             // λ_3
+///   analyze_into(values, w, m);                              // again, reusing m's storage
+///   synthesize_into(m, J, w, out);                           // into a reused vector
 /// \endcode
+/// Cost: one pass over the data (levels fused in cache-sized subtrees), about
+/// the time of a memcpy of the values (benchmark/README.md).
 #ifndef CGAL_SPHERICAL_WAVELET_BIO_HAAR_TRANSFORM_H
 #define CGAL_SPHERICAL_WAVELET_BIO_HAAR_TRANSFORM_H
 
@@ -157,9 +161,10 @@ void for_range(std::size_t n, bool parallel, const F& f, std::size_t grain = 204
 /// Depth B of the fused transform: a subtree of 4^B finest values (B = 4: 256
 /// values, 6 KiB of `Point_3`) goes through all its B levels while in L1, so each
 /// value crosses the memory bus once (DESIGN §4: one streaming pass). Measured at
-/// level 10 (benchmark/README.md): B = 4 beats 3, 5 and 6, whose working set
-/// (input block + details + λ) no longer fits in L1 with the output lines.
-/// Non-temporal stores for the details were tried and lost (1.4× slower here).
+/// level 10 (benchmark/README.md): B = 4 beats 2, 3 and 5 (B = 5: input block,
+/// details and λ no longer fit in L1 beside the output lines). Tried and dropped,
+/// all slower or no faster here: non-temporal stores of the details (≈ 1.6×
+/// slower), software prefetch, 4-wide AVX kernels (faster in cache only).
 constexpr int fused_block_depth = 4;
 
 /// \brief Whether T is a `CGAL::Point_3` stored as 3 contiguous doubles (x, y, z),
