@@ -330,8 +330,8 @@ void print_table() {
   }
 }
 
-/// Untimed: ranking measure × vertex placement at the same budget F/16, for every
-/// cloud this run fitted (the choices behind selective_fusion.h's defaults).
+/// Untimed: ranking measure × vertex placement at the budgets F/4, F/16, F/64, for
+/// every cloud this run fitted (the choices behind selective_fusion.h's defaults).
 void print_ablation() {
   bool header = false;
   for (const std::string cloud : {"box", "ellipsoid", "vase", "kitten"}) {
@@ -339,28 +339,33 @@ void print_ablation() {
     if (it == cache.end() || !it->second) continue;
     const Case& c = *it->second;
     if (!header) {
-      std::printf("\nablation at the budget F/16 (errors relative to the diagonal):\n\n"
-                  "| cloud | ranking | placement | faces | Hausdorff | mean | cloud mean |\n"
-                  "|---|---|---|---:|---:|---:|---:|\n");
+      std::printf("\nablation (errors relative to the diagonal):\n\n"
+                  "| cloud | budget | ranking | placement | faces | Hausdorff | mean | cloud mean |\n"
+                  "|---|---|---|---|---:|---:|---:|---:|\n");
       header = true;
     }
     const int J = c.model.finest_level();
-    for (auto measure : {SW::Rugosity_measure::absolute, SW::Rugosity_measure::relative}) {
-      const auto r = SW::rugosity_levels(c.model, *c.h, measure);
-      const auto a = SW::selective_fusion(*c.h, J, r, SWP::target_faces(SW::number_of_facets(J) / 16));
-      for (auto placement : {SW::Vertex_placement::offset, SW::Vertex_placement::finest_level,
-                             SW::Vertex_placement::coarsest_active_level}) {
-        Mesh m;
-        SW::adaptive_surface(c.model, *c.h, a, m, placement);
-        const Errors e = errors(c, m);
-        std::printf("| %s | %s | %s | %zu | %.2e | %.2e | %.2e |\n", cloud.c_str(),
-                    measure == SW::Rugosity_measure::absolute ? "absolute" : "relative",
-                    placement == SW::Vertex_placement::offset         ? "offset"
-                    : placement == SW::Vertex_placement::finest_level ? "finest_level"
-                                                                      : "coarsest_active_level",
-                    std::size_t(m.number_of_faces()), e.haus, e.mean, e.cloud_mean);
+    for (const std::size_t div : {4, 16, 64})
+      for (auto measure : {SW::Rugosity_measure::deviation, SW::Rugosity_measure::absolute,
+                           SW::Rugosity_measure::relative}) {
+        const auto r = SW::rugosity_levels(c.model, *c.h, measure);
+        const auto a = SW::selective_fusion(*c.h, J, r, SWP::target_faces(SW::number_of_facets(J) / div));
+        for (auto placement : {SW::Vertex_placement::least_squares, SW::Vertex_placement::offset,
+                               SW::Vertex_placement::finest_level}) {
+          if (div != 16 && placement == SW::Vertex_placement::finest_level) continue;
+          Mesh m;
+          SW::adaptive_surface(c.model, *c.h, a, m, placement);
+          const Errors e = errors(c, m);
+          std::printf("| %s | F/%zu | %s | %s | %zu | %.2e | %.2e | %.2e |\n", cloud.c_str(), div,
+                      measure == SW::Rugosity_measure::deviation  ? "deviation"
+                      : measure == SW::Rugosity_measure::absolute ? "absolute"
+                                                                  : "relative",
+                      placement == SW::Vertex_placement::offset          ? "offset"
+                      : placement == SW::Vertex_placement::least_squares ? "least_squares"
+                                                                         : "finest_level",
+                      std::size_t(m.number_of_faces()), e.haus, e.mean, e.cloud_mean);
+        }
       }
-    }
   }
 }
 

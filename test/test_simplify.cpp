@@ -7,6 +7,9 @@
 #include <CGAL/Spherical_wavelet/selective_fusion.h>
 #include <CGAL/Spherical_wavelet/synthetic_shapes.h>
 
+#include <CGAL/AABB_face_graph_triangle_primitive.h>
+#include <CGAL/AABB_traits.h>
+#include <CGAL/AABB_tree.h>
 #include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
 #include <CGAL/Polygon_mesh_processing/orientation.h>
 #include <CGAL/Polygon_mesh_processing/self_intersections.h>
@@ -17,8 +20,10 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <random>
 #include <map>
 #include <memory>
 #include <string>
@@ -86,7 +91,7 @@ int max_level_jump(const SW::Icosahedral_hierarchy& h, const SW::Adaptive_facets
 
 /// Every property the surface must have; prints a line, fails the test on any miss.
 void check_surface(const Fitted& f, const SW::Adaptive_facets& a, const std::string& what,
-                   SW::Vertex_placement placement = SW::Vertex_placement::offset) {
+                   SW::Vertex_placement placement = SW::Vertex_placement::least_squares) {
   Mesh m;
   const std::size_t n = SW::adaptive_surface(f.model, *f.h, a, m, placement);
   const long V = long(m.number_of_vertices()), E = long(m.number_of_edges()), F = long(m.number_of_faces());
@@ -110,6 +115,21 @@ void check_surface(const Fitted& f, const SW::Adaptive_facets& a, const std::str
   }
   EXPECT_LE(max_level_jump(*f.h, a), 1) << what;
   EXPECT_TRUE(SW::is_balanced(*f.h, a)) << what;
+}
+
+/// Max and root-mean-square distance from the level-J surface's vertices to `m`.
+std::pair<double, double> vertex_distances(const Fitted& f, const Mesh& m) {
+  using Tree = CGAL::AABB_tree<CGAL::AABB_traits<EK, CGAL::AABB_face_graph_triangle_primitive<Mesh>>>;
+  Tree t(faces(m).first, faces(m).second, m);
+  t.accelerate_distance_queries();
+  double mx = 0, ss = 0;
+  const auto full = SW::surface_vertices_from_facet_values(*f.h, kLevel, f.model.level_points(kLevel));
+  for (const auto& q : full) {
+    const double d2 = t.squared_distance(EK::Point_3(q[0], q[1], q[2]));
+    mx = std::max(mx, std::sqrt(d2));
+    ss += d2;
+  }
+  return {mx, std::sqrt(ss / double(full.size()))};
 }
 
 const SY::Box<K> box(1.0, 0.6, 0.4);
@@ -176,6 +196,78 @@ TEST(Rugosity, SphereScalesWithFacetSize) {
   // magnitude keeps the tangential spread: nearly constant, useless to find flat parts
   const auto rm = SW::rugosity_levels(m, h, SW::Rugosity_measure::magnitude);
   EXPECT_GT(rm[5][0], 0.2);
+}
+
+TEST(Rugosity, DeviationIsTheFinestSurfaceDistanceToTheParentPlane) {
+  // brute force on random parents: walk the children 4k+l down to level J (not the
+  // contiguous range the header uses) and measure with CGAL's plane distance
+  const Fitted& f = fitted(SY::Surface_of_revolution<K>::vase());
+  const auto r = SW::rugosity_levels(f.model, *f.h, SW::Rugosity_measure::deviation);
+  const auto P = SW::surface_vertices_from_facet_values(*f.h, kLevel, f.model.level_points(kLevel));
+  const double D = f.model.bbox_diagonal();
+  std::mt19937 rng(3);
+  for (int j = 0; j < kLevel; ++j) {
+    ASSERT_EQ(r[j].size(), SW::number_of_facets(j));
+    for (int s = 0; s < 20; ++s) {
+      const std::size_t k = std::uniform_int_distribution<std::size_t>(0, r[j].size() - 1)(rng);
+      auto pt = [&](std::uint32_t v) { return K::Point_3(P[v][0], P[v][1], P[v][2]); };
+      const auto& F = f.h->facet(j, k);
+      const K::Plane_3 plane(pt(F[0]), pt(F[1]), pt(F[2]));
+      std::vector<std::size_t> cur{k}, next;
+      for (int i = j; i < kLevel; ++i, cur.swap(next)) {
+        next.clear();
+        for (std::size_t c : cur)
+          for (int l = 0; l < 4; ++l) next.push_back(SW::Icosahedral_hierarchy::child(c, l));
+      }
+      double worst = 0;
+      for (std::size_t t : cur)
+        for (auto v : f.h->facet(kLevel, t)) worst = std::max(worst, std::sqrt(CGAL::squared_distance(plane, pt(v))));
+      EXPECT_NEAR(r[j][k], worst / D, 1e-12) << j << " " << k;
+    }
+  }
+  // 0 on a box face's interior (up to the fit), and not from one level's details only
+  const Fitted& b = fitted(box);
+  const auto rb = SW::rugosity_levels(b.model, *b.h, SW::Rugosity_measure::deviation);
+  const auto lam = b.model.level_points(kLevel - 2);
+  std::size_t flat = 0;
+  for (std::size_t k = 0; k < lam.size(); ++k)
+    if (std::abs(lam[k].x() - 1.0) < 1e-6 && std::abs(lam[k].y()) < 0.3 && std::abs(lam[k].z()) < 0.15) {
+      ++flat;
+      EXPECT_LT(rb[kLevel - 2][k], 1e-5) << k;
+    }
+  EXPECT_GT(flat, 3u);
+  // one level alone cannot give it
+  EXPECT_THROW(SW::rugosity(*b.h, kLevel - 1, b.model.level_points(kLevel - 1), b.model.level_points(kLevel),
+                            SW::Rugosity_measure::deviation),
+               SW::Invalid_input);
+}
+
+TEST(SelectiveFusion, DeviationRankingBoundsTheErrorBest) {
+  // at the same budget, ranking by the deviation must give a smaller worst vertex
+  // distance than ranking by one level's details (absolute, relative), and a
+  // threshold on the deviation bounds each fused facet's plane error
+  const Fitted* shapes[] = {&fitted(SY::Ellipsoid<K>(1.0, 0.6, 0.3)), &fitted(SY::Surface_of_revolution<K>::vase()),
+                            &fitted(box)};
+  const char* names[] = {"ellipsoid", "vase", "box"};
+  for (int i = 0; i < 3; ++i) {
+    const Fitted& f = *shapes[i];
+    for (std::size_t N : {4000u, 1000u}) {
+      double worst[3];
+      const SW::Rugosity_measure M[3] = {SW::Rugosity_measure::deviation, SW::Rugosity_measure::absolute,
+                                         SW::Rugosity_measure::relative};
+      for (int m = 0; m < 3; ++m) {
+        const auto r = SW::rugosity_levels(f.model, *f.h, M[m]);
+        Mesh mesh;
+        SW::adaptive_surface(f.model, *f.h, SW::selective_fusion(*f.h, kLevel, r, SWP::target_faces(N)), mesh,
+                             SW::Vertex_placement::finest_level);
+        worst[m] = vertex_distances(f, mesh).first;
+      }
+      std::printf("%s target %zu: max vertex distance deviation %.3e absolute %.3e relative %.3e\n", names[i], N,
+                  worst[0], worst[1], worst[2]);
+      EXPECT_LE(worst[0], 1.05 * worst[1]) << names[i] << " " << N;
+      EXPECT_LE(worst[0], 1.05 * worst[2]) << names[i] << " " << N;
+    }
+  }
 }
 
 TEST(SelectiveFusion, BoxFusesItsFlatFacesAndKeepsItsEdges) {
@@ -284,6 +376,30 @@ TEST(SelectiveFusion, EveryPlacementGivesAValidSurface) {
   check_surface(f, a, "vase 1500 finest_level", SW::Vertex_placement::finest_level);
   check_surface(f, a, "vase 1500 coarsest_active_level", SW::Vertex_placement::coarsest_active_level);
   check_surface(f, a, "vase 1500 offset", SW::Vertex_placement::offset);
+  check_surface(f, a, "vase 1500 least_squares", SW::Vertex_placement::least_squares);
+}
+
+TEST(SelectiveFusion, LeastSquaresPlacementFitsTheFullSurfaceBest) {
+  // least_squares minimises the squared normal distances of the level-J vertices to
+  // the adaptive surface: on curved shapes it must beat the level-J positions (chords)
+  // by far, and the offset heuristic at least slightly, on that very quantity
+  const Fitted* shapes[] = {&fitted(SY::Ellipsoid<K>(1.0, 0.6, 0.3)), &fitted(SY::Surface_of_revolution<K>::vase())};
+  for (const Fitted* f : shapes)
+    for (std::size_t N : {4000u, 1000u}) {
+      const auto a = SW::selective_fusion(f->model, *f->h, SWP::target_faces(N));
+      double rms[3];
+      const SW::Vertex_placement P[3] = {SW::Vertex_placement::finest_level, SW::Vertex_placement::offset,
+                                         SW::Vertex_placement::least_squares};
+      for (int i = 0; i < 3; ++i) {
+        Mesh m;
+        SW::adaptive_surface(f->model, *f->h, a, m, P[i]);
+        rms[i] = vertex_distances(*f, m).second;
+      }
+      std::printf("target %zu: rms vertex distance finest %.3e offset %.3e least_squares %.3e\n", N, rms[0], rms[1],
+                  rms[2]);
+      EXPECT_LT(rms[2], 0.7 * rms[0]) << N; // measured 0.44–0.61
+      EXPECT_LT(rms[2], 1.0 * rms[1]) << N;
+    }
 }
 
 TEST(SelectiveFusion, NothingFusedIsTheLevelJSurface) {
@@ -291,7 +407,8 @@ TEST(SelectiveFusion, NothingFusedIsTheLevelJSurface) {
   const auto a = SW::selective_fusion(f.model, *f.h, SWP::threshold(0.0));
   ASSERT_EQ(a.surface_faces, SW::number_of_facets(kLevel));
   const auto full = SW::surface_vertices_from_facet_values(*f.h, kLevel, f.model.level_points(kLevel));
-  for (auto placement : {SW::Vertex_placement::finest_level, SW::Vertex_placement::offset}) {
+  for (auto placement :
+       {SW::Vertex_placement::finest_level, SW::Vertex_placement::offset, SW::Vertex_placement::least_squares}) {
     Mesh m;
     std::vector<std::uint32_t> ids;
     SW::adaptive_surface(f.model, *f.h, a, m, placement, &ids);
@@ -312,9 +429,10 @@ TEST(SelectiveFusion, FusedFlatAreasStayFlat) {
   // well as the full-resolution surface's own vertices there do
   const Fitted& f = fitted(box);
   const auto a = SW::selective_fusion(f.model, *f.h, SWP::threshold(0.01));
+  for (auto placement : {SW::Vertex_placement::offset, SW::Vertex_placement::least_squares}) {
   Mesh m;
   std::vector<std::uint32_t> ids;
-  SW::adaptive_surface(f.model, *f.h, a, m, SW::Vertex_placement::offset, &ids);
+  SW::adaptive_surface(f.model, *f.h, a, m, placement, &ids);
   const auto full = SW::surface_vertices_from_facet_values(*f.h, kLevel, f.model.level_points(kLevel));
   auto inside = [](double x, double y, double z) { return x > 0.9 && std::abs(y) < 0.45 && std::abs(z) < 0.25; };
   double full_worst = 0;
@@ -334,10 +452,12 @@ TEST(SelectiveFusion, FusedFlatAreasStayFlat) {
   }
   std::printf("box: %zu vertices of level <= %d facets inside the face x = +1: largest |x - 1| = %.2e "
               "(full-resolution vertices there: %.2e)\n", n, kLevel - 2, worst, full_worst);
-  // measured 4.5e-6 against 6.0e-6: a vertex moves only by what the level-J triangles of
-  // its facets ask, and near the face's centre they are the plane up to the fit's error
+  // measured 4.5e-6 (offset) and 1.2e-5 (least squares, which couples the vertices and
+  // so feels the fit's error further away) against 6.0e-6: a vertex moves only by what
+  // the level-J surface asks, and near the face's centre that is the plane up to the fit
   EXPECT_GT(n, 5u);
-  EXPECT_LT(worst, 1e-5); // the box is 2 × 1.2 × 0.8
+  EXPECT_LT(worst, placement == SW::Vertex_placement::offset ? 1e-5 : 2.5e-5); // the box is 2 × 1.2 × 0.8
+  }
 }
 
 TEST(Balance, RefinementRestoresTheRuleAndIsIdempotent) {

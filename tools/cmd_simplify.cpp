@@ -32,8 +32,8 @@ const char* const usage =
     "threshold replaces them; step s fuses at level J-s. Flat areas end coarse,\n"
     "curved ones fine. Rugosity = mean distance of the 4 children's nodes to the\n"
     "parent's tangent plane divided by the parent's size (0 on a plane, scale-free;\n"
-    "doc/simplification.md). With --target-faces, the smoothest parents are fused\n"
-    "first until the surface has at most N triangles.\n"
+    "doc/simplification.md). With --target-faces, the parents whose fusion moves the\n"
+    "surface least are fused first until the surface has at most N triangles.\n"
     "\n"
     "The output is closed and crack-free: neighbouring facets are at most one level\n"
     "apart and a coarse facet next to finer ones is split at their edge midpoints.\n"
@@ -51,9 +51,13 @@ const char* const usage =
     "  --wireframe          write the adaptive dome instead of the surface\n"
     "  --measure M          rugosity: relative (children's deviation from the\n"
     "                       parent's plane / parent's size; default with\n"
-    "                       --threshold) or absolute (/ the model's bounding-box\n"
-    "                       diagonal; default with --target-faces)\n"
-    "  --placement P        surface vertices: offset (default), finest or coarsest\n"
+    "                       --threshold), absolute (/ the model's bounding-box\n"
+    "                       diagonal) or deviation (max distance of the finest\n"
+    "                       surface inside the parent to the parent's triangle /\n"
+    "                       the diagonal: the error of fusing it; default with\n"
+    "                       --target-faces; with --threshold T it bounds that error)\n"
+    "  --placement P        surface vertices: least-squares (default), offset,\n"
+    "                       finest or coarsest (doc/simplification.md)\n"
     "  --no-color           do not write vertex colours\n"
     "  --ascii              ASCII PLY instead of binary\n"
     "  --quiet              print nothing on success\n"
@@ -107,15 +111,19 @@ int run(const std::vector<std::string>& argv) {
   if (by_target && N < 1) throw Usage_error("--target-faces expects a positive number of triangles");
   const int steps = args.get_int("--steps", -1);
   if (args.has("--steps") && steps < 0) throw Usage_error("--steps expects a number >= 0");
-  const std::string pl = args.get("--placement", "offset");
-  SW::Vertex_placement placement = SW::Vertex_placement::offset;
+  const std::string pl = args.get("--placement", "least-squares");
+  SW::Vertex_placement placement = SW::Vertex_placement::least_squares;
   if (pl == "finest") placement = SW::Vertex_placement::finest_level;
   else if (pl == "coarsest") placement = SW::Vertex_placement::coarsest_active_level;
-  else if (pl != "offset") throw Usage_error("--placement expects offset, finest or coarsest, got '" + pl + "'");
-  const std::string me = args.get("--measure", by_target ? "absolute" : "relative");
-  if (me != "relative" && me != "absolute")
-    throw Usage_error("--measure expects relative or absolute, got '" + me + "'");
-  const SW::Rugosity_measure measure = me == "absolute" ? SW::Rugosity_measure::absolute : SW::Rugosity_measure::relative;
+  else if (pl == "offset") placement = SW::Vertex_placement::offset;
+  else if (pl != "least-squares")
+    throw Usage_error("--placement expects least-squares, offset, finest or coarsest, got '" + pl + "'");
+  const std::string me = args.get("--measure", by_target ? "deviation" : "relative");
+  if (me != "relative" && me != "absolute" && me != "deviation")
+    throw Usage_error("--measure expects relative, absolute or deviation, got '" + me + "'");
+  const SW::Rugosity_measure measure = me == "absolute"    ? SW::Rugosity_measure::absolute
+                                       : me == "deviation" ? SW::Rugosity_measure::deviation
+                                                           : SW::Rugosity_measure::relative;
   const bool wireframe = args.has("--wireframe"), quiet = args.has("--quiet");
   const std::string out = args.get("--output");
 

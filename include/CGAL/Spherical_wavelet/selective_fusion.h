@@ -40,7 +40,13 @@
 /// "level 3 is an upper limit" for one step from level 4). With `target_faces(N)`,
 /// fusion instead takes the smoothest candidate first (a priority queue, still
 /// leaves-only; ranked by `Rugosity_measure::absolute`, see `selective_fusion`)
-/// until the surface has at most N triangles.
+/// until the surface has at most N triangles. "Smoothest" is then
+/// `Rugosity_measure::deviation` by default: the largest distance of the level-J
+/// surface inside the parent to the plane of its triangle, over the object's size,
+/// i.e. the geometric error that fusing it makes (not one level's details: those
+/// miss what the finer levels fused before); it lowers the Hausdorff distance at a
+/// given budget by up to 2.9× against the one-level measures (doc/simplification.md).
+/// With a threshold, `deviation` makes the fusion error-bounded.
 ///
 /// **Balance.** Active facets sharing an edge (or part of one) are at most one
 /// level apart. Fusion keeps it: a parent is fused only if no neighbour is more
@@ -61,7 +67,7 @@
 /// whatever the level of its facets, so neighbouring facets of different levels
 /// share their vertices exactly. With `finest_level` it stays there: the output
 /// is a sub-triangulation of the full-resolution surface, whose coarse triangles
-/// are chords, inside convex parts. The default, `offset`, then moves v along its
+/// are chords, inside convex parts. `offset` moves v along its
 /// normal n (the area-weighted normal of the level-J triangles inside the active
 /// facets around v) by half the least-squares offset to those triangles' planes,
 /// capped at a tenth of the region's radius: coarse triangles straddle the
@@ -71,6 +77,14 @@
 /// doc/simplification.md). A vertex whose region is planar does not move, so
 /// fused flat areas stay as flat as the full-resolution surface; nor does a
 /// vertex of level-J facets only (nothing fused: the level-J surface itself).
+/// `least_squares` (the default) moves every vertex of a fused facet along the same
+/// normal, by offsets found all at once: those minimising Σ_p w_p (n_p·(S(p) − p))²
+/// over the level-J vertices p (normal n_p, area w_p), S(p) the point of the
+/// adaptive surface at p's place in the hierarchy's parametrisation (p's direction
+/// in the triangle of directions that contains it). A linear least-squares problem
+/// (conjugate gradients on the normal equations, offsets capped as for `offset`):
+/// its triangles straddle the full-resolution surface as well as a fixed vertex
+/// count allows (mean distance 5–15 % below `offset`'s, doc/simplification.md).
 /// `coarsest_active_level` puts v at the level-L surface position, L the coarsest
 /// level of an active facet with v as a corner (the wavelet approximation of
 /// level L); it shrinks curved parts (1.8–2.3× the Hausdorff distance of
@@ -109,15 +123,21 @@ enum class Rugosity_measure {
   relative, ///< Σ|n·γ_l| / (4 s): normal details over the parent's size (default)
   absolute, ///< Σ|n·γ_l| / (4 D): normal details over the object's size D (the model's
             ///< bounding-box diagonal, or that of λ_J when the model has no bounding box)
-  magnitude ///< Σ|γ_l| / (4 s): whole details over the parent's size (for comparison)
+  magnitude, ///< Σ|γ_l| / (4 s): whole details over the parent's size (for comparison)
+  deviation  ///< max distance of the level-J surface's vertices inside the parent to the plane of the
+             ///< parent's triangle, over D: the geometric error of fusing it (needs every level to J,
+             ///< so `rugosity_levels` only; the default ranking of `target_faces`)
 };
 
 /// Where the vertices of the adaptive surface go (see the file comment).
 enum class Vertex_placement {
   finest_level,          ///< the level-J surface position
   coarsest_active_level, ///< the level-L surface position, L = coarsest active facet with v as corner
-  offset                 ///< the level-J position moved along the normal, half-way to the least-squares
-                         ///< fit of the level-J triangles' planes in the facets around v (default)
+  offset,                ///< the level-J position moved along the normal, half-way to the least-squares
+                         ///< fit of the level-J triangles' planes in the facets around v
+  least_squares          ///< the level-J positions moved along their normals by the offsets that
+                         ///< minimise the squared distance, along the normals of the level-J surface,
+                         ///< from its vertices to the adaptive surface, all vertices at once (default)
 };
 
 /// One active facet: facet `index` of level `level`.
@@ -369,6 +389,8 @@ std::vector<double> rugosity(const Icosahedral_hierarchy& h, int level, const Po
       std::size_t(children.size()) != number_of_facets(level + 1))
     throw Invalid_input("rugosity: " + std::to_string(parents.size()) + " parents and " +
                         std::to_string(children.size()) + " children for level " + std::to_string(level));
+  if (measure == Rugosity_measure::deviation)
+    throw Invalid_input("rugosity: the deviation measure needs the finest level (use rugosity_levels)");
   if (measure == Rugosity_measure::absolute && !(diagonal > 0 && std::isfinite(diagonal)))
     throw Invalid_input("rugosity: the object's size must be positive and finite");
   std::vector<double> r(number_of_facets(level));
@@ -428,6 +450,36 @@ std::vector<std::vector<double>> rugosity_levels(const Multiresolution_model<K>&
       }
     D = std::sqrt((b[3] - b[0]) * (b[3] - b[0]) + (b[4] - b[1]) * (b[4] - b[1]) + (b[5] - b[2]) * (b[5] - b[2]));
     if (!(D > 0)) D = 1.0; // all nodes at one point: every rugosity is 0 anyway
+  }
+  if (measure == Rugosity_measure::deviation) {
+    // The level-J surface inside parent (j, k) is the range of level-J facets
+    // [k·4^(J−j), (k+1)·4^(J−j)); its vertices' distance to the plane through the
+    // parent's corners (at their level-J positions, where the adaptive surface puts
+    // them before the offset) is the error of replacing that patch by one triangle.
+    using namespace internal::fusion;
+    const auto P = surface_vertices_from_facet_values(h, J, fine);
+    const auto& FJ = h.facets(J);
+    for (int j = J - 1; j >= c; --j) {
+      const std::size_t m = std::size_t(1) << (2 * (J - j));
+      r[j].assign(number_of_facets(j), 0.0);
+      for (std::size_t k = 0; k < r[j].size(); ++k) {
+        const auto& F = h.facet(j, k);
+        const V3& a = P[F[0]];
+        V3 n = cross(sub(P[F[1]], a), sub(P[F[2]], a));
+        const double nn = norm(n);
+        double e = 0;
+        if (nn > 0) {
+          for (int i = 0; i < 3; ++i) n[i] /= nn;
+          for (std::size_t t = k * m; t < (k + 1) * m; ++t)
+            for (int i = 0; i < 3; ++i) e = std::max(e, std::abs(dot(n, sub(P[FJ[t][i]], a))));
+        } else { // a degenerate parent triangle: the distance to its first corner
+          for (std::size_t t = k * m; t < (k + 1) * m; ++t)
+            for (int i = 0; i < 3; ++i) e = std::max(e, norm(sub(P[FJ[t][i]], a)));
+        }
+        r[j][k] = e / D;
+      }
+    }
+    return r;
   }
   for (int j = J - 1; j >= c; --j) {
     auto coarse = model.level_points(j);
@@ -554,7 +606,7 @@ Adaptive_facets selective_fusion(const Multiresolution_model<K>& model, const Ic
                                             CGAL::internal_np::Param_not_found>::value;
   const int J = model.finest_level();
   const int steps = int(choose_parameter(get_parameter(np, internal_np::fusion_steps), J));
-  const auto r = rugosity_levels(model, h, has_target ? Rugosity_measure::absolute : Rugosity_measure::relative,
+  const auto r = rugosity_levels(model, h, has_target ? Rugosity_measure::deviation : Rugosity_measure::relative,
                                  std::max(0, J - std::max(steps, 0)));
   return selective_fusion(h, J, r, np);
 }
@@ -645,6 +697,150 @@ std::vector<std::array<std::uint32_t, 3>> triangulate(const Active_state& st, co
   return tris;
 }
 
+/// Offsets t_v along the unit normals N[v] of the moving vertices (`moves[v]`) that
+/// minimise Σ_p w_p r_p², r_p = n_p·(S(p) − P[p]), over every level-J vertex p:
+/// S(p) = Σ_i b_i (P[v_i] + t_i N[v_i]) is the point of the adaptive surface
+/// whose triangle (v_0, v_1, v_2) contains p in the hierarchy's parametrisation,
+/// b its barycentric coordinates there (the central projection of p's direction on
+/// the sphere onto the plane of the triangle's directions: exact on the shared
+/// edges, so neighbouring triangles agree), n_p and w_p the level-J normal and
+/// area at p. Linear least squares (normal equations by Jacobi-preconditioned
+/// conjugate gradients); each t_v is then clamped to ±cap[v]. `tris` is the
+/// output of `triangulate` (per active facet, in order, `st.triangles` each).
+inline std::vector<double> least_squares_offsets(const Active_state& st, const Adaptive_facets& a,
+                                                 const std::vector<std::array<std::uint32_t, 3>>& tris,
+                                                 const std::vector<V3>& P, const std::vector<V3>& N,
+                                                 const std::vector<char>& moves, const std::vector<double>& cap) {
+  const Icosahedral_hierarchy& h = st.hierarchy();
+  const int J = st.finest_level();
+  const auto& FJ = h.facets(J);
+  const std::size_t nv = P.size();
+  // level-J vertex normals and areas (a third of the incident triangles')
+  std::vector<V3> np(nv, V3{{0, 0, 0}});
+  std::vector<double> w(nv, 0.0);
+  for (const auto& f : FJ) {
+    const V3 c = cross(sub(P[f[1]], P[f[0]]), sub(P[f[2]], P[f[0]]));
+    const double ar = 0.5 * norm(c);
+    for (int i = 0; i < 3; ++i) {
+      for (int k = 0; k < 3; ++k) np[f[i]][k] += c[k];
+      w[f[i]] += ar / 3.0;
+    }
+  }
+  for (V3& n : np) {
+    const double l = norm(n);
+    if (l > 0)
+      for (double& x : n) x /= l;
+  }
+  // samples: each level-J vertex inside a fused facet, once, with its triangle and coordinates
+  struct Sample {
+    std::array<std::uint32_t, 3> v;
+    std::array<double, 3> a; // b_i (n_p · N[v_i])
+    double c;                // n_p · (Σ b_i P[v_i] − P[p])
+    double w;
+  };
+  std::vector<Sample> S;
+  std::vector<char> seen(nv, 0);
+  std::size_t first = 0;
+  for (const Active_facet& f : a.facets) {
+    const std::size_t nt = std::size_t(st.triangles(f.level, f.index));
+    if (f.level < J) {
+      const std::size_t m = std::size_t(1) << (2 * (J - f.level));
+      for (std::size_t t = f.index * m; t < (f.index + 1) * m; ++t)
+        for (std::uint32_t p : FJ[t]) {
+          if (seen[p]) continue;
+          seen[p] = 1;
+          const V3& d = h.vertex(p);
+          double best = -1e300;
+          std::array<double, 3> bb{{1, 0, 0}};
+          std::size_t bt = first;
+          for (std::size_t q = first; q < first + nt; ++q) {
+            const V3 &A = h.vertex(tris[q][0]), &B = h.vertex(tris[q][1]), &C = h.vertex(tris[q][2]);
+            const double det = dot(A, cross(B, C));
+            if (!(det != 0)) continue;
+            std::array<double, 3> b{{dot(d, cross(B, C)) / det, dot(A, cross(d, C)) / det, dot(A, cross(B, d)) / det}};
+            const double sum = b[0] + b[1] + b[2];
+            if (!(sum > 0)) continue;
+            for (double& x : b) x /= sum;
+            const double mn = std::min(b[0], std::min(b[1], b[2]));
+            if (mn > best) best = mn, bb = b, bt = q;
+          }
+          Sample smp;
+          smp.v = tris[bt];
+          V3 s{{0, 0, 0}};
+          for (int i = 0; i < 3; ++i) {
+            smp.a[std::size_t(i)] = bb[std::size_t(i)] * dot(np[p], N[smp.v[std::size_t(i)]]);
+            for (int k = 0; k < 3; ++k) s[k] += bb[std::size_t(i)] * P[smp.v[std::size_t(i)]][k];
+          }
+          smp.c = dot(np[p], sub(s, P[p]));
+          smp.w = w[p];
+          S.push_back(smp);
+        }
+    }
+    first += nt;
+  }
+  // unknowns: the moving vertices
+  std::vector<std::uint32_t> idx(nv, std::uint32_t(-1));
+  std::size_t n = 0;
+  for (std::size_t v = 0; v < nv; ++v)
+    if (moves[v]) idx[v] = std::uint32_t(n++);
+  std::vector<double> t(nv, 0.0);
+  if (n == 0) return t;
+  // A x = Σ w a (aᵀ x) over the samples (fixed vertices contribute nothing: t = 0)
+  auto apply = [&](const std::vector<double>& x, std::vector<double>& y) {
+    std::fill(y.begin(), y.end(), 0.0);
+    for (const Sample& q : S) {
+      double s = 0;
+      for (int i = 0; i < 3; ++i)
+        if (idx[q.v[i]] != std::uint32_t(-1)) s += q.a[i] * x[idx[q.v[i]]];
+      s *= q.w;
+      for (int i = 0; i < 3; ++i)
+        if (idx[q.v[i]] != std::uint32_t(-1)) y[idx[q.v[i]]] += q.a[i] * s;
+    }
+  };
+  std::vector<double> rhs(n, 0.0), diag(n, 0.0);
+  double scale = 0;
+  for (const Sample& q : S)
+    for (int i = 0; i < 3; ++i)
+      if (idx[q.v[i]] != std::uint32_t(-1)) {
+        rhs[idx[q.v[i]]] -= q.w * q.a[i] * q.c;
+        diag[idx[q.v[i]]] += q.w * q.a[i] * q.a[i];
+        scale = std::max(scale, diag[idx[q.v[i]]]);
+      }
+  // a vertex no sample sees stays (a tiny ridge keeps the system definite)
+  const double ridge = 1e-12 * (scale > 0 ? scale : 1.0);
+  for (double& d : diag) d += ridge;
+  std::vector<double> x(n, 0.0), r = rhs, z(n), pdir(n), Ap(n);
+  for (std::size_t i = 0; i < n; ++i) z[i] = r[i] / diag[i];
+  pdir = z;
+  double rz = 0, r0 = 0;
+  for (std::size_t i = 0; i < n; ++i) rz += r[i] * z[i], r0 += r[i] * r[i];
+  for (int it = 0; it < 200 && r0 > 0; ++it) {
+    apply(pdir, Ap);
+    double pAp = 0;
+    for (std::size_t i = 0; i < n; ++i) Ap[i] += ridge * pdir[i], pAp += pdir[i] * Ap[i];
+    if (!(pAp > 0)) break;
+    const double alpha = rz / pAp;
+    double rr = 0;
+    for (std::size_t i = 0; i < n; ++i) {
+      x[i] += alpha * pdir[i];
+      r[i] -= alpha * Ap[i];
+      rr += r[i] * r[i];
+    }
+    if (rr <= 1e-20 * r0) break;
+    double rz2 = 0;
+    for (std::size_t i = 0; i < n; ++i) z[i] = r[i] / diag[i], rz2 += r[i] * z[i];
+    const double beta = rz2 / rz;
+    rz = rz2;
+    for (std::size_t i = 0; i < n; ++i) pdir[i] = z[i] + beta * pdir[i];
+  }
+  for (std::size_t v = 0; v < nv; ++v)
+    if (idx[v] != std::uint32_t(-1)) {
+      const double y = x[idx[v]];
+      t[v] = std::isfinite(y) ? std::max(-cap[v], std::min(cap[v], y)) : 0.0;
+    }
+  return t;
+}
+
 /// Level at which each hierarchy vertex first exists (the smallest j with v < V_j).
 inline int vertex_level(std::size_t v) {
   int j = 0;
@@ -665,7 +861,7 @@ template <class K>
 std::vector<std::array<double, 3>> adaptive_surface_vertices(const Multiresolution_model<K>& model,
                                                              const Icosahedral_hierarchy& h,
                                                              const Adaptive_facets& facets,
-                                                             Vertex_placement placement = Vertex_placement::offset) {
+                                                             Vertex_placement placement = Vertex_placement::least_squares) {
   const int J = model.finest_level();
   if (facets.finest_level != J)
     throw Invalid_input("adaptive surface: the active set starts at level " + std::to_string(facets.finest_level) +
@@ -674,7 +870,7 @@ std::vector<std::array<double, 3>> adaptive_surface_vertices(const Multiresoluti
     throw Invalid_input("adaptive surface: the hierarchy is coarser than the model");
   if (placement == Vertex_placement::finest_level)
     return surface_vertices_from_facet_values(h, J, model.level_points(J)); // DESIGN §5 at level J
-  if (placement == Vertex_placement::offset) {
+  if (placement == Vertex_placement::offset || placement == Vertex_placement::least_squares) {
     using namespace internal::fusion;
     auto P = surface_vertices_from_facet_values(h, J, model.level_points(J));
     const auto& FJ = h.facets(J);
@@ -725,6 +921,25 @@ std::vector<std::array<double, 3>> adaptive_surface_vertices(const Multiresoluti
           moves[mid] = 1;
         }
       }
+    }
+    if (placement == Vertex_placement::least_squares) {
+      std::vector<V3> N(P.size(), V3{{0, 0, 0}});
+      std::vector<double> cap(P.size(), 0.0);
+      for (std::size_t v = 0; v < P.size(); ++v) {
+        const Quadric& q = QV[v];
+        const double nl = norm(q.n);
+        if (!moves[v] || !(nl > 0) || !(q.area > 0)) {
+          moves[v] = 0;
+          continue;
+        }
+        N[v] = {q.n[0] / nl, q.n[1] / nl, q.n[2] / nl};
+        cap[v] = 0.1 * std::sqrt(q.area / 3.141592653589793); // as for `offset`: a tenth of the region's radius
+      }
+      const auto tris = triangulate(st, facets, [&](std::uint32_t v) { return P[v]; });
+      const std::vector<double> t = least_squares_offsets(st, facets, tris, P, N, moves, cap);
+      for (std::size_t v = 0; v < P.size(); ++v)
+        for (int c = 0; c < 3; ++c) P[v][c] += t[v] * N[v][c];
+      return P;
     }
     constexpr double alpha = 0.5; // of 0.3..0.6 the best or within 5 % of it in 8 of 9 cases (doc/simplification.md)
     for (std::size_t v = 0; v < P.size(); ++v) {
@@ -788,7 +1003,7 @@ std::vector<std::array<double, 3>> adaptive_surface_vertices(const Multiresoluti
 template <class K, class FaceGraph>
 std::size_t adaptive_surface(const Multiresolution_model<K>& model, const Icosahedral_hierarchy& h,
                              const Adaptive_facets& facets, FaceGraph& g,
-                             Vertex_placement placement = Vertex_placement::offset,
+                             Vertex_placement placement = Vertex_placement::least_squares,
                              std::vector<std::uint32_t>* vertex_ids = nullptr) {
   using namespace internal::fusion;
   Active_state st(h, facets);
@@ -797,7 +1012,10 @@ std::size_t adaptive_surface(const Multiresolution_model<K>& model, const Icosah
       throw Invalid_input("adaptive surface: active facet (" + std::to_string(f.level) + ", " +
                           std::to_string(f.index) + ") meets a facet two levels finer (balance it first)");
   const auto pos = adaptive_surface_vertices(model, h, facets, placement);
-  const auto tris = triangulate(st, facets, [&](std::uint32_t v) { return pos[v]; });
+  // the quad diagonals are chosen on the level-J surface, so that every placement
+  // (and `least_squares`, which needs the triangles first) shares one triangulation
+  const auto PJ = surface_vertices_from_facet_values(h, model.finest_level(), model.level_points(model.finest_level()));
+  const auto tris = triangulate(st, facets, [&](std::uint32_t v) { return PJ[v]; });
   // compact numbering in order of first use: every output vertex is used
   std::unordered_map<std::uint32_t, std::size_t> id;
   id.reserve(tris.size());
@@ -897,7 +1115,7 @@ void adaptive_dome(const Multiresolution_model<K>& model, const Icosahedral_hier
 template <class K, class FaceGraph, class NamedParameters = parameters::Default_named_parameters>
 Adaptive_facets simplify_model(const Multiresolution_model<K>& model, FaceGraph& g,
                                const NamedParameters& np = parameters::default_values(),
-                               Vertex_placement placement = Vertex_placement::offset) {
+                               Vertex_placement placement = Vertex_placement::least_squares) {
   const Icosahedral_hierarchy h(model.finest_level());
   Adaptive_facets a = selective_fusion(model, h, np);
   adaptive_surface(model, h, a, g, placement);
