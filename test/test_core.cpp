@@ -403,6 +403,59 @@ TEST(Transform, AreaWeightedIntegralIsPreservedOnlyWithAreaWeights) {
   EXPECT_GT(unif, 1e-5); // uniform weights ignore the facets' unequal areas
 }
 
+TEST(Transform, SymmetricPoliciesStoreOneSubtree) {
+  // the 20 faces' subtrees have the same areas (rotations of the icosahedron), so a
+  // rotation-symmetric policy keeps one subtree's weights; they must be the weights of
+  // every facet: bitwise for the exact policy, to the doubles' rounding otherwise
+  const auto& h = hier6();
+  const int J = 6;
+  auto check = [&](const auto& policy, double tol) {
+    SW::Transform_weights w(h, policy, J);
+    EXPECT_TRUE(w.is_periodic()) << policy.name();
+    double worst = 0;
+    for (int j = 1; j <= J; ++j) {
+      std::vector<double> a = policy.facet_areas(h, j);
+      const std::size_t P = number_of_facets(j - 1), period = P / 20;
+      for (std::size_t k = 0; k < P; ++k) {
+        const double s = a[4 * k] + a[4 * k + 1] + a[4 * k + 2] + a[4 * k + 3];
+        const double* W = w.child_weights(j, k);
+        for (int l = 0; l < 4; ++l) worst = std::max(worst, std::abs(W[l] - a[4 * k + l] / s) / (a[4 * k + l] / s));
+        ASSERT_EQ(w.contiguous_parents(j, k), period - k % period);
+        if (k + 1 < P && (k + 1) % period != 0) ASSERT_EQ(w.child_weights(j, k + 1), W + 4);
+      }
+    }
+    std::printf("%s: one subtree's weights vs every facet's own: largest relative difference %.2e\n",
+                policy.name().c_str(), worst);
+    EXPECT_LE(worst, tol) << policy.name();
+  };
+  check(SW::Exact_spherical_area(), 0.0);
+  check(SW::Spherical_area(), 1e-12);
+  check(SW::Planar_area(), 1e-12);
+  // user weights are stored whole, and the transform agrees with the symmetric one
+  Mesh m;
+  SW::level_to_face_graph(h, J, m);
+  auto wmap = m.add_property_map<Mesh::Face_index, double>("f:sw_weight", 1.0).first;
+  const auto areas = SW::Spherical_area().facet_areas(h, J);
+  for (auto f : faces(m)) wmap[f] = areas[std::size_t(f)];
+  const SW::Transform_weights user(h, SW::make_face_area_map(wmap, J), J), sym(h, SW::Spherical_area(), J);
+  EXPECT_FALSE(user.is_periodic());
+  EXPECT_EQ(user.contiguous_parents(J, 5), number_of_facets(J - 1) - 5);
+  std::mt19937_64 rng(5);
+  std::vector<Point> f(number_of_facets(J));
+  for (auto& p : f) p = random_value<Point>(rng);
+  const auto mu = SW::analyze(f, user), ms = SW::analyze(f, sym);
+  double diff = 0, scale = 0;
+  for (std::size_t i = 0; i < f.size(); ++i) {
+    diff = std::max(diff, std::sqrt(CGAL::squared_distance(mu.data()[i], ms.data()[i])));
+    scale = std::max(scale, std::sqrt(CGAL::squared_distance(mu.data()[i], Point(CGAL::ORIGIN))));
+  }
+  EXPECT_LE(diff, 1e-12 * scale);
+  const auto g = SW::synthesize(ms, sym);
+  double rec = 0;
+  for (std::size_t i = 0; i < f.size(); ++i) rec = std::max(rec, std::sqrt(CGAL::squared_distance(g[i], f[i])));
+  EXPECT_LE(rec, 1e-12 * scale);
+}
+
 TEST(Transform, HandComputedTwoLevels) {
   // Level 0 -> 1 -> 2 for one root facet, literally eqs 12, 14, 15, 16.
   const auto& h = hier6();

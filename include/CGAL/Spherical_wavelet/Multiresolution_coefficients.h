@@ -17,6 +17,7 @@
 #include <CGAL/Spherical_wavelet/Icosahedral_hierarchy.h>
 #include <CGAL/Spherical_wavelet/Value_traits.h>
 #include <CGAL/Spherical_wavelet/errors.h>
+#include <CGAL/Spherical_wavelet/internal/memory.h>
 
 #include <cstddef>
 #include <string>
@@ -40,6 +41,8 @@ public:
       throw Invalid_input("Multiresolution_coefficients: levels " + std::to_string(coarsest_level) + ".." +
                           std::to_string(finest_level) + " are not 0 <= coarsest <= finest <= " +
                           std::to_string(maximum_supported_level));
+    // huge pages: the first touch of 4 KiB pages would cost more than the analysis filling them
+    internal::reserve_with_huge_pages(data_, number_of_facets(finest_level));
     data_.assign(number_of_facets(finest_level), Value_traits<T>::zero());
   }
 

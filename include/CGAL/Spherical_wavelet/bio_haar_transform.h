@@ -38,6 +38,7 @@
 #include <CGAL/Point_3.h>
 
 #include <algorithm>
+#include <cmath>
 #include <cstddef>
 #include <cstdint>
 #include <iterator>
@@ -50,10 +51,6 @@
 #include <emmintrin.h>
 #endif
 
-#if defined(__linux__)
-#include <sys/mman.h>
-#endif
-
 #ifdef CGAL_LINKED_WITH_TBB
 #include <tbb/blocked_range.h>
 #include <tbb/parallel_for.h>
@@ -62,9 +59,18 @@
 namespace CGAL {
 namespace Spherical_wavelet {
 
+namespace internal {
+/// `Policy::is_rotation_symmetric`, false when the policy does not say.
+template <class Policy, class = void>
+struct is_rotation_symmetric : std::false_type {};
+template <class Policy>
+struct is_rotation_symmetric<Policy, std::void_t<decltype(Policy::is_rotation_symmetric)>>
+    : std::integral_constant<bool, bool(Policy::is_rotation_symmetric)> {};
+} // namespace internal
+
 /// \brief Normalised child weights w_l of every parent, for levels 1..J, computed
 /// once from a weighting policy (areas depend only on the hierarchy, DESIGN §3).
-/// Uniform weights store nothing.
+/// Uniform weights store nothing; rotation-symmetric policies one face's subtree.
 class Transform_weights {
 public:
   Transform_weights() = default;
@@ -94,6 +100,7 @@ public:
       }
       child_[j] = std::move(a);
     }
+    if constexpr (internal::is_rotation_symmetric<Policy>::value) keep_one_subtree();
   }
 
   /// The finest level the weights cover.
@@ -102,12 +109,43 @@ public:
   bool is_uniform() const { return child_.empty(); }
   /// The policy's `name()`: "uniform", "planar", "spherical", "exact" or "user".
   const std::string& name() const { return name_; }
-  /// w of the 4 children of parent k of level j−1 (nullptr when uniform).
+  /// w of the 4 children of parent k of level j−1 (nullptr when uniform); the
+  /// weights of `contiguous_parents(j, k)` parents from k follow in order.
   const double* child_weights(int child_level, std::size_t parent) const {
-    return child_.empty() ? nullptr : child_[child_level].data() + 4 * parent;
+    if (child_.empty()) return nullptr;
+    if (periodic_) parent &= (number_of_facets(child_level - 1) / 20) - 1;
+    return child_[child_level].data() + 4 * parent;
+  }
+
+  /// True when the weights are the same on the 20 subtrees of the icosahedron's
+  /// faces (every built-in area policy: the hierarchy is symmetric under the
+  /// icosahedron's rotations) and only one subtree's weights are stored.
+  bool is_periodic() const { return periodic_; }
+
+  /// How many parents from `parent` of level `child_level`−1 have their child
+  /// weights stored contiguously from `child_weights(child_level, parent)`.
+  std::size_t contiguous_parents(int child_level, std::size_t parent) const {
+    if (!periodic_) return number_of_facets(child_level - 1) - parent;
+    const std::size_t period = number_of_facets(child_level - 1) / 20;
+    return period - (parent & (period - 1));
   }
 
 private:
+  /// A rotation-symmetric policy (weighting.h) gives the 20 subtrees of the
+  /// icosahedron's faces the same areas in exact arithmetic (the exact policy:
+  /// bitwise; the double ones: to their own rounding, ≈ 1e-13 relative at level 8),
+  /// so one subtree's weights serve all 20. Storing 1/20 of the table lets it stay
+  /// in cache at fine levels (level 10: 8 MiB instead of 168 MiB), and the
+  /// transform then reads little more than its data (benchmark/README.md §Core).
+  void keep_one_subtree() {
+    for (int j = 1; j <= finest_; ++j) {
+      child_[j].resize(child_[j].size() / 20);
+      child_[j].shrink_to_fit();
+    }
+    periodic_ = true;
+  }
+
+  bool periodic_ = false;
   int finest_ = 0;
   std::string name_ = "uniform";
   std::vector<std::vector<double>> child_;
@@ -278,8 +316,27 @@ double* coordinates(T* p) { return reinterpret_cast<double*>(p); }
 /// `fine` (any random-access iterator) points at their 4n children; writes
 /// coarse[i] and details[3i … 3i+2] for parent p0+i.
 template <class T, class VT, class FineIt>
+void analysis_run(FineIt fine, std::size_t p0, std::size_t n, const Transform_weights& w, int fine_level, T* coarse,
+                  T* details);
+
+/// `analysis_run` on pieces whose weights are contiguous (see `Transform_weights::contiguous_parents`).
+template <class T, class VT, class FineIt>
 void analysis_kernel(FineIt fine, std::size_t p0, std::size_t n, const Transform_weights& w, int fine_level,
                      T* coarse, T* details) {
+  while (n > 0) {
+    const std::size_t m = w.is_uniform() ? n : std::min(n, w.contiguous_parents(fine_level, p0));
+    analysis_run<T, VT>(fine, p0, m, w, fine_level, coarse, details);
+    fine += std::ptrdiff_t(4 * m);
+    coarse += m;
+    details += 3 * m;
+    p0 += m;
+    n -= m;
+  }
+}
+
+template <class T, class VT, class FineIt>
+void analysis_run(FineIt fine, std::size_t p0, std::size_t n, const Transform_weights& w, int fine_level, T* coarse,
+                  T* details) {
 #ifdef __SSE2__
   if constexpr (use_packed_point3<T, VT, FineIt>()) {
     Packed_point3::analysis(coordinates(fine), n, w.child_weights(fine_level, p0), coordinates(coarse),
@@ -322,8 +379,27 @@ void analysis_kernel(FineIt fine, std::size_t p0, std::size_t n, const Transform
 /// Synthesis of the children of parents p0 … p0+n−1 of level `fine_level`−1
 /// (eqs 15, 16/17): inverse of analysis_kernel; writes fine[0 … 4n−1].
 template <class T, class VT>
+void synthesis_run(const T* coarse, const T* details, std::size_t p0, std::size_t n, const Transform_weights& w,
+                   int fine_level, T* fine);
+
+/// `synthesis_run` on pieces whose weights are contiguous.
+template <class T, class VT>
 void synthesis_kernel(const T* coarse, const T* details, std::size_t p0, std::size_t n, const Transform_weights& w,
                       int fine_level, T* fine) {
+  while (n > 0) {
+    const std::size_t m = w.is_uniform() ? n : std::min(n, w.contiguous_parents(fine_level, p0));
+    synthesis_run<T, VT>(coarse, details, p0, m, w, fine_level, fine);
+    coarse += m;
+    details += 3 * m;
+    fine += 4 * m;
+    p0 += m;
+    n -= m;
+  }
+}
+
+template <class T, class VT>
+void synthesis_run(const T* coarse, const T* details, std::size_t p0, std::size_t n, const Transform_weights& w,
+                   int fine_level, T* fine) {
 #ifdef __SSE2__
   if constexpr (use_packed_point3<T, VT, const T*>()) {
     Packed_point3::synthesis(coordinates(coarse), coordinates(details), n, w.child_weights(fine_level, p0),
@@ -534,22 +610,10 @@ void fused_synthesis(const T* in, int c, int L, const Transform_weights& w, T* o
   f.nodes(c, 0, number_of_facets(c), in, sc); // λ_c is the scaling part of `in`
 }
 
-/// \brief Resizes `v` to n values; a new large buffer is first advised to use
-/// transparent huge pages (Linux), since first-touch page faults in 4 KiB pages cost
-/// more than the transform itself (≈ 20 µs a page on the benchmark machine, i.e.
-/// ≈ 0.2 GB/s, against ≈ 10 GB/s for the transform).
+/// Resizes `v` to n values, with huge pages for a new large buffer.
 template <class T>
 void resize_result(std::vector<T>& v, std::size_t n) {
-#if defined(__linux__) && defined(MADV_HUGEPAGE)
-  constexpr std::size_t huge = std::size_t(2) << 20;
-  if (v.capacity() < n && n * sizeof(T) >= 4 * huge) {
-    std::vector<T>().swap(v);
-    v.reserve(n);
-    const std::uintptr_t b = reinterpret_cast<std::uintptr_t>(v.data()), e = b + n * sizeof(T);
-    const std::uintptr_t hb = (b + huge - 1) & ~(huge - 1), he = e & ~(huge - 1);
-    if (he > hb) madvise(reinterpret_cast<void*>(hb), he - hb, MADV_HUGEPAGE); // a hint: failure is harmless
-  }
-#endif
+  reserve_with_huge_pages(v, n);
   v.resize(n);
 }
 

@@ -7,6 +7,9 @@
 /// A model of the concept `WeightingPolicy` provides
 /// \code
 ///   static constexpr bool is_uniform;     // true: w = 1/4, no areas needed (eqs 13/17)
+///   static constexpr bool is_rotation_symmetric; // optional (default false): α depends only on
+///                                        // the facet's shape on the sphere, hence is the same on
+///                                        // the 20 rotated subtrees of the icosahedron's faces
 ///   std::string name() const;
 ///   // α of every facet of `level` (size F_level); only called when !is_uniform
 ///   std::vector<double> facet_areas(const Icosahedral_hierarchy& h, int level) const;
@@ -55,6 +58,7 @@ struct Uniform {
 /// about 4× less per level).
 struct Planar_area {
   static constexpr bool is_uniform = false; ///< needs areas
+  static constexpr bool is_rotation_symmetric = true; ///< a function of the facet's shape only
   /// "planar"
   std::string name() const { return "planar"; }
   /// Flat areas of the F_level facets of `level`.
@@ -74,6 +78,7 @@ struct Planar_area {
 /// `Weighting.ExactAgreesWithHigherPrecisionOnDeepFacets` checks < 1e-13 on levels 0..6.
 struct Spherical_area {
   static constexpr bool is_uniform = false; ///< needs areas
+  static constexpr bool is_rotation_symmetric = true; ///< a function of the facet's shape only
   /// "spherical"
   std::string name() const { return "spherical"; }
   /// Spherical areas (doubles) of the F_level facets of `level`.
@@ -119,6 +124,7 @@ struct Spherical_area {
 /// `Spherical_area` (benchmark/README.md).
 struct Exact_spherical_area {
   static constexpr bool is_uniform = false;
+  static constexpr bool is_rotation_symmetric = true; ///< a function of the facet's shape only
   int precision = 128;
   Exact_spherical_area() = default;
   explicit Exact_spherical_area(int bits) : precision(bits) {

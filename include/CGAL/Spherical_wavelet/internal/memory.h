@@ -12,6 +12,10 @@
 #include <sstream>
 #include <string>
 #include <unistd.h>
+#include <vector>
+#if defined(__linux__)
+#include <sys/mman.h>
+#endif
 
 namespace CGAL {
 namespace Spherical_wavelet {
@@ -49,6 +53,28 @@ inline void check_memory(std::uint64_t needed, std::uint64_t limit, const std::s
     throw Memory_limit_exceeded(what + " needs " + human_bytes(needed) + " (" + std::to_string(needed) +
                                 " bytes) but only " + human_bytes(limit) + " are allowed");
   }
+}
+
+/// \brief Gives `v` room for n values; a new large buffer is first advised to use
+/// transparent huge pages (Linux), since first-touch page faults in 4 KiB pages cost
+/// more than the transform that fills it (≈ 20 µs a page on the benchmark machine,
+/// i.e. ≈ 0.2 GB/s, against ≈ 10 GB/s for the transform). A hint: without THP, or
+/// when `madvise` fails, nothing changes.
+template <class T>
+void reserve_with_huge_pages(std::vector<T>& v, std::size_t n) {
+#if defined(__linux__) && defined(MADV_HUGEPAGE)
+  constexpr std::size_t huge = std::size_t(2) << 20;
+  if (v.capacity() < n && n * sizeof(T) >= 4 * huge) {
+    std::vector<T>().swap(v);
+    v.reserve(n);
+    const std::uintptr_t b = reinterpret_cast<std::uintptr_t>(v.data()), e = b + n * sizeof(T);
+    const std::uintptr_t hb = (b + huge - 1) & ~(huge - 1), he = e & ~(huge - 1);
+    if (he > hb) madvise(reinterpret_cast<void*>(hb), he - hb, MADV_HUGEPAGE);
+  }
+#else
+  (void)v;
+  (void)n;
+#endif
 }
 
 } // namespace internal
