@@ -101,6 +101,12 @@ public:
       child_[j] = std::move(a);
     }
     if constexpr (internal::is_rotation_symmetric<Policy>::value) keep_one_subtree();
+    // 1/w_0 of every parent, once: eq. 16 divides by it in every synthesis
+    inverse_centre_.resize(child_.size());
+    for (int j = 1; j <= finest_; ++j) {
+      inverse_centre_[j].resize(child_[j].size() / 4);
+      for (std::size_t k = 0; k < inverse_centre_[j].size(); ++k) inverse_centre_[j][k] = 1.0 / child_[j][4 * k];
+    }
   }
 
   /// The finest level the weights cover.
@@ -115,6 +121,14 @@ public:
     if (child_.empty()) return nullptr;
     if (periodic_) parent &= (number_of_facets(child_level - 1) / 20) - 1;
     return child_[child_level].data() + 4 * parent;
+  }
+
+  /// 1/w_0 of parent k of level j−1 and the following ones, in the order of
+  /// `child_weights` (nullptr when uniform): eq. 16's divisor, computed once.
+  const double* inverse_centre_weights(int child_level, std::size_t parent) const {
+    if (child_.empty()) return nullptr;
+    if (periodic_) parent &= (number_of_facets(child_level - 1) / 20) - 1;
+    return inverse_centre_[child_level].data() + parent;
   }
 
   /// True when the weights are the same on the 20 subtrees of the icosahedron's
@@ -149,6 +163,7 @@ private:
   int finest_ = 0;
   std::string name_ = "uniform";
   std::vector<std::vector<double>> child_;
+  std::vector<std::vector<double>> inverse_centre_;
 };
 
 /// Convenience: `Transform_weights(h, policy)`.
@@ -262,7 +277,8 @@ struct Packed_point3 {
   }
 
   /// eqs 15, 16/17 for n parents: `coarse` 3n, `det` 9n, `W` 4n (null: uniform), `f` 12n.
-  static void synthesis(const double* coarse, const double* det, std::size_t n, const double* W, double* f) {
+  static void synthesis(const double* coarse, const double* det, std::size_t n, const double* W, const double* R,
+                        double* f) {
     for (std::size_t k = 0; k < n; ++k, f += 12, coarse += 3, det += 9) {
       const __m128d lxy = _mm_loadu_pd(coarse), lz = _mm_load_sd(coarse + 2);
       const __m128d dxy0 = _mm_loadu_pd(det), dxy1 = _mm_loadu_pd(det + 3), dxy2 = _mm_loadu_pd(det + 6);
@@ -278,7 +294,7 @@ struct Packed_point3 {
         // eq. 16: λ_c0 = λ − (1/w0)((w1 γ1 + w2 γ2) + w3 γ3)
         const __m128d w01 = _mm_loadu_pd(W + 4 * k), w23 = _mm_loadu_pd(W + 4 * k + 2);
         const __m128d w1 = _mm_unpackhi_pd(w01, w01), w2 = _mm_unpacklo_pd(w23, w23), w3 = _mm_unpackhi_pd(w23, w23);
-        const __m128d r = _mm_set1_pd(1.0 / W[4 * k]);
+        const __m128d r = _mm_set1_pd(R[k]); // 1/w0, precomputed
         const __m128d sxy = _mm_add_pd(_mm_add_pd(_mm_mul_pd(w1, dxy0), _mm_mul_pd(w2, dxy1)), _mm_mul_pd(w3, dxy2));
         const __m128d sz = _mm_add_sd(_mm_add_sd(_mm_mul_sd(w1, dz0), _mm_mul_sd(w2, dz1)), _mm_mul_sd(w3, dz2));
         _mm_storeu_pd(f, _mm_sub_pd(lxy, _mm_mul_pd(r, sxy)));
@@ -403,6 +419,7 @@ void synthesis_run(const T* coarse, const T* details, std::size_t p0, std::size_
 #ifdef __SSE2__
   if constexpr (use_packed_point3<T, VT, const T*>()) {
     Packed_point3::synthesis(coordinates(coarse), coordinates(details), n, w.child_weights(fine_level, p0),
+                             w.inverse_centre_weights(fine_level, p0),
                              coordinates(fine));
     return;
   }
@@ -420,6 +437,7 @@ void synthesis_run(const T* coarse, const T* details, std::size_t p0, std::size_
     }
   } else {
     const double* W = w.child_weights(fine_level, p0);
+    const double* R = w.inverse_centre_weights(fine_level, p0);
     for (std::size_t k = 0; k < n; ++k) {
       const T& l = coarse[k];
       const T* d = details + 3 * k;
@@ -430,7 +448,7 @@ void synthesis_run(const T* coarse, const T* details, std::size_t p0, std::size_
       c[3] = VT::add(d[2], l);
       // eq. 16: λ_c0 = (λ − Σ w_l λ_cl)/w_0 = λ − (Σ_{l≥1} w_l γ_l)/w_0, since Σ w = 1
       const T s = VT::add(VT::add(VT::scale(wl[1], d[0]), VT::scale(wl[2], d[1])), VT::scale(wl[3], d[2]));
-      c[0] = VT::sub(l, VT::scale(1.0 / wl[0], s));
+      c[0] = VT::sub(l, VT::scale(R[k], s)); // R[k] = 1/w0, precomputed
     }
   }
 }
