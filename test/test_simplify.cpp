@@ -4,6 +4,7 @@
 // synthetic shapes with fixed seeds.
 #include <CGAL/Spherical_wavelet/fit_geodesic_dome.h>
 #include <CGAL/Spherical_wavelet/hierarchy_meshes.h>
+#include <CGAL/Spherical_wavelet/model_io.h>
 #include <CGAL/Spherical_wavelet/selective_fusion.h>
 #include <CGAL/Spherical_wavelet/synthetic_shapes.h>
 
@@ -23,10 +24,16 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <iterator>
 #include <random>
 #include <map>
 #include <memory>
 #include <string>
+#include <sys/wait.h>
+#include <unistd.h>
 
 namespace SW = CGAL::Spherical_wavelet;
 namespace SY = CGAL::Spherical_wavelet::synthetic;
@@ -545,4 +552,113 @@ TEST(SelectiveFusion, RejectsBadParameters) {
   EXPECT_THROW(SW::selective_fusion(f.model, *f.h, SWP::threshold(0.1).fusion_steps(-1)), SW::Invalid_input);
   SW::Icosahedral_hierarchy small(2);
   EXPECT_THROW(SW::selective_fusion(f.model, small, SWP::threshold(0.1)), SW::Invalid_input);
+}
+
+// ---------------------------------------------------------------- command line
+
+namespace {
+
+struct Tool_run {
+  int code = -1;
+  std::string out, err;
+};
+
+/// Runs `spherical_wavelet simplify ARGS`: exit code, stdout and stderr.
+Tool_run run_simplify(const std::string& args, const std::string& dir) {
+  const std::string o = dir + "/stdout.txt", e = dir + "/stderr.txt";
+  const std::string cmd =
+      std::string(SW_BINARY_DIR) + "/bin/spherical_wavelet simplify " + args + " > " + o + " 2> " + e;
+  const int st = std::system(cmd.c_str());
+  Tool_run r;
+  r.code = WIFEXITED(st) ? WEXITSTATUS(st) : -1;
+  std::ifstream os(o), es(e);
+  r.out.assign(std::istreambuf_iterator<char>(os), std::istreambuf_iterator<char>());
+  r.err.assign(std::istreambuf_iterator<char>(es), std::istreambuf_iterator<char>());
+  return r;
+}
+
+/// (vertices, faces) from an OFF file's header.
+std::pair<long, long> off_counts(const std::string& file) {
+  std::ifstream in(file);
+  std::string magic;
+  long v = -1, f = -1, e = -1;
+  in >> magic >> v >> f >> e;
+  return {v, f};
+}
+
+} // namespace
+
+TEST(SimplifyCli, SameAsTheApiAndOneLineErrors) {
+  namespace fs = std::filesystem;
+  if (!fs::exists(std::string(SW_BINARY_DIR) + "/bin/spherical_wavelet")) GTEST_SKIP() << "tool not built";
+  const fs::path dir = fs::temp_directory_path() / ("sw_test_simplify_" + std::to_string(::getpid()));
+  fs::create_directories(dir);
+  const std::string d = dir.string(), in = d + "/in.swm", out = d + "/out.off";
+  const Fitted& f = fitted(SY::Surface_of_revolution<K>::vase());
+  SW::write_model(in, f.model);
+  auto api_faces = [&](const SW::Adaptive_facets& a) {
+    Mesh m;
+    SW::adaptive_surface(f.model, *f.h, a, m);
+    return std::pair<long, long>(long(m.number_of_vertices()), long(m.number_of_faces()));
+  };
+  {
+    ASSERT_EQ(run_simplify(in + " -o " + out + " --target-faces 1000", d).code, 0);
+    EXPECT_EQ(off_counts(out), api_faces(SW::selective_fusion(f.model, *f.h, SWP::target_faces(1000))));
+  }
+  {
+    ASSERT_EQ(run_simplify(in + " -o " + out + " --threshold 0.01 --steps 2 --quiet", d).code, 0);
+    EXPECT_EQ(off_counts(out), api_faces(SW::selective_fusion(f.model, *f.h, SWP::threshold(0.01).fusion_steps(2))));
+  }
+  {
+    const Tool_run r = run_simplify(in + " -o " + out + " --threshold 1e-3 --measure deviation", d);
+    ASSERT_EQ(r.code, 0) << r.err;
+    const auto rd = SW::rugosity_levels(f.model, *f.h, SW::Rugosity_measure::deviation);
+    const auto a = SW::selective_fusion(*f.h, kLevel, rd, SWP::threshold(1e-3));
+    EXPECT_EQ(off_counts(out), api_faces(a));
+    EXPECT_NE(r.out.find(std::to_string(a.surface_faces) + " triangles"), std::string::npos) << r.out;
+  }
+  {
+    ASSERT_EQ(run_simplify(in + " -o " + out + " --threshold 0.01 --wireframe --quiet", d).code, 0);
+    const auto a = SW::selective_fusion(f.model, *f.h, SWP::threshold(0.01));
+    EXPECT_EQ(off_counts(out).first, long(a.facets.size())); // one dome node per active facet
+  }
+  // usage errors (2) and bad input (1), each one line on stderr; the output is left alone
+  const auto before = fs::last_write_time(out);
+  const std::pair<std::string, int> bad[] = {
+      {"", 2},
+      {"--threshold 0.01 --target-faces 100", 2},
+      {"--threshold -1", 2},
+      {"--threshold nan", 2},
+      {"--target-faces 0", 2},
+      {"--target-faces 100 --steps -1", 2},
+      {"--target-faces 100 --measure wavy", 2},
+      {"--target-faces 100 --placement up", 2},
+  };
+  for (const auto& [args, code] : bad) {
+    const Tool_run r = run_simplify(in + " -o " + out + " " + args, d);
+    EXPECT_EQ(r.code, code) << args << ": " << r.err;
+    EXPECT_EQ(std::count(r.err.begin(), r.err.end(), '\n'), 1) << args << ": " << r.err;
+  }
+  for (const std::string args : {d + "/missing.swm -o " + out + " --target-faces 100",
+                                 in + " -o " + d + "/out.xyz --target-faces 100"}) {
+    const Tool_run r = run_simplify(args, d);
+    EXPECT_NE(r.code, 0) << args;
+    EXPECT_EQ(std::count(r.err.begin(), r.err.end(), '\n'), 1) << args << ": " << r.err;
+  }
+  { // a corrupted model: one flipped byte in the middle
+    std::string bytes;
+    {
+      std::ifstream is(in, std::ios::binary);
+      bytes.assign(std::istreambuf_iterator<char>(is), std::istreambuf_iterator<char>());
+    }
+    bytes[bytes.size() / 2] = char(bytes[bytes.size() / 2] ^ 0x10);
+    const std::string bad_model = d + "/bad.swm";
+    std::ofstream(bad_model, std::ios::binary) << bytes;
+    const Tool_run r = run_simplify(bad_model + " -o " + out + " --target-faces 100", d);
+    EXPECT_EQ(r.code, 1) << r.err;
+    EXPECT_EQ(std::count(r.err.begin(), r.err.end(), '\n'), 1) << r.err;
+  }
+  EXPECT_EQ(fs::last_write_time(out), before);
+  EXPECT_EQ(run_simplify("--help", d).code, 0);
+  fs::remove_all(dir);
 }
