@@ -431,6 +431,20 @@ TEST(Transform, SymmetricPoliciesStoreOneSubtree) {
   check(SW::Exact_spherical_area(), 0.0);
   check(SW::Spherical_area(), 1e-12);
   check(SW::Planar_area(), 1e-12);
+  // a policy derived from a symmetric one inherits the flag, not the symmetry: kept whole
+  struct Skewed : SW::Spherical_area {
+    std::vector<double> facet_areas(const SW::Icosahedral_hierarchy& hh, int level) const {
+      std::vector<double> a = SW::Spherical_area::facet_areas(hh, level);
+      a.back() *= 1.5; // the last face's subtree only
+      return a;
+    }
+  };
+  const SW::Transform_weights skewed(h, Skewed(), J);
+  EXPECT_FALSE(skewed.is_periodic());
+  const auto last = Skewed().facet_areas(h, J);
+  const std::size_t p = number_of_facets(J - 1) - 1;
+  const double s4 = last[4 * p] + last[4 * p + 1] + last[4 * p + 2] + last[4 * p + 3];
+  EXPECT_DOUBLE_EQ(skewed.child_weights(J, p)[3], last[4 * p + 3] / s4);
   // user weights are stored whole, and the transform agrees with the symmetric one
   Mesh m;
   SW::level_to_face_graph(h, J, m);

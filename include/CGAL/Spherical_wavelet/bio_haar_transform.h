@@ -151,7 +151,16 @@ private:
   /// so one subtree's weights serve all 20. Storing 1/20 of the table lets it stay
   /// in cache at fine levels (level 10: 8 MiB instead of 168 MiB), and the
   /// transform then reads little more than its data (benchmark/README.md §Core).
+  /// A policy derived from a built-in one inherits the flag: the 20 subtrees are
+  /// checked to agree to 1e-9 (relative) first, and kept whole otherwise.
   void keep_one_subtree() {
+    for (int j = 1; j <= finest_; ++j) {
+      const std::vector<double>& a = child_[j];
+      const std::size_t B = a.size() / 20;
+      for (std::size_t b = 1; b < 20; ++b)
+        for (std::size_t i = 0; i < B; ++i)
+          if (!(std::abs(a[b * B + i] - a[i]) <= 1e-9 * a[i])) return;
+    }
     for (int j = 1; j <= finest_; ++j) {
       child_[j].resize(child_[j].size() / 20);
       child_[j].shrink_to_fit();

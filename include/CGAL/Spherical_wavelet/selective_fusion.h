@@ -39,14 +39,16 @@
 /// at level J − s, so `fusion_steps(K)` makes J − K the coarsest level (paper:
 /// "level 3 is an upper limit" for one step from level 4). With `target_faces(N)`,
 /// fusion instead takes the smoothest candidate first (a priority queue, still
-/// leaves-only; ranked by `Rugosity_measure::absolute`, see `selective_fusion`)
-/// until the surface has at most N triangles. "Smoothest" is then
+/// leaves-only, see `selective_fusion`) until the surface has at most N
+/// triangles. "Smoothest" is then
 /// `Rugosity_measure::deviation` by default: the largest distance of the level-J
 /// surface inside the parent to the plane of its triangle, over the object's size,
 /// i.e. the geometric error that fusing it makes (not one level's details: those
 /// miss what the finer levels fused before); it lowers the Hausdorff distance at a
 /// given budget by up to 2.9× against the one-level measures (doc/simplification.md).
-/// With a threshold, `deviation` makes the fusion error-bounded.
+/// With a threshold, `deviation` bounds the distance of every fused patch of the
+/// level-J surface to the plane of its corners (before the vertex placement, which
+/// moves those corners by at most a tenth of their region's radius).
 ///
 /// **Balance.** Active facets sharing an edge (or part of one) are at most one
 /// level apart. Fusion keeps it: a parent is fused only if no neighbour is more
@@ -98,6 +100,7 @@
 #include <CGAL/Spherical_wavelet/Multiresolution_model.h>
 #include <CGAL/Spherical_wavelet/errors.h>
 #include <CGAL/Spherical_wavelet/hierarchy_meshes.h>
+#include <CGAL/Spherical_wavelet/internal/memory.h>
 #include <CGAL/Spherical_wavelet/parameters.h>
 
 #include <algorithm>
@@ -590,13 +593,14 @@ Adaptive_facets selective_fusion(const Icosahedral_hierarchy& h, int J,
 /// \brief Selective fusion of a model; parameters as in the overload above.
 ///
 /// The rugosity is `Rugosity_measure::relative` for a threshold alone (the
-/// paper's scale-free flatness test), and `Rugosity_measure::absolute` with
-/// `target_faces` (then "smoothest" is the children's deviation from the
-/// parent's plane relative to the object's size, which spends the face budget
-/// where the geometric error is: 16–65 % lower Hausdorff distance than ranking
-/// by the relative measure at the same face count, doc/simplification.md); a
-/// threshold given with `target_faces` bounds that absolute measure. For another
-/// measure, pass `rugosity_levels(model, h, measure)` to the overload above.
+/// paper's scale-free flatness test), and `Rugosity_measure::deviation` with
+/// `target_faces` (then "smoothest" is the largest distance of the level-J patch
+/// to the parent's plane over the object's size: the geometric error of the
+/// fusion, which spends the face budget where it matters; up to 2.9× lower
+/// Hausdorff distance than the one-level `absolute` measure at the same face
+/// count, doc/simplification.md); a threshold given with `target_faces` bounds
+/// that deviation. For another measure, pass `rugosity_levels(model, h, measure)`
+/// to the overload above.
 template <class K, class NamedParameters = parameters::Default_named_parameters>
 Adaptive_facets selective_fusion(const Multiresolution_model<K>& model, const Icosahedral_hierarchy& h,
                                  const NamedParameters& np = parameters::default_values()) {
@@ -738,6 +742,9 @@ inline std::vector<double> least_squares_offsets(const Active_state& st, const A
     double c;                // n_p · (Σ b_i P[v_i] − P[p])
     double w;
   };
+  // at most one sample per vertex, plus the solver's vectors: fail up front if that cannot fit
+  check_memory(std::uint64_t(nv) * (sizeof(Sample) + 8 * sizeof(double) + sizeof(std::uint32_t) + 1), 0,
+               "least-squares vertex placement at level " + std::to_string(J));
   std::vector<Sample> S;
   std::vector<char> seen(nv, 0);
   std::size_t first = 0;

@@ -55,7 +55,8 @@ inline void check_memory(std::uint64_t needed, std::uint64_t limit, const std::s
   }
 }
 
-/// \brief Gives `v` room for n values; a new large buffer is first advised to use
+/// \brief Gives `v` room for n values, *dropping its contents* when it must grow
+/// (for result buffers about to be overwritten); a new large buffer is first advised to use
 /// transparent huge pages (Linux), since first-touch page faults in 4 KiB pages cost
 /// more than the transform that fills it (≈ 20 µs a page on the benchmark machine,
 /// i.e. ≈ 0.2 GB/s, against ≈ 10 GB/s for the transform). A hint: without THP, or
