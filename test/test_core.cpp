@@ -633,6 +633,39 @@ TEST(FastPaths, FusedTransformEqualsStepwiseBitwise) {
   }
 }
 
+TEST(FastPaths, PackedPointKernelsEqualTheGenericOnesBitwise) {
+  // Point_3 runs the SSE2 kernels on raw coordinates, std::array<double, 3> the
+  // generic code: same IEEE operations in the same order, so the same bits, on runs
+  // of every length (1 parent, odd, even) and at every level
+  const auto& h = hier6();
+  for (int J : {1, 2, 5, 6}) {
+    std::mt19937_64 rng(std::uint64_t(J) + 40);
+    std::vector<Point> p(number_of_facets(J));
+    std::vector<std::array<double, 3>> a(p.size());
+    for (std::size_t i = 0; i < p.size(); ++i) {
+      p[i] = random_value<Point>(rng);
+      a[i] = {p[i].x(), p[i].y(), p[i].z()};
+    }
+    for (const SW::Transform_weights& w :
+         {SW::Transform_weights(J), SW::Transform_weights(h, SW::Spherical_area(), J),
+          SW::Transform_weights(h, SW::Exact_spherical_area(), J)}) {
+      for (int c : {0, J - 1}) {
+        const auto mp = SW::analyze(p, w, c);
+        const auto ma = SW::analyze(a, w, c);
+        ASSERT_EQ(mp.size(), ma.size());
+        ASSERT_EQ(std::memcmp(mp.data().data(), ma.data().data(), mp.size() * sizeof(Point)), 0)
+            << w.name() << " J " << J << " c " << c;
+        for (int L = c; L <= J; ++L) {
+          const auto gp = SW::synthesize(mp, L, w);
+          const auto ga = SW::synthesize(ma, L, w);
+          ASSERT_EQ(std::memcmp(gp.data(), ga.data(), gp.size() * sizeof(Point)), 0)
+              << w.name() << " J " << J << " c " << c << " L " << L;
+        }
+      }
+    }
+  }
+}
+
 TEST(FastPaths, IntoVariantsReuseStorageAndAgree) {
   const auto& h = hier6();
   const SW::Transform_weights w(h, SW::Spherical_area());
