@@ -9,11 +9,8 @@
 #include <CGAL/Spherical_wavelet/write_surfaces.h>
 
 #include <algorithm>
-#include <cerrno>
 #include <cmath>
 #include <cstdio>
-#include <cstring>
-#include <fstream>
 #include <string>
 #include <vector>
 
@@ -64,33 +61,6 @@ const char* const usage =
     "  -h, --help           this help\n"
     "\n"
     "exit status: 0 success, 1 bad or unreadable model / output error, 2 usage error\n";
-
-template <class Mesh>
-void write_mesh(const std::string& file, const Mesh& mesh, bool binary_ply) {
-  SW::internal::Atomic_output out(file); // same extension as the target
-  const std::string ext = SW::internal::mesh_file_extension(file);
-  bool ok = false;
-  {
-    // the stream writers of Surface_mesh: they write "v:color", and report failure to us
-    std::ofstream os(out.path(), std::ios::binary | std::ios::trunc);
-    if (!os) throw SW::File_error("cannot create '" + file + "': " + std::strerror(errno));
-    const auto np = CGAL::parameters::stream_precision(17);
-    errno = 0;
-    if (ext == "ply") {
-      CGAL::IO::set_mode(os, binary_ply ? CGAL::IO::BINARY : CGAL::IO::ASCII);
-      ok = CGAL::IO::write_PLY(os, mesh, np);
-    } else if (ext == "obj") {
-      ok = CGAL::IO::write_OBJ(os, mesh, np);
-    } else {
-      ok = CGAL::IO::write_OFF(os, mesh, np);
-    }
-    os.flush();
-    ok = ok && bool(os);
-  }
-  if (!ok)
-    throw SW::File_error("error while writing '" + file + "'" + (errno ? std::string(": ") + std::strerror(errno) : ""));
-  out.commit();
-}
 
 int run(const std::vector<std::string>& argv) {
   std::vector<std::string> a = argv;
@@ -163,7 +133,7 @@ int run(const std::vector<std::string>& argv) {
       for (auto v : mesh.vertices()) cmap[v] = SW::internal::to_color(vcol[ids[i++]]);
     }
   }
-  write_mesh(out, mesh, !args.has("--ascii"));
+  SW::internal::write_mesh_atomically(out, mesh, !args.has("--ascii"));
 
   if (!quiet) {
     std::printf("wrote %s: %s, %zu %s from %zu level-%d facets; active facets per level:", out.c_str(),

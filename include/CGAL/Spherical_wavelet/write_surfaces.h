@@ -132,6 +132,45 @@ void make_level_mesh(const Multiresolution_model<K>& model, int level, const Ico
   for (auto v : vertices(mesh)) cmap[v] = internal::to_color(vcol[i++]); // vertex index = creation order
 }
 
+namespace internal {
+
+/// \brief Writes `mesh` (a `Surface_mesh`, with its "v:color" property if any) to
+/// `file` atomically, in the format of its extension (`check_mesh_extension` first).
+/// \throws File_error when the file cannot be created or written (the target is left
+/// untouched and no temporary file remains)
+template <class Mesh>
+void write_mesh_atomically(const std::string& file, const Mesh& mesh, bool binary_ply) {
+  Atomic_output out(file); // same extension as the target
+  const std::string ext = mesh_file_extension(file);
+  bool ok = false;
+  {
+    // Stream writers, called directly: for a Surface_mesh they are CGAL's
+    // Surface_mesh overloads, which write the "v:color" property (the
+    // file-name entry point `write_polygon_mesh` reaches only the generic BGL
+    // writers here, without colours), and failures come back to us instead of
+    // being printed by CGAL on std::cerr.
+    std::ofstream os(out.path(), std::ios::binary | std::ios::trunc);
+    if (!os) throw File_error("cannot create '" + file + "': " + std::strerror(errno));
+    const auto np = CGAL::parameters::stream_precision(17);
+    errno = 0;
+    if (ext == "ply") {
+      CGAL::IO::set_mode(os, binary_ply ? CGAL::IO::BINARY : CGAL::IO::ASCII);
+      ok = CGAL::IO::write_PLY(os, mesh, np);
+    } else if (ext == "obj") {
+      ok = CGAL::IO::write_OBJ(os, mesh, np);
+    } else {
+      ok = CGAL::IO::write_OFF(os, mesh, np);
+    }
+    os.flush();
+    ok = ok && bool(os);
+  }
+  if (!ok)
+    throw File_error("error while writing '" + file + "'" + (errno ? std::string(": ") + std::strerror(errno) : ""));
+  out.commit();
+}
+
+} // namespace internal
+
 /// \brief Writes the level-`level` surface or dome of `model` to `file`.
 ///
 /// The format follows the extension: `.off`, `.ply` or `.obj` (any case).
@@ -150,32 +189,7 @@ void write_level_mesh(const std::string& file, const Multiresolution_model<K>& m
   internal::check_mesh_extension(file);
   Level_surface_mesh mesh;
   make_level_mesh(model, level, h, mesh, options);
-  internal::Atomic_output out(file); // same extension as the target
-  const std::string ext = internal::mesh_file_extension(file);
-  bool ok = false;
-  {
-    // Stream writers, called directly: for a Surface_mesh they are CGAL's
-    // Surface_mesh overloads, which write the "v:color" property (the
-    // file-name entry point `write_polygon_mesh` reaches only the generic BGL
-    // writers here, without colours), and failures come back to us instead of
-    // being printed by CGAL on std::cerr.
-    std::ofstream os(out.path(), std::ios::binary | std::ios::trunc);
-    if (!os) throw File_error("cannot create '" + file + "': " + std::strerror(errno));
-    const auto np = CGAL::parameters::stream_precision(17);
-    errno = 0;
-    if (ext == "ply") {
-      CGAL::IO::set_mode(os, options.binary_ply ? CGAL::IO::BINARY : CGAL::IO::ASCII);
-      ok = CGAL::IO::write_PLY(os, mesh, np);
-    } else if (ext == "obj") {
-      ok = CGAL::IO::write_OBJ(os, mesh, np);
-    } else {
-      ok = CGAL::IO::write_OFF(os, mesh, np);
-    }
-    os.flush();
-    ok = ok && bool(os);
-  }
-  if (!ok) throw File_error("error while writing '" + file + "'" + (errno ? std::string(": ") + std::strerror(errno) : ""));
-  out.commit();
+  internal::write_mesh_atomically(file, mesh, options.binary_ply);
 }
 
 /// \brief As above, building the hierarchy of the model's finest level.
