@@ -497,6 +497,27 @@ struct Fused_scratch {
         b(std::size_t(1) << (2 * std::max(fused_block_depth - 2, 0))) {}
 };
 
+/// Calls node(i, scratch) for the n nodes i of level r whose subtrees reach level
+/// `bottom`: in order, or over TBB threads (each with its own scratch) when there
+/// are at least two nodes and twice `fused_parallel_values` values below them. The
+/// node order does not change any result: the output is the same bitwise.
+template <class T, class F>
+void for_fused_nodes(int r, int bottom, std::size_t n, bool parallel, Fused_scratch<T>& sc, const F& node) {
+  const std::size_t values = n << (2 * (bottom - r));
+  if (!parallel || values < 2 * fused_parallel_values || n < 2) {
+    for (std::size_t i = 0; i < n; ++i) node(i, sc);
+    return;
+  }
+  const std::size_t grain = std::max<std::size_t>(1, fused_parallel_values >> (2 * (bottom - r)));
+  for_range(
+      n, true,
+      [&](std::size_t b, std::size_t e) {
+        Fused_scratch<T> own;
+        for (std::size_t i = b; i < e; ++i) node(i, own);
+      },
+      grain, 2);
+}
+
 /// \brief Fused analysis (eqs 12/13, 14) from level J (values at `fine`, random
 /// access) into the flat coefficient layout `out` (Multiresolution_coefficients).
 ///
@@ -545,19 +566,8 @@ struct Fused_analysis {
 
   /// Nodes q0 … q0+n−1 of level r, their λ to lambda[0 … n−1].
   void nodes(int r, std::size_t q0, std::size_t n, T* lambda, Fused_scratch<T>& sc) const {
-    const std::size_t values = n << (2 * (J - r));
-    if (!parallel || values < 2 * fused_parallel_values || n < 2) {
-      for (std::size_t i = 0; i < n; ++i) node(r, q0 + i, lambda + i, sc);
-      return;
-    }
-    const std::size_t grain = std::max<std::size_t>(1, fused_parallel_values >> (2 * (J - r)));
-    for_range(
-        n, true,
-        [&](std::size_t b, std::size_t e) {
-          Fused_scratch<T> own;
-          for (std::size_t i = b; i < e; ++i) node(r, q0 + i, lambda + i, own);
-        },
-        grain, 2);
+    for_fused_nodes(r, J, n, parallel, sc,
+                    [&](std::size_t i, Fused_scratch<T>& s) { node(r, q0 + i, lambda + i, s); });
   }
 };
 
@@ -610,19 +620,8 @@ struct Fused_synthesis {
   }
 
   void nodes(int r, std::size_t q0, std::size_t n, const T* lambda, Fused_scratch<T>& sc) const {
-    const std::size_t values = n << (2 * (L - r));
-    if (!parallel || values < 2 * fused_parallel_values || n < 2) {
-      for (std::size_t i = 0; i < n; ++i) node(r, q0 + i, lambda + i, sc);
-      return;
-    }
-    const std::size_t grain = std::max<std::size_t>(1, fused_parallel_values >> (2 * (L - r)));
-    for_range(
-        n, true,
-        [&](std::size_t b, std::size_t e) {
-          Fused_scratch<T> own;
-          for (std::size_t i = b; i < e; ++i) node(r, q0 + i, lambda + i, own);
-        },
-        grain, 2);
+    for_fused_nodes(r, L, n, parallel, sc,
+                    [&](std::size_t i, Fused_scratch<T>& s) { node(r, q0 + i, lambda + i, s); });
   }
 };
 
