@@ -30,8 +30,9 @@
 
 #include <benchmark/benchmark.h>
 
+#include "bench_support.h"
+
 #include <chrono>
-#include <ctime>
 #include <cstring>
 #include <memory>
 #include <random>
@@ -47,13 +48,6 @@ constexpr int kMaxLevel = 10;
 using Clock = std::chrono::steady_clock;
 double seconds_since(Clock::time_point t) { return std::chrono::duration<double>(Clock::now() - t).count(); }
 
-/// CPU time of this thread: unlike the wall clock, not inflated when the shared
-/// machine preempts us (meaningful for the single-thread rows only).
-double thread_seconds() {
-  timespec t;
-  clock_gettime(CLOCK_THREAD_CPUTIME_ID, &t);
-  return double(t.tv_sec) + 1e-9 * double(t.tv_nsec);
-}
 
 /// Wall and thread-CPU seconds of one call of f.
 struct Lap {
@@ -61,11 +55,11 @@ struct Lap {
 };
 template <class F>
 Lap timed(const F& f) {
-  const double c = thread_seconds();
+  const double c = sw_bench::thread_seconds();
   const auto t = Clock::now();
   f();
   benchmark::ClobberMemory();
-  return {seconds_since(t), thread_seconds() - c};
+  return {seconds_since(t), sw_bench::thread_seconds() - c};
 }
 
 /// The hierarchy to level 10, built once (≈ 0.9 GiB).

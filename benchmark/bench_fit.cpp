@@ -61,6 +61,8 @@
 
 #include <benchmark/benchmark.h>
 
+#include "bench_support.h"
+
 #include <algorithm>
 #include <chrono>
 #include <cstdio>
@@ -233,33 +235,6 @@ Topology topology(Mesh& m) { // non-const: the component ids go in a property ma
   return t;
 }
 
-/// `n` points uniform on the mesh (area-weighted triangle, uniform barycentric), fixed seed.
-std::vector<Point> sample_mesh(const Mesh& m, std::size_t n) {
-  std::vector<std::array<Point, 3>> tri;
-  std::vector<double> cum;
-  double total = 0;
-  for (auto f : faces(m)) {
-    std::array<Point, 3> t;
-    int i = 0;
-    for (auto v : vertices_around_face(halfedge(f, m), m)) t[std::size_t(i++)] = m.point(v);
-    total += std::sqrt(CGAL::squared_area(t[0], t[1], t[2]));
-    tri.push_back(t);
-    cum.push_back(total);
-  }
-  std::vector<Point> out;
-  if (tri.empty()) return out;
-  std::mt19937_64 rng(7);
-  auto u = [&] { return double(rng() >> 11) * 0x1.0p-53; };
-  for (std::size_t i = 0; i < n; ++i) {
-    const std::size_t k = std::min(std::size_t(std::upper_bound(cum.begin(), cum.end(), u() * total) - cum.begin()),
-                                   tri.size() - 1);
-    double a = u(), b = u();
-    if (a + b > 1) a = 1 - a, b = 1 - b;
-    const auto& t = tri[k];
-    out.push_back(t[0] + a * (t[1] - t[0]) + b * (t[2] - t[0]));
-  }
-  return out;
-}
 
 struct Stat {
   double mean = 0, max = 0;
@@ -308,7 +283,7 @@ struct Quality {
 Quality quality(const Cloud& c, Mesh& m) {
   Quality q;
   q.topo = topology(m);
-  const auto s = sample_mesh(m, c.truth_distance ? 100000 : 20000);
+  const auto s = sw_bench::sample_mesh(m, c.truth_distance ? 100000 : 20000);
   if (c.truth_distance) {
     std::vector<double> d;
     d.reserve(s.size());

@@ -32,6 +32,8 @@
 #include <CGAL/Simple_cartesian.h>
 #include <CGAL/Surface_mesh.h>
 
+#include "bench_support.h"
+
 #include <algorithm>
 #include <chrono>
 #include <cmath>
@@ -106,31 +108,6 @@ struct Result {
   double tip_max = 0, apex_gap = 0;                        // arrow tip only
 };
 
-std::vector<Point> sample_mesh(const Mesh& m, std::size_t n) {
-  std::vector<std::array<Point, 3>> tri;
-  std::vector<double> cum;
-  double total = 0;
-  for (auto f : faces(m)) {
-    std::array<Point, 3> t;
-    std::size_t i = 0;
-    for (auto v : vertices_around_face(halfedge(f, m), m)) t[i++] = m.point(v);
-    total += std::sqrt(CGAL::squared_area(t[0], t[1], t[2]));
-    tri.push_back(t);
-    cum.push_back(total);
-  }
-  std::mt19937_64 rng(7);
-  auto u = [&] { return double(rng() >> 11) * 0x1.0p-53; };
-  std::vector<Point> out;
-  for (std::size_t i = 0; i < n; ++i) {
-    const std::size_t k =
-        std::min(std::size_t(std::upper_bound(cum.begin(), cum.end(), u() * total) - cum.begin()), tri.size() - 1);
-    double a = u(), b = u();
-    if (a + b > 1) a = 1 - a, b = 1 - b;
-    const auto& t = tri[k];
-    out.push_back(t[0] + a * (t[1] - t[0]) + b * (t[2] - t[0]));
-  }
-  return out;
-}
 
 using Tree = CGAL::AABB_tree<CGAL::AABB_traits<K, CGAL::AABB_face_graph_triangle_primitive<Mesh>>>;
 
@@ -156,7 +133,7 @@ Result run(const Case& c, std::size_t n, const Settings& s) {
   SW::Icosahedral_hierarchy h(J);
   Mesh m;
   SW::surface_from_facet_values(h, J, dome.nodes, m);
-  for (const auto& p : sample_mesh(m, 20000)) {
+  for (const auto& p : sw_bench::sample_mesh(m, 20000)) {
     const double d = c.shape.distance(p);
     r.st_mean += d, r.st_max = std::max(r.st_max, d);
   }

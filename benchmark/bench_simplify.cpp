@@ -51,15 +51,15 @@
 
 #include <benchmark/benchmark.h>
 
+#include "bench_support.h"
+
 #include <algorithm>
 #include <cstdio>
 #include <cstdlib>
 #include <filesystem>
 #include <map>
 #include <memory>
-#include <random>
 #include <string>
-#include <time.h>
 #include <unistd.h>
 #include <vector>
 
@@ -84,13 +84,7 @@ struct Case {
   Mesh full;
 };
 
-double diagonal(const std::vector<Point>& p) {
-  double lo[3] = {1e300, 1e300, 1e300}, hi[3] = {-1e300, -1e300, -1e300};
-  for (const auto& q : p)
-    for (int c = 0; c < 3; ++c) lo[c] = std::min(lo[c], q[c]), hi[c] = std::max(hi[c], q[c]);
-  return std::sqrt((hi[0] - lo[0]) * (hi[0] - lo[0]) + (hi[1] - lo[1]) * (hi[1] - lo[1]) +
-                   (hi[2] - lo[2]) * (hi[2] - lo[2]));
-}
+double diagonal(const std::vector<Point>& p) { return SY::internal::bounding_box_diagonal(p); }
 
 std::vector<Point> kitten_points() {
   const std::string archive = "/usr/share/doc/libcgal-dev/data.tar.gz";
@@ -131,42 +125,16 @@ const Case* get_case(const std::string& name) {
   return (cache[name] = std::move(c)).get();
 }
 
-/// CPU seconds of the calling thread: both methods run on one thread, and this
-/// clock ignores what else the (shared) machine is doing.
-double thread_seconds() {
-  timespec t;
-  clock_gettime(CLOCK_THREAD_CPUTIME_ID, &t);
-  return double(t.tv_sec) + 1e-9 * double(t.tv_nsec);
-}
 
 using Primitive = CGAL::AABB_face_graph_triangle_primitive<Mesh>;
 using Tree = CGAL::AABB_tree<CGAL::AABB_traits<K, Primitive>>;
 
 /// n uniform points on the mesh (area-weighted), fixed seed, plus its vertices.
 std::vector<Point> samples(const Mesh& m, std::size_t n) {
-  std::vector<std::array<Point, 3>> tri;
-  std::vector<double> cum;
-  double total = 0;
-  for (auto f : m.faces()) {
-    std::array<Point, 3> t;
-    int i = 0;
-    for (auto v : CGAL::vertices_around_face(m.halfedge(f), m)) t[std::size_t(i++)] = m.point(v);
-    total += std::sqrt(CGAL::to_double(CGAL::squared_area(t[0], t[1], t[2])));
-    tri.push_back(t);
-    cum.push_back(total);
-  }
   std::vector<Point> out;
   for (auto v : m.vertices()) out.push_back(m.point(v));
-  std::mt19937_64 rng(7);
-  auto u = [&] { return double(rng() >> 11) * 0x1.0p-53; };
-  for (std::size_t i = 0; i < n; ++i) {
-    const std::size_t k =
-        std::min(std::size_t(std::upper_bound(cum.begin(), cum.end(), u() * total) - cum.begin()), tri.size() - 1);
-    double a = u(), b = u();
-    if (a + b > 1) a = 1 - a, b = 1 - b;
-    const auto& t = tri[k];
-    out.push_back(t[0] + a * (t[1] - t[0]) + b * (t[2] - t[0]));
-  }
+  const std::vector<Point> s = sw_bench::sample_mesh(m, n);
+  out.insert(out.end(), s.begin(), s.end());
   return out;
 }
 
@@ -256,12 +224,12 @@ void BM_fusion(benchmark::State& state, std::string cloud, std::size_t budget, s
   double total = 0;
   std::size_t n = 0;
   for (auto _ : state) {
-    const double t0 = thread_seconds();
+    const double t0 = sw_bench::thread_seconds();
     Mesh m;
     const auto a = fuse(*c, budget);
     SW::adaptive_surface(c->model, *c->h, a, m);
     benchmark::DoNotOptimize(m.number_of_faces());
-    total += thread_seconds() - t0;
+    total += sw_bench::thread_seconds() - t0;
     ++n;
     if (n == 1) s = std::move(m);
   }
@@ -291,12 +259,12 @@ void BM_edge_collapse(benchmark::State& state, std::string cloud, std::size_t bu
     state.PauseTiming();
     Mesh m = c->full;
     state.ResumeTiming();
-    const double t0 = thread_seconds();
+    const double t0 = sw_bench::thread_seconds();
     SMS::Count_stop_predicate<Mesh> stop(3 * target / 2); // edges of a closed mesh with `target` faces
     SMS::edge_collapse(m, stop,
                        CGAL::parameters::get_cost(SMS::LindstromTurk_cost<Mesh>())
                            .get_placement(SMS::LindstromTurk_placement<Mesh>()));
-    total += thread_seconds() - t0;
+    total += sw_bench::thread_seconds() - t0;
     ++n;
     if (n == 1) {
       m.collect_garbage();
