@@ -848,38 +848,37 @@ inline std::vector<double> least_squares_offsets(const Active_state& st, const A
   return t;
 }
 
-/// Level at which each hierarchy vertex first exists (the smallest j with v < V_j).
-inline int vertex_level(std::size_t v) {
-  int j = 0;
-  while (v >= number_of_vertices(j)) ++j;
-  return j;
-}
-
 } // namespace fusion
 } // namespace internal
 
-/// \brief Vertex positions of the adaptive surface, for every hierarchy vertex
-/// used by it (`result[v]`, size V_J; unused entries are NaN).
-/// \param model     the model
-/// \param h         a hierarchy with `h.max_level() ≥` the model's finest level
-/// \param facets    an active set of the model's finest level
-/// \param placement where the vertices go (see the file comment)
+namespace internal {
+namespace fusion {
+
+/// The active set must start at the model's finest level, within the hierarchy.
 template <class K>
-std::vector<std::array<double, 3>> adaptive_surface_vertices(const Multiresolution_model<K>& model,
-                                                             const Icosahedral_hierarchy& h,
-                                                             const Adaptive_facets& facets,
-                                                             Vertex_placement placement = Vertex_placement::least_squares) {
+void check_adaptive_inputs(const Multiresolution_model<K>& model, const Icosahedral_hierarchy& h,
+                           const Adaptive_facets& facets) {
   const int J = model.finest_level();
   if (facets.finest_level != J)
     throw Invalid_input("adaptive surface: the active set starts at level " + std::to_string(facets.finest_level) +
                         ", the model's finest level is " + std::to_string(J));
   if (h.max_level() < J)
     throw Invalid_input("adaptive surface: the hierarchy is coarser than the model");
-  if (placement == Vertex_placement::finest_level)
-    return surface_vertices_from_facet_values(h, J, model.level_points(J)); // DESIGN §5 at level J
+}
+
+/// The vertex positions of `adaptive_surface_vertices`, after its checks, given the
+/// level-J surface's vertices `PJ` and, for `offset` and `least_squares`, the active
+/// set's state `st` and (`least_squares`) the crack-free triangles `tris`: shared
+/// with `adaptive_surface`, which needs them too.
+template <class K>
+std::vector<std::array<double, 3>> place_vertices(const Multiresolution_model<K>& model, const Icosahedral_hierarchy& h,
+                                                  const Adaptive_facets& facets, Vertex_placement placement,
+                                                  const Active_state* st, const std::vector<V3>& PJ,
+                                                  const std::vector<std::array<std::uint32_t, 3>>& tris) {
+  const int J = model.finest_level();
+  if (placement == Vertex_placement::finest_level) return PJ; // DESIGN §5 at level J
   if (placement == Vertex_placement::offset || placement == Vertex_placement::least_squares) {
-    using namespace internal::fusion;
-    auto P = surface_vertices_from_facet_values(h, J, model.level_points(J));
+    auto P = PJ;
     const auto& FJ = h.facets(J);
     // Per active facet, the plane quadric of the level-J triangles it covers (a
     // contiguous index range): area·n nᵀ, area·d·n, the area-weighted normal, the area.
@@ -912,7 +911,6 @@ std::vector<std::array<double, 3>> adaptive_surface_vertices(const Multiresoluti
       }
     }
     // per output vertex: the sum over the active facets around it (corner or split-edge midpoint)
-    Active_state st(h, facets);
     std::vector<Quadric> QV(number_of_vertices(J));
     // only vertices of a fused facet move: with nothing fused the output is the level-J surface
     std::vector<char> moves(number_of_vertices(J), 0);
@@ -922,7 +920,7 @@ std::vector<std::array<double, 3>> adaptive_surface_vertices(const Multiresoluti
       for (int e = 0; e < 3; ++e) {
         QV[F[e]].add(QF[i]);
         moves[F[e]] |= char(f.level < J);
-        if (f.level < J && st.split(f.level, f.index, e)) {
+        if (f.level < J && st->split(f.level, f.index, e)) {
           const std::uint32_t mid = h.facet(f.level + 1, 4 * std::size_t(f.index) + 1 + std::size_t(e))[1];
           QV[mid].add(QF[i]);
           moves[mid] = 1;
@@ -942,8 +940,7 @@ std::vector<std::array<double, 3>> adaptive_surface_vertices(const Multiresoluti
         N[v] = {q.n[0] / nl, q.n[1] / nl, q.n[2] / nl};
         cap[v] = 0.1 * std::sqrt(q.area / 3.141592653589793); // as for `offset`: a tenth of the region's radius
       }
-      const auto tris = triangulate(st, facets, [&](std::uint32_t v) { return P[v]; });
-      const std::vector<double> t = least_squares_offsets(st, facets, tris, P, N, moves, cap);
+      const std::vector<double> t = least_squares_offsets(*st, facets, tris, P, N, moves, cap);
       for (std::size_t v = 0; v < P.size(); ++v)
         for (int c = 0; c < 3; ++c) P[v][c] += t[v] * N[v][c];
       return P;
@@ -995,6 +992,34 @@ std::vector<std::array<double, 3>> adaptive_surface_vertices(const Multiresoluti
   return pos;
 }
 
+} // namespace fusion
+} // namespace internal
+
+/// \brief Vertex positions of the adaptive surface, for every hierarchy vertex
+/// used by it (`result[v]`, size V_J; unused entries are NaN).
+/// \param model     the model
+/// \param h         a hierarchy with `h.max_level() ≥` the model's finest level
+/// \param facets    an active set of the model's finest level
+/// \param placement where the vertices go (see the file comment)
+template <class K>
+std::vector<std::array<double, 3>> adaptive_surface_vertices(const Multiresolution_model<K>& model,
+                                                             const Icosahedral_hierarchy& h,
+                                                             const Adaptive_facets& facets,
+                                                             Vertex_placement placement = Vertex_placement::least_squares) {
+  using namespace internal::fusion;
+  check_adaptive_inputs(model, h, facets);
+  const int J = model.finest_level();
+  const auto PJ = surface_vertices_from_facet_values(h, J, model.level_points(J));
+  if (placement != Vertex_placement::offset && placement != Vertex_placement::least_squares)
+    return place_vertices(model, h, facets, placement, nullptr, PJ, {});
+  const Active_state st(h, facets);
+  // the quad diagonals are chosen on the level-J surface (as in adaptive_surface)
+  const auto tris = placement == Vertex_placement::least_squares
+                        ? triangulate(st, facets, [&](std::uint32_t v) { return PJ[v]; })
+                        : std::vector<std::array<std::uint32_t, 3>>();
+  return place_vertices(model, h, facets, placement, &st, PJ, tris);
+}
+
 /// \brief The closed, crack-free triangle surface of an active set (see the file
 /// comment): appended to `g` (should be empty), outward, every vertex used.
 /// \param model     the model
@@ -1018,11 +1043,12 @@ std::size_t adaptive_surface(const Multiresolution_model<K>& model, const Icosah
     if (st.violates_balance(f.level, f.index))
       throw Invalid_input("adaptive surface: active facet (" + std::to_string(f.level) + ", " +
                           std::to_string(f.index) + ") meets a facet two levels finer (balance it first)");
-  const auto pos = adaptive_surface_vertices(model, h, facets, placement);
+  check_adaptive_inputs(model, h, facets);
   // the quad diagonals are chosen on the level-J surface, so that every placement
   // (and `least_squares`, which needs the triangles first) shares one triangulation
   const auto PJ = surface_vertices_from_facet_values(h, model.finest_level(), model.level_points(model.finest_level()));
   const auto tris = triangulate(st, facets, [&](std::uint32_t v) { return PJ[v]; });
+  const auto pos = place_vertices(model, h, facets, placement, &st, PJ, tris);
   // compact numbering in order of first use: every output vertex is used
   std::unordered_map<std::uint32_t, std::size_t> id;
   id.reserve(tris.size());
