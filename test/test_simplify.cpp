@@ -639,7 +639,7 @@ TEST(SimplifyCli, SameAsTheApiAndOneLineErrors) {
     EXPECT_EQ(r.code, code) << args << ": " << r.err;
     EXPECT_EQ(std::count(r.err.begin(), r.err.end(), '\n'), 1) << args << ": " << r.err;
   }
-  for (const std::string args : {d + "/missing.swm -o " + out + " --target-faces 100",
+  for (const std::string& args : {d + "/missing.swm -o " + out + " --target-faces 100",
                                  in + " -o " + d + "/out.xyz --target-faces 100"}) {
     const Tool_run r = run_simplify(args, d);
     EXPECT_NE(r.code, 0) << args;
