@@ -470,6 +470,44 @@ TEST(Transform, SymmetricPoliciesStoreOneSubtree) {
   EXPECT_LE(rec, 1e-12 * scale);
 }
 
+TEST(Transform, FaceInterleavedWalkEqualsPlainWalkBitwise) {
+  // periodic weights walk node q of the 20 faces in turn below level J − D
+  // (fused_interleave_depth); any depth, coarsest level, target level or thread
+  // count must give the bits of the plain depth-first walk (interleave 0)
+  const auto& h = hier6();
+  const int J = 6;
+  const SW::Transform_weights w(h, SW::Spherical_area(), J);
+  ASSERT_TRUE(w.is_periodic());
+  std::mt19937_64 rng(11);
+  auto run = [&](auto zero) {
+    using T = decltype(zero);
+    std::vector<T> f(number_of_facets(J));
+    for (auto& v : f) v = random_value<T>(rng);
+    for (int c : {0, 2})
+      for (bool par : {false, true}) {
+        const std::size_t n = number_of_facets(J);
+        std::vector<T> plain(n), inter(n);
+        SW::internal::fused_analysis<T, SW::Value_traits<T>>(f.data(), J, c, w, plain.data(), par, 0);
+        for (int depth : {2, 3, 5, 8}) {
+          SW::internal::fused_analysis<T, SW::Value_traits<T>>(f.data(), J, c, w, inter.data(), par, depth);
+          ASSERT_EQ(0, std::memcmp(plain.data(), inter.data(), n * sizeof(T))) << "analysis depth " << depth << " c " << c;
+        }
+        for (int L : {J, 4}) {
+          const std::size_t m = number_of_facets(L);
+          std::vector<T> sp(m), si(m);
+          SW::internal::fused_synthesis<T, SW::Value_traits<T>>(plain.data(), c, L, w, sp.data(), par, 0);
+          for (int depth : {2, 3, 5, 8}) {
+            SW::internal::fused_synthesis<T, SW::Value_traits<T>>(plain.data(), c, L, w, si.data(), par, depth);
+            ASSERT_EQ(0, std::memcmp(sp.data(), si.data(), m * sizeof(T)))
+                << "synthesis depth " << depth << " c " << c << " L " << L;
+          }
+        }
+      }
+  };
+  run(Point(CGAL::ORIGIN)); // the packed SSE2 kernels
+  run(0.0);                 // the generic ones
+}
+
 TEST(Transform, HandComputedTwoLevels) {
   // Level 0 -> 1 -> 2 for one root facet, literally eqs 12, 14, 15, 16.
   const auto& h = hier6();

@@ -518,6 +518,48 @@ void for_fused_nodes(int r, int bottom, std::size_t n, bool parallel, Fused_scra
       grain, 2);
 }
 
+/// Depth D of the subtrees walked face by face when the weights are periodic
+/// (`Transform_weights::is_periodic`): the 20 faces' copies of a node of level
+/// J − D (4^D finest values each) go through one after the other, so the weights
+/// of that subtree (≈ 13·4^D bytes with 1/w0: 0.9 MiB for D = 8) are read from
+/// memory once and from cache 19 times instead of 20 times from memory. Measured
+/// at level 10 (benchmark/README.md §Core): D = 8 ≈ 7 > 6 > 5 > 4 (shorter runs
+/// switch streams too often); with spherical weights the analysis went from
+/// ≈ 1.6–1.8× to ≈ 1.35–1.5× memcpy.
+constexpr int fused_interleave_depth = 8;
+
+/// The level r0 of the nodes walked face-interleaved from finest level J to
+/// coarsest c, or −1 for the plain depth-first walk (weights stored whole or
+/// uniform, or too few levels for the order to matter).
+inline int interleaved_level(int J, int c, const Transform_weights& w, int depth) {
+  if (!w.is_periodic() || w.is_uniform() || depth <= 0) return -1;
+  const int r0 = std::max(c, J - depth);
+  return J - r0 >= 2 ? r0 : -1;
+}
+
+/// Calls node(i, scratch) for the F_r nodes i of level r, in the order
+/// (q, face) — node q of face 0, of face 1, …, of face 19, then q + 1 — serially
+/// or over TBB threads (per q). The order does not change any result.
+template <class T, class F>
+void for_face_interleaved_nodes(int r, bool parallel, Fused_scratch<T>& sc, const F& node) {
+  const std::size_t per_face = number_of_facets(r) / 20;
+  auto run = [&](std::size_t b, std::size_t e, Fused_scratch<T>& s) {
+    for (std::size_t q = b; q < e; ++q)
+      for (std::size_t face = 0; face < 20; ++face) node(face * per_face + q, s);
+  };
+  if (!parallel || per_face < 2) {
+    run(0, per_face, sc);
+    return;
+  }
+  for_range(
+      per_face, true,
+      [&](std::size_t b, std::size_t e) {
+        Fused_scratch<T> own;
+        run(b, e, own);
+      },
+      1, 2);
+}
+
 /// \brief Fused analysis (eqs 12/13, 14) from level J (values at `fine`, random
 /// access) into the flat coefficient layout `out` (Multiresolution_coefficients).
 ///
@@ -572,14 +614,29 @@ struct Fused_analysis {
 };
 
 template <class T, class VT, class FineIt>
-void fused_analysis(FineIt fine, int J, int c, const Transform_weights& w, T* out, bool parallel) {
+void fused_analysis(FineIt fine, int J, int c, const Transform_weights& w, T* out, bool parallel,
+                    int interleave = fused_interleave_depth) {
   if (J == c) {
     std::copy(fine, fine + std::ptrdiff_t(number_of_facets(J)), out);
     return;
   }
   const Fused_analysis<T, VT, FineIt> f{fine, J, w, out, parallel};
   Fused_scratch<T> sc;
-  f.nodes(c, 0, number_of_facets(c), out, sc); // λ_c is the scaling part of `out`
+  const int r0 = interleaved_level(J, c, w, interleave);
+  if (r0 < 0) {
+    f.nodes(c, 0, number_of_facets(c), out, sc); // λ_c is the scaling part of `out`
+    return;
+  }
+  // Node q of the 20 faces in turn, so that the weights of its subtree (one table
+  // for the 20 faces) come from memory once and from cache 19 times; then levels
+  // r0 → c from the λ_r0 just computed (the same arithmetic: the same bits).
+  std::vector<T> lam_r0(r0 == c ? 0 : number_of_facets(r0));
+  T* lam = r0 == c ? out : lam_r0.data();
+  for_face_interleaved_nodes(r0, parallel, sc, [&](std::size_t i, Fused_scratch<T>& s) { f.node(r0, i, lam + i, s); });
+  if (r0 > c) {
+    const Fused_analysis<T, VT, const T*> g{lam, r0, w, out, parallel};
+    g.nodes(c, 0, number_of_facets(c), out, sc);
+  }
 }
 
 /// \brief Fused synthesis (eqs 15, 16/17) of λ_L into `out` (F_L values) from the
@@ -626,14 +683,28 @@ struct Fused_synthesis {
 };
 
 template <class T, class VT>
-void fused_synthesis(const T* in, int c, int L, const Transform_weights& w, T* out, bool parallel) {
+void fused_synthesis(const T* in, int c, int L, const Transform_weights& w, T* out, bool parallel,
+                     int interleave = fused_interleave_depth) {
   if (L == c) {
     std::copy(in, in + number_of_facets(c), out);
     return;
   }
   const Fused_synthesis<T, VT> f{in, L, w, out, parallel};
   Fused_scratch<T> sc;
-  f.nodes(c, 0, number_of_facets(c), in, sc); // λ_c is the scaling part of `in`
+  const int r0 = interleaved_level(L, c, w, interleave);
+  if (r0 < 0) {
+    f.nodes(c, 0, number_of_facets(c), in, sc); // λ_c is the scaling part of `in`
+    return;
+  }
+  // levels c → r0 into a small array, then node q of the 20 faces in turn (as in
+  // fused_analysis: the weights of q's subtree are read from memory once)
+  std::vector<T> lam_r0(r0 == c ? 0 : number_of_facets(r0));
+  const T* lam = r0 == c ? in : lam_r0.data();
+  if (r0 > c) {
+    const Fused_synthesis<T, VT> g{in, r0, w, lam_r0.data(), parallel};
+    g.nodes(c, 0, number_of_facets(c), in, sc);
+  }
+  for_face_interleaved_nodes(r0, parallel, sc, [&](std::size_t i, Fused_scratch<T>& s) { f.node(r0, i, lam + i, s); });
 }
 
 /// Resizes `v` to n values, with huge pages for a new large buffer.
