@@ -314,8 +314,8 @@ void print_ablation() {
     }
     const int J = c.model.finest_level();
     for (const std::size_t div : {4, 16, 64})
-      for (auto measure : {SW::Rugosity_measure::deviation, SW::Rugosity_measure::absolute,
-                           SW::Rugosity_measure::relative}) {
+      for (auto measure : {SW::Rugosity_measure::deviation, SW::Rugosity_measure::area_error,
+                           SW::Rugosity_measure::absolute, SW::Rugosity_measure::relative}) {
         const auto r = SW::rugosity_levels(c.model, *c.h, measure);
         const auto a = SW::selective_fusion(*c.h, J, r, SWP::target_faces(SW::number_of_facets(J) / div));
         for (auto placement : {SW::Vertex_placement::least_squares, SW::Vertex_placement::offset,
@@ -325,8 +325,9 @@ void print_ablation() {
           SW::adaptive_surface(c.model, *c.h, a, m, placement);
           const Errors e = errors(c, m);
           std::printf("| %s | F/%zu | %s | %s | %zu | %.2e | %.2e | %.2e |\n", cloud.c_str(), div,
-                      measure == SW::Rugosity_measure::deviation  ? "deviation"
-                      : measure == SW::Rugosity_measure::absolute ? "absolute"
+                      measure == SW::Rugosity_measure::deviation    ? "deviation"
+                      : measure == SW::Rugosity_measure::area_error ? "area_error"
+                      : measure == SW::Rugosity_measure::absolute   ? "absolute"
                                                                   : "relative",
                       placement == SW::Vertex_placement::offset          ? "offset"
                       : placement == SW::Vertex_placement::least_squares ? "least_squares"

@@ -29,6 +29,7 @@
 #include <fstream>
 #include <iterator>
 #include <random>
+#include <tuple>
 #include <map>
 #include <memory>
 #include <string>
@@ -125,6 +126,36 @@ void check_surface(const Fitted& f, const SW::Adaptive_facets& a, const std::str
 }
 
 /// Max and root-mean-square distance from the level-J surface's vertices to `m`.
+/// The level-kLevel facets under facet k of level j, through the children 4k+l
+/// (not the contiguous index range the headers use).
+std::vector<std::size_t> level_J_descendants(int j, std::size_t k) {
+  std::vector<std::size_t> cur{k}, next;
+  for (int i = j; i < kLevel; ++i, cur.swap(next)) {
+    next.clear();
+    for (std::size_t c : cur)
+      for (int l = 0; l < 4; ++l) next.push_back(SW::Icosahedral_hierarchy::child(c, l));
+  }
+  return cur;
+}
+
+/// Mean distance of the level-J surface to `m`: over the level-J triangles, area ×
+/// the distance of their centroids (the quantity area_error ranks by), over the area.
+double mean_surface_distance(const Fitted& f, const Mesh& m) {
+  using Tree = CGAL::AABB_tree<CGAL::AABB_traits<EK, CGAL::AABB_face_graph_triangle_primitive<Mesh>>>;
+  Tree t(faces(m).first, faces(m).second, m);
+  t.accelerate_distance_queries();
+  const auto P = SW::surface_vertices_from_facet_values(*f.h, kLevel, f.model.level_points(kLevel));
+  double sum = 0, area = 0;
+  for (const auto& T : f.h->facets(kLevel)) {
+    const EK::Point_3 a(P[T[0]][0], P[T[0]][1], P[T[0]][2]), b(P[T[1]][0], P[T[1]][1], P[T[1]][2]),
+        c(P[T[2]][0], P[T[2]][1], P[T[2]][2]);
+    const double A = std::sqrt(EK::Triangle_3(a, b, c).squared_area());
+    sum += A * std::sqrt(t.squared_distance(CGAL::centroid(a, b, c)));
+    area += A;
+  }
+  return sum / area;
+}
+
 std::pair<double, double> vertex_distances(const Fitted& f, const Mesh& m) {
   using Tree = CGAL::AABB_tree<CGAL::AABB_traits<EK, CGAL::AABB_face_graph_triangle_primitive<Mesh>>>;
   Tree t(faces(m).first, faces(m).second, m);
@@ -220,12 +251,7 @@ TEST(Rugosity, DeviationIsTheFinestSurfaceDistanceToTheParentPlane) {
       auto pt = [&](std::uint32_t v) { return K::Point_3(P[v][0], P[v][1], P[v][2]); };
       const auto& F = f.h->facet(j, k);
       const K::Plane_3 plane(pt(F[0]), pt(F[1]), pt(F[2]));
-      std::vector<std::size_t> cur{k}, next;
-      for (int i = j; i < kLevel; ++i, cur.swap(next)) {
-        next.clear();
-        for (std::size_t c : cur)
-          for (int l = 0; l < 4; ++l) next.push_back(SW::Icosahedral_hierarchy::child(c, l));
-      }
+      const std::vector<std::size_t> cur = level_J_descendants(j, k);
       double worst = 0;
       for (std::size_t t : cur)
         for (auto v : f.h->facet(kLevel, t)) worst = std::max(worst, std::sqrt(CGAL::squared_distance(plane, pt(v))));
@@ -247,6 +273,72 @@ TEST(Rugosity, DeviationIsTheFinestSurfaceDistanceToTheParentPlane) {
   EXPECT_THROW(SW::rugosity(*b.h, kLevel - 1, b.model.level_points(kLevel - 1), b.model.level_points(kLevel),
                             SW::Rugosity_measure::deviation),
                SW::Invalid_input);
+}
+
+TEST(Rugosity, AreaErrorIsTheIncreaseOfTheIntegratedPlaneDistance) {
+  // brute force: E(j,k) = Σ over the level-J triangles under (j,k) (walked through the
+  // children 4k+l) of area × mean corner distance to the parent's plane (CGAL's
+  // plane distance); the measure is E(j,k) − Σ_l E(j+1, 4k+l), over D³
+  const Fitted& f = fitted(SY::Surface_of_revolution<K>::vase());
+  const auto r = SW::rugosity_levels(f.model, *f.h, SW::Rugosity_measure::area_error);
+  const auto P = SW::surface_vertices_from_facet_values(*f.h, kLevel, f.model.level_points(kLevel));
+  const double D = f.model.bbox_diagonal();
+  auto pt = [&](std::uint32_t v) { return K::Point_3(P[v][0], P[v][1], P[v][2]); };
+  auto E = [&](int j, std::size_t k) {
+    if (j == kLevel) return 0.0;
+    const auto& F = f.h->facet(j, k);
+    const K::Plane_3 plane(pt(F[0]), pt(F[1]), pt(F[2]));
+    const std::vector<std::size_t> cur = level_J_descendants(j, k);
+    double e = 0;
+    for (std::size_t t : cur) {
+      const auto& T = f.h->facet(kLevel, t);
+      double d = 0;
+      for (auto v : T) d += std::sqrt(CGAL::squared_distance(plane, pt(v)));
+      e += std::sqrt(K::Triangle_3(pt(T[0]), pt(T[1]), pt(T[2])).squared_area()) * d / 3;
+    }
+    return e;
+  };
+  std::mt19937 rng(4);
+  std::size_t positive = 0;
+  for (int j = 0; j < kLevel; ++j) {
+    ASSERT_EQ(r[j].size(), SW::number_of_facets(j));
+    for (int s = 0; s < 10; ++s) {
+      const std::size_t k = std::uniform_int_distribution<std::size_t>(0, r[j].size() - 1)(rng);
+      double children = 0;
+      for (int l = 0; l < 4; ++l) children += E(j + 1, SW::Icosahedral_hierarchy::child(k, l));
+      const double expect = std::max(0.0, E(j, k) - children) / (D * D * D);
+      EXPECT_NEAR(r[j][k], expect, 1e-9 * std::max(expect, 1e-9)) << j << " " << k;
+      positive += r[j][k] > 0;
+    }
+  }
+  EXPECT_GT(positive, 25u); // a curved shape: fusing costs something almost everywhere
+  EXPECT_THROW(SW::rugosity(*f.h, kLevel - 1, f.model.level_points(kLevel - 1), f.model.level_points(kLevel),
+                            SW::Rugosity_measure::area_error),
+               SW::Invalid_input);
+}
+
+TEST(SelectiveFusion, AreaErrorRankingTradesTheMaxForTheMean) {
+  // at the same budget, ranking by area_error must give a lower mean distance of the
+  // full-resolution surface to the simplified one than ranking by deviation (which
+  // gives the lower max: DeviationRankingBoundsTheErrorBest)
+  const Fitted* shapes[] = {&fitted(SY::Ellipsoid<K>(1.0, 0.6, 0.3)), &fitted(SY::Surface_of_revolution<K>::vase())};
+  const char* names[] = {"ellipsoid", "vase"};
+  for (int i = 0; i < 2; ++i)
+    for (std::size_t N : {4000u, 1000u}) {
+      double mean[2], mx[2];
+      const SW::Rugosity_measure M[2] = {SW::Rugosity_measure::deviation, SW::Rugosity_measure::area_error};
+      for (int m = 0; m < 2; ++m) {
+        const Fitted& f = *shapes[i];
+        const auto r = SW::rugosity_levels(f.model, *f.h, M[m]);
+        Mesh mesh;
+        SW::adaptive_surface(f.model, *f.h, SW::selective_fusion(*f.h, kLevel, r, SWP::target_faces(N)), mesh);
+        mean[m] = mean_surface_distance(f, mesh);
+        mx[m] = vertex_distances(f, mesh).first;
+      }
+      std::printf("%s target %zu: deviation mean %.3e max %.3e; area_error mean %.3e max %.3e\n", names[i], N, mean[0],
+                  mx[0], mean[1], mx[1]);
+      EXPECT_LT(mean[1], mean[0]) << names[i] << " " << N;
+    }
 }
 
 TEST(SelectiveFusion, DeviationRankingBoundsTheErrorBest) {
@@ -616,6 +708,11 @@ TEST(SimplifyCli, SameAsTheApiAndOneLineErrors) {
     const auto a = SW::selective_fusion(*f.h, kLevel, rd, SWP::threshold(1e-3));
     EXPECT_EQ(off_counts(out), api_faces(a));
     EXPECT_NE(r.out.find(std::to_string(a.surface_faces) + " triangles"), std::string::npos) << r.out;
+  }
+  {
+    ASSERT_EQ(run_simplify(in + " -o " + out + " --target-faces 3000 --measure area-error --quiet", d).code, 0);
+    const auto ra = SW::rugosity_levels(f.model, *f.h, SW::Rugosity_measure::area_error);
+    EXPECT_EQ(off_counts(out), api_faces(SW::selective_fusion(*f.h, kLevel, ra, SWP::target_faces(3000))));
   }
   {
     ASSERT_EQ(run_simplify(in + " -o " + out + " --threshold 0.01 --wireframe --quiet", d).code, 0);

@@ -49,10 +49,12 @@ const char* const usage =
     "  --measure M          rugosity: relative (children's deviation from the\n"
     "                       parent's plane / parent's size; default with\n"
     "                       --threshold), absolute (/ the model's bounding-box\n"
-    "                       diagonal) or deviation (max distance of the finest\n"
+    "                       diagonal), deviation (max distance of the finest\n"
     "                       surface inside the parent to the parent's triangle /\n"
     "                       the diagonal: the error of fusing it; default with\n"
     "                       --target-faces; with --threshold T it bounds that error)\n"
+    "                       or area-error (what fusing adds to the area-integrated\n"
+    "                       distance / diagonal^3: lower mean, higher max distance)\n"
     "  --placement P        surface vertices: least-squares (default), offset,\n"
     "                       finest or coarsest (doc/simplification.md)\n"
     "  --no-color           do not write vertex colours\n"
@@ -89,11 +91,12 @@ int run(const std::vector<std::string>& argv) {
   else if (pl != "least-squares")
     throw Usage_error("--placement expects least-squares, offset, finest or coarsest, got '" + pl + "'");
   const std::string me = args.get("--measure", by_target ? "deviation" : "relative");
-  if (me != "relative" && me != "absolute" && me != "deviation")
-    throw Usage_error("--measure expects relative, absolute or deviation, got '" + me + "'");
-  const SW::Rugosity_measure measure = me == "absolute"    ? SW::Rugosity_measure::absolute
-                                       : me == "deviation" ? SW::Rugosity_measure::deviation
-                                                           : SW::Rugosity_measure::relative;
+  if (me != "relative" && me != "absolute" && me != "deviation" && me != "area-error")
+    throw Usage_error("--measure expects relative, absolute, deviation or area-error, got '" + me + "'");
+  const SW::Rugosity_measure measure = me == "absolute"     ? SW::Rugosity_measure::absolute
+                                       : me == "deviation"  ? SW::Rugosity_measure::deviation
+                                       : me == "area-error" ? SW::Rugosity_measure::area_error
+                                                            : SW::Rugosity_measure::relative;
   const bool wireframe = args.has("--wireframe"), quiet = args.has("--quiet");
   const std::string out = args.get("--output");
 

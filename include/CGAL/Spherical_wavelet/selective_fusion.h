@@ -49,6 +49,10 @@
 /// With a threshold, `deviation` bounds the distance of every fused patch of the
 /// level-J surface to the plane of its corners (before the vertex placement, which
 /// moves those corners by at most a tenth of their region's radius).
+/// `Rugosity_measure::area_error` ranks instead by what a fusion adds to the
+/// area-integrated distance (the fused patch's L1 plane error minus its 4
+/// children's): the greedy choice for the *mean* distance, which it lowers by 2–19 %
+/// at the same budget, for a higher maximum (up to 3.2×; doc/simplification.md).
 ///
 /// **Balance.** Active facets sharing an edge (or part of one) are at most one
 /// level apart. Fusion keeps it: a parent is fused only if no neighbour is more
@@ -127,9 +131,12 @@ enum class Rugosity_measure {
   absolute, ///< Σ|n·γ_l| / (4 D): normal details over the object's size D (the model's
             ///< bounding-box diagonal, or that of λ_J when the model has no bounding box)
   magnitude, ///< Σ|γ_l| / (4 s): whole details over the parent's size (for comparison)
-  deviation  ///< max distance of the level-J surface's vertices inside the parent to the plane of the
+  deviation, ///< max distance of the level-J surface's vertices inside the parent to the plane of the
              ///< parent's triangle, over D: the geometric error of fusing it (needs every level to J,
              ///< so `rugosity_levels` only; the default ranking of `target_faces`)
+  area_error ///< increase of the area-integrated distance of the level-J surface to the active
+             ///< triangles' planes when the parent replaces its 4 children, over D³ (needs every
+             ///< level to J, as `deviation`): the greedy choice for the mean distance
 };
 
 /// Where the vertices of the adaptive surface go (see the file comment).
@@ -392,8 +399,8 @@ std::vector<double> rugosity(const Icosahedral_hierarchy& h, int level, const Po
       std::size_t(children.size()) != number_of_facets(level + 1))
     throw Invalid_input("rugosity: " + std::to_string(parents.size()) + " parents and " +
                         std::to_string(children.size()) + " children for level " + std::to_string(level));
-  if (measure == Rugosity_measure::deviation)
-    throw Invalid_input("rugosity: the deviation measure needs the finest level (use rugosity_levels)");
+  if (measure == Rugosity_measure::deviation || measure == Rugosity_measure::area_error)
+    throw Invalid_input("rugosity: the deviation and area_error measures need the finest level (use rugosity_levels)");
   if (measure == Rugosity_measure::absolute && !(diagonal > 0 && std::isfinite(diagonal)))
     throw Invalid_input("rugosity: the object's size must be positive and finite");
   std::vector<double> r(number_of_facets(level));
@@ -481,6 +488,44 @@ std::vector<std::vector<double>> rugosity_levels(const Multiresolution_model<K>&
         }
         r[j][k] = e / D;
       }
+    }
+    return r;
+  }
+  if (measure == Rugosity_measure::area_error) {
+    // E(j, k) = Σ over the level-J triangles t inside parent (j, k) of area(t) × the
+    // mean distance of t's corners to the plane of the parent's corners: the L1 error
+    // of the patch once fused. Fusing (j, k) replaces its 4 active children, so its
+    // cost is E(j, k) − Σ_l E(j+1, 4k+l), with E = 0 at level J.
+    using namespace internal::fusion;
+    const auto P = surface_vertices_from_facet_values(h, J, fine);
+    const auto& FJ = h.facets(J);
+    std::vector<double> area(FJ.size());
+    for (std::size_t t = 0; t < FJ.size(); ++t)
+      area[t] = 0.5 * norm(cross(sub(P[FJ[t][1]], P[FJ[t][0]]), sub(P[FJ[t][2]], P[FJ[t][0]])));
+    std::vector<double> below; // E of level j + 1 (empty: level J)
+    for (int j = J - 1; j >= c; --j) {
+      const std::size_t m = std::size_t(1) << (2 * (J - j));
+      std::vector<double> E(number_of_facets(j), 0.0);
+      r[j].assign(E.size(), 0.0);
+      for (std::size_t k = 0; k < E.size(); ++k) {
+        const auto& F = h.facet(j, k);
+        const V3& a = P[F[0]];
+        V3 n = cross(sub(P[F[1]], a), sub(P[F[2]], a));
+        const double nn = norm(n);
+        double e = 0;
+        for (std::size_t t = k * m; t < (k + 1) * m; ++t) {
+          double d = 0;
+          for (int i = 0; i < 3; ++i) {
+            const V3 v = sub(P[FJ[t][i]], a);
+            d += nn > 0 ? std::abs(dot(n, v)) / nn : norm(v);
+          }
+          e += area[t] * d / 3;
+        }
+        E[k] = e;
+        const double children = below.empty() ? 0.0 : below[4 * k] + below[4 * k + 1] + below[4 * k + 2] + below[4 * k + 3];
+        r[j][k] = std::max(0.0, e - children) / (D * D * D);
+      }
+      below.swap(E);
     }
     return r;
   }
