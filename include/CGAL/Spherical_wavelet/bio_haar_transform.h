@@ -101,11 +101,15 @@ public:
       child_[j] = std::move(a);
     }
     if constexpr (internal::is_rotation_symmetric<Policy>::value) keep_one_subtree();
-    // 1/w_0 of every parent, once: eq. 16 divides by it in every synthesis
-    inverse_centre_.resize(child_.size());
+    // v_l = w_l / w_0 (l = 1, 2, 3) of every parent, once: eq. 16 divides by w_0 in
+    // every synthesis; with v it is 3 products and no division or scaling
+    centre_ratios_.resize(child_.size());
     for (int j = 1; j <= finest_; ++j) {
-      inverse_centre_[j].resize(child_[j].size() / 4);
-      for (std::size_t k = 0; k < inverse_centre_[j].size(); ++k) inverse_centre_[j][k] = 1.0 / child_[j][4 * k];
+      const std::vector<double>& c = child_[j];
+      std::vector<double>& v = centre_ratios_[j];
+      v.resize(c.size() / 4 * 3);
+      for (std::size_t k = 0; 4 * k < c.size(); ++k)
+        for (int l = 1; l < 4; ++l) v[3 * k + std::size_t(l) - 1] = c[4 * k + std::size_t(l)] / c[4 * k];
     }
   }
 
@@ -123,12 +127,13 @@ public:
     return child_[child_level].data() + 4 * parent;
   }
 
-  /// 1/w_0 of parent k of level j−1 and the following ones, in the order of
-  /// `child_weights` (nullptr when uniform): eq. 16's divisor, computed once.
-  const double* inverse_centre_weights(int child_level, std::size_t parent) const {
+  /// w_1/w_0, w_2/w_0, w_3/w_0 of parent k of level j−1 (3 values per parent) and
+  /// the following ones, in the order of `child_weights` (nullptr when uniform):
+  /// eq. 16 as λ_c0 = λ − Σ_{l≥1} (w_l/w_0) γ_l, computed once.
+  const double* centre_ratios(int child_level, std::size_t parent) const {
     if (child_.empty()) return nullptr;
     if (periodic_) parent &= (number_of_facets(child_level - 1) / 20) - 1;
-    return inverse_centre_[child_level].data() + parent;
+    return centre_ratios_[child_level].data() + 3 * parent;
   }
 
   /// True when the weights are the same on the 20 subtrees of the icosahedron's
@@ -172,7 +177,7 @@ private:
   int finest_ = 0;
   std::string name_ = "uniform";
   std::vector<std::vector<double>> child_;
-  std::vector<std::vector<double>> inverse_centre_;
+  std::vector<std::vector<double>> centre_ratios_;
 };
 
 /// Convenience: `Transform_weights(h, policy)`.
@@ -285,9 +290,9 @@ struct Packed_point3 {
     }
   }
 
-  /// eqs 15, 16/17 for n parents: `coarse` 3n, `det` 9n, `W` 4n (null: uniform), `f` 12n.
-  static void synthesis(const double* coarse, const double* det, std::size_t n, const double* W, const double* R,
-                        double* f) {
+  /// eqs 15, 16/17 for n parents: `coarse` 3n, `det` 9n, `V` 3n ratios w_l/w_0
+  /// (null: uniform), `f` 12n.
+  static void synthesis(const double* coarse, const double* det, std::size_t n, const double* V, double* f) {
     for (std::size_t k = 0; k < n; ++k, f += 12, coarse += 3, det += 9) {
       const __m128d lxy = _mm_loadu_pd(coarse), lz = _mm_load_sd(coarse + 2);
       const __m128d dxy0 = _mm_loadu_pd(det), dxy1 = _mm_loadu_pd(det + 3), dxy2 = _mm_loadu_pd(det + 6);
@@ -299,15 +304,13 @@ struct Packed_point3 {
       _mm_store_sd(f + 8, _mm_add_sd(dz1, lz));
       _mm_storeu_pd(f + 9, _mm_add_pd(dxy2, lxy));
       _mm_store_sd(f + 11, _mm_add_sd(dz2, lz));
-      if (W) {
-        // eq. 16: λ_c0 = λ − (1/w0)((w1 γ1 + w2 γ2) + w3 γ3)
-        const __m128d w01 = _mm_loadu_pd(W + 4 * k), w23 = _mm_loadu_pd(W + 4 * k + 2);
-        const __m128d w1 = _mm_unpackhi_pd(w01, w01), w2 = _mm_unpacklo_pd(w23, w23), w3 = _mm_unpackhi_pd(w23, w23);
-        const __m128d r = _mm_set1_pd(R[k]); // 1/w0, precomputed
-        const __m128d sxy = _mm_add_pd(_mm_add_pd(_mm_mul_pd(w1, dxy0), _mm_mul_pd(w2, dxy1)), _mm_mul_pd(w3, dxy2));
-        const __m128d sz = _mm_add_sd(_mm_add_sd(_mm_mul_sd(w1, dz0), _mm_mul_sd(w2, dz1)), _mm_mul_sd(w3, dz2));
-        _mm_storeu_pd(f, _mm_sub_pd(lxy, _mm_mul_pd(r, sxy)));
-        _mm_store_sd(f + 2, _mm_sub_sd(lz, _mm_mul_sd(r, sz)));
+      if (V) {
+        // eq. 16: λ_c0 = λ − ((v1 γ1 + v2 γ2) + v3 γ3), v_l = w_l / w0
+        const __m128d v1 = _mm_load1_pd(V + 3 * k), v2 = _mm_load1_pd(V + 3 * k + 1), v3 = _mm_load1_pd(V + 3 * k + 2);
+        const __m128d sxy = _mm_add_pd(_mm_add_pd(_mm_mul_pd(v1, dxy0), _mm_mul_pd(v2, dxy1)), _mm_mul_pd(v3, dxy2));
+        const __m128d sz = _mm_add_sd(_mm_add_sd(_mm_mul_sd(v1, dz0), _mm_mul_sd(v2, dz1)), _mm_mul_sd(v3, dz2));
+        _mm_storeu_pd(f, _mm_sub_pd(lxy, sxy));
+        _mm_store_sd(f + 2, _mm_sub_sd(lz, sz));
       } else {
         // eq. 17: λ_c0 = λ − ((γ1 + γ2) + γ3)
         _mm_storeu_pd(f, _mm_sub_pd(lxy, _mm_add_pd(_mm_add_pd(dxy0, dxy1), dxy2)));
@@ -427,8 +430,7 @@ void synthesis_run(const T* coarse, const T* details, std::size_t p0, std::size_
                    int fine_level, T* fine) {
 #ifdef __SSE2__
   if constexpr (use_packed_point3<T, VT, const T*>()) {
-    Packed_point3::synthesis(coordinates(coarse), coordinates(details), n, w.child_weights(fine_level, p0),
-                             w.inverse_centre_weights(fine_level, p0),
+    Packed_point3::synthesis(coordinates(coarse), coordinates(details), n, w.centre_ratios(fine_level, p0),
                              coordinates(fine));
     return;
   }
@@ -445,19 +447,18 @@ void synthesis_run(const T* coarse, const T* details, std::size_t p0, std::size_
       c[0] = VT::sub(l, VT::add(VT::add(d[0], d[1]), d[2]));
     }
   } else {
-    const double* W = w.child_weights(fine_level, p0);
-    const double* R = w.inverse_centre_weights(fine_level, p0);
+    const double* V = w.centre_ratios(fine_level, p0);
     for (std::size_t k = 0; k < n; ++k) {
       const T& l = coarse[k];
       const T* d = details + 3 * k;
-      const double* wl = W + 4 * k;
+      const double* v = V + 3 * k;
       T* c = fine + 4 * k;
       c[1] = VT::add(d[0], l); // eq. 15
       c[2] = VT::add(d[1], l);
       c[3] = VT::add(d[2], l);
-      // eq. 16: λ_c0 = (λ − Σ w_l λ_cl)/w_0 = λ − (Σ_{l≥1} w_l γ_l)/w_0, since Σ w = 1
-      const T s = VT::add(VT::add(VT::scale(wl[1], d[0]), VT::scale(wl[2], d[1])), VT::scale(wl[3], d[2]));
-      c[0] = VT::sub(l, VT::scale(R[k], s)); // R[k] = 1/w0, precomputed
+      // eq. 16: λ_c0 = (λ − Σ w_l λ_cl)/w_0 = λ − Σ_{l≥1} (w_l/w_0) γ_l, since Σ w = 1;
+      // v_l = w_l/w_0 precomputed
+      c[0] = VT::sub(l, VT::add(VT::add(VT::scale(v[0], d[0]), VT::scale(v[1], d[1])), VT::scale(v[2], d[2])));
     }
   }
 }
@@ -521,7 +522,7 @@ void for_fused_nodes(int r, int bottom, std::size_t n, bool parallel, Fused_scra
 /// Depth D of the subtrees walked face by face when the weights are periodic
 /// (`Transform_weights::is_periodic`): the 20 faces' copies of a node of level
 /// J − D (4^D finest values each) go through one after the other, so the weights
-/// of that subtree (≈ 13·4^D bytes with 1/w0: 0.9 MiB for D = 8) are read from
+/// of that subtree (≈ 19·4^D bytes with the ratios w_l/w_0: 1.2 MiB for D = 8) are read from
 /// memory once and from cache 19 times instead of 20 times from memory. Measured
 /// at level 10 (benchmark/README.md §Core): D = 8 ≈ 7 > 6 > 5 > 4 (shorter runs
 /// switch streams too often); with spherical weights the analysis went from
