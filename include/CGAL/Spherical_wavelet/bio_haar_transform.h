@@ -522,11 +522,12 @@ void for_fused_nodes(int r, int bottom, std::size_t n, bool parallel, Fused_scra
 /// Depth D of the subtrees walked face by face when the weights are periodic
 /// (`Transform_weights::is_periodic`): the 20 faces' copies of a node of level
 /// J − D (4^D finest values each) go through one after the other, so the weights
-/// of that subtree (≈ 19·4^D bytes with the ratios w_l/w_0: 1.2 MiB for D = 8) are read from
-/// memory once and from cache 19 times instead of 20 times from memory. Measured
-/// at level 10 (benchmark/README.md §Core): D = 8 ≈ 7 > 6 > 5 > 4 (shorter runs
-/// switch streams too often); with spherical weights the analysis went from
-/// ≈ 1.6–1.8× to ≈ 1.35–1.5× memcpy.
+/// of that subtree (≈ 19·4^D bytes with the ratios w_l/w_0: 1.2 MiB for D = 8) are
+/// read from memory once and from cache 19 times instead of 20 times from memory.
+/// Measured at level 10 in alternating runs (benchmark/README.md §Core): D = 8 ≈ 7
+/// > 6 > 5 > 4 (shorter runs switch streams too often); the spherical-weights
+/// analysis went from 1.66–2.0× to 1.35–1.5× memcpy in most runs (the VM's
+/// run-to-run spread is as large: up to 2.3× in others).
 constexpr int fused_interleave_depth = 8;
 
 /// The level r0 of the nodes walked face-interleaved from finest level J to
