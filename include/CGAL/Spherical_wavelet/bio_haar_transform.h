@@ -534,7 +534,7 @@ constexpr int fused_interleave_depth = 8;
 /// coarsest c, or −1 for the plain depth-first walk (weights stored whole or
 /// uniform, or too few levels for the order to matter).
 inline int interleaved_level(int J, int c, const Transform_weights& w, int depth) {
-  if (!w.is_periodic() || w.is_uniform() || depth <= 0) return -1;
+  if (!w.is_periodic() || depth <= 0) return -1; // periodic implies stored (non-uniform) weights
   const int r0 = std::max(c, J - depth);
   return J - r0 >= 2 ? r0 : -1;
 }

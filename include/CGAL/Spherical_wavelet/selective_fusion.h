@@ -190,6 +190,20 @@ inline V3 cross(const V3& a, const V3& b) {
 }
 inline double norm(const V3& a) { return std::sqrt(dot(a, a)); }
 
+/// Distance to the plane through a, b, c (to a when the triangle is degenerate).
+struct Corner_plane {
+  V3 a, n{{0, 0, 0}};
+  bool flat = false; // degenerate: no plane
+  Corner_plane(const V3& a_, const V3& b, const V3& c) : a(a_) {
+    n = cross(sub(b, a), sub(c, a));
+    const double nn = norm(n);
+    flat = !(nn > 0);
+    if (!flat)
+      for (int i = 0; i < 3; ++i) n[i] /= nn;
+  }
+  double distance(const V3& p) const { return flat ? norm(sub(p, a)) : std::abs(dot(n, sub(p, a))); }
+};
+
 /// State of a facet of some level in an adaptive set.
 enum State : unsigned char {
   covered = 0, ///< an ancestor is active
@@ -461,65 +475,46 @@ std::vector<std::vector<double>> rugosity_levels(const Multiresolution_model<K>&
     D = std::sqrt((b[3] - b[0]) * (b[3] - b[0]) + (b[4] - b[1]) * (b[4] - b[1]) + (b[5] - b[2]) * (b[5] - b[2]));
     if (!(D > 0)) D = 1.0; // all nodes at one point: every rugosity is 0 anyway
   }
-  if (measure == Rugosity_measure::deviation) {
+  if (measure == Rugosity_measure::deviation || measure == Rugosity_measure::area_error) {
     // The level-J surface inside parent (j, k) is the range of level-J facets
-    // [k·4^(J−j), (k+1)·4^(J−j)); its vertices' distance to the plane through the
+    // [k·4^(J−j), (k+1)·4^(J−j)); both measures compare it with the plane through the
     // parent's corners (at their level-J positions, where the adaptive surface puts
-    // them before the offset) is the error of replacing that patch by one triangle.
+    // them before the offset): replacing that patch by one triangle.
     using namespace internal::fusion;
     const auto P = surface_vertices_from_facet_values(h, J, fine);
     const auto& FJ = h.facets(J);
-    for (int j = J - 1; j >= c; --j) {
-      const std::size_t m = std::size_t(1) << (2 * (J - j));
-      r[j].assign(number_of_facets(j), 0.0);
-      for (std::size_t k = 0; k < r[j].size(); ++k) {
-        const auto& F = h.facet(j, k);
-        const V3& a = P[F[0]];
-        V3 n = cross(sub(P[F[1]], a), sub(P[F[2]], a));
-        const double nn = norm(n);
-        double e = 0;
-        if (nn > 0) {
-          for (int i = 0; i < 3; ++i) n[i] /= nn;
-          for (std::size_t t = k * m; t < (k + 1) * m; ++t)
-            for (int i = 0; i < 3; ++i) e = std::max(e, std::abs(dot(n, sub(P[FJ[t][i]], a))));
-        } else { // a degenerate parent triangle: the distance to its first corner
-          for (std::size_t t = k * m; t < (k + 1) * m; ++t)
-            for (int i = 0; i < 3; ++i) e = std::max(e, norm(sub(P[FJ[t][i]], a)));
-        }
-        r[j][k] = e / D;
-      }
+    const bool by_area = measure == Rugosity_measure::area_error;
+    std::vector<double> area; // of the level-J triangles (area_error)
+    if (by_area) {
+      area.resize(FJ.size());
+      for (std::size_t t = 0; t < FJ.size(); ++t)
+        area[t] = 0.5 * norm(cross(sub(P[FJ[t][1]], P[FJ[t][0]]), sub(P[FJ[t][2]], P[FJ[t][0]])));
     }
-    return r;
-  }
-  if (measure == Rugosity_measure::area_error) {
-    // E(j, k) = Σ over the level-J triangles t inside parent (j, k) of area(t) × the
-    // mean distance of t's corners to the plane of the parent's corners: the L1 error
-    // of the patch once fused. Fusing (j, k) replaces its 4 active children, so its
-    // cost is E(j, k) − Σ_l E(j+1, 4k+l), with E = 0 at level J.
-    using namespace internal::fusion;
-    const auto P = surface_vertices_from_facet_values(h, J, fine);
-    const auto& FJ = h.facets(J);
-    std::vector<double> area(FJ.size());
-    for (std::size_t t = 0; t < FJ.size(); ++t)
-      area[t] = 0.5 * norm(cross(sub(P[FJ[t][1]], P[FJ[t][0]]), sub(P[FJ[t][2]], P[FJ[t][0]])));
+    // area_error: E(j, k) = Σ over those triangles t of area(t) × the mean distance
+    // of t's corners to the plane, the L1 error of the patch once fused. Fusing (j, k)
+    // replaces its 4 active children, so its cost is E(j, k) − Σ_l E(j+1, 4k+l), with
+    // E = 0 at level J. deviation: the largest corner distance.
     std::vector<double> below; // E of level j + 1 (empty: level J)
     for (int j = J - 1; j >= c; --j) {
       const std::size_t m = std::size_t(1) << (2 * (J - j));
-      std::vector<double> E(number_of_facets(j), 0.0);
-      r[j].assign(E.size(), 0.0);
-      for (std::size_t k = 0; k < E.size(); ++k) {
+      std::vector<double> E(by_area ? number_of_facets(j) : 0);
+      r[j].assign(number_of_facets(j), 0.0);
+      for (std::size_t k = 0; k < r[j].size(); ++k) {
         const auto& F = h.facet(j, k);
-        const V3& a = P[F[0]];
-        V3 n = cross(sub(P[F[1]], a), sub(P[F[2]], a));
-        const double nn = norm(n);
+        const Corner_plane plane(P[F[0]], P[F[1]], P[F[2]]);
         double e = 0;
         for (std::size_t t = k * m; t < (k + 1) * m; ++t) {
-          double d = 0;
-          for (int i = 0; i < 3; ++i) {
-            const V3 v = sub(P[FJ[t][i]], a);
-            d += nn > 0 ? std::abs(dot(n, v)) / nn : norm(v);
+          if (by_area) {
+            double d = 0;
+            for (int i = 0; i < 3; ++i) d += plane.distance(P[FJ[t][i]]);
+            e += area[t] * d / 3;
+          } else {
+            for (int i = 0; i < 3; ++i) e = std::max(e, plane.distance(P[FJ[t][i]]));
           }
-          e += area[t] * d / 3;
+        }
+        if (!by_area) {
+          r[j][k] = e / D;
+          continue;
         }
         E[k] = e;
         const double children = below.empty() ? 0.0 : below[4 * k] + below[4 * k + 1] + below[4 * k + 2] + below[4 * k + 3];
