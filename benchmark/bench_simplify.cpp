@@ -17,7 +17,9 @@
 ///   the `Surface_mesh`. Offset placement (the default).
 /// - `BM_edge_collapse/<cloud>/<mode>`: LT edge collapse of a copy of the
 ///   full-resolution surface (the copy is not timed) down to the face count the
-///   fusion produced (`Count_stop_predicate` counts edges: 3F/2).
+///   fusion produced (`Count_stop_predicate` counts edges: stop below 3F/2 + 1).
+/// - `BM_fusion_collapse/<cloud>/<mode>` (budgets only): `fusion_edge_collapse`
+///   (fusion_edge_collapse.h, defaults) from the model to the same count.
 /// Times in the table are the thread's CPU time per run (robust to a loaded
 /// machine; both methods are single-threaded); Google Benchmark's own columns are
 /// wall and process CPU time.
@@ -27,13 +29,15 @@
 /// side, AABB trees), `cloud_max` / `cloud_mean`: input points → surface; all
 /// divided by the cloud's bounding-box diagonal; `selfint` = 1 when
 /// `PMP::does_self_intersect`. A markdown table with the ratios is printed at
-/// the end, then an untimed ablation (ranking measure × vertex placement at F/16).
+/// the end, then two untimed tables: the prefusion factor of `fusion_edge_collapse`
+/// (2, 4, 8, 16), and an ablation (ranking measure × vertex placement).
 ///
 /// \code
 ///   ./bin/bench_simplify                           # everything (~3 min on 2 cores)
 ///   ./bin/bench_simplify --benchmark_filter=box    # one cloud
 /// \endcode
 #include <CGAL/Spherical_wavelet/fit_geodesic_dome.h>
+#include <CGAL/Spherical_wavelet/fusion_edge_collapse.h>
 #include <CGAL/Spherical_wavelet/hierarchy_meshes.h>
 #include <CGAL/Spherical_wavelet/selective_fusion.h>
 #include <CGAL/Spherical_wavelet/synthetic_shapes.h>
@@ -214,67 +218,73 @@ void set_counters(benchmark::State& state, const Row& r) {
   state.counters["selfint"] = r.e.self;
 }
 
-void BM_fusion(benchmark::State& state, std::string cloud, std::size_t budget, std::string mode) {
-  const Case* c = get_case(cloud);
-  if (!c) {
-    state.SkipWithError("cloud not available");
-    return;
-  }
-  Mesh s;
-  double total = 0;
-  std::size_t n = 0;
-  for (auto _ : state) {
-    const double t0 = sw_bench::thread_seconds();
-    Mesh m;
-    const auto a = fuse(*c, budget);
-    SW::adaptive_surface(c->model, *c->h, a, m);
-    benchmark::DoNotOptimize(m.number_of_faces());
-    total += sw_bench::thread_seconds() - t0;
-    ++n;
-    if (n == 1) s = std::move(m);
-  }
-  Row r{cloud, mode, "fusion", s.number_of_faces(), total / double(n),
-        errors_once(*c, "fusion/" + cloud + "/" + mode, s)};
-  fusion_faces[cloud + "/" + mode] = r.faces;
-  set_counters(state, r);
-  record(r);
-}
-
-void BM_edge_collapse(benchmark::State& state, std::string cloud, std::size_t budget, std::string mode) {
-  const Case* c = get_case(cloud);
-  if (!c) {
-    state.SkipWithError("cloud not available");
-    return;
-  }
-  std::size_t target = fusion_faces.count(cloud + "/" + mode) ? fusion_faces[cloud + "/" + mode] : 0;
-  if (!target) { // run alone (filtered): compute the fusion's count untimed
-    Mesh m;
-    SW::adaptive_surface(c->model, *c->h, fuse(*c, budget), m);
-    target = m.number_of_faces();
-  }
+/// Runs `make(m)` once per benchmark iteration on a mesh `prepare(m)` set up
+/// untimed, timing `make` by the thread's CPU clock; records the row of the first
+/// iteration's output (both methods are deterministic).
+template <class Prepare, class Make>
+Row timed_row(benchmark::State& state, const Case& c, const std::string& mode, const std::string& method,
+              Prepare prepare, Make make) {
   Mesh s;
   double total = 0;
   std::size_t n = 0;
   for (auto _ : state) {
     state.PauseTiming();
-    Mesh m = c->full;
+    Mesh m;
+    prepare(m);
     state.ResumeTiming();
     const double t0 = sw_bench::thread_seconds();
-    SMS::Count_stop_predicate<Mesh> stop(3 * target / 2); // edges of a closed mesh with `target` faces
-    SMS::edge_collapse(m, stop,
-                       CGAL::parameters::get_cost(SMS::LindstromTurk_cost<Mesh>())
-                           .get_placement(SMS::LindstromTurk_placement<Mesh>()));
+    make(m);
+    benchmark::DoNotOptimize(m.number_of_faces());
     total += sw_bench::thread_seconds() - t0;
-    ++n;
-    if (n == 1) {
+    if (++n == 1) {
       m.collect_garbage();
       s = std::move(m);
     }
   }
-  Row r{cloud, mode, "edge collapse", s.number_of_faces(), total / double(n),
-        errors_once(*c, "collapse/" + cloud + "/" + mode, s)};
+  Row r{c.name, mode, method, s.number_of_faces(), total / double(n),
+        errors_once(c, method + "/" + c.name + "/" + mode, s)};
   set_counters(state, r);
   record(r);
+  return r;
+}
+
+/// The face count fusion produced for (cloud, mode): recorded by BM_fusion, or
+/// computed (untimed) when that benchmark was filtered out.
+std::size_t fusion_target(const Case& c, std::size_t budget, const std::string& mode) {
+  const auto it = fusion_faces.find(c.name + "/" + mode);
+  if (it != fusion_faces.end()) return it->second;
+  Mesh m;
+  SW::adaptive_surface(c.model, *c.h, fuse(c, budget), m);
+  return fusion_faces[c.name + "/" + mode] = m.number_of_faces();
+}
+
+void BM_fusion(benchmark::State& state, std::string cloud, std::size_t budget, std::string mode) {
+  const Case* c = get_case(cloud);
+  if (!c) return state.SkipWithError("cloud not available");
+  const Row r = timed_row(state, *c, mode, "fusion", [](Mesh&) {},
+                          [&](Mesh& m) { SW::adaptive_surface(c->model, *c->h, fuse(*c, budget), m); });
+  fusion_faces[cloud + "/" + mode] = r.faces;
+}
+
+void BM_edge_collapse(benchmark::State& state, std::string cloud, std::size_t budget, std::string mode) {
+  const Case* c = get_case(cloud);
+  if (!c) return state.SkipWithError("cloud not available");
+  const std::size_t target = fusion_target(*c, budget, mode);
+  timed_row(state, *c, mode, "edge collapse", [&](Mesh& m) { m = c->full; }, // the copy is not timed
+            [&](Mesh& m) {
+              SMS::Count_stop_predicate<Mesh> stop(3 * target / 2 + 1); // E < 3F/2 + 1: at most `target` faces
+              SMS::edge_collapse(m, stop,
+                                 CGAL::parameters::get_cost(SMS::LindstromTurk_cost<Mesh>())
+                                     .get_placement(SMS::LindstromTurk_placement<Mesh>()));
+            });
+}
+
+void BM_fusion_collapse(benchmark::State& state, std::string cloud, std::size_t budget, std::string mode) {
+  const Case* c = get_case(cloud);
+  if (!c) return state.SkipWithError("cloud not available");
+  const std::size_t target = fusion_target(*c, budget, mode);
+  timed_row(state, *c, mode, "fusion+collapse", [](Mesh&) {},
+            [&](Mesh& m) { SW::fusion_edge_collapse(c->model, *c->h, target, m); });
 }
 
 void print_table() {
@@ -288,13 +298,20 @@ void print_table() {
   std::printf("\nfusion / edge collapse (error ratios; speed-up = edge collapse time / fusion time):\n\n"
               "| cloud | mode | faces | speed-up | Hausdorff | mean | cloud max | cloud mean |\n"
               "|---|---|---:|---:|---:|---:|---:|---:|\n");
-  for (const auto& f : rows) {
-    if (f.method != "fusion") continue;
-    for (const auto& e : rows)
-      if (e.method == "edge collapse" && e.cloud == f.cloud && e.mode == f.mode)
-        std::printf("| %s | %s | %zu | %.0f× | %.2f | %.2f | %.2f | %.2f |\n", f.cloud.c_str(), f.mode.c_str(), f.faces,
-                    e.seconds / f.seconds, f.e.haus / e.e.haus, f.e.mean / e.e.mean, f.e.cloud_max / e.e.cloud_max,
-                    f.e.cloud_mean / e.e.cloud_mean);
+  for (const char* method : {"fusion", "fusion+collapse"}) {
+    if (std::string(method) != "fusion")
+      std::printf("\n%s / edge collapse:\n\n"
+                  "| cloud | mode | faces | speed-up | Hausdorff | mean | cloud max | cloud mean |\n"
+                  "|---|---|---:|---:|---:|---:|---:|---:|\n",
+                  method);
+    for (const auto& f : rows) {
+      if (f.method != method) continue;
+      for (const auto& e : rows)
+        if (e.method == "edge collapse" && e.cloud == f.cloud && e.mode == f.mode)
+          std::printf("| %s | %s | %zu | %.1f× | %.2f | %.2f | %.2f | %.2f |\n", f.cloud.c_str(), f.mode.c_str(),
+                      f.faces, e.seconds / f.seconds, f.e.haus / e.e.haus, f.e.mean / e.e.mean,
+                      f.e.cloud_max / e.e.cloud_max, f.e.cloud_mean / e.e.cloud_mean);
+    }
   }
 }
 
@@ -338,6 +355,32 @@ void print_ablation() {
   }
 }
 
+/// Untimed: `fusion_edge_collapse` with prefusion factors 2, 4, 8, 16 at every
+/// budget whose edge-collapse row ran: error ratios to edge collapse, and the work
+/// ratio (edges collapsed / edge collapse's, the bulk of the time).
+void print_prefusion_sweep() {
+  bool header = false;
+  for (const auto& e : rows) {
+    if (e.method != "edge collapse" || e.mode.rfind("F/", 0) != 0) continue;
+    const Case& c = *cache.at(e.cloud);
+    const std::size_t lt_edges = (SW::number_of_facets(c.model.finest_level()) - e.faces) * 3 / 2;
+    if (!header) {
+      std::printf("\nprefusion sweep (fusion to min(k N, (N + F)/2), then edge collapse; ratios to edge collapse):\n\n"
+                  "| cloud | budget | k | fused | collapsed edges / edge collapse's | Hausdorff | mean | cloud mean | self-int. |\n"
+                  "|---|---|---:|---:|---:|---:|---:|---:|:-:|\n");
+      header = true;
+    }
+    for (const double k : {2.0, 4.0, 8.0, 16.0}) {
+      Mesh m;
+      const auto r = SW::fusion_edge_collapse(c.model, *c.h, e.faces, m, SWP::prefusion_factor(k));
+      const Errors x = errors(c, m);
+      std::printf("| %s | %s | %g | %zu | %.2f | %.2f | %.2f | %.2f | %s |\n", e.cloud.c_str(), e.mode.c_str(), k,
+                  r.fused_faces, double(r.collapsed_edges) / double(lt_edges), x.haus / e.e.haus, x.mean / e.e.mean,
+                  x.cloud_mean / e.e.cloud_mean, x.self ? "yes" : "no");
+    }
+  }
+}
+
 } // namespace
 
 int main(int argc, char** argv) {
@@ -353,12 +396,18 @@ int main(int argc, char** argv) {
                                    mode)
           ->Unit(benchmark::kMillisecond)
           ->Iterations(1);
+      if (budget)
+        benchmark::RegisterBenchmark(("BM_fusion_collapse/" + cloud + "/" + mode).c_str(), BM_fusion_collapse, cloud,
+                                     budget, mode)
+            ->Unit(benchmark::kMillisecond)
+            ->Iterations(3);
     }
   }
   benchmark::Initialize(&argc, argv);
   benchmark::RunSpecifiedBenchmarks();
   benchmark::Shutdown();
   print_table();
+  print_prefusion_sweep();
   print_ablation();
   return 0;
 }

@@ -3,6 +3,7 @@
 // face budget, balance, the crack-free surface and the adaptive dome, on fitted
 // synthetic shapes with fixed seeds.
 #include <CGAL/Spherical_wavelet/fit_geodesic_dome.h>
+#include <CGAL/Spherical_wavelet/fusion_edge_collapse.h>
 #include <CGAL/Spherical_wavelet/hierarchy_meshes.h>
 #include <CGAL/Spherical_wavelet/model_io.h>
 #include <CGAL/Spherical_wavelet/selective_fusion.h>
@@ -17,6 +18,9 @@
 #include <CGAL/Polygon_mesh_processing/shape_predicates.h>
 #include <CGAL/Simple_cartesian.h>
 #include <CGAL/Surface_mesh.h>
+#include <CGAL/Surface_mesh_simplification/Policies/Edge_collapse/Count_stop_predicate.h>
+#include <CGAL/Surface_mesh_simplification/Policies/Edge_collapse/LindstromTurk.h>
+#include <CGAL/Surface_mesh_simplification/edge_collapse.h>
 #include <CGAL/boost/graph/helpers.h>
 
 #include <gtest/gtest.h>
@@ -646,6 +650,129 @@ TEST(SelectiveFusion, RejectsBadParameters) {
   EXPECT_THROW(SW::selective_fusion(f.model, small, SWP::threshold(0.1)), SW::Invalid_input);
 }
 
+// ------------------------------------------------------- fusion + edge collapse
+
+TEST(FusionEdgeCollapse, ClosedAtTheBudgetAndAsCloseAsEdgeCollapse) {
+  // fusion to min(16N, (N + F)/2) then Lindstrom–Turk to N: a closed genus-0 surface with N (or
+  // N − 1) faces whose mean and max distances to the full-resolution surface are
+  // within 1.5× of plain edge collapse from the full resolution (the goal),
+  // and below fusion alone's mean at the same count
+  namespace SMS = CGAL::Surface_mesh_simplification;
+  const Fitted* shapes[] = {&fitted(SY::Ellipsoid<K>(1.0, 0.6, 0.3)), &fitted(SY::Surface_of_revolution<K>::vase()),
+                            &fitted(box)};
+  const char* names[] = {"ellipsoid", "vase", "box"};
+  for (int i = 0; i < 3; ++i) {
+    const Fitted& f = *shapes[i];
+    for (std::size_t N : {1280u, 320u}) {
+      const std::string what = std::string(names[i]) + " N=" + std::to_string(N);
+      Mesh hy;
+      const SW::Fusion_collapse_result r = SW::fusion_edge_collapse(f.model, *f.h, N, hy);
+      const long V = long(hy.number_of_vertices()), E = long(hy.number_of_edges()), F = long(hy.number_of_faces());
+      std::size_t degenerate = 0;
+      for (auto fc : hy.faces()) degenerate += PMP::is_degenerate_triangle_face(fc, hy);
+      EXPECT_TRUE(r.target_reached) << what;
+      EXPECT_EQ(std::size_t(F), r.faces) << what;
+      EXPECT_LE(std::size_t(F), N) << what;
+      EXPECT_GE(std::size_t(F), N - 1) << what;
+      EXPECT_EQ(r.fused_faces, r.fused.surface_faces) << what;
+      EXPECT_LE(r.fused_faces, 16 * N) << what;
+      EXPECT_GT(r.fused_faces, 4 * N) << what; // fusion did most of the work
+      EXPECT_EQ(3 * (r.fused_faces - std::size_t(F)), 2 * r.collapsed_edges) << what; // a collapse: 2 faces, 3 edges
+      EXPECT_TRUE(CGAL::is_valid_polygon_mesh(hy)) << what;
+      EXPECT_TRUE(CGAL::is_triangle_mesh(hy)) << what;
+      EXPECT_TRUE(CGAL::is_closed(hy)) << what;
+      EXPECT_EQ(V - E + F, 2) << what;
+      EXPECT_EQ(degenerate, 0u) << what;
+      EXPECT_TRUE(PMP::is_outward_oriented(hy)) << what;
+
+      Mesh lt; // CGAL's plain edge collapse from the full resolution, same stop
+      SW::surface_from_facet_values(*f.h, kLevel, f.model.level_points(kLevel), lt);
+      SMS::Count_stop_predicate<Mesh> stop(3 * N / 2 + 1);
+      SMS::edge_collapse(lt, stop,
+                         CGAL::parameters::get_cost(SMS::LindstromTurk_cost<Mesh>())
+                             .get_placement(SMS::LindstromTurk_placement<Mesh>()));
+      lt.collect_garbage();
+      Mesh fu;
+      SW::adaptive_surface(f.model, *f.h, SW::selective_fusion(f.model, *f.h, SWP::target_faces(N)), fu);
+      const double m_hy = mean_surface_distance(f, hy), m_lt = mean_surface_distance(f, lt),
+                   m_fu = mean_surface_distance(f, fu);
+      const double x_hy = vertex_distances(f, hy).first, x_lt = vertex_distances(f, lt).first;
+      std::printf("%-16s faces %ld (fused %zu): mean %.3e (edge collapse %.3e, fusion %.3e), max %.3e (%.3e), "
+                  "self-intersections %d (edge collapse %d)\n",
+                  what.c_str(), F, r.fused_faces, m_hy, m_lt, m_fu, x_hy, x_lt, int(PMP::does_self_intersect(hy)),
+                  int(PMP::does_self_intersect(lt)));
+      EXPECT_LE(m_hy, 1.5 * m_lt) << what;
+      EXPECT_LE(x_hy, 1.5 * x_lt) << what;
+      EXPECT_LT(m_hy, m_fu) << what;
+      if (!f.full_self_intersects) {
+        EXPECT_FALSE(PMP::does_self_intersect(hy)) << what; // measured, not guaranteed: the normal-change filter
+      }
+    }
+  }
+}
+
+TEST(FusionEdgeCollapse, SharpEdgesNeedTheDefaultFactor) {
+  // why the default prefusion factor is 16: on the box at F/64, fusion to 8N has
+  // already rounded the edges more than edge collapse would (mean 1.67× edge
+  // collapse's when measured), fusion to 16N has not
+  namespace SMS = CGAL::Surface_mesh_simplification;
+  const Fitted& f = fitted(box);
+  const std::size_t N = SW::number_of_facets(kLevel) / 64;
+  Mesh lt;
+  SW::surface_from_facet_values(*f.h, kLevel, f.model.level_points(kLevel), lt);
+  SMS::edge_collapse(lt, SMS::Count_stop_predicate<Mesh>(3 * N / 2 + 1),
+                     CGAL::parameters::get_cost(SMS::LindstromTurk_cost<Mesh>())
+                         .get_placement(SMS::LindstromTurk_placement<Mesh>()));
+  lt.collect_garbage();
+  const double m_lt = mean_surface_distance(f, lt);
+  double ratio[2];
+  const double k[2] = {8.0, 16.0};
+  for (int i = 0; i < 2; ++i) {
+    Mesh m;
+    SW::fusion_edge_collapse(f.model, *f.h, N, m, SWP::prefusion_factor(k[i]));
+    ratio[i] = mean_surface_distance(f, m) / m_lt;
+  }
+  std::printf("box N=%zu: mean distance / edge collapse's: k=8 %.2f, k=16 %.2f\n", N, ratio[0], ratio[1]);
+  EXPECT_GT(ratio[0], 1.5);
+  EXPECT_LE(ratio[1], 1.5);
+}
+
+TEST(FusionEdgeCollapse, FactorOneIsFusionAloneAndBadInputThrows) {
+  const Fitted& f = fitted(SY::Ellipsoid<K>(1.0, 0.6, 0.3));
+  { // k = 1: fusion reaches N by itself, nothing is collapsed, the surface is fusion's
+    Mesh a, b;
+    const auto r = SW::fusion_edge_collapse(f.model, *f.h, 2000, a, SWP::prefusion_factor(1.0));
+    const std::size_t n = SW::adaptive_surface(f.model, *f.h, SW::selective_fusion(f.model, *f.h, SWP::target_faces(2000)), b);
+    EXPECT_EQ(r.collapsed_edges, 0u);
+    EXPECT_EQ(r.faces, n);
+    EXPECT_EQ(a.number_of_vertices(), b.number_of_vertices());
+  }
+  { // a target at or above the full resolution: the level-J surface, untouched
+    Mesh a;
+    const auto r = SW::fusion_edge_collapse(f.model, *f.h, SW::number_of_facets(kLevel) + 10, a);
+    EXPECT_EQ(r.faces, SW::number_of_facets(kLevel));
+    EXPECT_EQ(r.collapsed_edges, 0u);
+  }
+  { // the cap (N + F)/2: at N = F/4 fusion stops at 5F/8, not at 16N > F
+    Mesh a;
+    const std::size_t F = SW::number_of_facets(kLevel);
+    const auto r = SW::fusion_edge_collapse(f.model, *f.h, F / 4, a);
+    EXPECT_LE(r.fused_faces, 5 * F / 8);
+    EXPECT_GT(r.fused_faces, F / 2);
+    EXPECT_LE(r.faces, F / 4);
+  }
+  Mesh m;
+  EXPECT_THROW(SW::fusion_edge_collapse(f.model, *f.h, 3, m), SW::Invalid_input);
+  EXPECT_THROW(SW::fusion_edge_collapse(f.model, *f.h, 100, m, SWP::prefusion_factor(0.5)), SW::Invalid_input);
+  EXPECT_THROW(SW::fusion_edge_collapse(f.model, *f.h, 100, m, SWP::prefusion_factor(std::nan(""))),
+               SW::Invalid_input);
+  EXPECT_THROW(SW::fusion_edge_collapse(f.model, *f.h, 100, m, SWP::fusion_steps(-1)), SW::Invalid_input);
+  SW::Icosahedral_hierarchy small(2);
+  EXPECT_THROW(SW::fusion_edge_collapse(f.model, small, 100, m), SW::Invalid_input);
+  SW::fusion_edge_collapse(f.model, *f.h, 100, m);
+  EXPECT_THROW(SW::fusion_edge_collapse(f.model, *f.h, 100, m), SW::Invalid_input); // not empty
+}
+
 // ---------------------------------------------------------------- command line
 
 namespace {
@@ -715,6 +842,14 @@ TEST(SimplifyCli, SameAsTheApiAndOneLineErrors) {
     EXPECT_EQ(off_counts(out), api_faces(SW::selective_fusion(*f.h, kLevel, ra, SWP::target_faces(3000))));
   }
   {
+    const Tool_run r = run_simplify(in + " -o " + out + " --target-faces 1000 --collapse --prefusion 8", d);
+    ASSERT_EQ(r.code, 0) << r.err;
+    Mesh m;
+    const auto api = SW::fusion_edge_collapse(f.model, *f.h, 1000, m, SWP::prefusion_factor(8.0));
+    EXPECT_EQ(off_counts(out), std::make_pair(long(m.number_of_vertices()), long(m.number_of_faces())));
+    EXPECT_NE(r.out.find("fusion to " + std::to_string(api.fused_faces)), std::string::npos) << r.out;
+  }
+  {
     ASSERT_EQ(run_simplify(in + " -o " + out + " --threshold 0.01 --wireframe --quiet", d).code, 0);
     const auto a = SW::selective_fusion(f.model, *f.h, SWP::threshold(0.01));
     EXPECT_EQ(off_counts(out).first, long(a.facets.size())); // one dome node per active facet
@@ -730,6 +865,12 @@ TEST(SimplifyCli, SameAsTheApiAndOneLineErrors) {
       {"--target-faces 100 --steps -1", 2},
       {"--target-faces 100 --measure wavy", 2},
       {"--target-faces 100 --placement up", 2},
+      {"--threshold 0.01 --collapse", 2},
+      {"--target-faces 100 --collapse --wireframe", 2},
+      {"--target-faces 100 --collapse --measure deviation", 2},
+      {"--target-faces 3 --collapse", 2},
+      {"--target-faces 100 --collapse --prefusion 0.5", 2},
+      {"--target-faces 100 --prefusion 4", 2},
   };
   for (const auto& [args, code] : bad) {
     const Tool_run r = run_simplify(in + " -o " + out + " " + args, d);

@@ -4,6 +4,7 @@
 // as the adaptive dome.
 #include "commands.h"
 
+#include <CGAL/Spherical_wavelet/fusion_edge_collapse.h>
 #include <CGAL/Spherical_wavelet/model_io.h>
 #include <CGAL/Spherical_wavelet/selective_fusion.h>
 #include <CGAL/Spherical_wavelet/write_surfaces.h>
@@ -23,6 +24,7 @@ namespace SWP = CGAL::Spherical_wavelet::parameters;
 const char* const usage =
     "usage: spherical_wavelet simplify MODEL -o OUT.{off,ply,obj} (--threshold T | --target-faces N)\n"
     "                                  [--steps K] [--wireframe] [options]\n"
+    "       spherical_wavelet simplify MODEL -o OUT --target-faces N --collapse [--prefusion K]\n"
     "\n"
     "Selective fusion (paper section 6.2): starting from the model's finest level J,\n"
     "a parent facet whose 4 children are all leaves and whose rugosity is below the\n"
@@ -38,6 +40,13 @@ const char* const usage =
     "at its node). The format follows OUT's extension; text formats keep 17 digits,\n"
     "PLY is binary; a model with colours gives coloured vertices (OFF, PLY).\n"
     "The file is written atomically.\n"
+    "\n"
+    "With --collapse (beyond the paper), fusion stops at min(K*N, (N+F)/2) triangles\n"
+    "(F: the finest level's facets, K = 16) and CGAL's Lindstrom-Turk edge collapse\n"
+    "takes the surface down to N: anisotropic triangles, about edge collapse's error\n"
+    "at a fraction of its time (doc/simplification.md). The output is closed but no\n"
+    "longer made of hierarchy facets: no colours, no --wireframe, --measure or\n"
+    "--placement.\n"
     "\n"
     "options:\n"
     "  -o, --output OUT     output file, .off, .ply or .obj\n"
@@ -57,6 +66,10 @@ const char* const usage =
     "                       distance / diagonal^3: lower mean, higher max distance)\n"
     "  --placement P        surface vertices: least-squares (default), offset,\n"
     "                       finest or coarsest (doc/simplification.md)\n"
+    "  --collapse           fusion, then Lindstrom-Turk edge collapse to N\n"
+    "                       (needs --target-faces)\n"
+    "  --prefusion K        with --collapse: fusion stops at K*N triangles\n"
+    "                       (number >= 1, default 16)\n"
     "  --no-color           do not write vertex colours\n"
     "  --ascii              ASCII PLY instead of binary\n"
     "  --quiet              print nothing on success\n"
@@ -68,8 +81,8 @@ int run(const std::vector<std::string>& argv) {
   std::vector<std::string> a = argv;
   for (auto& s : a)
     if (s == "-o") s = "--output";
-  const Args args(a, {"--output", "--threshold", "--target-faces", "--steps", "--placement", "--measure"},
-                  {"--wireframe", "--no-color", "--ascii", "--quiet"});
+  const Args args(a, {"--output", "--threshold", "--target-faces", "--steps", "--placement", "--measure", "--prefusion"},
+                  {"--wireframe", "--no-color", "--ascii", "--quiet", "--collapse"});
   if (args.positional.empty()) throw Usage_error("missing MODEL (see --help)");
   if (args.positional.size() > 1) throw Usage_error("unexpected argument '" + args.positional[1] + "'");
   if (!args.has("--output")) throw Usage_error("missing -o OUT.{off,ply,obj}");
@@ -97,8 +110,18 @@ int run(const std::vector<std::string>& argv) {
                                        : me == "deviation"  ? SW::Rugosity_measure::deviation
                                        : me == "area-error" ? SW::Rugosity_measure::area_error
                                                             : SW::Rugosity_measure::relative;
-  const bool wireframe = args.has("--wireframe"), quiet = args.has("--quiet");
+  const bool wireframe = args.has("--wireframe"), quiet = args.has("--quiet"), collapse = args.has("--collapse");
   const std::string out = args.get("--output");
+  if (!collapse && args.has("--prefusion")) throw Usage_error("--prefusion needs --collapse");
+  if (collapse) {
+    if (!by_target) throw Usage_error("--collapse needs --target-faces N");
+    if (by_threshold) throw Usage_error("--collapse does not take --threshold");
+    for (const char* o : {"--wireframe", "--measure", "--placement"})
+      if (args.has(o)) throw Usage_error(std::string("--collapse does not take ") + o);
+    if (N < 4) throw Usage_error("--target-faces with --collapse expects at least 4 triangles");
+  }
+  const double prefusion = args.get_double("--prefusion", 16);
+  if (!(prefusion >= 1 && std::isfinite(prefusion))) throw Usage_error("--prefusion expects a number >= 1");
 
   // An unknown output extension fails before the (possibly large) model is read.
   SW::internal::check_mesh_extension(out);
@@ -106,6 +129,19 @@ int run(const std::vector<std::string>& argv) {
   const int J = model.finest_level();
   const int K = args.has("--steps") ? steps : J;
   const SW::Icosahedral_hierarchy h(J);
+  if (collapse) {
+    SW::Level_surface_mesh mesh;
+    const SW::Fusion_collapse_result r =
+        SW::fusion_edge_collapse(model, h, std::size_t(N), mesh, SWP::prefusion_factor(prefusion).fusion_steps(K));
+    SW::internal::write_mesh_atomically(out, mesh, !args.has("--ascii"));
+    if (!quiet)
+      std::printf("wrote %s: surface, %zu triangles from %zu level-%d facets: fusion to %zu, edge collapse of %zu edges\n",
+                  out.c_str(), r.faces, SW::number_of_facets(J), J, r.fused_faces, r.collapsed_edges);
+    if (!r.target_reached)
+      std::fprintf(stderr, "spherical_wavelet simplify: note: %zu triangles, above the target %d (no collapse left)\n",
+                   r.faces, N);
+    return 0;
+  }
   const auto rugosity = SW::rugosity_levels(model, h, measure, std::max(0, J - K));
   const SW::Adaptive_facets facets =
       by_target ? SW::selective_fusion(h, J, rugosity, SWP::target_faces(std::size_t(N)).fusion_steps(K))

@@ -1,0 +1,160 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+// Copyright (c) 2026 Spherical_wavelet developers.
+/// \file fusion_edge_collapse.h
+/// \brief Beyond the paper: selective fusion (§6.2, selective_fusion.h) as a fast
+/// first stage, then CGAL's Lindstrom–Turk edge collapse for the last factor of the
+/// face budget.
+///
+/// \code
+///   namespace SWP = CGAL::Spherical_wavelet::parameters;
+///   Icosahedral_hierarchy h(model.finest_level());
+///   Surface_mesh<Point_3> mesh;
+///   Fusion_collapse_result r = fusion_edge_collapse(model, h, 2000, mesh);
+///   // r.fused_faces: the fused surface the collapse started from (≤ 16 × 2000)
+/// \endcode
+///
+/// **Why.** Fusion replaces 4 children by their parent, so its triangles are the
+/// hierarchy's: nearly equilateral, of one size per level, and graded 2:1. At a
+/// face count where edge collapse stretches its triangles along the direction of
+/// least curvature (or along a sharp edge), isotropic triangles cannot match its
+/// mean error: on the smooth test shapes fusion alone stays at 1.65–2.3× edge
+/// collapse's mean distance, 4.4–31× on a box (benchmark/README.md
+/// §Simplification). Edge collapse is the slow part of the job, though: its cost
+/// is about one priority-queue update per removed edge, from the full resolution.
+/// Here fusion removes most of the faces first, where it costs nothing in error
+/// (it only fuses where the surface is flattest, the deviation ranking), down to
+/// M = min(k N, (N + F)/2) triangles (k = `prefusion_factor`, 16 by default; F the
+/// level-J facet count), and edge collapse does the rest, M → N, with CGAL's
+/// `LindstromTurk_cost` and `LindstromTurk_placement`.
+///
+/// **Measured** (`bench_simplify`, benchmark/README.md §Simplification; box,
+/// ellipsoid, vase at level 6, CGAL's kitten at level 5; budgets F/4, F/16, F/64):
+/// within 1.20× of edge collapse's Hausdorff distance and 1.12× of its mean
+/// distance from the full resolution in all 12 rows, 1.4–4.3× faster (thread CPU
+/// time). The prefusion factor k trades the two (the benchmark prints a sweep of
+/// k = 2, 4, 8, 16); 16 is the default because smaller factors leave sharp
+/// features fused too coarsely at small budgets (the level-5 box at F/64, test
+/// `FusionEdgeCollapse.SharpEdgesNeedTheDefaultFactor`: mean 1.67× edge
+/// collapse's with k = 8, 0.94× with 16).
+///
+/// **Output.** A closed, 2-manifold, genus-0 triangle surface with at most N
+/// faces (N or N − 1 when the collapse is not blocked; a closed triangle mesh has
+/// an even count), outward. Edge collapse keeps the topology (CGAL checks the
+/// link condition) but is free to move vertices; by default the collapse goes
+/// through `Bounded_normal_change_filter`, which refuses a collapse that flips a
+/// triangle of the star: on the box, plain edge collapse self-intersects at F/16
+/// and F/64 and this does not (`bounded_normal_change(false)` for CGAL's plain
+/// behaviour). Unlike `adaptive_surface`, the result is not a set of hierarchy
+/// facets any more (no per-facet attributes, no dome).
+#ifndef CGAL_SPHERICAL_WAVELET_FUSION_EDGE_COLLAPSE_H
+#define CGAL_SPHERICAL_WAVELET_FUSION_EDGE_COLLAPSE_H
+
+#include <CGAL/Spherical_wavelet/errors.h>
+#include <CGAL/Spherical_wavelet/parameters.h>
+#include <CGAL/Spherical_wavelet/selective_fusion.h>
+
+#include <CGAL/Surface_mesh.h>
+#include <CGAL/Surface_mesh_simplification/Policies/Edge_collapse/Bounded_normal_change_filter.h>
+#include <CGAL/Surface_mesh_simplification/Policies/Edge_collapse/Count_stop_predicate.h>
+#include <CGAL/Surface_mesh_simplification/Policies/Edge_collapse/LindstromTurk_cost.h>
+#include <CGAL/Surface_mesh_simplification/Policies/Edge_collapse/LindstromTurk_placement.h>
+#include <CGAL/Surface_mesh_simplification/edge_collapse.h>
+#include <CGAL/boost/graph/helpers.h>
+
+#include <algorithm>
+#include <cmath>
+#include <cstddef>
+#include <string>
+
+namespace CGAL {
+namespace Spherical_wavelet {
+
+/// What `fusion_edge_collapse` did.
+struct Fusion_collapse_result {
+  Adaptive_facets fused;           ///< the active set of the fusion stage
+  std::size_t fused_faces = 0;     ///< triangles of its crack-free surface, where the collapse started
+  std::size_t collapsed_edges = 0; ///< edges removed by the collapse (3 per collapse, which removes 2 faces)
+  std::size_t faces = 0;           ///< triangles of the output
+  bool target_reached = true;      ///< false if the output has more than the target
+};
+
+namespace internal {
+template <class Mesh>
+void collect_garbage_if_any(Mesh&) {}
+template <class P>
+void collect_garbage_if_any(CGAL::Surface_mesh<P>& m) { m.collect_garbage(); }
+} // namespace internal
+
+/// \brief Simplifies a model to at most `target_faces` triangles: selective fusion
+/// to M = min(k N, (N + F)/2) triangles, then Lindstrom–Turk edge collapse to N
+/// (see the file comment).
+///
+/// \tparam TriangleMesh a model of CGAL's `EdgeCollapsableSurfaceMesh` whose point
+///         type is a CGAL kernel's `Point_3` (e.g. `Surface_mesh<Point_3>`)
+/// \param model        the model (its level J is the full resolution)
+/// \param h            a hierarchy with `h.max_level() ≥ J`
+/// \param target_faces N ≥ 4 (a closed triangle surface has at least 4)
+/// \param out          output; must be empty
+/// \param np           named parameters:
+///  - `prefusion_factor(k)`: k ≥ 1, fusion stops at k N triangles (default 16;
+///    1 is fusion alone, followed by a collapse only if fusion missed N);
+///  - `fusion_steps(K)`: as in `selective_fusion` (coarsest fused level J − K);
+///  - `bounded_normal_change(b)`: refuse collapses that flip a triangle
+///    (default true).
+/// \returns the fusion's active set and the counts of both stages
+/// \throws Invalid_input on an empty `out`, N < 4, k < 1 or not finite, a model
+///         and hierarchy that do not match
+template <class K, class TriangleMesh, class NamedParameters = parameters::Default_named_parameters>
+Fusion_collapse_result fusion_edge_collapse(const Multiresolution_model<K>& model, const Icosahedral_hierarchy& h,
+                                            std::size_t target_faces, TriangleMesh& out,
+                                            const NamedParameters& np = parameters::default_values()) {
+  namespace SMS = CGAL::Surface_mesh_simplification;
+  using parameters::choose_parameter;
+  using parameters::get_parameter;
+  const double k = double(choose_parameter(get_parameter(np, internal_np::prefusion_factor), 16.0));
+  const bool bounded = choose_parameter(get_parameter(np, internal_np::bounded_normal_change), true);
+  const int J = model.finest_level();
+  const int steps = int(choose_parameter(get_parameter(np, internal_np::fusion_steps), J));
+  if (target_faces < 4)
+    throw Invalid_input("fusion_edge_collapse: the target must be at least 4 triangles (a closed surface), got " +
+                        std::to_string(target_faces));
+  if (!(k >= 1) || !std::isfinite(k))
+    throw Invalid_input("fusion_edge_collapse: the prefusion factor must be a finite number >= 1");
+  if (steps < 0) throw Invalid_input("fusion_edge_collapse: the number of fusion steps must be >= 0");
+  if (!CGAL::is_empty(out)) throw Invalid_input("fusion_edge_collapse: the output mesh must be empty");
+  if (J > h.max_level())
+    throw Invalid_input("fusion_edge_collapse: the model's level " + std::to_string(J) +
+                        " exceeds the hierarchy's " + std::to_string(h.max_level()));
+
+  Fusion_collapse_result r;
+  const double F = double(number_of_facets(J)), N = double(target_faces);
+  // Fusion's budget: k N, but never above (N + F)/2, so that the collapse always
+  // starts from at most half-way between the full resolution and the target
+  const double M = N >= F ? F : std::max(N, std::min(k * N, 0.5 * (N + F)));
+  r.fused = selective_fusion(model, h, parameters::target_faces(std::size_t(M)).fusion_steps(steps));
+  r.fused_faces = adaptive_surface(model, h, r.fused, out);
+
+  if (r.fused_faces > target_faces) {
+    // Count_stop_predicate stops once the edge count is below its threshold; a
+    // closed triangle mesh has E = 3F/2, so E < ⌊3N/2⌋ + 1 means F ≤ N
+    SMS::Count_stop_predicate<TriangleMesh> stop(3 * target_faces / 2 + 1);
+    const auto cost = SMS::LindstromTurk_cost<TriangleMesh>();
+    const auto placement = SMS::LindstromTurk_placement<TriangleMesh>();
+    if (bounded)
+      r.collapsed_edges = std::size_t(SMS::edge_collapse(
+          out, stop,
+          CGAL::parameters::get_cost(cost).get_placement(placement).filter(SMS::Bounded_normal_change_filter<>())));
+    else
+      r.collapsed_edges =
+          std::size_t(SMS::edge_collapse(out, stop, CGAL::parameters::get_cost(cost).get_placement(placement)));
+    internal::collect_garbage_if_any(out);
+  }
+  r.faces = std::size_t(num_faces(out));
+  r.target_reached = r.faces <= target_faces;
+  return r;
+}
+
+} // namespace Spherical_wavelet
+} // namespace CGAL
+
+#endif
