@@ -704,6 +704,35 @@ TEST(FastPaths, PackedPointKernelsEqualTheGenericOnesBitwise) {
   }
 }
 
+#if defined(__SSE2__) && CGAL_SW_AVX_TARGET
+TEST(FastPaths, AvxAndSse2EncodingsOfThePackedKernelsAgreeBitwise) {
+  // the run-time choice between the two encodings must not change a bit: the
+  // tests above run whichever this processor gets, this one runs both
+  using PK = SW::internal::Packed_point3;
+  if (!PK::avx()) GTEST_SKIP() << "no AVX on this processor";
+  std::mt19937_64 rng(77);
+  std::uniform_real_distribution<double> U(-1, 1), Wt(0.1, 1);
+  for (std::size_t n : {1u, 7u, 64u, 1000u}) {
+    std::vector<double> f(12 * n), W(4 * n), V(3 * n), c(3 * n), d(9 * n);
+    for (auto& x : f) x = U(rng);
+    for (auto& x : c) x = U(rng);
+    for (auto& x : d) x = U(rng);
+    for (auto& x : W) x = Wt(rng);
+    for (auto& x : V) x = Wt(rng);
+    for (const bool weighted : {false, true}) {
+      std::vector<double> c1(3 * n), d1(9 * n), c2(3 * n), d2(9 * n), f1(12 * n), f2(12 * n);
+      PK::analysis_sse2(f.data(), n, weighted ? W.data() : nullptr, c1.data(), d1.data());
+      PK::analysis_avx(f.data(), n, weighted ? W.data() : nullptr, c2.data(), d2.data());
+      EXPECT_EQ(std::memcmp(c1.data(), c2.data(), c1.size() * sizeof(double)), 0) << n << " " << weighted;
+      EXPECT_EQ(std::memcmp(d1.data(), d2.data(), d1.size() * sizeof(double)), 0) << n << " " << weighted;
+      PK::synthesis_sse2(c.data(), d.data(), n, weighted ? V.data() : nullptr, f1.data());
+      PK::synthesis_avx(c.data(), d.data(), n, weighted ? V.data() : nullptr, f2.data());
+      EXPECT_EQ(std::memcmp(f1.data(), f2.data(), f1.size() * sizeof(double)), 0) << n << " " << weighted;
+    }
+  }
+}
+#endif
+
 TEST(FastPaths, IntoVariantsReuseStorageAndAgree) {
   const auto& h = hier6();
   const SW::Transform_weights w(h, SW::Spherical_area());

@@ -249,6 +249,13 @@ struct Is_packed_double_point3<CGAL::Point_3<K>>
                                                     const double&>::value> {};
 
 #ifdef __SSE2__
+// AVX-encoded copies of the Point_3 kernels, chosen at run time, where the compiler
+// supports target attributes and the baseline is not AVX already.
+#if (defined(__GNUC__) || defined(__clang__)) && !defined(__AVX__) && (defined(__x86_64__) || defined(__i386__))
+#define CGAL_SW_AVX_TARGET 1
+#else
+#define CGAL_SW_AVX_TARGET 0
+#endif
 /// \brief Point_3 kernels on raw coordinates: (x, y) in one SSE2 register, z in
 /// another, 4 points per parent. Each lane does exactly the IEEE operations of the
 /// generic kernels in the same order (eqs 12–17), so the results are the same
@@ -256,15 +263,62 @@ struct Is_packed_double_point3<CGAL::Point_3<K>>
 /// (about 40 instructions per parent instead of 57).
 struct Packed_point3 {
   /// eqs 12/13, 14 for n parents: `f` 12n doubles, `W` 4n weights (null: uniform),
-  /// `coarse` 3n, `det` 9n.
+  /// `coarse` 3n, `det` 9n. AVX encoding when the processor has it (see `avx`).
   static void analysis(const double* f, std::size_t n, const double* W, double* coarse, double* det) {
+#if CGAL_SW_AVX_TARGET
+    if (avx()) return analysis_avx(f, n, W, coarse, det);
+#endif
+    analysis_sse2(f, n, W, coarse, det);
+  }
+  /// eqs 15, 16/17 for n parents: `coarse` 3n, `det` 9n, `V` 3n ratios w_l/w_0
+  /// (null: uniform), `f` 12n.
+  static void synthesis(const double* coarse, const double* det, std::size_t n, const double* V, double* f) {
+#if CGAL_SW_AVX_TARGET
+    if (avx()) return synthesis_avx(coarse, det, n, V, f);
+#endif
+    synthesis_sse2(coarse, det, n, V, f);
+  }
+
+  /// The kernels in SSE2 encoding (any x86-64).
+  static void analysis_sse2(const double* f, std::size_t n, const double* W, double* coarse, double* det) {
+    W ? analysis_loop<true>(f, n, W, coarse, det) : analysis_loop<false>(f, n, W, coarse, det);
+  }
+  /// \copydoc analysis_sse2
+  static void synthesis_sse2(const double* coarse, const double* det, std::size_t n, const double* V, double* f) {
+    V ? synthesis_loop<true>(coarse, det, n, V, f) : synthesis_loop<false>(coarse, det, n, V, f);
+  }
+#if CGAL_SW_AVX_TARGET
+  /// The same kernels, same operations, in AVX (VEX) encoding: its 3-operand
+  /// instructions drop the register copies of the 2-operand SSE2 ones (≈ 10–15 %
+  /// faster in cache on the project's machine). No FMA: the bits are the same.
+  __attribute__((target("avx"))) static void analysis_avx(const double* f, std::size_t n, const double* W,
+                                                          double* coarse, double* det) {
+    W ? analysis_loop<true>(f, n, W, coarse, det) : analysis_loop<false>(f, n, W, coarse, det);
+  }
+  /// \copydoc analysis_avx
+  __attribute__((target("avx"))) static void synthesis_avx(const double* coarse, const double* det, std::size_t n,
+                                                           const double* V, double* f) {
+    V ? synthesis_loop<true>(coarse, det, n, V, f) : synthesis_loop<false>(coarse, det, n, V, f);
+  }
+  /// Whether the processor runs AVX (asked once).
+  static bool avx() {
+    static const bool has = __builtin_cpu_supports("avx");
+    return has;
+  }
+#endif
+
+  // The loops, inlined into each encoding; the weighting is a template argument so
+  // that the test is not in the loop.
+  template <bool Weighted>
+  static inline __attribute__((always_inline)) void analysis_loop(const double* f, std::size_t n, const double* W,
+                                                                  double* coarse, double* det) {
     const __m128d quarter = _mm_set1_pd(0.25);
     for (std::size_t k = 0; k < n; ++k, f += 12, coarse += 3, det += 9) {
       const __m128d xy0 = _mm_loadu_pd(f), xy1 = _mm_loadu_pd(f + 3), xy2 = _mm_loadu_pd(f + 6),
                     xy3 = _mm_loadu_pd(f + 9);
       const __m128d z0 = _mm_load_sd(f + 2), z1 = _mm_load_sd(f + 5), z2 = _mm_load_sd(f + 8), z3 = _mm_load_sd(f + 11);
       __m128d lxy, lz;
-      if (W) {
+      if (Weighted) {
         // eq. 12: (w0 c0 + w1 c1) + (w2 c2 + w3 c3)
         const __m128d w01 = _mm_loadu_pd(W + 4 * k), w23 = _mm_loadu_pd(W + 4 * k + 2);
         const __m128d w0 = _mm_unpacklo_pd(w01, w01), w1 = _mm_unpackhi_pd(w01, w01);
@@ -290,9 +344,9 @@ struct Packed_point3 {
     }
   }
 
-  /// eqs 15, 16/17 for n parents: `coarse` 3n, `det` 9n, `V` 3n ratios w_l/w_0
-  /// (null: uniform), `f` 12n.
-  static void synthesis(const double* coarse, const double* det, std::size_t n, const double* V, double* f) {
+  template <bool Weighted>
+  static inline __attribute__((always_inline)) void synthesis_loop(const double* coarse, const double* det,
+                                                                   std::size_t n, const double* V, double* f) {
     for (std::size_t k = 0; k < n; ++k, f += 12, coarse += 3, det += 9) {
       const __m128d lxy = _mm_loadu_pd(coarse), lz = _mm_load_sd(coarse + 2);
       const __m128d dxy0 = _mm_loadu_pd(det), dxy1 = _mm_loadu_pd(det + 3), dxy2 = _mm_loadu_pd(det + 6);
@@ -304,7 +358,7 @@ struct Packed_point3 {
       _mm_store_sd(f + 8, _mm_add_sd(dz1, lz));
       _mm_storeu_pd(f + 9, _mm_add_pd(dxy2, lxy));
       _mm_store_sd(f + 11, _mm_add_sd(dz2, lz));
-      if (V) {
+      if (Weighted) {
         // eq. 16: λ_c0 = λ − ((v1 γ1 + v2 γ2) + v3 γ3), v_l = w_l / w0
         const __m128d v1 = _mm_load1_pd(V + 3 * k), v2 = _mm_load1_pd(V + 3 * k + 1), v3 = _mm_load1_pd(V + 3 * k + 2);
         const __m128d sxy = _mm_add_pd(_mm_add_pd(_mm_mul_pd(v1, dxy0), _mm_mul_pd(v2, dxy1)), _mm_mul_pd(v3, dxy2));
