@@ -33,7 +33,7 @@
 /// (2, 4, 8, 16), and an ablation (ranking measure × vertex placement).
 ///
 /// \code
-///   ./bin/bench_simplify                           # everything (~3 min on 2 cores)
+///   ./bin/bench_simplify                           # everything (~7 min on 2 cores)
 ///   ./bin/bench_simplify --benchmark_filter=box    # one cloud
 /// \endcode
 #include <CGAL/Spherical_wavelet/fit_geodesic_dome.h>

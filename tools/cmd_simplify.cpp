@@ -24,7 +24,8 @@ namespace SWP = CGAL::Spherical_wavelet::parameters;
 const char* const usage =
     "usage: spherical_wavelet simplify MODEL -o OUT.{off,ply,obj} (--threshold T | --target-faces N)\n"
     "                                  [--steps K] [--wireframe] [options]\n"
-    "       spherical_wavelet simplify MODEL -o OUT --target-faces N --collapse [--prefusion K]\n"
+    "       spherical_wavelet simplify MODEL -o OUT --target-faces N --collapse [--prefusion P]\n"
+    "                                  [--steps K] [options]\n"
     "\n"
     "Selective fusion (paper section 6.2): starting from the model's finest level J,\n"
     "a parent facet whose 4 children are all leaves and whose rugosity is below the\n"
@@ -42,7 +43,7 @@ const char* const usage =
     "The file is written atomically.\n"
     "\n"
     "With --collapse (beyond the paper), fusion stops at min(K*N, (N+F)/2) triangles\n"
-    "(F: the finest level's facets, K = 16) and CGAL's Lindstrom-Turk edge collapse\n"
+    "(F: the finest level's facets, P = 16) and CGAL's Lindstrom-Turk edge collapse\n"
     "takes the surface down to N: anisotropic triangles, about edge collapse's error\n"
     "at a fraction of its time (doc/simplification.md). The output is closed but no\n"
     "longer made of hierarchy facets: no colours, no --wireframe, --measure or\n"
@@ -68,7 +69,7 @@ const char* const usage =
     "                       finest or coarsest (doc/simplification.md)\n"
     "  --collapse           fusion, then Lindstrom-Turk edge collapse to N\n"
     "                       (needs --target-faces)\n"
-    "  --prefusion K        with --collapse: fusion stops at K*N triangles\n"
+    "  --prefusion P        with --collapse: fusion stops at P*N triangles\n"
     "                       (number >= 1, default 16)\n"
     "  --no-color           do not write vertex colours\n"
     "  --ascii              ASCII PLY instead of binary\n"
@@ -115,7 +116,6 @@ int run(const std::vector<std::string>& argv) {
   if (!collapse && args.has("--prefusion")) throw Usage_error("--prefusion needs --collapse");
   if (collapse) {
     if (!by_target) throw Usage_error("--collapse needs --target-faces N");
-    if (by_threshold) throw Usage_error("--collapse does not take --threshold");
     for (const char* o : {"--wireframe", "--measure", "--placement"})
       if (args.has(o)) throw Usage_error(std::string("--collapse does not take ") + o);
     if (N < 4) throw Usage_error("--target-faces with --collapse expects at least 4 triangles");

@@ -250,11 +250,16 @@ struct Is_packed_double_point3<CGAL::Point_3<K>>
 
 #ifdef __SSE2__
 // AVX-encoded copies of the Point_3 kernels, chosen at run time, where the compiler
-// supports target attributes and the baseline is not AVX already.
-#if (defined(__GNUC__) || defined(__clang__)) && !defined(__AVX__) && (defined(__x86_64__) || defined(__i386__))
+// supports target attributes and __builtin_cpu_supports (GCC, Clang; not the MSVC
+// ABI, whose Clang lacks the run-time support) and the baseline is not AVX already.
+// Define CGAL_SW_AVX_TARGET to 0 to compile the SSE2 kernels only.
+#ifndef CGAL_SW_AVX_TARGET
+#if (defined(__GNUC__) || defined(__clang__)) && !defined(_MSC_VER) && !defined(__AVX__) && \
+    (defined(__x86_64__) || defined(__i386__))
 #define CGAL_SW_AVX_TARGET 1
 #else
 #define CGAL_SW_AVX_TARGET 0
+#endif
 #endif
 /// \brief Point_3 kernels on raw coordinates: (x, y) in one SSE2 register, z in
 /// another, 4 points per parent. Each lane does exactly the IEEE operations of the

@@ -32,14 +32,16 @@
 /// within 1.20× of edge collapse's Hausdorff distance and 1.12× of its mean
 /// distance from the full resolution in all 12 rows, 1.4–4.3× faster (thread CPU
 /// time). The prefusion factor k trades the two (the benchmark prints a sweep of
-/// k = 2, 4, 8, 16); 16 is the default because smaller factors leave sharp
-/// features fused too coarsely at small budgets (the level-5 box at F/64, test
-/// `FusionEdgeCollapse.SharpEdgesNeedTheDefaultFactor`: mean 1.67× edge
-/// collapse's with k = 8, 0.94× with 16).
+/// k = 2, 4, 8, 16): k = 8 was within 1.06× on the level-6 shapes (1.12× on the
+/// kitten), but on the level-5 box at F/64 (test
+/// `FusionEdgeCollapse.SharpEdgesNeedTheDefaultFactor`) fusion to 8N had already
+/// rounded the edges: mean 1.67× edge collapse's, 0.94× with 16. One case, but the
+/// kind (sharp features, small budget) that unseen objects will have, hence 16.
 ///
-/// **Output.** A closed, 2-manifold, genus-0 triangle surface with at most N
-/// faces (N or N − 1 when the collapse is not blocked; a closed triangle mesh has
-/// an even count), outward. Edge collapse keeps the topology (CGAL checks the
+/// **Output.** A closed, 2-manifold, genus-0 triangle surface, outward, with at
+/// most N faces when N ≤ F: N or N − 1 (a closed triangle mesh has an even count)
+/// when the collapse runs and is not blocked, fewer when fusion alone went below N
+/// (possible with k = 1); the level-J surface (F faces) when N ≥ F. Edge collapse keeps the topology (CGAL checks the
 /// link condition) but is free to move vertices; by default the collapse goes
 /// through `Bounded_normal_change_filter`, which refuses a collapse that flips a
 /// triangle of the star: on the box, plain edge collapse self-intersects at F/16
@@ -55,7 +57,12 @@
 
 #include <CGAL/Surface_mesh.h>
 #include <CGAL/Surface_mesh_simplification/Policies/Edge_collapse/Bounded_normal_change_filter.h>
+#include <CGAL/version.h>
+#if CGAL_VERSION_NR >= 1050601000 // 5.6 deprecates Count_stop_predicate for this one (same rule)
+#include <CGAL/Surface_mesh_simplification/Policies/Edge_collapse/Edge_count_stop_predicate.h>
+#else
 #include <CGAL/Surface_mesh_simplification/Policies/Edge_collapse/Count_stop_predicate.h>
+#endif
 #include <CGAL/Surface_mesh_simplification/Policies/Edge_collapse/LindstromTurk_cost.h>
 #include <CGAL/Surface_mesh_simplification/Policies/Edge_collapse/LindstromTurk_placement.h>
 #include <CGAL/Surface_mesh_simplification/edge_collapse.h>
@@ -102,8 +109,8 @@ void collect_garbage_if_any(CGAL::Surface_mesh<P>& m) { m.collect_garbage(); }
 ///  - `bounded_normal_change(b)`: refuse collapses that flip a triangle
 ///    (default true).
 /// \returns the fusion's active set and the counts of both stages
-/// \throws Invalid_input on an empty `out`, N < 4, k < 1 or not finite, a model
-///         and hierarchy that do not match
+/// \throws Invalid_input if `out` is not empty, N < 4, k < 1 or not finite,
+///         `fusion_steps` < 0, or the hierarchy is coarser than the model
 template <class K, class TriangleMesh, class NamedParameters = parameters::Default_named_parameters>
 Fusion_collapse_result fusion_edge_collapse(const Multiresolution_model<K>& model, const Icosahedral_hierarchy& h,
                                             std::size_t target_faces, TriangleMesh& out,
@@ -135,9 +142,13 @@ Fusion_collapse_result fusion_edge_collapse(const Multiresolution_model<K>& mode
   r.fused_faces = adaptive_surface(model, h, r.fused, out);
 
   if (r.fused_faces > target_faces) {
-    // Count_stop_predicate stops once the edge count is below its threshold; a
+    // the stop predicate stops once the edge count is below its threshold; a
     // closed triangle mesh has E = 3F/2, so E < ⌊3N/2⌋ + 1 means F ≤ N
+#if CGAL_VERSION_NR >= 1050601000
+    SMS::Edge_count_stop_predicate<TriangleMesh> stop(3 * target_faces / 2 + 1);
+#else
     SMS::Count_stop_predicate<TriangleMesh> stop(3 * target_faces / 2 + 1);
+#endif
     const auto cost = SMS::LindstromTurk_cost<TriangleMesh>();
     const auto placement = SMS::LindstromTurk_placement<TriangleMesh>();
     if (bounded)
