@@ -33,7 +33,6 @@
 #include <fstream>
 #include <iterator>
 #include <random>
-#include <tuple>
 #include <map>
 #include <memory>
 #include <string>
@@ -129,7 +128,6 @@ void check_surface(const Fitted& f, const SW::Adaptive_facets& a, const std::str
   EXPECT_TRUE(SW::is_balanced(*f.h, a)) << what;
 }
 
-/// Max and root-mean-square distance from the level-J surface's vertices to `m`.
 /// The level-kLevel facets under facet k of level j, through the children 4k+l
 /// (not the contiguous index range the headers use).
 std::vector<std::size_t> level_J_descendants(int j, std::size_t k) {
@@ -160,6 +158,7 @@ double mean_surface_distance(const Fitted& f, const Mesh& m) {
   return sum / area;
 }
 
+/// Max and root-mean-square distance from the level-J surface's vertices to `m`.
 std::pair<double, double> vertex_distances(const Fitted& f, const Mesh& m) {
   using Tree = CGAL::AABB_tree<CGAL::AABB_traits<EK, CGAL::AABB_face_graph_triangle_primitive<Mesh>>>;
   Tree t(faces(m).first, faces(m).second, m);
@@ -652,12 +651,28 @@ TEST(SelectiveFusion, RejectsBadParameters) {
 
 // ------------------------------------------------------- fusion + edge collapse
 
+namespace {
+
+/// CGAL's plain Lindstrom–Turk edge collapse of the level-J surface down to at most
+/// N faces (stop once E < 3N/2 + 1): the reference `fusion_edge_collapse` is held to.
+Mesh edge_collapse_of_full(const Fitted& f, std::size_t N) {
+  namespace SMS = CGAL::Surface_mesh_simplification;
+  Mesh lt;
+  SW::surface_from_facet_values(*f.h, kLevel, f.model.level_points(kLevel), lt);
+  SMS::edge_collapse(lt, SMS::Count_stop_predicate<Mesh>(3 * N / 2 + 1),
+                     CGAL::parameters::get_cost(SMS::LindstromTurk_cost<Mesh>())
+                         .get_placement(SMS::LindstromTurk_placement<Mesh>()));
+  lt.collect_garbage();
+  return lt;
+}
+
+} // namespace
+
 TEST(FusionEdgeCollapse, ClosedAtTheBudgetAndAsCloseAsEdgeCollapse) {
   // fusion to min(16N, (N + F)/2) then Lindstrom–Turk to N: a closed genus-0 surface with N (or
   // N − 1) faces whose mean and max distances to the full-resolution surface are
   // within 1.5× of plain edge collapse from the full resolution (the goal),
   // and below fusion alone's mean at the same count
-  namespace SMS = CGAL::Surface_mesh_simplification;
   const Fitted* shapes[] = {&fitted(SY::Ellipsoid<K>(1.0, 0.6, 0.3)), &fitted(SY::Surface_of_revolution<K>::vase()),
                             &fitted(box)};
   const char* names[] = {"ellipsoid", "vase", "box"};
@@ -685,13 +700,7 @@ TEST(FusionEdgeCollapse, ClosedAtTheBudgetAndAsCloseAsEdgeCollapse) {
       EXPECT_EQ(degenerate, 0u) << what;
       EXPECT_TRUE(PMP::is_outward_oriented(hy)) << what;
 
-      Mesh lt; // CGAL's plain edge collapse from the full resolution, same stop
-      SW::surface_from_facet_values(*f.h, kLevel, f.model.level_points(kLevel), lt);
-      SMS::Count_stop_predicate<Mesh> stop(3 * N / 2 + 1);
-      SMS::edge_collapse(lt, stop,
-                         CGAL::parameters::get_cost(SMS::LindstromTurk_cost<Mesh>())
-                             .get_placement(SMS::LindstromTurk_placement<Mesh>()));
-      lt.collect_garbage();
+      const Mesh lt = edge_collapse_of_full(f, N);
       Mesh fu;
       SW::adaptive_surface(f.model, *f.h, SW::selective_fusion(f.model, *f.h, SWP::target_faces(N)), fu);
       const double m_hy = mean_surface_distance(f, hy), m_lt = mean_surface_distance(f, lt),
@@ -715,16 +724,9 @@ TEST(FusionEdgeCollapse, SharpEdgesNeedTheDefaultFactor) {
   // why the default prefusion factor is 16: on the box at F/64, fusion to 8N has
   // already rounded the edges more than edge collapse would (mean 1.67× edge
   // collapse's when measured), fusion to 16N has not
-  namespace SMS = CGAL::Surface_mesh_simplification;
   const Fitted& f = fitted(box);
   const std::size_t N = SW::number_of_facets(kLevel) / 64;
-  Mesh lt;
-  SW::surface_from_facet_values(*f.h, kLevel, f.model.level_points(kLevel), lt);
-  SMS::edge_collapse(lt, SMS::Count_stop_predicate<Mesh>(3 * N / 2 + 1),
-                     CGAL::parameters::get_cost(SMS::LindstromTurk_cost<Mesh>())
-                         .get_placement(SMS::LindstromTurk_placement<Mesh>()));
-  lt.collect_garbage();
-  const double m_lt = mean_surface_distance(f, lt);
+  const double m_lt = mean_surface_distance(f, edge_collapse_of_full(f, N));
   double ratio[2];
   const double k[2] = {8.0, 16.0};
   for (int i = 0; i < 2; ++i) {

@@ -42,7 +42,7 @@ const char* const usage =
     "PLY is binary; a model with colours gives coloured vertices (OFF, PLY).\n"
     "The file is written atomically.\n"
     "\n"
-    "With --collapse (beyond the paper), fusion stops at min(K*N, (N+F)/2) triangles\n"
+    "With --collapse (beyond the paper), fusion stops at min(P*N, (N+F)/2) triangles\n"
     "(F: the finest level's facets, P = 16) and CGAL's Lindstrom-Turk edge collapse\n"
     "takes the surface down to N: anisotropic triangles, about edge collapse's error\n"
     "at a fraction of its time (doc/simplification.md). The output is closed but no\n"
