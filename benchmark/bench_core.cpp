@@ -196,6 +196,51 @@ BENCHMARK(BM_synthesis)->Apply(transform_args);
 BENCHMARK(BM_analysis_alloc)->Apply(transform_args);
 BENCHMARK(BM_synthesis_alloc)->Apply(transform_args);
 
+#ifdef __SSE2__
+/// Diagnostic for the area-weights analysis (benchmark/README.md §Core): the
+/// bottom blocks of the fused analysis (depth 4: levels J → J − 4, 256 values,
+/// details to their slots) run with the packed kernel on the level-J stream, with
+/// arg `weights` = 0: none (uniform, eq. 13); 1: the first block's weights for
+/// every block, so that they stay in L1 (wrong results, speed only); 2: the real
+/// table (`Transform_weights::child_weights`). 0 and 2 are what `analyze_into`
+/// does at the bottom; 1 isolates what reading the weights from beyond L1 costs.
+void BM_weights_in_cache(benchmark::State& state) {
+  const int level = int(state.range(0));
+  const int mode = int(state.range(1));
+  const SW::Transform_weights& w = weights(true);
+  const std::vector<Point>& values_j = values(level);
+  const double* f = SW::internal::coordinates(values_j.data());
+  const std::size_t F = values_j.size(), blocks = F / 256;
+  std::vector<Point> dst(values_j);
+  std::vector<double> out(3 * F, 0.0), a(3 * 64), b(3 * 16), c(3 * 4), lambda(3 * blocks);
+  auto run = [&] {
+    for (std::size_t q = 0; q < blocks; ++q) {
+      double* coarse[4] = {a.data(), b.data(), c.data(), lambda.data() + 3 * q};
+      const double* in = f + 3 * 256 * q;
+      for (int s = 0; s < 4; ++s) {
+        const int j = level - 1 - s; // coarse level of this step
+        const std::size_t n = std::size_t(1) << (2 * (3 - s)), p0 = q * n;
+        const double* W = mode == 0 ? nullptr : w.child_weights(j + 1, mode == 1 ? 0 : p0);
+        SW::internal::Packed_point3::analysis(in, n, W, coarse[s], out.data() + 3 * (SW::number_of_facets(j) + 3 * p0));
+        in = coarse[s];
+      }
+    }
+  };
+  run();
+  Timing t;
+  for (auto _ : state) {
+    const Lap l = timed_memcpy(dst.data(), values_j.data(), F * sizeof(Point));
+    t.add(state, l, timed(run));
+  }
+  t.report(state, F * sizeof(Point), false);
+}
+BENCHMARK(BM_weights_in_cache)
+    ->ArgNames({"level", "weights"})
+    ->ArgsProduct({{8, 10}, {0, 1, 2}})
+    ->UseManualTime()
+    ->Unit(benchmark::kMillisecond);
+#endif
+
 // ---------------------------------------------------------------- areas (DESIGN §3)
 
 void BM_area_precompute(benchmark::State& state) {
