@@ -202,8 +202,10 @@ BENCHMARK(BM_synthesis_alloc)->Apply(transform_args);
 /// details to their slots) run with the packed kernel on the level-J stream, with
 /// arg `weights` = 0: none (uniform, eq. 13); 1: the first block's weights for
 /// every block, so that they stay in L1 (wrong results, speed only); 2: the real
-/// table (`Transform_weights::child_weights`). 0 and 2 are what `analyze_into`
-/// does at the bottom; 1 isolates what reading the weights from beyond L1 costs.
+/// table (`Transform_weights::child_weights`); 3: the weights of the first 16
+/// blocks in turn (43 KiB: they stay in L2, not in L1; wrong results, speed only).
+/// 0 and 2 are what `analyze_into` does at the bottom; 1 and 3 separate what
+/// reading the weights from beyond L1 costs from what reading them from memory does.
 void BM_weights_in_cache(benchmark::State& state) {
   const int level = int(state.range(0));
   const int mode = int(state.range(1));
@@ -220,7 +222,8 @@ void BM_weights_in_cache(benchmark::State& state) {
       for (int s = 0; s < 4; ++s) {
         const int j = level - 1 - s; // coarse level of this step
         const std::size_t n = std::size_t(1) << (2 * (3 - s)), p0 = q * n;
-        const double* W = mode == 0 ? nullptr : w.child_weights(j + 1, mode == 1 ? 0 : p0);
+        const std::size_t p = mode == 1 ? 0 : mode == 3 ? p0 % (16 * n) : p0;
+        const double* W = mode == 0 ? nullptr : w.child_weights(j + 1, p);
         SW::internal::Packed_point3::analysis(in, n, W, coarse[s], out.data() + 3 * (SW::number_of_facets(j) + 3 * p0));
         in = coarse[s];
       }
@@ -236,7 +239,7 @@ void BM_weights_in_cache(benchmark::State& state) {
 }
 BENCHMARK(BM_weights_in_cache)
     ->ArgNames({"level", "weights"})
-    ->ArgsProduct({{8, 10}, {0, 1, 2}})
+    ->ArgsProduct({{8, 10}, {0, 1, 2, 3}})
     ->UseManualTime()
     ->Unit(benchmark::kMillisecond);
 #endif

@@ -199,24 +199,41 @@ TEST(Weighting, LevelSumsTo4Pi) {
 }
 
 TEST(Weighting, ChildrenSumToParent) {
+  // Exact policy: the children c_i and the parent P are the doubles nearest the true
+  // areas C_i and P* = Σ C_i (up to β, weighting.h). With P in [2^e, 2^(e+1)), each
+  // C_i ≈ P*/4 < P*/2 < 2^e, so
+  // ulp(c_i) ≤ ulp(P)/2, and = only if c_i ≥ 2^(e−1), which at most 3 children can be
+  // (4 would sum above P*): Σ|c_i − C_i| ≤ (3·ulp(P)/2 + ulp(P)/4)/2 = 7/8 ulp(P).
+  // Rounding Σ c_i once (exactly in MPFR, then to nearest) is monotone, so it is within
+  // 1 ulp of P = rn(P*): the 1-ulp additivity. The plain double sum ((c0 + c1) + c2) + c3
+  // adds 3 roundings (≤ 1.5 ulp(P)), so |sum − P| < 3 ulps: only ≤ 2 ulps holds in
+  // principle there, though 1 is measured.
   const auto& h = hier6();
-  double worst_double = 0, worst_exact_ulps = 0;
+  double worst_double = 0, worst_exact_ulps = 0, worst_naive_ulps = 0;
+  mpfr_t acc;
+  mpfr_init2(acc, 256); // 4 doubles within a factor 2^10 of each other: their sum is exact
   for (int j = 0; j < 6; ++j) {
     auto pe = SW::Exact_spherical_area().facet_areas(h, j), ce = SW::Exact_spherical_area().facet_areas(h, j + 1);
     auto pd = SW::Spherical_area().facet_areas(h, j), cd = SW::Spherical_area().facet_areas(h, j + 1);
     for (std::size_t k = 0; k < pe.size(); ++k) {
+      mpfr_set_d(acc, ce[4 * k], MPFR_RNDN);
+      for (int l = 1; l < 4; ++l) mpfr_add_d(acc, acc, ce[4 * k + l], MPFR_RNDN);
+      const double rounded = mpfr_get_d(acc, MPFR_RNDN);
       const double se = ce[4 * k] + ce[4 * k + 1] + ce[4 * k + 2] + ce[4 * k + 3];
       const double sd = cd[4 * k] + cd[4 * k + 1] + cd[4 * k + 2] + cd[4 * k + 3];
-      // the double sum of 4 correctly rounded children is within 2 ulps of the correctly rounded parent
       const double ulp = std::nextafter(pe[k], 1e9) - pe[k];
-      worst_exact_ulps = std::max(worst_exact_ulps, std::abs(se - pe[k]) / ulp);
+      worst_exact_ulps = std::max(worst_exact_ulps, std::abs(rounded - pe[k]) / ulp);
+      worst_naive_ulps = std::max(worst_naive_ulps, std::abs(se - pe[k]) / ulp);
       worst_double = std::max(worst_double, std::abs(sd - pd[k]) / pd[k]);
     }
   }
-  EXPECT_LE(worst_exact_ulps, 2.0);
+  mpfr_clear(acc);
+  EXPECT_LE(worst_exact_ulps, 1.0);
+  EXPECT_LE(worst_naive_ulps, 2.0);
   EXPECT_LT(worst_double, 1e-13);
-  std::printf("children-sum vs parent: exact %.2f ulp, spherical double %.2e relative\n", worst_exact_ulps,
-              worst_double);
+  std::printf("children-sum vs parent: exact, rounded once %.2f ulp, summed in doubles %.2f ulp; "
+              "spherical double %.2e relative\n",
+              worst_exact_ulps, worst_naive_ulps, worst_double);
 }
 
 TEST(Weighting, PlanarChildrenDoNotSumToParent) {
@@ -229,7 +246,9 @@ TEST(Weighting, PlanarChildrenDoNotSumToParent) {
     for (std::size_t k = 0; k < p.size(); ++k)
       worst = std::max(worst, std::abs(c[4 * k] + c[4 * k + 1] + c[4 * k + 2] + c[4 * k + 3] - p[k]) / p[k]);
     EXPECT_GT(worst, 1e-6) << j;
-    if (j > 0) EXPECT_LT(worst, prev / 2.5) << j;
+    if (j > 0) {
+      EXPECT_LT(worst, prev / 2.5) << j;
+    }
     prev = worst;
   }
   double total0 = 0;
@@ -262,6 +281,107 @@ TEST(Weighting, ExactAgreesWithHigherPrecisionOnDeepFacets) {
   for (std::size_t k : {std::size_t(0), std::size_t(12345), number_of_facets(5) - 1})
     EXPECT_EQ(a5[k], ex.facet_area(h, 5, k));
   EXPECT_THROW(SW::Exact_spherical_area(8), SW::Invalid_input);
+}
+
+namespace {
+using V3 = SW::Icosahedral_hierarchy::Vertex;
+/// The vertices of facet k of `level` in doubles, with the hierarchy's midpoint rule
+/// (Icosahedral_hierarchy::midpoint, same operations in the same order) along the
+/// facet's path from its root: a deep facet without building its level.
+std::array<V3, 3> double_facet_vertices(const SW::Icosahedral_hierarchy& h, int level, std::size_t k) {
+  const auto& r = h.facet(0, k >> (2 * level));
+  V3 a = h.vertex(r[0]), b = h.vertex(r[1]), c = h.vertex(r[2]);
+  auto mid = [](const V3& p, const V3& q) {
+    const double m[3] = {p[0] + q[0], p[1] + q[1], p[2] + q[2]};
+    const double n = std::sqrt(m[0] * m[0] + m[1] * m[1] + m[2] * m[2]);
+    return V3{m[0] / n, m[1] / n, m[2] / n};
+  };
+  for (int d = level - 1; d >= 0; --d) {
+    const V3 mab = mid(a, b), mbc = mid(b, c), mca = mid(c, a);
+    switch ((k >> (2 * d)) & 3u) { // children: 0 = (m_ab, m_bc, m_ca), 1 + i = corner at v_i
+    case 0: a = mab; b = mbc; c = mca; break;
+    case 1: b = mab; c = mca; break;
+    case 2: a = b; b = mbc; c = mab; break;
+    default: a = c; b = mca; c = mbc; break;
+    }
+  }
+  return {a, b, c};
+}
+} // namespace
+
+TEST(Weighting, SphericalAreaErrorPerLevelOnDeepFacets) {
+  // Spherical_area (doubles: the hierarchy's rounded vertices, then the edge-form
+  // formula) against Exact_spherical_area, 2000 random facets a level. The error is
+  // dominated by the vertices' rounding (≈ ε absolute, ε = 2^-52) seen through edges
+  // of length ≈ 2^-j: relative ≈ 2^j·ε, as measured (printed below: 0.6–1.15 × 2^j·ε
+  // with this seed, ≤ 1.45 × with 20000 facets a level). Bound 4·2^j·ε: a margin ≈ 3.
+  const auto& h = hier6();
+  const double eps = std::ldexp(1.0, -52);
+  const double kBound = 4.0;
+  // the walk gives the hierarchy's own vertices, bitwise, where the hierarchy exists
+  for (int j = 0; j <= 6; ++j)
+    for (std::size_t k = 0; k < number_of_facets(j); k += 97) {
+      const auto v = double_facet_vertices(h, j, k);
+      for (int i = 0; i < 3; ++i) ASSERT_TRUE(v[i] == h.vertex(h.facet(j, k)[i])) << j << " " << k;
+    }
+  const SW::Exact_spherical_area ex;
+  std::mt19937_64 rng(4096);
+  std::printf("Spherical_area vs exact, level: max relative error, / (2^j eps)\n");
+  for (int j = 0; j <= 12; ++j) {
+    std::uniform_int_distribution<std::size_t> pick(0, number_of_facets(j) - 1);
+    double worst = 0;
+    for (int t = 0; t < 2000; ++t) {
+      const std::size_t k = pick(rng);
+      const auto v = double_facet_vertices(h, j, k);
+      const double d = SW::internal::spherical_triangle_area(v[0], v[1], v[2]);
+      const double e = ex.facet_area(h, j, k);
+      worst = std::max(worst, std::abs(d - e) / e);
+    }
+    std::printf("  %2d: %.2e  %.2f\n", j, worst, worst / std::ldexp(eps, j));
+    EXPECT_LE(worst, kBound * std::ldexp(eps, j)) << "level " << j;
+  }
+}
+
+TEST(Weighting, MpfrErrorBoundBetaHolds) {
+  // weighting.h: the MPFR evaluation at p bits of a level-j facet (vertices and area,
+  // before the rounding to double) has a relative error ≤ β = 2^-(p − 2j − 8). Checked
+  // against 512 bits (whose own β ≤ 2^-462 is added), unrounded, at precisions where
+  // β is far above a double's ulp (64, 80) and at the default 128.
+  const auto& h = hier6();
+  EXPECT_EQ(SW::internal::mpfr_relative_error_bound(128, 10), std::ldexp(1.0, -(128 - 20 - 8)));
+  const int ref_prec = 512;
+  SW::internal::Mpfr_spherical_area ref(ref_prec);
+  mpfr_t r, x, d;
+  mpfr_init2(r, ref_prec);
+  mpfr_init2(d, 2 * ref_prec);
+  std::mt19937_64 rng(512);
+  std::printf("MPFR at p bits vs 512 bits, max relative error / beta:");
+  for (int p : {64, 80, 128}) {
+    SW::internal::Mpfr_spherical_area eval(p);
+    mpfr_init2(x, p);
+    double worst = 0;
+    for (int j : {0, 1, 3, 6, 9, 12, SW::maximum_supported_level}) {
+      const double beta = SW::internal::mpfr_relative_error_bound(p, j);
+      const double beta_ref = SW::internal::mpfr_relative_error_bound(ref_prec, j);
+      std::uniform_int_distribution<std::size_t> pick(0, number_of_facets(j) - 1);
+      for (int t = 0; t < 200; ++t) {
+        const std::size_t k = pick(rng);
+        const auto& root = h.facet(0, k >> (2 * j));
+        eval.area(root, j, k, x); // at p bits, not rounded to double
+        ref.area(root, j, k, r);
+        mpfr_sub(d, x, r, MPFR_RNDN); // exact: 1024 bits hold both
+        mpfr_div(d, d, r, MPFR_RNDN);
+        const double rel = std::abs(mpfr_get_d(d, MPFR_RNDN));
+        ASSERT_LE(rel, beta + beta_ref) << p << " bits, level " << j << " facet " << k;
+        worst = std::max(worst, rel / beta);
+      }
+    }
+    std::printf("  %d bits 2^%.1f", p, std::log2(worst));
+    mpfr_clear(x);
+  }
+  std::printf("\n");
+  mpfr_clear(r);
+  mpfr_clear(d);
 }
 
 TEST(Weighting, UserFaceAreaMapIsSummedUpwards) {
@@ -358,6 +478,41 @@ TYPED_TEST(TransformTyped, PerfectReconstructionEveryPolicy) {
   check_perfect_reconstruction<TypeParam>(SW::Transform_weights(h, SW::Exact_spherical_area(), J), J);
 }
 
+TEST(Transform, PerfectReconstructionWithUserWeights) {
+  // the Face_area_map path (weighting.h): random positive weights on level J, summed
+  // upwards; not rotation-symmetric, so every parent keeps its own weights
+  const auto& h = hier6();
+  const int J = 5;
+  Mesh mesh;
+  SW::level_to_face_graph(h, J, mesh);
+  auto wmap = mesh.add_property_map<Mesh::Face_index, double>("f:sw_weight", 1.0).first;
+  std::mt19937_64 rng(17);
+  // log-uniform over a factor 100: sibling weights w_l from ≈ 0.003 to ≈ 0.97
+  std::uniform_real_distribution<double> e(-1.0, 1.0);
+  for (auto fi : faces(mesh)) wmap[fi] = std::pow(10.0, e(rng));
+  const SW::Transform_weights w(h, SW::make_face_area_map(wmap, J), J);
+  ASSERT_FALSE(w.is_uniform());
+  ASSERT_FALSE(w.is_periodic());
+  ASSERT_EQ(w.name(), "user");
+  check_perfect_reconstruction<double>(w, J);
+  check_perfect_reconstruction<Point>(w, J); // the packed SSE2 kernels
+  check_perfect_reconstruction<std::array<double, 5>>(w, J);
+  // partial synthesis to level j equals the analysis stopped at j (its λ_j, eq. 12)
+  std::vector<Point> f(number_of_facets(J));
+  for (auto& x : f) x = random_value<Point>(rng);
+  const auto m = SW::analyze(f, w);
+  double mag = 0;
+  for (const Point& p : f) mag = std::max(mag, magnitude(p));
+  for (int j = 0; j <= J; ++j) {
+    const auto lj = SW::synthesize(m, j, w);
+    const auto mj = SW::analyze(f, w, j);
+    ASSERT_EQ(lj.size(), number_of_facets(j));
+    double err = 0;
+    for (std::size_t k = 0; k < lj.size(); ++k) err = std::max(err, difference(lj[k], mj.scaling(k)));
+    EXPECT_LE(err / mag, 1e-12) << "level " << j;
+  }
+}
+
 TEST(Transform, ConstantFunctionHasZeroDetails) {
   const auto& h = hier6();
   for (const SW::Transform_weights& w : {SW::Transform_weights(6), SW::Transform_weights(h, SW::Spherical_area())}) {
@@ -421,7 +576,9 @@ TEST(Transform, SymmetricPoliciesStoreOneSubtree) {
         const double* W = w.child_weights(j, k);
         for (int l = 0; l < 4; ++l) worst = std::max(worst, std::abs(W[l] - a[4 * k + l] / s) / (a[4 * k + l] / s));
         ASSERT_EQ(w.contiguous_parents(j, k), period - k % period);
-        if (k + 1 < P && (k + 1) % period != 0) ASSERT_EQ(w.child_weights(j, k + 1), W + 4);
+        if (k + 1 < P && (k + 1) % period != 0) {
+          ASSERT_EQ(w.child_weights(j, k + 1), W + 4);
+        }
       }
     }
     std::printf("%s: one subtree's weights vs every facet's own: largest relative difference %.2e\n",
@@ -508,46 +665,110 @@ TEST(Transform, FaceInterleavedWalkEqualsPlainWalkBitwise) {
   run(0.0);                 // the generic ones
 }
 
-TEST(Transform, HandComputedTwoLevels) {
-  // Level 0 -> 1 -> 2 for one root facet, literally eqs 12, 14, 15, 16.
-  const auto& h = hier6();
-  SW::Transform_weights w(h, SW::Spherical_area(), 2);
+namespace {
+/// Eqs 12–17 written out by hand for levels 0 -> 1 -> 2 (all 20 roots, all 80
+/// level-1 parents, every child), against analyze/synthesize with weights `w`.
+/// `alpha1`, `alpha2`: the measure α of the facets of levels 1 and 2 (empty: uniform,
+/// w_l = 1/4). Integer data, so the uniform case is exact in doubles (sums of a few
+/// small integers, divisions by 4 and 16) and is compared bitwise.
+void check_hand_computed_two_levels(const SW::Transform_weights& w, const std::vector<double>& alpha1,
+                                    const std::vector<double>& alpha2) {
+  const bool uniform = alpha1.empty();
+  ASSERT_EQ(w.is_uniform(), uniform);
+  // w_l = α(c_l) / Σ_m α(c_m) of the 4 children 4p..4p+3 (definition under eq. 12)
+  auto weights = [&](const std::vector<double>& alpha, std::size_t p) {
+    std::array<double, 4> wl{0.25, 0.25, 0.25, 0.25};
+    if (uniform) return wl;
+    const double s = alpha[4 * p] + alpha[4 * p + 1] + alpha[4 * p + 2] + alpha[4 * p + 3];
+    for (int l = 0; l < 4; ++l) wl[l] = alpha[4 * p + l] / s;
+    return wl;
+  };
+  // uniform: bitwise; otherwise the code's rounding order differs from the literal
+  // formulas (and eq. 16 divides by w_0): measured ≤ 1.1e-14
+  auto expect_close = [&](double got, double want, const char* eq, int j, std::size_t p, int l) {
+    if (uniform) {
+      EXPECT_EQ(got, want) << eq << " level " << j << " parent " << p << " child " << l;
+    } else {
+      EXPECT_NEAR(got, want, 1e-13) << eq << " level " << j << " parent " << p << " child " << l;
+    }
+  };
+  // ---- analysis of integer data f on level 2
   std::vector<double> f(number_of_facets(2));
   for (std::size_t k = 0; k < f.size(); ++k) f[k] = double((k * 37) % 11) - 3.0;
-  auto a1 = SW::Spherical_area().facet_areas(h, 1);
-  auto a2 = SW::Spherical_area().facet_areas(h, 2);
-  // eq. 12 at level 1 for parent p, then again at level 0
-  std::vector<double> l1(number_of_facets(1));
+  // eq. 12 (eq. 13 when uniform: (Σ_l λ_cl)/4) for every parent of level 1, then of level 0
+  std::vector<double> l1(number_of_facets(1)), l0(number_of_facets(0));
   for (std::size_t p = 0; p < l1.size(); ++p) {
-    double s = 0, A = 0;
-    for (int l = 0; l < 4; ++l) {
-      s += a2[4 * p + l] * f[4 * p + l];
-      A += a2[4 * p + l];
-    }
-    l1[p] = s / A;
+    const auto wl = weights(alpha2, p);
+    l1[p] = uniform ? (f[4 * p] + f[4 * p + 1] + f[4 * p + 2] + f[4 * p + 3]) / 4
+                    : wl[0] * f[4 * p] + wl[1] * f[4 * p + 1] + wl[2] * f[4 * p + 2] + wl[3] * f[4 * p + 3];
   }
-  double s = 0, A = 0;
-  for (int l = 0; l < 4; ++l) {
-    s += a1[l] * l1[l];
-    A += a1[l];
+  for (std::size_t p = 0; p < l0.size(); ++p) {
+    const auto wl = weights(alpha1, p);
+    l0[p] = uniform ? (l1[4 * p] + l1[4 * p + 1] + l1[4 * p + 2] + l1[4 * p + 3]) / 4
+                    : wl[0] * l1[4 * p] + wl[1] * l1[4 * p + 1] + wl[2] * l1[4 * p + 2] + wl[3] * l1[4 * p + 3];
   }
-  const double l0 = s / A;
-  auto m = SW::analyze(f, w);
-  EXPECT_NEAR(m.scaling(0), l0, 1e-14);
+  const char* eq_mean = uniform ? "eq. 13" : "eq. 12";
+  const auto m = SW::analyze(f, w);     // levels 2 -> 0
+  const auto m1 = SW::analyze(f, w, 1); // levels 2 -> 1: λ_1 itself
+  for (std::size_t p = 0; p < l1.size(); ++p) expect_close(m1.scaling(p), l1[p], eq_mean, 1, p, 0);
+  for (std::size_t p = 0; p < l0.size(); ++p) expect_close(m.scaling(p), l0[p], eq_mean, 0, p, 0);
+  // eq. 14: γ_l = λ_cl − λ for l = 1..3, every parent of both levels
   for (int l = 1; l <= 3; ++l) {
-    EXPECT_NEAR(m.detail(0, 0, l), l1[l] - l0, 1e-14);     // eq. 14
-    EXPECT_NEAR(m.detail(1, 0, l), f[l] - l1[0], 1e-14);   // eq. 14, level 1
-    EXPECT_NEAR(m.coefficient(1, 0, l), f[l] - l1[0], 1e-14);
+    for (std::size_t p = 0; p < l1.size(); ++p) {
+      expect_close(m.detail(1, p, l), f[4 * p + l] - l1[p], "eq. 14", 1, p, l);
+      expect_close(m.coefficient(1, p, l), f[4 * p + l] - l1[p], "eq. 14", 1, p, l);
+      expect_close(m1.detail(1, p, l), f[4 * p + l] - l1[p], "eq. 14", 1, p, l);
+    }
+    for (std::size_t p = 0; p < l0.size(); ++p)
+      expect_close(m.detail(0, p, l), l1[4 * p + l] - l0[p], "eq. 14", 0, p, l);
   }
-  // eq. 15 + 16: λ_c0 = (λ − Σ_{l≥1} w_l λ_cl) / w_0
-  auto l1s = SW::synthesize(m, 1, w);
-  double w0 = a1[0] / A, rest = 0;
-  for (int l = 1; l <= 3; ++l) rest += a1[l] / A * (m.detail(0, 0, l) + m.scaling(0));
-  EXPECT_NEAR(l1s[0], (m.scaling(0) - rest) / w0, 1e-13);
-  EXPECT_NEAR(l1s[0], l1[0], 1e-13);
-  // uniform: eq. 13 / 17
-  auto mu = SW::analyze(f, SW::Transform_weights(2));
-  EXPECT_NEAR(mu.detail(1, 0, 2), f[2] - (f[0] + f[1] + f[2] + f[3]) / 4, 1e-14);
+  // ---- synthesis of coefficients chosen here (not an analysis output), integers
+  SW::Multiresolution_coefficients<double> c(0, 2);
+  for (std::size_t i = 0; i < c.size(); ++i) c.data()[i] = double((i * 53) % 13) - 6.0;
+  // eq. 15: λ_cl = γ_l + λ (l = 1..3); eq. 16: λ_c0 = (λ − Σ_{l≥1} w_l λ_cl) / w_0,
+  // eq. 17 when uniform: λ_c0 = 4λ − Σ_{l≥1} λ_cl
+  auto children = [&](double lambda, const double* gamma, const std::array<double, 4>& wl) {
+    std::array<double, 4> ch;
+    for (int l = 1; l <= 3; ++l) ch[l] = gamma[l - 1] + lambda;
+    ch[0] = uniform ? 4 * lambda - ch[1] - ch[2] - ch[3]
+                    : (lambda - wl[1] * ch[1] - wl[2] * ch[2] - wl[3] * ch[3]) / wl[0];
+    return ch;
+  };
+  std::vector<double> s1(number_of_facets(1)), s2(number_of_facets(2));
+  for (std::size_t p = 0; p < 20; ++p) {
+    const auto ch = children(c.scaling(p), &c.detail(0, p, 1), weights(alpha1, p));
+    std::copy(ch.begin(), ch.end(), s1.begin() + std::ptrdiff_t(4 * p));
+  }
+  for (std::size_t p = 0; p < s1.size(); ++p) {
+    const auto ch = children(s1[p], &c.detail(1, p, 1), weights(alpha2, p));
+    std::copy(ch.begin(), ch.end(), s2.begin() + std::ptrdiff_t(4 * p));
+  }
+  const char* eq_centre = uniform ? "eq. 17" : "eq. 16";
+  const auto g1 = SW::synthesize(c, 1, w), g2 = SW::synthesize(c, 2, w);
+  for (std::size_t k = 0; k < s1.size(); ++k)
+    expect_close(g1[k], s1[k], k % 4 == 0 ? eq_centre : "eq. 15", 1, k / 4, int(k % 4));
+  for (std::size_t k = 0; k < s2.size(); ++k)
+    expect_close(g2[k], s2[k], k % 4 == 0 ? eq_centre : "eq. 15", 2, k / 4, int(k % 4));
+}
+} // namespace
+
+TEST(Transform, HandComputedTwoLevels) {
+  // Levels 0 -> 1 -> 2, literally eqs 12–17, every child of every parent: uniform
+  // weights (eqs 13, 17), spherical areas (nearly uniform) and user weights far
+  // from uniform (w_0 anywhere in [0.077, 0.57], so eq. 16 ≠ eq. 17 by O(1))
+  const auto& h = hier6();
+  check_hand_computed_two_levels(SW::Transform_weights(2), {}, {});
+  check_hand_computed_two_levels(SW::Transform_weights(h, SW::Spherical_area(), 2),
+                                 SW::Spherical_area().facet_areas(h, 1), SW::Spherical_area().facet_areas(h, 2));
+  Mesh mesh;
+  SW::level_to_face_graph(h, 2, mesh);
+  auto wmap = mesh.add_property_map<Mesh::Face_index, double>("f:sw_weight", 1.0).first;
+  std::mt19937_64 rng(13);
+  std::vector<double> a2(number_of_facets(2)), a1(number_of_facets(1));
+  for (auto fi : faces(mesh)) wmap[fi] = a2[std::size_t(fi)] = std::uniform_real_distribution<double>(0.5, 2.0)(rng);
+  // Face_area_map's coarser measure is the sum of the children's
+  for (std::size_t k = 0; k < a1.size(); ++k) a1[k] = a2[4 * k] + a2[4 * k + 1] + a2[4 * k + 2] + a2[4 * k + 3];
+  check_hand_computed_two_levels(SW::Transform_weights(h, SW::make_face_area_map(wmap, 2), 2), a1, a2);
 }
 
 TEST(Transform, PartialReconstructionAndZeroedDetails) {

@@ -55,8 +55,11 @@ struct Multiresolution_model {
   /// Number of input points the model was fitted to.
   std::size_t input_points = 0;
 
+  /// J, the level of the fitted dome (the finest coefficients).
   int finest_level() const { return geometry.finest_level(); }
+  /// The coarsest level of the coefficients (0 unless analysed to a coarser stop).
   int coarsest_level() const { return geometry.coarsest_level(); }
+  /// Length of the input cloud's bounding-box diagonal (the unit of every relative error).
   double bbox_diagonal() const {
     const double dx = bbox[3] - bbox[0], dy = bbox[4] - bbox[1], dz = bbox[5] - bbox[2];
     return std::sqrt(dx * dx + dy * dy + dz * dz);

@@ -23,16 +23,19 @@ namespace Spherical_wavelet {
 /// exactly `points.size()` entries, index for index.
 template <class K = CGAL::Simple_cartesian<double>>
 struct Point_cloud {
-  using Kernel = K;
-  using Point_3 = typename K::Point_3;
-  using Vector_3 = typename K::Vector_3;
+  using Kernel = K;                      ///< the CGAL kernel of the points
+  using Point_3 = typename K::Point_3;   ///< point type
+  using Vector_3 = typename K::Vector_3; ///< normal type
 
-  std::vector<Point_3> points;
+  std::vector<Point_3> points;                ///< the samples, finite (validate_point_cloud.h)
   std::vector<Vector_3> normals;              ///< empty if none; not necessarily unit length
   std::vector<std::array<double, 3>> colors;  ///< empty if none; RGB in [0,1]
 
+  /// Number of points.
   std::size_t size() const { return points.size(); }
+  /// Whether every point has a normal (`normals.size() == size()`).
   bool has_normals() const { return !normals.empty(); }
+  /// Whether every point has a colour (`colors.size() == size()`).
   bool has_colors() const { return !colors.empty(); }
 
   /// Keeps the points i with `keep[i]` true, with their attributes.

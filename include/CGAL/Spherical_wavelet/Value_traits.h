@@ -19,15 +19,32 @@
 
 #include <array>
 #include <cstddef>
+#include <type_traits>
 
 namespace CGAL {
 namespace Spherical_wavelet {
 
+namespace internal {
+template <class T, class = void>
+struct has_static_Zero : std::false_type {};
+template <class T>
+struct has_static_Zero<T, std::void_t<decltype(T::Zero())>> : std::true_type {};
+} // namespace internal
+
 /// Generic case: `T` has `+`, `-` and `double * T`.
 template <class T>
 struct Value_traits {
-  /// The additive identity.
-  static T zero() { return T() * 0.0; }
+  /// The additive identity: `T(0)` for arithmetic types, `T::Zero()` for Eigen,
+  /// `T(CGAL::NULL_VECTOR)` for CGAL vectors, else `T{}` (value-initialised).
+  /// Never `T()` scaled by 0: a default-constructed `Vector_3` or Eigen vector
+  /// holds indeterminate coordinates, and 0 · NaN is NaN.
+  static T zero() {
+    if constexpr (std::is_arithmetic<T>::value) return T(0);
+    else if constexpr (internal::has_static_Zero<T>::value) return T::Zero(); // first: Eigen's
+    // template constructor claims to take anything, Null_vector included
+    else if constexpr (std::is_constructible<T, CGAL::Null_vector>::value) return T(CGAL::NULL_VECTOR);
+    else return T{};
+  }
   /// a + b.
   static T add(const T& a, const T& b) { return a + b; }
   /// a − b.

@@ -80,17 +80,22 @@ enum class Matching {
 };
 
 /// Why a level's iterations stopped.
-enum class Stop_reason { Converged, Stalled, Max_iterations };
+enum class Stop_reason {
+  Converged,     ///< mean error below the tolerance, every node matched
+  Stalled,       ///< the mean error stopped decreasing (no 0.1 % gain in `patience` iterations)
+  Max_iterations ///< the iteration budget ran out
+};
 
+/// "converged", "stalled" or "max-iterations" (the fit report's spelling).
 inline const char* to_string(Stop_reason r) {
   return r == Stop_reason::Converged ? "converged" : r == Stop_reason::Stalled ? "stalled" : "max-iterations";
 }
 
 /// What happened at one level of the fit.
 struct Fit_level_report {
-  int level = 0;
-  std::size_t nodes = 0;
-  int iterations = 0;
+  int level = 0;         ///< the level j fitted
+  std::size_t nodes = 0; ///< its nodes, F_j = 20·4^j
+  int iterations = 0;    ///< iterations run at this level
   double mean_error = 0;  ///< mean node-to-match distance / bbox diagonal, last iteration
   std::size_t unmatched = 0; ///< nodes without a point in range (directional matching)
   Stop_reason reason = Stop_reason::Max_iterations;
@@ -100,8 +105,11 @@ struct Fit_level_report {
 /// `Surface_mesh_simplification`'s visitor: derive and override what you need.
 /// Returning false from `on_iteration` cancels the fit (it throws `Cancelled`).
 struct Fit_visitor_base {
+  /// Before the first iteration of a level.
   void on_level_started(int /*level*/, std::size_t /*nodes*/) {}
+  /// After each iteration; false cancels the fit.
   bool on_iteration(int /*level*/, int /*iteration*/, double /*mean_error*/) { return true; }
+  /// When a level stops, with its report.
   void on_level_finished(const Fit_level_report&) {}
 };
 

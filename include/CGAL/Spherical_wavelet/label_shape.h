@@ -58,9 +58,11 @@ struct Shape_label {
   /// Descriptions from finest (runs after noise absorption) to coarsest (after
   /// the last merge); never empty.
   std::vector<std::vector<Shape_run>> levels;
+  /// The final description: the coarsest entry of `levels`.
   const std::vector<Shape_run>& runs() const { return levels.back(); }
 };
 
+/// The trend's name as the label prints it ("constant", "increasing", ...).
 inline const char* to_string(Trend t) {
   switch (t) {
   case Trend::constant: return "constant";
@@ -72,6 +74,7 @@ inline const char* to_string(Trend t) {
   return "?";
 }
 
+/// The section shape's name as the label prints it ("circle", "ellipse", ...).
 inline const char* to_string(Section_shape s) {
   switch (s) {
   case Section_shape::sparse: return "sparse";

@@ -22,7 +22,7 @@
 /// | `Uniform`               | 1 (eq. 13 / 17)                              | none            |
 /// | `Planar_area`           | flat triangle area                           | 1×              |
 /// | `Spherical_area`        | spherical excess in doubles, edge form       | 1×              |
-/// | `Exact_spherical_area`  | spherical excess at `precision` bits, rounded once | ≈ 0.3× (certified double-double, MPFR fallback) |
+/// | `Exact_spherical_area`  | spherical excess at `precision` bits, rounded once | ≈ 1× (certified double-double, MPFR fallback) |
 /// | `Face_area_map<PMap>`   | user values on the finest level, summed upwards | —            |
 #ifndef CGAL_SPHERICAL_WAVELET_WEIGHTING_H
 #define CGAL_SPHERICAL_WAVELET_WEIGHTING_H
@@ -73,9 +73,14 @@ struct Planar_area {
 };
 
 /// Spherical excess in doubles (eq. 12/16 with the closed formula of
-/// Van Oosterom–Strackee, edge form of the numerator). Relative error measured
-/// ≤ 1e-13 to level 10 (DESIGN §3 table); the test
-/// `Weighting.ExactAgreesWithHigherPrecisionOnDeepFacets` checks < 1e-13 on levels 0..6.
+/// Van Oosterom–Strackee, edge form of the numerator) of the hierarchy's double
+/// vertices. Relative error against the exact area of the ideal facet
+/// (`Exact_spherical_area`), max of 2000 random facets a level (test
+/// `Weighting.SphericalAreaErrorPerLevelOnDeepFacets`, which requires ≤ 4·2^j·2^-52):
+/// 0.6–1.15 × 2^j·2^-52, i.e. 1.5e-14 at level 6, 2.5e-13 at level 10, 8.8e-13 at
+/// level 12 (up to 1.45 × in 20,000 facets a level: 2.9e-13 at level 10). Nearly all
+/// of it is the rounding of the vertices seen through edges of length ≈ 2^-j; the
+/// formula itself, on given vertices, errs by ≤ 1e-13 at level 10 (doc/DESIGN.md §3).
 struct Spherical_area {
   static constexpr bool is_uniform = false; ///< needs areas
   static constexpr bool is_rotation_symmetric = true; ///< a function of the facet's shape only
@@ -120,17 +125,20 @@ struct Spherical_area {
 /// simply transitively on (facet, first vertex) pairs of level 0; since subdivision
 /// is a rule on ordered triples, facet `f·4^j + i` of level j has the same area as
 /// facet `i` of root facet 0. Only F_j/20 facets are evaluated, by a depth-first walk
-/// that computes each node's midpoints once. Level 10 takes ≈ 0.3× the time of
-/// `Spherical_area` (benchmark/README.md).
+/// that computes each node's midpoints once. Level 10 takes 0.96–1.04× the time of
+/// `Spherical_area` (benchmark/README.md §Core, `BM_area_precompute`).
 struct Exact_spherical_area {
-  static constexpr bool is_uniform = false;
+  static constexpr bool is_uniform = false;            ///< areas, not eq. 13's constant weights
   static constexpr bool is_rotation_symmetric = true; ///< a function of the facet's shape only
-  int precision = 128;
+  int precision = 128; ///< MPFR precision p in bits of the evaluation (64..4096)
+  /// 128 bits: β ≤ 2^-94 to level 13, far below half an ulp (2^-53) of any area.
   Exact_spherical_area() = default;
+  /// `bits` of MPFR precision. \throws Invalid_input unless 64 ≤ bits ≤ 4096.
   explicit Exact_spherical_area(int bits) : precision(bits) {
     if (bits < 64 || bits > 4096)
       throw Invalid_input("Exact_spherical_area: precision " + std::to_string(bits) + " not in [64, 4096] bits");
   }
+  /// "exact" (the run-time name, `make_transform_weights`).
   std::string name() const { return "exact"; }
 
   /// Exact area of a single facet k of `level`, without building the level:
