@@ -24,6 +24,12 @@ option(SPHERICAL_WAVELET_WITH_TBB "Use TBB when found" ON)
 # Quiet CGAL's message about the build type.
 set(CGAL_DO_NOT_WARN_ABOUT_CMAKE_BUILD_TYPE TRUE)
 find_package(CGAL 5.5 REQUIRED)
+# GMP and MPFR reach the target through CGAL::CGAL (CGAL_SetupGMP); the exact
+# weighting calls MPFR itself, so a CGAL configured without them cannot serve.
+if(CGAL_DISABLE_GMP OR NOT GMP_FOUND OR NOT MPFR_FOUND)
+  message(FATAL_ERROR "Spherical_wavelet needs GMP and MPFR (Exact_spherical_area): "
+                      "install libgmp-dev and libmpfr-dev, and do not set CGAL_DISABLE_GMP")
+endif()
 find_package(Eigen3 3.3 REQUIRED NO_MODULE)
 include(CGAL_Eigen3_support)
 

@@ -125,7 +125,7 @@ struct Spherical_area {
 /// simply transitively on (facet, first vertex) pairs of level 0; since subdivision
 /// is a rule on ordered triples, facet `f·4^j + i` of level j has the same area as
 /// facet `i` of root facet 0. Only F_j/20 facets are evaluated, by a depth-first walk
-/// that computes each node's midpoints once. Level 10 takes 0.96–1.04× the time of
+/// that computes each node's midpoints once. Level 10 takes 0.8–1.04× the time of
 /// `Spherical_area` (benchmark/README.md §Core, `BM_area_precompute`).
 struct Exact_spherical_area {
   static constexpr bool is_uniform = false;            ///< areas, not eq. 13's constant weights
