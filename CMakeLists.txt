@@ -24,9 +24,10 @@ option(SPHERICAL_WAVELET_WITH_TBB "Use TBB when found" ON)
 # Quiet CGAL's message about the build type.
 set(CGAL_DO_NOT_WARN_ABOUT_CMAKE_BUILD_TYPE TRUE)
 find_package(CGAL 5.5 REQUIRED)
-# GMP and MPFR reach the target through CGAL::CGAL (CGAL_SetupGMP); the exact
-# weighting calls MPFR itself, so a CGAL configured without them cannot serve.
-if(CGAL_DISABLE_GMP OR NOT GMP_FOUND OR NOT MPFR_FOUND)
+# GMP and MPFR reach the target through CGAL::CGAL (CGAL_SetupGMP, which fails
+# itself when they are missing); the exact weighting calls MPFR directly, so a
+# CGAL told not to use them cannot serve.
+if(CGAL_DISABLE_GMP)
   message(FATAL_ERROR "Spherical_wavelet needs GMP and MPFR (Exact_spherical_area): "
                       "install libgmp-dev and libmpfr-dev, and do not set CGAL_DISABLE_GMP")
 endif()

@@ -202,10 +202,12 @@ BENCHMARK(BM_synthesis_alloc)->Apply(transform_args);
 /// details to their slots) run with the packed kernel on the level-J stream, with
 /// arg `weights` = 0: none (uniform, eq. 13); 1: the first block's weights for
 /// every block, so that they stay in L1 (wrong results, speed only); 2: the real
-/// table (`Transform_weights::child_weights`); 3: the weights of the first 16
-/// blocks in turn (43 KiB: they stay in L2, not in L1; wrong results, speed only).
-/// 0 and 2 are what `analyze_into` does at the bottom; 1 and 3 separate what
-/// reading the weights from beyond L1 costs from what reading them from memory does.
+/// table (`Transform_weights::child_weights`), walked face by face; 3: the weights
+/// of the first 16 blocks in turn (43 KiB, reused after 16 blocks' data, 168 KiB,
+/// have gone through L1: from L2, not L1; wrong results, speed only). 0 is what
+/// `analyze_into` does at the bottom with uniform weights; with area weights it
+/// walks the 20 faces' copies of each level-(J − 8) node in turn, so that its
+/// weights come from cache rather than memory: between 3 and 2.
 void BM_weights_in_cache(benchmark::State& state) {
   const int level = int(state.range(0));
   const int mode = int(state.range(1));

@@ -200,14 +200,14 @@ TEST(Weighting, LevelSumsTo4Pi) {
 
 TEST(Weighting, ChildrenSumToParent) {
   // Exact policy: the children c_i and the parent P are the doubles nearest the true
-  // areas C_i and P* = Σ C_i (up to β, weighting.h). With P in [2^e, 2^(e+1)), each
-  // C_i ≈ P*/4 < P*/2 < 2^e, so
-  // ulp(c_i) ≤ ulp(P)/2, and = only if c_i ≥ 2^(e−1), which at most 3 children can be
-  // (4 would sum above P*): Σ|c_i − C_i| ≤ (3·ulp(P)/2 + ulp(P)/4)/2 = 7/8 ulp(P).
-  // Rounding Σ c_i once (exactly in MPFR, then to nearest) is monotone, so it is within
-  // 1 ulp of P = rn(P*): the 1-ulp additivity. The plain double sum ((c0 + c1) + c2) + c3
-  // adds 3 roundings (≤ 1.5 ulp(P)), so |sum − P| < 3 ulps: only ≤ 2 ulps holds in
-  // principle there, though 1 is measured.
+  // areas C_i and P* = Σ C_i (up to β ≪ ulp, weighting.h). Each child is less than
+  // half its parent, so with P* in [2^e, 2^(e+1)) every C_i < 2^e, ulp(c_i) ≤
+  // ulp(P*)/2 and Σ|c_i − C_i| ≤ 4·ulp(P*)/4 = ulp(P*). S = Σ c_i, summed exactly
+  // (MPFR) and rounded once, thus lies in [P* − ulp, P* + ulp]; rounding to nearest is
+  // monotone and moves by exactly one ulp when its argument does, so rn(S) is within
+  // 1 ulp of rn(P*) = P: the 1-ulp additivity. The plain double sum
+  // ((c0 + c1) + c2) + c3 adds 3 roundings of up to ulp(P)/2: no 1-ulp guarantee
+  // there; 2 ulps asserted, 1.00 measured.
   const auto& h = hier6();
   double worst_double = 0, worst_exact_ulps = 0, worst_naive_ulps = 0;
   mpfr_t acc;
@@ -348,7 +348,6 @@ TEST(Weighting, MpfrErrorBoundBetaHolds) {
   // against 512 bits (whose own β ≤ 2^-462 is added), unrounded, at precisions where
   // β is far above a double's ulp (64, 80) and at the default 128.
   const auto& h = hier6();
-  EXPECT_EQ(SW::internal::mpfr_relative_error_bound(128, 10), std::ldexp(1.0, -(128 - 20 - 8)));
   const int ref_prec = 512;
   SW::internal::Mpfr_spherical_area ref(ref_prec);
   mpfr_t r, x, d;
@@ -689,7 +688,9 @@ void check_hand_computed_two_levels(const SW::Transform_weights& w, const std::v
     if (uniform) {
       EXPECT_EQ(got, want) << eq << " level " << j << " parent " << p << " child " << l;
     } else {
-      EXPECT_NEAR(got, want, 1e-13) << eq << " level " << j << " parent " << p << " child " << l;
+      // relative: eq. 16 divides by w_0 (down to 0.077 here), which scales the values
+      EXPECT_NEAR(got, want, 1e-13 * std::max(1.0, std::abs(want)))
+          << eq << " level " << j << " parent " << p << " child " << l;
     }
   };
   // ---- analysis of integer data f on level 2

@@ -6,7 +6,7 @@
 /// The transform needs a vector space: `add(a, b)`, `sub(a, b)`, `scale(s, a)`
 /// and `zero()`. `Value_traits<T>` gives them for
 /// - any type with `+`, `-` and `double * T` (double, `CGAL::Vector_3`, Eigen
-///   fixed-size vectors, ...),
+///   fixed-size vectors, ...) whose zero is `T{}` or one of the cases of `zero()`,
 /// - `std::array<double, N>` (component-wise),
 /// - `CGAL::Point_3<K>` (treated as its vector from the origin: the transform
 ///   only forms affine combinations, whose weights sum to 1).
@@ -16,6 +16,7 @@
 
 #include <CGAL/Origin.h>
 #include <CGAL/Point_3.h>
+#include <CGAL/Vector_3.h>
 
 #include <array>
 #include <cstddef>
@@ -25,24 +26,30 @@ namespace CGAL {
 namespace Spherical_wavelet {
 
 namespace internal {
+/// Fixed-size Eigen vectors and matrices: `T::Zero()` with no size argument.
 template <class T, class = void>
-struct has_static_Zero : std::false_type {};
+struct is_fixed_size_eigen : std::false_type {};
 template <class T>
-struct has_static_Zero<T, std::void_t<decltype(T::Zero())>> : std::true_type {};
+struct is_fixed_size_eigen<T, std::void_t<decltype(T::Zero()), decltype(T::SizeAtCompileTime)>>
+    : std::integral_constant<bool, (T::SizeAtCompileTime > 0)> {};
+template <class T>
+struct is_cgal_vector_3 : std::false_type {};
+template <class K>
+struct is_cgal_vector_3<CGAL::Vector_3<K>> : std::true_type {};
 } // namespace internal
 
 /// Generic case: `T` has `+`, `-` and `double * T`.
 template <class T>
 struct Value_traits {
-  /// The additive identity: `T(0)` for arithmetic types, `T::Zero()` for Eigen,
-  /// `T(CGAL::NULL_VECTOR)` for CGAL vectors, else `T{}` (value-initialised).
+  /// The additive identity: `T(0)` for arithmetic types, `T::Zero()` for
+  /// fixed-size Eigen types, `CGAL::NULL_VECTOR` for `CGAL::Vector_3`, else `T{}`,
+  /// which must then be the zero of your type (specialise `Value_traits` if not).
   /// Never `T()` scaled by 0: a default-constructed `Vector_3` or Eigen vector
   /// holds indeterminate coordinates, and 0 · NaN is NaN.
   static T zero() {
     if constexpr (std::is_arithmetic<T>::value) return T(0);
-    else if constexpr (internal::has_static_Zero<T>::value) return T::Zero(); // first: Eigen's
-    // template constructor claims to take anything, Null_vector included
-    else if constexpr (std::is_constructible<T, CGAL::Null_vector>::value) return T(CGAL::NULL_VECTOR);
+    else if constexpr (internal::is_fixed_size_eigen<T>::value) return T::Zero();
+    else if constexpr (internal::is_cgal_vector_3<T>::value) return T(CGAL::NULL_VECTOR);
     else return T{};
   }
   /// a + b.

@@ -78,7 +78,7 @@ struct Planar_area {
 /// (`Exact_spherical_area`), max of 2000 random facets a level (test
 /// `Weighting.SphericalAreaErrorPerLevelOnDeepFacets`, which requires ≤ 4·2^j·2^-52):
 /// 0.6–1.15 × 2^j·2^-52, i.e. 1.5e-14 at level 6, 2.5e-13 at level 10, 8.8e-13 at
-/// level 12 (up to 1.45 × in 20,000 facets a level: 2.9e-13 at level 10). Nearly all
+/// level 12 (in 20,000 facets a level: up to 1.45 ×, and 2.9e-13 at level 10). Nearly all
 /// of it is the rounding of the vertices seen through edges of length ≈ 2^-j; the
 /// formula itself, on given vertices, errs by ≤ 1e-13 at level 10 (doc/DESIGN.md §3).
 struct Spherical_area {
@@ -125,8 +125,9 @@ struct Spherical_area {
 /// simply transitively on (facet, first vertex) pairs of level 0; since subdivision
 /// is a rule on ordered triples, facet `f·4^j + i` of level j has the same area as
 /// facet `i` of root facet 0. Only F_j/20 facets are evaluated, by a depth-first walk
-/// that computes each node's midpoints once. Level 10 takes 0.8–1.04× the time of
-/// `Spherical_area` (benchmark/README.md §Core, `BM_area_precompute`).
+/// that computes each node's midpoints once. Level 10 takes 0.88–0.97× the time of
+/// `Spherical_area` in two runs, 0.80–1.04× over levels 6..10 (benchmark/README.md §Core,
+/// `BM_area_precompute`).
 struct Exact_spherical_area {
   static constexpr bool is_uniform = false;            ///< areas, not eq. 13's constant weights
   static constexpr bool is_rotation_symmetric = true; ///< a function of the facet's shape only
