@@ -8,6 +8,8 @@
 
 #include <CGAL/Simple_cartesian.h>
 #include <CGAL/Surface_mesh.h>
+#include <CGAL/Polyhedron_3.h>
+#include <CGAL/boost/graph/graph_traits_Polyhedron_3.h>
 #include <CGAL/boost/graph/helpers.h>
 
 #include <Eigen/Core>
@@ -181,6 +183,44 @@ TEST(Hierarchy, SurfaceMeshExportKeepsIndices) {
   EXPECT_EQ(pentagons, 12);
   // each dome vertex (node) has exactly 3 neighbours (paper §3.2)
   for (auto v : vertices(dome)) EXPECT_EQ(degree(v, dome), 3u);
+}
+
+TEST(Hierarchy, PolyhedronExportIsTheSameMesh) {
+  // the exports are generic over MutableFaceGraph: a Polyhedron_3 gets the same
+  // facets in the same order (its i-th face is facet i: faces are added in order)
+  const auto& h = hier6();
+  using Poly = CGAL::Polyhedron_3<CGAL::Simple_cartesian<double>>;
+  Poly p;
+  SW::level_to_face_graph(h, 3, p);
+  EXPECT_EQ(num_faces(p), number_of_facets(3));
+  EXPECT_EQ(num_vertices(p), number_of_vertices(3));
+  EXPECT_TRUE(CGAL::is_closed(p));
+  EXPECT_TRUE(CGAL::is_triangle_mesh(p));
+  EXPECT_TRUE(p.is_valid());
+  std::size_t i = 0;
+  for (auto f : faces(p)) {
+    // the face's corners, in its cyclic order, are facet i's from some rotation
+    std::vector<std::array<double, 3>> got, want;
+    auto hd = halfedge(f, p);
+    for (int k = 0; k < 3; ++k, hd = next(hd, p)) {
+      const auto& q = target(hd, p)->point();
+      got.push_back({q.x(), q.y(), q.z()});
+    }
+    for (auto v : h.facet(3, i)) want.push_back(h.vertex(v));
+    const auto start = std::find(got.begin(), got.end(), want[0]);
+    ASSERT_NE(start, got.end()) << "face " << i;
+    std::rotate(got.begin(), start, got.end());
+    EXPECT_EQ(got, want) << "face " << i;
+    ++i;
+  }
+  Poly dome;
+  SW::dome_to_face_graph(h, 3, dome);
+  EXPECT_EQ(num_vertices(dome), number_of_facets(3));
+  EXPECT_EQ(num_faces(dome), number_of_vertices(3));
+  EXPECT_TRUE(CGAL::is_closed(dome));
+  int pentagons = 0;
+  for (auto f : faces(dome)) pentagons += (degree(f, dome) == 5);
+  EXPECT_EQ(pentagons, 12);
 }
 
 // ---------------------------------------------------------------- weights
