@@ -325,26 +325,12 @@ TEST(Weighting, ExactAgreesWithHigherPrecisionOnDeepFacets) {
 
 namespace {
 using V3 = SW::Icosahedral_hierarchy::Vertex;
-/// The vertices of facet k of `level` in doubles, with the hierarchy's midpoint rule
-/// (Icosahedral_hierarchy::midpoint, same operations in the same order) along the
-/// facet's path from its root: a deep facet without building its level.
+/// The vertices of facet k of `level` in doubles, with the hierarchy's own midpoint
+/// rule along the facet's path from its root: a deep facet without building its level.
 std::array<V3, 3> double_facet_vertices(const SW::Icosahedral_hierarchy& h, int level, std::size_t k) {
   const auto& r = h.facet(0, k >> (2 * level));
   V3 a = h.vertex(r[0]), b = h.vertex(r[1]), c = h.vertex(r[2]);
-  auto mid = [](const V3& p, const V3& q) {
-    const double m[3] = {p[0] + q[0], p[1] + q[1], p[2] + q[2]};
-    const double n = std::sqrt(m[0] * m[0] + m[1] * m[1] + m[2] * m[2]);
-    return V3{m[0] / n, m[1] / n, m[2] / n};
-  };
-  for (int d = level - 1; d >= 0; --d) {
-    const V3 mab = mid(a, b), mbc = mid(b, c), mca = mid(c, a);
-    switch ((k >> (2 * d)) & 3u) { // children: 0 = (m_ab, m_bc, m_ca), 1 + i = corner at v_i
-    case 0: a = mab; b = mbc; c = mca; break;
-    case 1: b = mab; c = mca; break;
-    case 2: a = b; b = mbc; c = mab; break;
-    default: a = c; b = mca; c = mbc; break;
-    }
-  }
+  SW::internal::descend_to_facet(a, b, c, level, k, &SW::Icosahedral_hierarchy::normalized_midpoint);
   return {a, b, c};
 }
 } // namespace

@@ -55,6 +55,25 @@ struct Vertex_facets {
   const std::uint32_t* end(std::size_t v) const { return facets.data() + offsets[v + 1]; }
 };
 
+namespace internal {
+/// Moves the corners (a, b, c) of a facet down its path to those of facet k of
+/// `level` below it, with the hierarchy's child numbering (children: 0 = (m_ab,
+/// m_bc, m_ca), 1 + i = (v_i, m_{i,i+1}, m_{i-1,i})) and `mid(p, q)` the midpoint
+/// rule of the caller's arithmetic: a deep facet's corners without building its level.
+template <class V, class Midpoint>
+void descend_to_facet(V& a, V& b, V& c, int level, std::size_t k, const Midpoint& mid) {
+  for (int d = level - 1; d >= 0; --d) {
+    const V mab = mid(a, b), mbc = mid(b, c), mca = mid(c, a);
+    switch ((k >> (2 * d)) & 3u) {
+    case 0: a = mab; b = mbc; c = mca; break;
+    case 1: b = mab; c = mca; break;
+    case 2: a = b; b = mbc; c = mab; break;
+    default: a = c; b = mca; c = mbc; break;
+    }
+  }
+}
+} // namespace internal
+
 /// \brief Levels 0..J of the subdivided icosahedron on the unit sphere.
 ///
 /// Memory: about 24·V_J + 24·Σ_j F_j bytes (≈ 0.9 GiB at J = 10). The
@@ -116,6 +135,14 @@ public:
   static std::size_t parent(std::size_t k) { return k >> 2; }
   /// Child l (0 = centre, 1 + i = corner at vertex i) of facet k: 4k + l.
   static std::size_t child(std::size_t k, int l) { return 4 * k + std::size_t(l); }
+
+  /// (p + q)/|p + q| in doubles, exactly as the hierarchy computes each vertex of
+  /// level j + 1 from an edge (p, q) of level j.
+  static Vertex normalized_midpoint(const Vertex& p, const Vertex& q) {
+    const double m[3] = {p[0] + q[0], p[1] + q[1], p[2] + q[2]};
+    const double n = std::sqrt(m[0] * m[0] + m[1] * m[1] + m[2] * m[2]);
+    return {m[0] / n, m[1] / n, m[2] / n};
+  }
 
   /// Unit direction of facet k of level j: the normalised centroid of its corners
   /// (the node of the geodesic dome, DESIGN §2).
@@ -218,10 +245,7 @@ private:
   }
 
   std::uint32_t midpoint(std::uint32_t a, std::uint32_t b) {
-    const Vertex &p = vertices_[a], &q = vertices_[b];
-    const double m[3] = {p[0] + q[0], p[1] + q[1], p[2] + q[2]};
-    const double n = std::sqrt(m[0] * m[0] + m[1] * m[1] + m[2] * m[2]);
-    vertices_.push_back({m[0] / n, m[1] / n, m[2] / n});
+    vertices_.push_back(normalized_midpoint(vertices_[a], vertices_[b]));
     return std::uint32_t(vertices_.size() - 1);
   }
 

@@ -8,6 +8,8 @@
 #ifndef CGAL_SPHERICAL_WAVELET_INTERNAL_SPHERICAL_AREA_MPFR_H
 #define CGAL_SPHERICAL_WAVELET_INTERNAL_SPHERICAL_AREA_MPFR_H
 
+#include <CGAL/Spherical_wavelet/Icosahedral_hierarchy.h>
+
 #include <mpfr.h>
 
 #include <array>
@@ -391,16 +393,7 @@ public:
   /// The 3 vertices of facet k of `level` (path from its root facet), in dd.
   void facet_vertices(const std::array<std::uint32_t, 3>& root, int level, std::size_t k, Dd3 out[3]) const {
     Dd3 a = base_[root[0]], b = base_[root[1]], c = base_[root[2]];
-    for (int d = level - 1; d >= 0; --d) {
-      const int l = int((k >> (2 * d)) & 3u);
-      const Dd3 mab = dd_midpoint(a, b), mbc = dd_midpoint(b, c), mca = dd_midpoint(c, a);
-      switch (l) { // children: 0 = (m_ab, m_bc, m_ca); 1+i = (v_i, m_{i,i+1}, m_{i-1,i})
-      case 0: a = mab; b = mbc; c = mca; break;
-      case 1: b = mab; c = mca; break;
-      case 2: a = b; b = mbc; c = mab; break;
-      default: a = c; b = mca; c = mbc; break;
-      }
-    }
+    descend_to_facet(a, b, c, level, k, [](const Dd3& p, const Dd3& q) { return dd_midpoint(p, q); });
     out[0] = a;
     out[1] = b;
     out[2] = c;
