@@ -154,25 +154,20 @@ TEST(Hierarchy, MemoryGuardFailsUpFront) {
   EXPECT_LT(SW::Icosahedral_hierarchy::memory_needed(10), std::uint64_t(2) << 30);
 }
 
-TEST(Hierarchy, SurfaceMeshExportKeepsIndices) {
-  const auto& h = hier6();
-  Mesh m;
-  SW::level_to_face_graph(h, 3, m);
-  EXPECT_EQ(num_faces(m), number_of_facets(3));
-  EXPECT_EQ(num_vertices(m), number_of_vertices(3));
+namespace {
+/// Level j exported into the empty graph `m` and its dome into the empty `dome`,
+/// any MutableFaceGraph: the counts, closed, triangles; the dome's 12 pentagons
+/// among hexagons, each of its vertices (nodes) with exactly 3 neighbours (paper §3.2).
+template <class Graph>
+void check_level_and_dome_export(const SW::Icosahedral_hierarchy& h, int j, Graph& m, Graph& dome) {
+  SW::level_to_face_graph(h, j, m);
+  EXPECT_EQ(num_faces(m), number_of_facets(j));
+  EXPECT_EQ(num_vertices(m), number_of_vertices(j));
   EXPECT_TRUE(CGAL::is_closed(m));
   EXPECT_TRUE(CGAL::is_triangle_mesh(m));
-  for (auto f : faces(m)) {
-    auto hd = halfedge(f, m);
-    std::set<std::uint32_t> a, b;
-    for (int i = 0; i < 3; ++i, hd = next(hd, m)) a.insert(std::uint32_t(target(hd, m)));
-    for (auto v : h.facet(3, std::size_t(f))) b.insert(v);
-    EXPECT_EQ(a, b);
-  }
-  Mesh dome;
-  SW::dome_to_face_graph(h, 3, dome);
-  EXPECT_EQ(num_vertices(dome), number_of_facets(3));
-  EXPECT_EQ(num_faces(dome), number_of_vertices(3));
+  SW::dome_to_face_graph(h, j, dome);
+  EXPECT_EQ(num_vertices(dome), number_of_facets(j));
+  EXPECT_EQ(num_faces(dome), number_of_vertices(j));
   EXPECT_TRUE(CGAL::is_closed(dome));
   int pentagons = 0;
   for (auto f : faces(dome)) {
@@ -181,8 +176,21 @@ TEST(Hierarchy, SurfaceMeshExportKeepsIndices) {
     pentagons += (d == 5);
   }
   EXPECT_EQ(pentagons, 12);
-  // each dome vertex (node) has exactly 3 neighbours (paper §3.2)
   for (auto v : vertices(dome)) EXPECT_EQ(degree(v, dome), 3u);
+}
+} // namespace
+
+TEST(Hierarchy, SurfaceMeshExportKeepsIndices) {
+  const auto& h = hier6();
+  Mesh m, dome;
+  check_level_and_dome_export(h, 3, m, dome);
+  for (auto f : faces(m)) {
+    auto hd = halfedge(f, m);
+    std::set<std::uint32_t> a, b;
+    for (int i = 0; i < 3; ++i, hd = next(hd, m)) a.insert(std::uint32_t(target(hd, m)));
+    for (auto v : h.facet(3, std::size_t(f))) b.insert(v);
+    EXPECT_EQ(a, b);
+  }
 }
 
 TEST(Hierarchy, PolyhedronExportIsTheSameMesh) {
@@ -190,12 +198,8 @@ TEST(Hierarchy, PolyhedronExportIsTheSameMesh) {
   // facets in the same order (its i-th face is facet i: faces are added in order)
   const auto& h = hier6();
   using Poly = CGAL::Polyhedron_3<CGAL::Simple_cartesian<double>>;
-  Poly p;
-  SW::level_to_face_graph(h, 3, p);
-  EXPECT_EQ(num_faces(p), number_of_facets(3));
-  EXPECT_EQ(num_vertices(p), number_of_vertices(3));
-  EXPECT_TRUE(CGAL::is_closed(p));
-  EXPECT_TRUE(CGAL::is_triangle_mesh(p));
+  Poly p, dome;
+  check_level_and_dome_export(h, 3, p, dome);
   EXPECT_TRUE(p.is_valid());
   std::size_t i = 0;
   for (auto f : faces(p)) {
@@ -213,14 +217,6 @@ TEST(Hierarchy, PolyhedronExportIsTheSameMesh) {
     EXPECT_EQ(got, want) << "face " << i;
     ++i;
   }
-  Poly dome;
-  SW::dome_to_face_graph(h, 3, dome);
-  EXPECT_EQ(num_vertices(dome), number_of_facets(3));
-  EXPECT_EQ(num_faces(dome), number_of_vertices(3));
-  EXPECT_TRUE(CGAL::is_closed(dome));
-  int pentagons = 0;
-  for (auto f : faces(dome)) pentagons += (degree(f, dome) == 5);
-  EXPECT_EQ(pentagons, 12);
 }
 
 // ---------------------------------------------------------------- weights

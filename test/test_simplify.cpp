@@ -26,6 +26,7 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
@@ -174,6 +175,18 @@ std::pair<double, double> vertex_distances(const Fitted& f, const Mesh& m) {
 }
 
 const SY::Box<K> box(1.0, 0.6, 0.4);
+
+/// The shapes the fusion rankings and fusion + collapse are compared on: smooth,
+/// curved with a neck, sharp-edged.
+struct Named_fit {
+  const char* name;
+  const Fitted* fit;
+};
+std::array<Named_fit, 3> ellipsoid_vase_box() {
+  return {{{"ellipsoid", &fitted(SY::Ellipsoid<K>(1.0, 0.6, 0.3))},
+           {"vase", &fitted(SY::Surface_of_revolution<K>::vase())},
+           {"box", &fitted(box)}}};
+}
 
 } // namespace
 
@@ -348,11 +361,8 @@ TEST(SelectiveFusion, DeviationRankingBoundsTheErrorBest) {
   // at the same budget, ranking by the deviation must give a smaller worst vertex
   // distance than ranking by one level's details (absolute, relative), and a
   // threshold on the deviation bounds each fused facet's plane error
-  const Fitted* shapes[] = {&fitted(SY::Ellipsoid<K>(1.0, 0.6, 0.3)), &fitted(SY::Surface_of_revolution<K>::vase()),
-                            &fitted(box)};
-  const char* names[] = {"ellipsoid", "vase", "box"};
-  for (int i = 0; i < 3; ++i) {
-    const Fitted& f = *shapes[i];
+  for (const Named_fit& shape : ellipsoid_vase_box()) {
+    const Fitted& f = *shape.fit;
     for (std::size_t N : {4000u, 1000u}) {
       double worst[3];
       const SW::Rugosity_measure M[3] = {SW::Rugosity_measure::deviation, SW::Rugosity_measure::absolute,
@@ -364,10 +374,10 @@ TEST(SelectiveFusion, DeviationRankingBoundsTheErrorBest) {
                              SW::Vertex_placement::finest_level);
         worst[m] = vertex_distances(f, mesh).first;
       }
-      std::printf("%s target %zu: max vertex distance deviation %.3e absolute %.3e relative %.3e\n", names[i], N,
+      std::printf("%s target %zu: max vertex distance deviation %.3e absolute %.3e relative %.3e\n", shape.name, N,
                   worst[0], worst[1], worst[2]);
-      EXPECT_LE(worst[0], 1.05 * worst[1]) << names[i] << " " << N;
-      EXPECT_LE(worst[0], 1.05 * worst[2]) << names[i] << " " << N;
+      EXPECT_LE(worst[0], 1.05 * worst[1]) << shape.name << " " << N;
+      EXPECT_LE(worst[0], 1.05 * worst[2]) << shape.name << " " << N;
     }
   }
 }
@@ -673,13 +683,10 @@ TEST(FusionEdgeCollapse, ClosedAtTheBudgetAndAsCloseAsEdgeCollapse) {
   // N − 1) faces whose mean and max distances to the full-resolution surface are
   // within 1.5× of plain edge collapse from the full resolution (the goal),
   // and below fusion alone's mean at the same count
-  const Fitted* shapes[] = {&fitted(SY::Ellipsoid<K>(1.0, 0.6, 0.3)), &fitted(SY::Surface_of_revolution<K>::vase()),
-                            &fitted(box)};
-  const char* names[] = {"ellipsoid", "vase", "box"};
-  for (int i = 0; i < 3; ++i) {
-    const Fitted& f = *shapes[i];
+  for (const Named_fit& shape : ellipsoid_vase_box()) {
+    const Fitted& f = *shape.fit;
     for (std::size_t N : {1280u, 320u}) {
-      const std::string what = std::string(names[i]) + " N=" + std::to_string(N);
+      const std::string what = std::string(shape.name) + " N=" + std::to_string(N);
       Mesh hy;
       const SW::Fusion_collapse_result r = SW::fusion_edge_collapse(f.model, *f.h, N, hy);
       const long V = long(hy.number_of_vertices()), E = long(hy.number_of_edges()), F = long(hy.number_of_faces());
