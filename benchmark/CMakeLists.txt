@@ -8,3 +8,23 @@ foreach(src ${SW_BENCHES})
   target_link_libraries(${name} PRIVATE sw_project_options benchmark::benchmark)
   target_include_directories(${name} PRIVATE ${PROJECT_SOURCE_DIR}/test)
 endforeach()
+
+# bench_fit_suite: CGAL's data set (default: data/ in the build directory;
+# SW_DATA_DIR or --data override) and, when found, Open3D's screened Poisson in its
+# own library, so that Open3D's headers never meet CGAL's in one translation unit.
+target_compile_definitions(bench_fit_suite PRIVATE SW_FIT_SUITE_DEFAULT_DATA="${CMAKE_BINARY_DIR}/data")
+find_package(Open3D QUIET)
+if(TARGET Open3D::Open3D)
+  add_library(sw_fit_suite_open3d STATIC fit_suite_open3d.cpp)
+  target_link_libraries(sw_fit_suite_open3d PRIVATE Open3D::Open3D)
+  find_package(OpenMP QUIET)
+  if(TARGET OpenMP::OpenMP_CXX)
+    target_link_libraries(sw_fit_suite_open3d PRIVATE OpenMP::OpenMP_CXX)
+  endif()
+  target_compile_options(sw_fit_suite_open3d PRIVATE -Wall -Wextra)
+  target_link_libraries(bench_fit_suite PRIVATE sw_fit_suite_open3d)
+  target_compile_definitions(bench_fit_suite PRIVATE SW_WITH_OPEN3D)
+  message(STATUS "bench_fit_suite: Open3D ${Open3D_VERSION}")
+else()
+  message(STATUS "bench_fit_suite: Open3D not found, its rows are skipped")
+endif()

@@ -2,12 +2,23 @@
 # SPDX-License-Identifier: GPL-3.0-or-later
 # Installs the Debian packages Spherical_wavelet needs, only when missing.
 # Idempotent: a second run with everything present does nothing.
-# Usage: scripts/install_deps.sh [--demo]   (--demo adds CGAL's data set and a renderer)
+# Usage: scripts/install_deps.sh [--demo] [--bench]
+#   --demo  adds CGAL's data set and a renderer (f3d under xvfb)
+#   --bench adds CGAL's data set and Open3D, the peer of benchmark/bench_fit_suite
 set -euo pipefail
 
 pkgs=(build-essential cmake ccache libcgal-dev libeigen3-dev libboost-dev libgmp-dev
       libmpfr-dev libgtest-dev libbenchmark-dev libtbb-dev)
-if [[ "${1:-}" == "--demo" ]]; then
+for arg in "$@"; do
+  case "$arg" in
+    --demo|--bench) ;;
+    *) echo "install_deps.sh: unknown option '$arg' (expected --demo or --bench)" >&2; exit 2 ;;
+  esac
+done
+if [[ " $* " == *" --bench "* ]]; then
+  pkgs+=(libcgal-demo libopen3d-dev)
+fi
+if [[ " $* " == *" --demo "* ]]; then
   pkgs+=(libcgal-demo)
   # optional renderer for the README pictures; failure to install is not fatal
   opt_pkgs=(f3d xvfb xauth)

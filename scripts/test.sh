@@ -4,7 +4,13 @@
 # builds everything and runs the whole test suite.
 set -euo pipefail
 cd "$(dirname "$0")/.."
-./scripts/install_deps.sh
+./scripts/install_deps.sh --demo
+# CGAL's bunny00 for the test on real data (skipped when the archive is absent)
+archive=/usr/share/doc/libcgal-dev/data.tar.gz
+if [[ -f "$archive" && ! -f build/data/data/meshes/bunny00.off ]]; then
+  mkdir -p build/data
+  tar xzf "$archive" -C build/data data/meshes/bunny00.off
+fi
 jobs=$(nproc 2>/dev/null || echo 2)
 cmake -S . -B build -DCMAKE_BUILD_TYPE=Release
 cmake --build build -j"$jobs"

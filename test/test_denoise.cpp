@@ -83,7 +83,11 @@ Case make_case(const std::string& name, const Shape& shape, double noise, double
   auto cloud = shape.sample(50000, seed);
   if (spikes > 0) SY::add_spikes(cloud, spikes, 0.05, seed + 2);
   if (noise > 0) SY::add_gaussian_noise(cloud, noise, seed + 1);
-  auto dome = SW::fit_geodesic_dome(cloud.points, SWP::level(J));
+  // Spikes are fitted with the paper's deformable model: the default (surface
+  // attraction) drops isolated spikes before fitting, so the damage these cases
+  // measure the denoising on would mostly not be there (FitLimbs.SpikesAreMostlyDropped).
+  auto dome = SW::fit_geodesic_dome(cloud.points, spikes > 0 ? SWP::level(J).fitting_method(SW::Fitting_method::Deformable_model)
+                                                             : SWP::level(J).fitting_method(SW::Fitting_method::Surface_attraction));
   Case c;
   c.name = name;
   auto s = std::make_shared<Shape>(shape);

@@ -5,13 +5,20 @@
 #include <CGAL/Spherical_wavelet/hierarchy_meshes.h>
 #include <CGAL/Spherical_wavelet/synthetic_shapes.h>
 
+#include <CGAL/AABB_face_graph_triangle_primitive.h>
+#include <CGAL/AABB_traits.h>
+#include <CGAL/AABB_tree.h>
 #include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
+#include <CGAL/Polygon_mesh_processing/self_intersections.h>
 #include <CGAL/Simple_cartesian.h>
+#include <CGAL/Surface_mesh.h>
 
 #include <gtest/gtest.h>
 
 #include <cmath>
 #include <cstdio>
+#include <cstdlib>
+#include <fstream>
 #include <limits>
 #include <random>
 
@@ -65,20 +72,37 @@ Errors fit_and_measure(const Shape& shape, std::size_t n, double noise, bool hal
   return e;
 }
 
+template <class Shape>
+Errors fit_and_measure_paper(const Shape& shape, std::size_t n) {
+  auto cloud = shape.sample(n, 5);
+  auto dome = SW::fit_geodesic_dome(cloud.points, SWP::fitting_method(SW::Fitting_method::Deformable_model));
+  Errors e = errors_to_truth(shape, dome);
+  std::printf("%-12s n=%zu L%d paper's model: node mean %.2e max %.2e | surface vertices mean %.2e max %.2e\n",
+              shape.name().c_str(), cloud.size(), dome.level, e.node_mean, e.node_max, e.vert_mean, e.vert_max);
+  return e;
+}
+
 } // namespace
 
 // Bounds: about twice the values measured when the test was written (printed above
 // each check by the test itself), all relative to the shape's bounding radius.
+// The node bounds of 2e-4 were set for the paper's model, whose nodes sit on
+// matched points; the default's nodes end on local planes through 8 points,
+// inside a sphere by about half the planes' sagitta (measured 3.5e-4).
 TEST(FitShapes, Sphere) {
+  auto p = fit_and_measure_paper(SY::Sphere<K>(1.0), 20000);
+  EXPECT_LT(p.node_mean, 2e-4);
   auto e = fit_and_measure(SY::Sphere<K>(1.0), 20000, 0, false);
-  EXPECT_LT(e.node_mean, 2e-4);
+  EXPECT_LT(e.node_mean, 7e-4);
   EXPECT_LT(e.vert_mean, 3e-3);
   EXPECT_LT(e.vert_max, 6e-3);
 }
 
 TEST(FitShapes, Ellipsoid) {
+  auto p = fit_and_measure_paper(SY::Ellipsoid<K>(1.0, 0.6, 0.3), 20000);
+  EXPECT_LT(p.node_mean, 2e-4);
   auto e = fit_and_measure(SY::Ellipsoid<K>(1.0, 0.6, 0.3), 20000, 0, false);
-  EXPECT_LT(e.node_mean, 2e-4);
+  EXPECT_LT(e.node_mean, 5e-4);
   EXPECT_LT(e.vert_mean, 2e-3);
   EXPECT_LT(e.vert_max, 2e-2);
 }
@@ -132,8 +156,9 @@ TEST(FitMatching, DirectionalSpreadsNodesOnTheArrowTipBetterThanEuclidean) {
   auto cloud = tip.sample(20000, 5);
   double cv[2], truth[2];
   for (int m = 0; m < 2; ++m) {
-    auto dome = SW::fit_geodesic_dome(
-        cloud.points, SWP::level(4).matching(m == 0 ? SW::Matching::Directional : SW::Matching::Euclidean));
+    auto dome = SW::fit_geodesic_dome(cloud.points, SWP::level(4)
+                                                        .fitting_method(SW::Fitting_method::Deformable_model)
+                                                        .matching(m == 0 ? SW::Matching::Directional : SW::Matching::Euclidean));
     SW::Icosahedral_hierarchy h(4);
     double s1 = 0, s2 = 0;
     std::size_t ne = 0;
@@ -200,7 +225,10 @@ TEST(FitConvergence, ReportsAndStoppingRules) {
     }
   } vis;
   vis.e = &errs;
-  auto dome = SW::fit_geodesic_dome(cloud.points, SWP::level(4).coarse_level(2).visitor(std::ref(vis)));
+  // the paper's model: its error is the node-to-match distance of eq. 11
+  auto dome = SW::fit_geodesic_dome(
+      cloud.points,
+      SWP::level(4).coarse_level(2).fitting_method(SW::Fitting_method::Deformable_model).visitor(std::ref(vis)));
   ASSERT_EQ(dome.history.size(), 3u); // levels 2, 3, 4
   EXPECT_EQ(vis.levels, 3);
   EXPECT_EQ(dome.history.front().level, 2);
@@ -213,6 +241,15 @@ TEST(FitConvergence, ReportsAndStoppingRules) {
   ASSERT_EQ(d1.history.size(), 1u);
   EXPECT_EQ(d1.history[0].iterations, 2);
   EXPECT_EQ(d1.history[0].reason, SW::Stop_reason::Max_iterations);
+  // the default (surface attraction): the distance to the nearest point, which
+  // ends at the sampling's own spacing, falls from the enclosing sphere's
+  errs.clear();
+  auto d2 = SW::fit_geodesic_dome(cloud.points, SWP::level(4).coarse_level(2).visitor(std::ref(vis)));
+  ASSERT_EQ(d2.history.size(), 3u);
+  EXPECT_GT(errs.front(), 5 * errs.back());
+  EXPECT_NE(d2.history.back().reason, SW::Stop_reason::Max_iterations);
+  auto d3 = SW::fit_geodesic_dome(cloud.points, SWP::level(3).max_iterations(2).coarse_to_fine(false));
+  EXPECT_EQ(d3.history[0].iterations, 2);
 }
 
 TEST(FitConvergence, CancellationThrows) {
@@ -279,4 +316,131 @@ TEST(FitModel, ModelOfADomeReconstructsItsNodes) {
     EXPECT_NEAR(col[k][0], expect, 1e-9);
   }
   EXPECT_THROW(model.level_channel("normal", 3), SW::Invalid_input);
+}
+
+// ---------------------------------------------------------------------------
+// Shapes that are not star-shaped: limbs, bends, a neck. Each must be reached
+// (truth → surface) and every level's closed surface embedded.
+
+namespace {
+
+using EK = CGAL::Exact_predicates_inexact_constructions_kernel;
+using EMesh = CGAL::Surface_mesh<EK::Point_3>;
+using KMesh = CGAL::Surface_mesh<Point>;
+
+/// Self-intersecting face pairs of the level-j surface of `model` (exact predicates).
+std::size_t self_intersections_at(const SW::Icosahedral_hierarchy& h, const SW::Multiresolution_model<K>& model, int j) {
+  std::vector<EK::Point_3> lp;
+  for (const auto& q : model.level_points(j)) lp.emplace_back(q.x(), q.y(), q.z());
+  EMesh m;
+  SW::surface_from_facet_values(h, j, lp, m);
+  std::vector<std::pair<EMesh::Face_index, EMesh::Face_index>> pairs;
+  CGAL::Polygon_mesh_processing::self_intersections(m, std::back_inserter(pairs));
+  return pairs.size();
+}
+
+struct Reach {
+  double mean = 0, max = 0; // truth → finest surface, relative to the bounding radius
+  std::size_t self_intersections = 0; // summed over every level
+};
+
+template <class Shape>
+Reach fit_and_reach(const Shape& shape, const SW::Point_cloud<K>& cloud, int level) {
+  auto dome = SW::fit_geodesic_dome(cloud.points, SWP::level(level));
+  auto model = SW::make_multiresolution_model(dome, "spherical");
+  SW::Icosahedral_hierarchy h(level);
+  Reach r;
+  for (int j = 0; j <= level; ++j) r.self_intersections += self_intersections_at(h, model, j);
+  KMesh m;
+  SW::surface_from_facet_values(h, level, model.level_points(level), m);
+  using Tree = CGAL::AABB_tree<CGAL::AABB_traits<K, CGAL::AABB_face_graph_triangle_primitive<KMesh>>>;
+  Tree tree(faces(m).first, faces(m).second, m);
+  const auto truth = shape.sample(20000, 99); // other samples than the cloud's
+  for (const auto& p : truth.points) {
+    const double d = std::sqrt(tree.squared_distance(p));
+    r.mean += d;
+    r.max = std::max(r.max, d);
+  }
+  r.mean /= double(truth.size()) * shape.bounding_radius();
+  r.max /= shape.bounding_radius();
+  std::printf("%-5s L%d: truth -> surface mean %.2e max %.2e of R, self-intersections (all levels) %zu\n",
+              shape.name().c_str(), level, r.mean, r.max, r.self_intersections);
+  return r;
+}
+
+} // namespace
+
+// Bounds: about twice the values the test printed when written (levels 3..5, 20,000 points).
+TEST(FitLimbs, BentLimbUAndNeckAreReachedAndEmbedded) {
+  using CU = SY::Capsule_union<K>;
+  const CU shapes[3] = {CU::l_shape(), CU::u_shape(), CU::long_neck()};
+  // the neck's head is where the method loses: it is reached only in part
+  const double max_bound[3][3] = {{0.12, 0.09, 0.06}, {0.12, 0.09, 0.06}, {0.25, 0.20, 0.18}};
+  for (int s = 0; s < 3; ++s) {
+    const auto cloud = shapes[s].sample(20000, 5);
+    for (int level = 3; level <= 5; ++level) {
+      const Reach r = fit_and_reach(shapes[s], cloud, level);
+      EXPECT_EQ(r.self_intersections, 0u) << shapes[s].name() << " level " << level;
+      EXPECT_LT(r.max, max_bound[s][level - 3]) << shapes[s].name() << " level " << level;
+    }
+  }
+}
+
+TEST(FitLimbs, NoisyNeckStaysEmbedded) {
+  // σ = 0.5 % of the bounding-box diagonal (the paper's conditions: noise)
+  const auto neck = SY::Capsule_union<K>::long_neck();
+  auto cloud = neck.sample(20000, 6);
+  SY::add_gaussian_noise(cloud, 0.005, 7);
+  const Reach r = fit_and_reach(neck, cloud, 4);
+  EXPECT_EQ(r.self_intersections, 0u);
+  EXPECT_LT(r.max, 0.18);
+}
+
+TEST(FitLimbs, Bunny00FromCgalDataIsEmbedded) {
+  // CGAL's bunny00 (libcgal-demo's data set, unpacked by scripts/install_deps.sh
+  // --demo or pointed to by SW_DATA_DIR): vertices only, as a scan gives them
+  const char* env = std::getenv("SW_DATA_DIR");
+  const std::string file = std::string(env ? env : SW_BINARY_DIR "/data/data") + "/meshes/bunny00.off";
+  std::ifstream in(file);
+  if (!in) GTEST_SKIP() << "no " << file << " (install libcgal-demo and unpack its data.tar.gz there, or set SW_DATA_DIR)";
+  std::string tok;
+  std::size_t nv = 0, nf = 0, ne = 0;
+  in >> tok >> nv >> nf >> ne;
+  ASSERT_EQ(tok, "OFF");
+  std::vector<Point> pts(nv);
+  for (auto& p : pts) {
+    double x, y, z;
+    in >> x >> y >> z;
+    p = Point(x, y, z);
+  }
+  ASSERT_TRUE(in.good());
+  auto dome = SW::fit_geodesic_dome<CGAL::Parallel_if_available_tag>(pts, SWP::level(4));
+  auto model = SW::make_multiresolution_model(dome, "spherical");
+  SW::Icosahedral_hierarchy h(4);
+  for (int j = 0; j <= 4; ++j) EXPECT_EQ(self_intersections_at(h, model, j), 0u) << "level " << j;
+}
+
+TEST(FitLimbs, SpikesAreMostlyDropped) {
+  // 1 % spikes of 2.5-5 % of the diagonal along the normal (add_spikes): isolated
+  // ones (86 %) are dropped before the fit; those that land near each other
+  // (inward spikes meeting inside the thin rim) are kept and dent the rim.
+  // Measured: mean vertex error 2.3e-4 of R without spikes, 6.6e-3 with them; the
+  // paper's model, whose directional matching looks only ahead of each node,
+  // 3.5e-4: a case where the default loses (doc/fitting.md §0).
+  const SY::Ellipsoid<K> e(1.0, 0.6, 0.3);
+  auto cloud = e.sample(50000, 5);
+  SY::add_spikes(cloud, 0.01, 0.05, 7);
+  auto mean_error = [&](SW::Fitting_method m) {
+    auto dome = SW::fit_geodesic_dome(cloud.points, SWP::level(5).fitting_method(m));
+    SW::Icosahedral_hierarchy h(5);
+    const auto V = SW::surface_vertices_from_facet_values(h, 5, dome.nodes);
+    double s = 0;
+    for (const auto& v : V) s += e.distance(Point(v[0], v[1], v[2]));
+    return s / double(V.size()) / e.bounding_radius();
+  };
+  const double ours = mean_error(SW::Fitting_method::Surface_attraction);
+  const double paper = mean_error(SW::Fitting_method::Deformable_model);
+  std::printf("ellipsoid + 1 %% spikes, level 5: mean vertex error %.2e (paper's model %.2e) of R\n", ours, paper);
+  EXPECT_LT(ours, 1.3e-2);
+  EXPECT_LT(paper, 7e-4);
 }

@@ -44,7 +44,10 @@ const char* const usage =
     "  -o, --output MODEL      model file to write (e.g. kitten.swm)\n"
     "  --level J               finest level, 0..13 (default: automatic, about 4\n"
     "                          points per node: 20*4^J ~ points/4)\n"
-    "  --matching M            directional (default; paper eq. 11) or euclidean\n"
+    "  --method M              attraction (default: every point pulls the dome, every\n"
+    "                          level kept free of self-intersections) or paper (the\n"
+    "                          paper's deformable model, section 4)\n"
+    "  --matching M            with --method paper: directional (default; eq. 11) or euclidean\n"
     "  --weighting W           uniform, planar, spherical (default) or exact\n"
     "  --threads N             at most N threads (default: all cores; the result\n"
     "                          does not depend on N)\n"
@@ -76,6 +79,12 @@ struct Progress_visitor {
   void on_level_finished(const SW::Fit_level_report& r) { done += double(SW::number_of_facets(r.level)); }
 };
 
+SW::Fitting_method parse_method(const std::string& s) {
+  if (s == "attraction") return SW::Fitting_method::Surface_attraction;
+  if (s == "paper") return SW::Fitting_method::Deformable_model;
+  throw Usage_error("--method expects attraction or paper, got '" + s + "'");
+}
+
 SW::Matching parse_matching(const std::string& s) {
   if (s == "directional") return SW::Matching::Directional;
   if (s == "euclidean") return SW::Matching::Euclidean;
@@ -86,14 +95,17 @@ int run(const std::vector<std::string>& argv) {
   std::vector<std::string> a = argv;
   for (auto& s : a)
     if (s == "-o") s = "--output";
-  const Args args(a, {"--output", "--level", "--matching", "--weighting", "--threads"}, {"--quiet", "--no-report"});
+  const Args args(a, {"--output", "--level", "--method", "--matching", "--weighting", "--threads"}, {"--quiet", "--no-report"});
   // Every option is checked before the (possibly long) reading and fitting.
   if (args.positional.empty()) throw Usage_error("missing CLOUD (see --help)");
   if (args.positional.size() > 1) throw Usage_error("unexpected argument '" + args.positional[1] + "'");
   if (!args.has("--output")) throw Usage_error("missing -o MODEL");
   const std::string out = args.get("--output");
   if (out.empty()) throw Usage_error("-o needs a file name");
+  const SW::Fitting_method method = parse_method(args.get("--method", "attraction"));
   const SW::Matching matching = parse_matching(args.get("--matching", "directional"));
+  if (args.has("--matching") && method != SW::Fitting_method::Deformable_model)
+    throw Usage_error("--matching applies to --method paper only");
   const std::string weighting = args.get("--weighting", "spherical");
   if (!SW::internal::model_io::is_known_weighting(weighting))
     throw Usage_error("--weighting expects uniform, planar, spherical or exact, got '" + weighting + "'");
@@ -121,7 +133,7 @@ int run(const std::vector<std::string>& argv) {
   Progress_visitor visitor(&bar, std::min(J, 3), J, max_iterations);
   namespace SWP = SW::parameters;
   const SW::Fitted_dome<K> dome = SW::fit_geodesic_dome<CGAL::Parallel_if_available_tag>(
-      cloud.points, SWP::level(J).matching(matching).visitor(std::ref(visitor)));
+      cloud.points, SWP::level(J).fitting_method(method).matching(matching).visitor(std::ref(visitor)));
 
   bar.update(0.9, "analysing (" + weighting + " weighting)", true);
   std::map<std::string, std::vector<SW::Channel_value>> channels;
@@ -149,10 +161,20 @@ int run(const std::vector<std::string>& argv) {
   const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   if (quiet) return 0;
 
-  std::printf("fitted level %d (%zu nodes) to %zu points with %s matching in %.2f s\n", J, dome.nodes.size(),
-              cloud.size(), matching == SW::Matching::Directional ? "directional" : "euclidean", seconds);
+  if (method == SW::Fitting_method::Surface_attraction)
+    std::printf("fitted level %d (%zu nodes) to %zu points with surface attraction in %.2f s\n", J,
+                dome.nodes.size(), cloud.size(), seconds);
+  else
+    std::printf("fitted level %d (%zu nodes) to %zu points with the paper's model, %s matching, in %.2f s\n", J,
+                dome.nodes.size(), cloud.size(), matching == SW::Matching::Directional ? "directional" : "euclidean",
+                seconds);
+  if (!args.has("--level"))
+    std::printf("level %d chosen automatically: %zu points / %zu nodes = %.1f points per node (target %.0f; --level J "
+                "overrides)\n",
+                J, cloud.size(), dome.nodes.size(), double(cloud.size()) / double(dome.nodes.size()),
+                SW::default_points_per_node);
   for (const auto& h : dome.history)
-    std::printf("  level %2d: %8zu nodes, %3d iterations, %-14s mean node-to-match error %.3e of the diagonal\n",
+    std::printf("  level %2d: %8zu nodes, %3d iterations, %-14s mean node-to-point error %.3e of the diagonal\n",
                 h.level, h.nodes, h.iterations, SW::to_string(h.reason), h.mean_error);
   std::string ch;
   for (const auto& [name, v] : channels) {

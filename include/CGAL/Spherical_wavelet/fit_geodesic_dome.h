@@ -10,9 +10,18 @@
 ///   auto dome2 = CGAL::Spherical_wavelet::fit_geodesic_dome<CGAL::Parallel_if_available_tag>(points);
 /// \endcode
 ///
-/// Algorithm. The dome of level J has one node per facet (F_J = 20·4^J), each with
-/// exactly 3 neighbours. Nodes start on a sphere around the centre of mass that
-/// encloses the cloud (node k at centre + R·direction of facet k), then move by
+/// Two methods (`fitting_method`). The default, `Fitting_method::Surface_attraction`
+/// (beyond the paper), pulls each node towards the centroid of the points nearest to
+/// it and to its own nearest point, redistributes the nodes tangentially, and keeps the
+/// closed surface of every level free of self-intersections (a move that would make
+/// two triangles cross is taken back; internal/dome_embedding.h); the finest nodes end
+/// on planes fitted to their 8 nearest points. See `internal::fit_level_attraction`
+/// and doc/fitting.md §0.
+///
+/// `Fitting_method::Deformable_model`, the paper's §4. The dome of level J has one
+/// node per facet (F_J = 20·4^J), each with exactly 3 neighbours. Nodes start on a
+/// sphere around the centre of mass that encloses the cloud (node k at centre +
+/// R·direction of facet k), then move by
 /// \code
 ///   P_t+1 = P_t + F_a + F_c + d·(P_t − P_t−1)
 ///   F_a = a·(q − P_t)                 q: the point matched to the node
@@ -39,9 +48,11 @@
 #include <CGAL/Spherical_wavelet/Multiresolution_model.h>
 #include <CGAL/Spherical_wavelet/errors.h>
 #include <CGAL/Spherical_wavelet/internal/directional_distance.h>
+#include <CGAL/Spherical_wavelet/internal/dome_embedding.h>
 #include <CGAL/Spherical_wavelet/parameters.h>
 #include <CGAL/Spherical_wavelet/validate_point_cloud.h>
 
+#include <CGAL/Eigen_diagonalize_traits.h>
 #include <CGAL/Kd_tree.h>
 #include <CGAL/K_neighbor_search.h>
 #include <CGAL/Kernel_traits.h>
@@ -77,6 +88,18 @@ namespace Spherical_wavelet {
 enum class Matching {
   Directional, ///< eq. 11, exact minimum of the directional distance (default)
   Euclidean    ///< nearest point (paper Fig. 4b)
+};
+
+/// How the dome is pulled onto the cloud (DESIGN §6).
+enum class Fitting_method {
+  /// Beyond the paper (default): every input point pulls the node nearest to it
+  /// (data → model, a Lloyd step over the cloud), every node is pulled to its
+  /// nearest point (model → data), and the nodes are redistributed tangentially,
+  /// so that points of a limb that no node has reached still pull the dome out.
+  Surface_attraction,
+  /// The paper's deformable model (§4): node → point matching (eq. 11, or
+  /// Euclidean) plus a curvature force.
+  Deformable_model
 };
 
 /// Why a level's iterations stopped.
@@ -213,6 +236,13 @@ public:
     return s.begin()->first;
   }
 
+  /// The k nearest points (local indices), nearest first.
+  void k_nearest(const Fit_point& p, unsigned k, std::vector<std::size_t>& out) const {
+    Euclid s(*tree_, SK::Point_3(p[0], p[1], p[2]), k, 0, true, Euclid_distance(CGAL::make_property_map(sk_)));
+    out.clear();
+    for (auto it = s.begin(); it != s.end(); ++it) out.push_back(it->first);
+  }
+
   /// Exact minimiser of eq. 11 (SIZE_MAX when no point is in range).
   std::size_t directional(const Directional_query& q) const {
     Dir_search s(*tree_, q, 1, 0, true, Dir_distance(&pts_));
@@ -258,6 +288,16 @@ inline void node_normal(const Fit_point& p, const Fit_point& a, const Fit_point&
 }
 
 struct Fit_settings {
+  Fitting_method method = Fitting_method::Surface_attraction;
+  double data_weight = 0.5;       // surface attraction: share of the data → model pull
+  double smoothing = 0.5;         // surface attraction: tangential redistribution
+  double normal_smooth = 0.1;     // surface attraction: smoothing across the surface
+  double step_limit = 0.5;        // surface attraction: largest step / mean edge length at the node
+  double move_tolerance = 2e-4;   // surface attraction: mean step / diagonal that ends a level
+  bool keep_embedded = true;      // surface attraction: take back moves that make the level's surface self-intersect
+  int projection_neighbours = 8;  // surface attraction: points of the plane each node ends on (0: none)
+  double outlier_ratio = 3.0;     // surface attraction: isolation of a point that counts as an outlier (0: keep all)
+  int untangle_rounds = 50;       // surface attraction: smoothing rounds allowed to untangle a level
   double normal_smoothing = 0.3;   // fraction of F_c's normal component kept (1: the paper)
   Matching matching = Matching::Directional;
   double directional_weight = 0.2; // eq. 11; 1.0 covers tips better, is worse on noise (doc/fitting.md §3)
@@ -353,6 +393,290 @@ Fit_level_report fit_level(const Icosahedral_hierarchy& h, int level, const Clou
   return rep;
 }
 
+/// Indices of the points that are not isolated outliers, increasing. A point is
+/// an outlier when the mean distance to its k = 8 nearest neighbours exceeds
+/// `ratio` times the median of the same measure over those neighbours: a
+/// comparison with its own neighbourhood, so that a sparsely sampled region
+/// (irregular density) is kept while a spike off the surface is not. Repeated
+/// points are kept. Returns all points when fewer than 10 remain otherwise.
+template <bool parallel>
+std::vector<std::size_t> inliers(const std::vector<Fit_point>& cloud, double ratio) {
+  std::vector<std::size_t> all(cloud.size());
+  for (std::size_t i = 0; i < all.size(); ++i) all[i] = i;
+  constexpr unsigned k = 8;
+  if (!(ratio > 0) || cloud.size() < 4 * k) return all;
+  const Cloud_searcher search = Cloud_searcher::make<parallel>(cloud);
+  std::vector<double> spread(cloud.size());
+  std::vector<std::vector<std::uint32_t>> nb(cloud.size());
+  fit_for<parallel>(cloud.size(), [&](std::size_t i) {
+    std::vector<std::size_t> q;
+    search.k_nearest(cloud[i], k + 1, q);
+    double t = 0;
+    unsigned c = 0;
+    for (std::size_t j : q)
+      if (j != i && c < k) t += dist(cloud[i], cloud[j]), ++c, nb[i].push_back(std::uint32_t(j));
+    spread[i] = c ? t / double(c) : 0.0;
+  });
+  std::vector<std::size_t> keep;
+  keep.reserve(cloud.size());
+  std::vector<double> around;
+  for (std::size_t i = 0; i < cloud.size(); ++i) {
+    around.clear();
+    for (std::uint32_t j : nb[i]) around.push_back(spread[j]);
+    std::nth_element(around.begin(), around.begin() + std::ptrdiff_t(around.size() / 2), around.end());
+    const double med = around.empty() ? 0.0 : around[around.size() / 2];
+    if (!(spread[i] > ratio * med) || med == 0) keep.push_back(i);
+  }
+  return keep.size() >= 10 ? keep : all;
+}
+
+/// Vertices of the closed surface of `level` (mean of the nodes around each).
+inline std::vector<Fit_point> surface_vertices_from_nodes(const Icosahedral_hierarchy& h, int level,
+                                                          const std::vector<Fit_point>& P) {
+  const Vertex_facets vf = h.vertex_facets(level);
+  std::vector<Fit_point> V(number_of_vertices(level));
+  for (std::size_t v = 0; v < V.size(); ++v) {
+    Fit_point t{0, 0, 0};
+    for (const std::uint32_t* f = vf.begin(v); f != vf.end(v); ++f)
+      for (int c = 0; c < 3; ++c) t[c] += P[*f][c];
+    const double inv = 1.0 / double(vf.valence(v));
+    V[v] = {t[0] * inv, t[1] * inv, t[2] * inv};
+  }
+  return V;
+}
+
+/// Outward unit normal of a node from its 3 neighbours, counter-clockwise
+/// seen from outside (the dome's own orientation, valid for shapes that are
+/// not star-shaped); `fallback` when they are degenerate.
+inline Fit_point dome_normal(const Fit_point& a, const Fit_point& b, const Fit_point& c, const Fit_point& fallback) {
+  const double u[3] = {b[0] - a[0], b[1] - a[1], b[2] - a[2]}, v[3] = {c[0] - a[0], c[1] - a[1], c[2] - a[2]};
+  Fit_point n = {u[1] * v[2] - u[2] * v[1], u[2] * v[0] - u[0] * v[2], u[0] * v[1] - u[1] * v[0]};
+  const double len = std::sqrt(n[0] * n[0] + n[1] * n[1] + n[2] * n[2]);
+  const double scale = (u[0] * u[0] + u[1] * u[1] + u[2] * u[2]) + (v[0] * v[0] + v[1] * v[1] + v[2] * v[2]);
+  if (!(len > 1e-12 * scale)) return fallback;
+  return {n[0] / len, n[1] / len, n[2] / len};
+}
+
+/// Marks (in `mark`) the nodes of `level` that shape a self-intersecting
+/// triangle of this level or of a coarser one (as the analysis of eq. 12
+/// gives them). Returns false when every level is embedded.
+/// Only the finest level with a defect is examined, so a repair starts there.
+inline bool mark_tangled_nodes(const std::vector<std::unique_ptr<Level_surface_check>>& checks, int level,
+                               const std::vector<Fit_point>& P, std::vector<std::vector<Fit_point>>& coarse,
+                               std::vector<char>& mark) {
+  average_levels(P, level, checks, coarse);
+  for (int jj = level; jj >= 0; --jj) {
+    Level_surface_check& chk = *checks[std::size_t(jj)];
+    chk.place(coarse[std::size_t(jj)]);
+    const std::vector<std::uint32_t> bad = chk.intersecting_faces();
+    if (bad.empty()) continue;
+    const std::size_t span = std::size_t(1) << (2 * (level - jj));
+    for (std::uint32_t f : bad)
+      chk.for_each_node_of_face(f, [&](std::uint32_t g) {
+        for (std::size_t k = g * span; k < (g + 1) * span; ++k) mark[k] = 1;
+      });
+    return true;
+  }
+  return false;
+}
+
+/// Untangles a dome whose surfaces self-intersect: the nodes of the crossing
+/// triangles move half-way to the mean of their 3 neighbours, round after
+/// round, until every level is embedded or `max_rounds` have passed. Returns
+/// true when embedded.
+inline bool untangle(const Icosahedral_hierarchy& h, int level,
+                     const std::vector<std::unique_ptr<Level_surface_check>>& checks, std::vector<Fit_point>& P,
+                     int max_rounds) {
+  const auto& N = h.neighbours(level);
+  std::vector<std::vector<Fit_point>> coarse;
+  std::vector<char> mark(P.size());
+  std::vector<Fit_point> Q;
+  for (int r = 0; r < max_rounds; ++r) {
+    std::fill(mark.begin(), mark.end(), 0);
+    if (!mark_tangled_nodes(checks, level, P, coarse, mark)) return true;
+    // grow the region by one ring so that the smoothing has room
+    std::vector<char> grown = mark;
+    for (std::size_t k = 0; k < P.size(); ++k)
+      if (mark[k]) grown[N[k][0]] = grown[N[k][1]] = grown[N[k][2]] = 1;
+    Q = P;
+    for (std::size_t k = 0; k < P.size(); ++k)
+      if (grown[k])
+        for (int i = 0; i < 3; ++i) Q[k][i] = 0.5 * P[k][i] + 0.5 * (P[N[k][0]][i] + P[N[k][1]][i] + P[N[k][2]][i]) / 3.0;
+    P.swap(Q);
+  }
+  std::fill(mark.begin(), mark.end(), 0);
+  return !mark_tangled_nodes(checks, level, P, coarse, mark);
+}
+
+/// One level of `Fitting_method::Surface_attraction`. Each iteration, with all
+/// nodes moving at once (Jacobi: independent of the thread count):
+/// - data → model: every point x of the cloud is claimed by its nearest node;
+///   C_k is the centroid of the points node k claims (a Lloyd step);
+/// - model → data: q_k, the point nearest to node k;
+/// - the node moves by a·(T_k − P_k) with T_k = w·C_k + (1 − w)·q_k (q_k alone if it
+///   claims nothing), plus s·L_t + s_n·L_n, the tangential and normal parts of
+///   L = mean of its 3 neighbours − P_k;
+/// - the step is capped at `step_limit` × the node's mean edge length, so that
+///   no node jumps over its neighbours (the cause of folds).
+template <bool parallel, class Visitor>
+Fit_level_report fit_level_attraction(const Icosahedral_hierarchy& h, int level, const Cloud_searcher& search,
+                                      const Fit_point& centre, double diag, const Fit_settings& s,
+                                      std::vector<Fit_point>& P, std::vector<std::size_t>& match, Visitor& visitor) {
+  const std::size_t n = P.size(), m = search.size();
+  const auto& N = h.neighbours(level);
+  std::vector<Fit_point> next(n), sum(n);
+  std::vector<std::uint32_t> count(n);
+  std::vector<double> err(n), step(n), pace(n, 1.0);
+  std::vector<char> reverted(n);
+  std::vector<std::unique_ptr<Level_surface_check>> checks;
+  std::vector<std::vector<Fit_point>> coarse;
+  if (s.keep_embedded)
+    for (int jj = 0; jj <= level; ++jj) checks.emplace_back(new Level_surface_check(h, jj));
+  // the moves are checked against an embedded start; a start that is not
+  // (a subdivision can fold a tight spot) is untangled first
+  const bool embedded = !checks.empty() && untangle(h, level, checks, P, s.untangle_rounds);
+  std::vector<std::uint32_t> owner(m);
+  match.assign(n, std::size_t(-1));
+  Fit_level_report rep;
+  rep.level = level;
+  rep.nodes = n;
+  visitor.on_level_started(level, n);
+  double best = std::numeric_limits<double>::max();
+  int since_best = 0;
+  for (int it = 1; it <= s.max_iterations; ++it) {
+    // data → model: each point is claimed by its nearest node
+    const Cloud_searcher nodes = Cloud_searcher::make<parallel>(P);
+    fit_for<parallel>(m, [&](std::size_t i) { owner[i] = std::uint32_t(nodes.nearest(search.point(i))); });
+    std::fill(sum.begin(), sum.end(), Fit_point{0, 0, 0});
+    std::fill(count.begin(), count.end(), 0u);
+    for (std::size_t i = 0; i < m; ++i) { // sequential: sums in point order, bitwise reproducible
+      const Fit_point& x = search.point(i);
+      Fit_point& t = sum[owner[i]];
+      t[0] += x[0], t[1] += x[1], t[2] += x[2];
+      ++count[owner[i]];
+    }
+    fit_for<parallel>(n, [&](std::size_t k) {
+      const Fit_point& p = P[k];
+      const Fit_point &a = P[N[k][0]], &b = P[N[k][1]], &c = P[N[k][2]];
+      const std::size_t qi = search.nearest(p);
+      const Fit_point& q = search.point(qi);
+      match[k] = search.original(qi);
+      err[k] = dist(q, p);
+      Fit_point T = q;
+      if (count[k] > 0) {
+        const double inv = 1.0 / double(count[k]);
+        for (int i = 0; i < 3; ++i) T[i] = s.data_weight * sum[k][i] * inv + (1 - s.data_weight) * q[i];
+      }
+      const Fit_point radial = {p[0] - centre[0], p[1] - centre[1], p[2] - centre[2]};
+      const double rl = std::sqrt(radial[0] * radial[0] + radial[1] * radial[1] + radial[2] * radial[2]);
+      const Fit_point fb = rl > 0 ? Fit_point{radial[0] / rl, radial[1] / rl, radial[2] / rl} : Fit_point{0, 0, 1};
+      const Fit_point nrm = dome_normal(a, b, c, fb);
+      double L[3], D[3];
+      for (int i = 0; i < 3; ++i) L[i] = (a[i] + b[i] + c[i]) / 3.0 - p[i];
+      const double ln = L[0] * nrm[0] + L[1] * nrm[1] + L[2] * nrm[2];
+      const double ell = (dist(a, p) + dist(b, p) + dist(c, p)) / 3.0;
+      for (int i = 0; i < 3; ++i)
+        D[i] = s.a * (T[i] - p[i]) + s.smoothing * (L[i] - ln * nrm[i]) + s.normal_smooth * ln * nrm[i];
+      double len = std::sqrt(D[0] * D[0] + D[1] * D[1] + D[2] * D[2]);
+      const double cap = s.step_limit * ell * pace[k];
+      if (len > cap && len > 0) {
+        for (int i = 0; i < 3; ++i) D[i] *= cap / len;
+        len = cap;
+      }
+      step[k] = len;
+      for (int i = 0; i < 3; ++i) next[k][i] = p[i] + D[i];
+    });
+    if (!checks.empty()) {
+      // Every move that makes a triangle of this level (or of a coarser level,
+      // as the analysis averages it) cross another is taken back. P is
+      // embedded, so taking back all of them ends the loop. A node taken back
+      // moves at half its pace next time and recovers it when it moves freely.
+      std::fill(reverted.begin(), reverted.end(), 0);
+      std::vector<char> mark(n);
+      while (embedded) {
+        std::fill(mark.begin(), mark.end(), 0);
+        if (!mark_tangled_nodes(checks, level, next, coarse, mark)) break;
+        bool changed = false;
+        for (std::size_t k = 0; k < n; ++k)
+          if (mark[k] && !reverted[k]) next[k] = P[k], reverted[k] = 1, step[k] = 0, changed = true;
+        if (!changed) break; // cannot happen from an embedded P
+      }
+      for (std::size_t k = 0; k < n; ++k) pace[k] = reverted[k] ? 0.5 * pace[k] : std::min(1.0, 1.5 * pace[k]);
+    }
+    P.swap(next);
+    double e = 0, mv = 0;
+    for (std::size_t k = 0; k < n; ++k) e += err[k], mv += step[k];
+    rep.unmatched = 0;
+    rep.iterations = it;
+    rep.mean_error = e / double(n) / diag;
+    const double mean_step = mv / double(n) / diag;
+    if (!visitor.on_iteration(level, it, rep.mean_error)) throw Cancelled("fit cancelled by the visitor");
+    if (mean_step < s.move_tolerance) {
+      rep.reason = Stop_reason::Converged;
+      break;
+    }
+    if (rep.mean_error < best * (1 - 1e-3)) {
+      best = rep.mean_error;
+      since_best = 0;
+    } else if (++since_best >= 2 * s.patience) {
+      rep.reason = Stop_reason::Stalled;
+      break;
+    }
+  }
+  visitor.on_level_finished(rep);
+  return rep;
+}
+
+/// Moves each node onto the plane fitted (PCA) to its k nearest points: the
+/// Lloyd centroids of the fit sit inside curved parts of the surface by about
+/// (spacing)²/(2·radius), and the plane removes that bias and averages noise.
+/// Moves that would tangle a level are taken back, as in the fit.
+template <bool parallel>
+void project_on_local_planes(const Icosahedral_hierarchy& h, int level, const Cloud_searcher& search, unsigned k,
+                             std::vector<Fit_point>& P, bool keep_embedded) {
+  const std::size_t n = P.size();
+  std::vector<Fit_point> next(n);
+  fit_for<parallel>(n, [&](std::size_t i) {
+    std::vector<std::size_t> nb;
+    search.k_nearest(P[i], k, nb);
+    next[i] = P[i];
+    if (nb.size() < 3) return;
+    double c[3] = {0, 0, 0};
+    for (std::size_t q : nb)
+      for (int d = 0; d < 3; ++d) c[d] += search.point(q)[d];
+    for (double& x : c) x /= double(nb.size());
+    std::array<double, 6> cov{{0, 0, 0, 0, 0, 0}};
+    for (std::size_t q : nb) {
+      const Fit_point& x = search.point(q);
+      const double u = x[0] - c[0], v = x[1] - c[1], w = x[2] - c[2];
+      cov[0] += u * u, cov[1] += u * v, cov[2] += u * w, cov[3] += v * v, cov[4] += v * w, cov[5] += w * w;
+    }
+    std::array<double, 3> ev;
+    std::array<double, 9> evec;
+    CGAL::Eigen_diagonalize_traits<double, 3>::diagonalize_selfadjoint_covariance_matrix(cov, ev, evec);
+    const double nx = evec[0], ny = evec[1], nz = evec[2]; // smallest eigenvalue first: the normal
+    const double t = (P[i][0] - c[0]) * nx + (P[i][1] - c[1]) * ny + (P[i][2] - c[2]) * nz;
+    next[i] = {P[i][0] - t * nx, P[i][1] - t * ny, P[i][2] - t * nz};
+  });
+  if (keep_embedded) {
+    std::vector<std::unique_ptr<Level_surface_check>> checks;
+    for (int j = 0; j <= level; ++j) checks.emplace_back(new Level_surface_check(h, j));
+    std::vector<std::vector<Fit_point>> coarse;
+    std::vector<char> mark(n), reverted(n, 0);
+    // P must be embedded for the loop below to end clean
+    if (!untangle(h, level, checks, P, 0)) return;
+    for (;;) {
+      std::fill(mark.begin(), mark.end(), 0);
+      if (!mark_tangled_nodes(checks, level, next, coarse, mark)) break;
+      bool changed = false;
+      for (std::size_t i = 0; i < n; ++i)
+        if (mark[i] && !reverted[i]) next[i] = P[i], reverted[i] = 1, changed = true;
+      if (!changed) break;
+    }
+  }
+  P.swap(next);
+}
+
 } // namespace internal
 
 /// \brief Fits the geodesic dome to a point cloud.
@@ -364,9 +688,12 @@ Fit_level_report fit_level(const Icosahedral_hierarchy& h, int level, const Clou
 ///  - `level(J)`: dome level (default: `automatic_level(n, points_per_node)`)
 ///  - `points_per_node(r)`: ratio for the automatic level (default 4: best measured on
 ///    noisy and irregular clouds, see doc/fitting.md)
+///  - `fitting_method(Fitting_method)`: `Surface_attraction` (default) or
+///    `Deformable_model` (the paper's); the next four apply to the paper's model only
 ///  - `matching(Matching)`: `Directional` (default) or `Euclidean`
 ///  - `directional_weight(w)`: weight of |l| in eq. 11 (default 0.2)
-///  - `approximation_force(a)` (default 0.5), `curvature_force(c)` (0.2), `damping(d)` (0.3)
+///  - `approximation_force(a)` (default 0.5; both methods), `curvature_force(c)` (0.2),
+///    `damping(d)` (0.3)
 ///  - `max_iterations(n)` per level (default 150), `tolerance(t)` (default 1e-3,
 ///    relative to the bounding-box diagonal)
 ///  - `coarse_to_fine(bool)` (default true), `coarse_level(j)` (default min(J, 3))
@@ -410,6 +737,7 @@ auto fit_geodesic_dome(const PointRange& points, const NamedParameters& np = par
   }
 
   internal::Fit_settings s;
+  s.method = choose_parameter(get_parameter(np, internal_np::fitting_method), Fitting_method::Surface_attraction);
   s.matching = choose_parameter(get_parameter(np, internal_np::matching), Matching::Directional);
   s.directional_weight = choose_parameter(get_parameter(np, internal_np::directional_weight), 0.2);
   s.a = choose_parameter(get_parameter(np, internal_np::approximation_force), 0.5);
@@ -470,6 +798,14 @@ auto fit_geodesic_dome(const PointRange& points, const NamedParameters& np = par
   std::unique_ptr<internal::Cloud_searcher> full, coarse;
   auto searcher_for_level = [&](int j) -> const internal::Cloud_searcher& {
     const std::size_t m = std::size_t(coarse_points_per_node) * number_of_facets(j);
+    if (s.method == Fitting_method::Surface_attraction) {
+      // every point pulls in this method: isolated outliers (spikes) would pull
+      // nodes off the surface, so the fit sees the cloud without them
+      if (!full)
+        full.reset(new internal::Cloud_searcher(
+            internal::Cloud_searcher::make<parallel>(cloud, internal::inliers<parallel>(cloud, s.outlier_ratio))));
+      return *full;
+    }
     if (j == J || m >= cloud.size()) {
       if (!full) full.reset(new internal::Cloud_searcher(internal::Cloud_searcher::make<parallel>(cloud)));
       return *full;
@@ -491,10 +827,30 @@ auto fit_geodesic_dome(const PointRange& points, const NamedParameters& np = par
       // subdivide: synthesis with zero details (children = parent), then a few
       // curvature-only steps to separate the coincident children
       std::vector<internal::Fit_point> Q(4 * P.size());
+      if (s.method == Fitting_method::Surface_attraction) {
+        // children on the flat triangle of their parent in level j-1's surface:
+        // the centroids of its 4 midpoint sub-triangles (centre child 0, corner
+        // child 1 + i at corner i), so that the new level starts embedded
+        const auto V = internal::surface_vertices_from_nodes(h, j - 1, P);
+        for (std::size_t k = 0; k < P.size(); ++k) {
+          const auto& f = h.facet(j - 1, k);
+          for (int i = 0; i < 3; ++i) Q[4 * k][i] = (V[f[0]][i] + V[f[1]][i] + V[f[2]][i]) / 3.0;
+          for (int l = 0; l < 3; ++l) {
+            const auto &u = V[f[l]], &v = V[f[(l + 1) % 3]], &w = V[f[(l + 2) % 3]];
+            for (int i = 0; i < 3; ++i) Q[4 * k + 1 + std::size_t(l)][i] = (4 * u[i] + v[i] + w[i]) / 6.0;
+          }
+          // shifted so that the 4 children average to their parent: the coarser
+          // levels (and their embedding) are those of the fit so far
+          for (int i = 0; i < 3; ++i) {
+            const double shift = P[k][i] - Q[4 * k][i];
+            for (int l = 0; l < 4; ++l) Q[4 * k + std::size_t(l)][i] += shift;
+          }
+        }
+      } else
       for (std::size_t k = 0; k < Q.size(); ++k) Q[k] = P[k / 4];
       const auto& N = h.neighbours(j);
       std::vector<internal::Fit_point> T(Q.size());
-      for (int it = 0; it < s.smoothing_after_subdivision; ++it) {
+      for (int it = 0; it < (s.method == Fitting_method::Surface_attraction ? 0 : s.smoothing_after_subdivision); ++it) {
         internal::fit_for<parallel>(Q.size(), [&](std::size_t k) {
           for (int i = 0; i < 3; ++i)
             T[k][i] = 0.5 * Q[k][i] + 0.5 * (Q[N[k][0]][i] + Q[N[k][1]][i] + Q[N[k][2]][i]) / 3.0;
@@ -504,10 +860,15 @@ auto fit_geodesic_dome(const PointRange& points, const NamedParameters& np = par
       P.swap(Q);
     }
     const internal::Cloud_searcher& search = searcher_for_level(j);
-    out.history.push_back(internal::fit_level<parallel>(h, j, search, c, diag, s, P, match, visitor));
+    if (s.method == Fitting_method::Surface_attraction)
+      out.history.push_back(internal::fit_level_attraction<parallel>(h, j, search, c, diag, s, P, match, visitor));
+    else
+      out.history.push_back(internal::fit_level<parallel>(h, j, search, c, diag, s, P, match, visitor));
+    if (j == J && s.method == Fitting_method::Surface_attraction && s.projection_neighbours > 0)
+      internal::project_on_local_planes<parallel>(h, j, search, unsigned(s.projection_neighbours), P, s.keep_embedded);
     if (j == J) {
       out.nearest.resize(P.size());
-      internal::fit_for<parallel>(P.size(), [&](std::size_t k) { out.nearest[k] = search.nearest(P[k]); });
+      internal::fit_for<parallel>(P.size(), [&](std::size_t k) { out.nearest[k] = search.original(search.nearest(P[k])); });
     }
   }
 

@@ -6,7 +6,8 @@
 /// Shapes (all centred at the origin; move them with `apply_random_similarity()`):
 /// `Sphere`, `Ellipsoid`, `Superquadric`, `Surface_of_revolution` (`vase()`,
 /// `amphora()`), `Torus` (genus 1), `Arrow_tip` (cone with a sharp tip closed by
-/// a disk, paper Fig. 4), `Box`. Every shape has
+/// a disk, paper Fig. 4), `Box`, `Capsule_union` (bent limbs, a U, a long neck:
+/// not star-shaped). Every shape has
 /// - `Point_cloud<K> sample(std::size_t n, std::uint64_t seed) const`: n points on
 ///   the surface with the true unit outward normals;
 /// - `double distance(const Point_3& p) const`: unsigned distance from p to the
@@ -747,6 +748,103 @@ public:
 
 private:
   internal::V3 m_e;
+};
+
+/// \brief A union of capsules (segments swept by a ball): genus-0 bodies that are
+/// not star-shaped, with limbs, bends and necks (`l_shape()`, `u_shape()`,
+/// `long_neck()`). Sampling area-uniform over each capsule, with the parts inside
+/// another capsule rejected (the density is uniform on the union's surface).
+/// Distance: |min_i (d(p, segment_i) − r_i)|, exact outside the union, a lower
+/// bound inside it.
+template <class K = CGAL::Simple_cartesian<double>>
+class Capsule_union {
+public:
+  using Point_3 = typename K::Point_3;
+  /// One capsule: segment (a, b) (a = b gives a ball) and radius r.
+  struct Capsule {
+    internal::V3 a, b;
+    double r;
+  };
+  /// \throws Invalid_input if there is no capsule or a radius is not positive.
+  Capsule_union(std::vector<Capsule> c, std::string name) : m_c(std::move(c)), m_name(std::move(name)) {
+    internal::require(!m_c.empty(), "a capsule union needs a capsule");
+    for (const Capsule& k : m_c) internal::require(k.r > 0 && std::isfinite(k.r), "capsule radii must be positive");
+  }
+  Point_cloud<K> sample(std::size_t n, std::uint64_t seed) const {
+    std::vector<double> area;
+    double total = 0;
+    for (const Capsule& k : m_c) {
+      total += 2 * internal::pi * k.r * internal::norm(internal::sub(k.b, k.a)) + 4 * internal::pi * k.r * k.r;
+      area.push_back(total);
+    }
+    return internal::sample_cloud<K>(n, seed, [&](Random& rng) {
+      for (;;) {
+        const double pick = rng.uniform() * total;
+        std::size_t i = 0;
+        while (i + 1 < m_c.size() && pick >= area[i]) ++i;
+        const Capsule& k = m_c[i];
+        const internal::V3 ax = internal::sub(k.b, k.a);
+        const double len = internal::norm(ax);
+        const double cyl = 2 * internal::pi * k.r * len;
+        internal::V3 x, nrm;
+        if (len > 0 && rng.uniform() * (cyl + 4 * internal::pi * k.r * k.r) < cyl) {
+          const internal::V3 u = internal::mul(1.0 / len, ax);
+          internal::V3 d = internal::random_direction(rng); // radial direction ⊥ u
+          d = internal::sub(d, internal::mul(internal::dot(d, u), u));
+          if (internal::norm(d) < 1e-9) continue;
+          nrm = internal::normalized(d);
+          x = internal::add(internal::add(k.a, internal::mul(rng.uniform() * len, u)), internal::mul(k.r, nrm));
+        } else {
+          nrm = internal::random_direction(rng); // a cap: half a sphere at a or at b
+          const double side = len > 0 ? internal::dot(nrm, ax) : 1.0;
+          x = internal::add(side >= 0 ? k.b : k.a, internal::mul(k.r, nrm));
+        }
+        bool inside = false;
+        for (std::size_t j = 0; j < m_c.size() && !inside; ++j)
+          inside = j != i && segment_distance(x, m_c[j]) < m_c[j].r * (1 - 1e-9);
+        if (!inside) return std::make_pair(x, nrm);
+      }
+    });
+  }
+  double distance(const Point_3& p) const {
+    const internal::V3 q = internal::to_v3(p);
+    double f = std::numeric_limits<double>::infinity();
+    for (const Capsule& k : m_c) f = (std::min)(f, segment_distance(q, k) - k.r);
+    return std::abs(f);
+  }
+  double bounding_radius() const {
+    double r = 0;
+    for (const Capsule& k : m_c) r = (std::max)(r, (std::max)(internal::norm(k.a), internal::norm(k.b)) + k.r);
+    return r;
+  }
+  std::string name() const { return m_name; }
+
+  /// Two capsules along an L (a bent limb): (−0.8, −0.6, 0)–(−0.8, 0.6, 0) and on to (0.8, 0.6, 0), radius 0.22.
+  static Capsule_union l_shape() {
+    return Capsule_union({{{-0.8, -0.6, 0}, {-0.8, 0.6, 0}, 0.22}, {{-0.8, 0.6, 0}, {0.8, 0.6, 0}, 0.22}}, "L");
+  }
+  /// Three capsules along a U: two parallel arms 1.2 apart, radius 0.2.
+  static Capsule_union u_shape() {
+    return Capsule_union({{{-0.6, -0.8, 0}, {-0.6, 0.6, 0}, 0.2},
+                          {{-0.6, -0.8, 0}, {0.6, -0.8, 0}, 0.2},
+                          {{0.6, -0.8, 0}, {0.6, 0.6, 0}, 0.2}},
+                         "U");
+  }
+  /// A body (ball of radius 0.5), a thin long neck (radius 0.08, length 1.1) and a head (ball of radius 0.18).
+  static Capsule_union long_neck() {
+    return Capsule_union({{{0, -0.6, 0}, {0, -0.6, 0}, 0.5}, {{0, -0.3, 0}, {0, 0.8, 0}, 0.08}, {{0, 0.85, 0}, {0, 0.85, 0}, 0.18}},
+                         "neck");
+  }
+
+private:
+  static double segment_distance(const internal::V3& q, const Capsule& k) {
+    const internal::V3 ab = internal::sub(k.b, k.a), aq = internal::sub(q, k.a);
+    const double l2 = internal::dot(ab, ab);
+    const double t = l2 > 0 ? (std::max)(0.0, (std::min)(1.0, internal::dot(aq, ab) / l2)) : 0.0;
+    return internal::norm(internal::sub(aq, internal::mul(t, ab)));
+  }
+  std::vector<Capsule> m_c;
+  std::string m_name;
 };
 
 // =====================================================================================

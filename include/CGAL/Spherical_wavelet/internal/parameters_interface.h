@@ -10,6 +10,7 @@ CGAL_SW_add_named_parameter(weighting_t, weighting, weighting)
 // fitting
 CGAL_SW_add_named_parameter(level_t, level, level)
 CGAL_SW_add_named_parameter(points_per_node_t, points_per_node, points_per_node)
+CGAL_SW_add_named_parameter(fitting_method_t, fitting_method, fitting_method)
 CGAL_SW_add_named_parameter(matching_t, matching, matching)
 CGAL_SW_add_named_parameter(directional_weight_t, directional_weight, directional_weight)
 CGAL_SW_add_named_parameter(approximation_force_t, approximation_force, approximation_force)
