@@ -405,7 +405,7 @@ struct Iteration_timer : SW::Fit_visitor_base {
 
 void BM_matching_per_iteration(benchmark::State& state, const std::string& name) {
   auto c = cloud(name);
-  const int J = SW::automatic_level(c->points.size());
+  const int J = SW::automatic_fit_level(c->points.size(), SW::Fitting_method::Surface_attraction);
   Row& row = rows()["matching/" + name];
   for (auto _ : state) {
     double per[2], total[2];
@@ -454,7 +454,7 @@ void BM_coarse_to_fine(benchmark::State& state, const std::string& name) {
     state.SkipWithError("kitten.xyz not found (install libcgal-demo)");
     return;
   }
-  const int J = SW::automatic_level(c->points.size());
+  const int J = SW::automatic_fit_level(c->points.size(), SW::Fitting_method::Surface_attraction);
   Row& row = rows()["coarse_to_fine/" + name];
   SW::Icosahedral_hierarchy h(J);
   for (auto _ : state) {

@@ -42,8 +42,9 @@ const char* const usage =
     "\n"
     "options:\n"
     "  -o, --output MODEL      model file to write (e.g. kitten.swm)\n"
-    "  --level J               finest level, 0..13 (default: automatic, about 4\n"
-    "                          points per node: 20*4^J ~ points/4)\n"
+    "  --level J               finest level, 0..13 (default: automatic: 20*4^J ~ points/2\n"
+    "                          and at least 4 from 1,000 points on; points/4 with\n"
+    "                          --method paper)\n"
     "  --method M              attraction (default: every point pulls the dome, every\n"
     "                          level kept free of self-intersections) or paper (the\n"
     "                          paper's deformable model, section 4)\n"
@@ -128,7 +129,7 @@ int run(const std::vector<std::string>& argv) {
   bar.update(0, "reading " + args.positional[0], true);
   const SW::Point_cloud<K> cloud = SW::read_point_cloud<K>(args.positional[0]);
 
-  const int J = args.has("--level") ? level_opt : SW::automatic_level(cloud.size());
+  const int J = args.has("--level") ? level_opt : SW::automatic_fit_level(cloud.size(), method);
   constexpr int max_iterations = 150; // fit_geodesic_dome's default, for the bar only
   Progress_visitor visitor(&bar, std::min(J, 3), J, max_iterations);
   namespace SWP = SW::parameters;
@@ -168,11 +169,18 @@ int run(const std::vector<std::string>& argv) {
     std::printf("fitted level %d (%zu nodes) to %zu points with the paper's model, %s matching, in %.2f s\n", J,
                 dome.nodes.size(), cloud.size(), matching == SW::Matching::Directional ? "directional" : "euclidean",
                 seconds);
-  if (!args.has("--level"))
-    std::printf("level %d chosen automatically: %zu points / %zu nodes = %.1f points per node (target %.0f; --level J "
-                "overrides)\n",
-                J, cloud.size(), dome.nodes.size(), double(cloud.size()) / double(dome.nodes.size()),
-                SW::default_points_per_node);
+  if (!args.has("--level")) {
+    if (method == SW::Fitting_method::Surface_attraction)
+      std::printf("level %d chosen automatically: %zu points / %zu nodes = %.2f points per node (target %.0f, and at "
+                  "least level %d from %zu points on; --level J overrides)\n",
+                  J, cloud.size(), dome.nodes.size(), double(cloud.size()) / double(dome.nodes.size()),
+                  SW::attraction_points_per_node, SW::attraction_minimum_level, SW::dense_cloud_points);
+    else
+      std::printf("level %d chosen automatically: %zu points / %zu nodes = %.2f points per node (target %.0f; --level "
+                  "J overrides)\n",
+                  J, cloud.size(), dome.nodes.size(), double(cloud.size()) / double(dome.nodes.size()),
+                  SW::default_points_per_node);
+  }
   for (const auto& h : dome.history)
     std::printf("  level %2d: %8zu nodes, %3d iterations, %-14s mean node-to-point error %.3e of the diagonal\n",
                 h.level, h.nodes, h.iterations, SW::to_string(h.reason), h.mean_error);

@@ -73,6 +73,7 @@
 #include <array>
 #include <cmath>
 #include <cstddef>
+#include <iterator>
 #include <limits>
 #include <random>
 #include <string>
@@ -156,8 +157,18 @@ struct Fitted_dome {
 /// Points per node kept when fitting the coarse levels of coarse-to-fine.
 constexpr int coarse_points_per_node = 16;
 
-/// Default points-per-node ratio r of the automatic level (nodes ≈ points / r).
+/// Points-per-node ratio r of the automatic level with the paper's deformable
+/// model (nodes ≈ points / r): best measured on noisy and irregular clouds.
 constexpr double default_points_per_node = 4.0;
+
+/// Points-per-node ratio of the automatic level with surface attraction, and the
+/// level below which it does not go for clouds of `dense_cloud_points` or more:
+/// finer domes fit real shapes better even with fewer points than nodes (CGAL's
+/// hand, 1,197 points: mean error 0.55 % of the diagonal at level 4, 1.5 % at
+/// level 2; benchmark/README.md, fitting suite).
+constexpr double attraction_points_per_node = 2.0;
+constexpr int attraction_minimum_level = 4;
+constexpr std::size_t dense_cloud_points = 1000;
 
 /// \brief The level chosen automatically for n points: the J whose F_J = 20·4^J is
 /// closest (in log scale) to n / r, clamped to [1, max_level].
@@ -166,6 +177,19 @@ inline int automatic_level(std::size_t n, double points_per_node = default_point
   const double target = double(n) / points_per_node / 20.0;
   int J = target <= 1 ? 0 : int(std::lround(std::log(target) / std::log(4.0)));
   return std::max(1, std::min(J, max_level));
+}
+
+/// \brief The level `fit_geodesic_dome` picks for n points with `method` when no
+/// `level` is given: `automatic_level(n, r)` with r = `attraction_points_per_node`
+/// (surface attraction, and at least `attraction_minimum_level` for
+/// `dense_cloud_points` points or more) or `default_points_per_node` (the paper's
+/// model); `points_per_node`, when positive, replaces r.
+inline int automatic_fit_level(std::size_t n, Fitting_method method, double points_per_node = 0) {
+  const bool attraction = method == Fitting_method::Surface_attraction;
+  const double r = points_per_node > 0 ? points_per_node : attraction ? attraction_points_per_node : default_points_per_node;
+  int J = automatic_level(n, r);
+  if (attraction && n >= dense_cloud_points) J = std::max(J, attraction_minimum_level);
+  return J;
 }
 
 namespace internal {
@@ -461,14 +485,23 @@ inline Fit_point dome_normal(const Fit_point& a, const Fit_point& b, const Fit_p
 /// triangle of this level or of a coarser one (as the analysis of eq. 12
 /// gives them). Returns false when every level is embedded.
 /// Only the finest level with a defect is examined, so a repair starts there.
+/// With `tolerated`, the faces it lists per level (sorted) do not count: the
+/// defects a state already had, so that only new ones are marked.
 inline bool mark_tangled_nodes(const std::vector<std::unique_ptr<Level_surface_check>>& checks, int level,
                                const std::vector<Fit_point>& P, std::vector<std::vector<Fit_point>>& coarse,
-                               std::vector<char>& mark) {
+                               std::vector<char>& mark,
+                               const std::vector<std::vector<std::uint32_t>>* tolerated = nullptr) {
   average_levels(P, level, checks, coarse);
   for (int jj = level; jj >= 0; --jj) {
     Level_surface_check& chk = *checks[std::size_t(jj)];
     chk.place(coarse[std::size_t(jj)]);
-    const std::vector<std::uint32_t> bad = chk.intersecting_faces();
+    std::vector<std::uint32_t> bad = chk.intersecting_faces();
+    if (tolerated) {
+      const auto& t = (*tolerated)[std::size_t(jj)];
+      std::vector<std::uint32_t> fresh;
+      std::set_difference(bad.begin(), bad.end(), t.begin(), t.end(), std::back_inserter(fresh));
+      bad.swap(fresh);
+    }
     if (bad.empty()) continue;
     const std::size_t span = std::size_t(1) << (2 * (level - jj));
     for (std::uint32_t f : bad)
@@ -478,6 +511,19 @@ inline bool mark_tangled_nodes(const std::vector<std::unique_ptr<Level_surface_c
     return true;
   }
   return false;
+}
+
+/// The self-intersecting faces of every level 0..`level` of P, sorted.
+inline std::vector<std::vector<std::uint32_t>> tangled_faces(
+    const std::vector<std::unique_ptr<Level_surface_check>>& checks, int level, const std::vector<Fit_point>& P,
+    std::vector<std::vector<Fit_point>>& coarse) {
+  average_levels(P, level, checks, coarse);
+  std::vector<std::vector<std::uint32_t>> r(std::size_t(level) + 1);
+  for (int jj = level; jj >= 0; --jj) {
+    checks[std::size_t(jj)]->place(coarse[std::size_t(jj)]);
+    r[std::size_t(jj)] = checks[std::size_t(jj)]->intersecting_faces();
+  }
+  return r;
 }
 
 /// Untangles a dome whose surfaces self-intersect: the nodes of the crossing
@@ -534,7 +580,7 @@ Fit_level_report fit_level_attraction(const Icosahedral_hierarchy& h, int level,
     for (int jj = 0; jj <= level; ++jj) checks.emplace_back(new Level_surface_check(h, jj));
   // the moves are checked against an embedded start; a start that is not
   // (a subdivision can fold a tight spot) is untangled first
-  const bool embedded = !checks.empty() && untangle(h, level, checks, P, s.untangle_rounds);
+  bool embedded = !checks.empty() && untangle(h, level, checks, P, s.untangle_rounds);
   std::vector<std::uint32_t> owner(m);
   match.assign(n, std::size_t(-1));
   Fit_level_report rep;
@@ -591,19 +637,24 @@ Fit_level_report fit_level_attraction(const Icosahedral_hierarchy& h, int level,
       // as the analysis averages it) cross another is taken back. P is
       // embedded, so taking back all of them ends the loop. A node taken back
       // moves at half its pace next time and recovers it when it moves freely.
+      // When the start could not be untangled, the defects P has are tolerated
+      // and only new ones are taken back, so that they never grow.
       std::fill(reverted.begin(), reverted.end(), 0);
       std::vector<char> mark(n);
-      while (embedded) {
+      std::vector<std::vector<std::uint32_t>> had;
+      if (!embedded) had = tangled_faces(checks, level, P, coarse);
+      for (;;) {
         std::fill(mark.begin(), mark.end(), 0);
-        if (!mark_tangled_nodes(checks, level, next, coarse, mark)) break;
+        if (!mark_tangled_nodes(checks, level, next, coarse, mark, embedded ? nullptr : &had)) break;
         bool changed = false;
         for (std::size_t k = 0; k < n; ++k)
           if (mark[k] && !reverted[k]) next[k] = P[k], reverted[k] = 1, step[k] = 0, changed = true;
-        if (!changed) break; // cannot happen from an embedded P
+        if (!changed) break; // cannot happen: P itself passes
       }
       for (std::size_t k = 0; k < n; ++k) pace[k] = reverted[k] ? 0.5 * pace[k] : std::min(1.0, 1.5 * pace[k]);
     }
     P.swap(next);
+    if (!checks.empty() && !embedded) embedded = untangle(h, level, checks, P, 1);
     double e = 0, mv = 0;
     for (std::size_t k = 0; k < n; ++k) e += err[k], mv += step[k];
     rep.unmatched = 0;
@@ -685,9 +736,9 @@ void project_on_local_planes(const Icosahedral_hierarchy& h, int level, const Cl
 ///         `CGAL::Parallel_if_available_tag` (TBB); results are identical.
 /// \param points a range of points (any CGAL kernel), read through `point_map`
 /// \param np optional named parameters (package names from `parameters.h` first):
-///  - `level(J)`: dome level (default: `automatic_level(n, points_per_node)`)
-///  - `points_per_node(r)`: ratio for the automatic level (default 4: best measured on
-///    noisy and irregular clouds, see doc/fitting.md)
+///  - `level(J)`: dome level (default: `automatic_fit_level(n, method, points_per_node)`)
+///  - `points_per_node(r)`: ratio for the automatic level (default 2 with surface
+///    attraction, 4 with the paper's model; see `automatic_fit_level`)
 ///  - `fitting_method(Fitting_method)`: `Surface_attraction` (default) or
 ///    `Deformable_model` (the paper's); the next four apply to the paper's model only
 ///  - `matching(Matching)`: `Directional` (default) or `Euclidean`
@@ -746,8 +797,10 @@ auto fit_geodesic_dome(const PointRange& points, const NamedParameters& np = par
   s.normal_smoothing = choose_parameter(get_parameter(np, internal_np::normal_smoothing), 0.3);
   s.max_iterations = choose_parameter(get_parameter(np, internal_np::max_iterations), 150);
   s.tolerance = choose_parameter(get_parameter(np, internal_np::tolerance), 1e-3);
-  const double ppn = choose_parameter(get_parameter(np, internal_np::points_per_node), default_points_per_node);
-  const int J = choose_parameter(get_parameter(np, internal_np::level), automatic_level(cloud.size(), ppn));
+  const double ppn = choose_parameter(get_parameter(np, internal_np::points_per_node), 0.0);
+  if (!parameters::is_default_parameter<NamedParameters, internal_np::points_per_node_t>::value && !(ppn > 0))
+    throw Invalid_input("fit_geodesic_dome: points_per_node must be positive");
+  const int J = choose_parameter(get_parameter(np, internal_np::level), automatic_fit_level(cloud.size(), s.method, ppn));
   const bool c2f = choose_parameter(get_parameter(np, internal_np::coarse_to_fine), true);
   int J0 = choose_parameter(get_parameter(np, internal_np::coarse_level), std::min(J, 3));
   const std::uint64_t mem = choose_parameter(get_parameter(np, internal_np::memory_limit), std::uint64_t(0));
@@ -839,12 +892,17 @@ auto fit_geodesic_dome(const PointRange& points, const NamedParameters& np = par
             const auto &u = V[f[l]], &v = V[f[(l + 1) % 3]], &w = V[f[(l + 2) % 3]];
             for (int i = 0; i < 3; ++i) Q[4 * k + 1 + std::size_t(l)][i] = (4 * u[i] + v[i] + w[i]) / 6.0;
           }
-          // shifted so that the 4 children average to their parent: the coarser
-          // levels (and their embedding) are those of the fit so far
-          for (int i = 0; i < 3; ++i) {
-            const double shift = P[k][i] - Q[4 * k][i];
-            for (int l = 0; l < 4; ++l) Q[4 * k + std::size_t(l)][i] += shift;
+          // then shifted so that their area-weighted mean (eq. 12) is their
+          // parent: the coarser levels, embedded so far, do not move
+          double wsum = 0, mean[3] = {0, 0, 0};
+          for (std::size_t l = 0; l < 4; ++l) {
+            const auto& g = h.facet(j, 4 * k + l);
+            const double w = internal::spherical_triangle_area(h.vertex(g[0]), h.vertex(g[1]), h.vertex(g[2]));
+            wsum += w;
+            for (int i = 0; i < 3; ++i) mean[i] += w * Q[4 * k + l][i];
           }
+          for (std::size_t l = 0; l < 4; ++l)
+            for (int i = 0; i < 3; ++i) Q[4 * k + l][i] += P[k][i] - mean[i] / wsum;
         }
       } else
       for (std::size_t k = 0; k < Q.size(); ++k) Q[k] = P[k / 4];
