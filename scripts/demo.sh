@@ -1,8 +1,8 @@
 #!/usr/bin/env bash
 # SPDX-License-Identifier: GPL-3.0-or-later
 # The main job, end to end: installs what it needs (with CGAL's data set),
-# builds the command-line tool, fits a multiresolution model to CGAL's
-# points_3/kitten.xyz (or to CLOUD given as argument), writes every level's
+# builds the command-line tool, fits a multiresolution model to the vertices of
+# CGAL's meshes/bunny00.off (a genus-0 scan; or to CLOUD given as argument), writes every level's
 # surface to out/, prints the fit report, and renders a PNG strip of the levels
 # J..0 (out/levels.png; skipped with a note when no renderer is available).
 # Usage: scripts/demo.sh [CLOUD]
@@ -18,10 +18,10 @@ cloud=${1:-}
 if [[ -z "$cloud" ]]; then
   archive=/usr/share/doc/libcgal-dev/data.tar.gz
   mkdir -p build/data
-  if [[ ! -f build/data/data/points_3/kitten.xyz ]]; then
-    tar xzf "$archive" -C build/data data/points_3/kitten.xyz
+  if [[ ! -f build/data/data/meshes/bunny00.off ]]; then
+    tar xzf "$archive" -C build/data data/meshes/bunny00.off
   fi
-  cloud=build/data/data/points_3/kitten.xyz
+  cloud=build/data/data/meshes/bunny00.off
 fi
 
 mkdir -p out
