@@ -453,3 +453,13 @@ TEST(FitLimbs, SpikesAreMostlyDropped) {
   EXPECT_LT(ours, 1.3e-2);
   EXPECT_LT(paper, 7e-4);
 }
+
+TEST(FitLimbs, TorusGivesOneEmbeddedGenusZeroSurface) {
+  // genus 1 (like CGAL's kitten): the handle is spanned, and every level stays embedded
+  SY::Torus<K> t(1.0, 0.35);
+  auto cloud = t.sample(10000, 3);
+  auto dome = SW::fit_geodesic_dome(cloud.points, SWP::level(4));
+  auto model = SW::make_multiresolution_model(dome, "spherical");
+  SW::Icosahedral_hierarchy h(4);
+  for (int j = 0; j <= 4; ++j) EXPECT_EQ(self_intersections_at(h, model, j), 0u) << "level " << j;
+}
