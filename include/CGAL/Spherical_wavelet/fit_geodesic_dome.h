@@ -287,28 +287,20 @@ inline double dist(const Fit_point& a, const Fit_point& b) {
   return std::sqrt(x * x + y * y + z * z);
 }
 
+inline Fit_point dome_normal(const Fit_point& a, const Fit_point& b, const Fit_point& c, const Fit_point& fallback);
+
 /// Unit normal of the plane through a node's 3 neighbours (counter-clockwise
-/// around it), oriented away from the centre; the radial direction when the
-/// neighbours are degenerate (e.g. just after subdivision).
+/// around it), oriented away from the centre (the paper's model works with
+/// star-shaped domes); the radial direction when the neighbours are degenerate
+/// (e.g. just after subdivision).
 inline void node_normal(const Fit_point& p, const Fit_point& a, const Fit_point& b, const Fit_point& c,
                         const Fit_point& centre, double* n) {
-  const double u[3] = {b[0] - a[0], b[1] - a[1], b[2] - a[2]}, v[3] = {c[0] - a[0], c[1] - a[1], c[2] - a[2]};
-  const double R[3] = {p[0] - centre[0], p[1] - centre[1], p[2] - centre[2]};
-  n[0] = u[1] * v[2] - u[2] * v[1];
-  n[1] = u[2] * v[0] - u[0] * v[2];
-  n[2] = u[0] * v[1] - u[1] * v[0];
-  double len = std::sqrt(n[0] * n[0] + n[1] * n[1] + n[2] * n[2]);
-  const double scale = (u[0] * u[0] + u[1] * u[1] + u[2] * u[2]) + (v[0] * v[0] + v[1] * v[1] + v[2] * v[2]);
-  if (!(len > 1e-12 * scale)) {
-    for (int i = 0; i < 3; ++i) n[i] = R[i];
-    len = std::sqrt(R[0] * R[0] + R[1] * R[1] + R[2] * R[2]);
-    if (!(len > 0)) {
-      n[0] = 0, n[1] = 0, n[2] = 1;
-      return;
-    }
-  }
-  if (n[0] * R[0] + n[1] * R[1] + n[2] * R[2] < 0) len = -len;
-  for (int i = 0; i < 3; ++i) n[i] /= len;
+  const Fit_point R = {p[0] - centre[0], p[1] - centre[1], p[2] - centre[2]};
+  const double len = std::sqrt(R[0] * R[0] + R[1] * R[1] + R[2] * R[2]);
+  const Fit_point fb = len > 0 ? Fit_point{R[0] / len, R[1] / len, R[2] / len} : Fit_point{0, 0, 1};
+  Fit_point d = dome_normal(a, b, c, fb);
+  if (d[0] * R[0] + d[1] * R[1] + d[2] * R[2] < 0) d = {-d[0], -d[1], -d[2]};
+  n[0] = d[0], n[1] = d[1], n[2] = d[2];
 }
 
 struct Fit_settings {
