@@ -47,6 +47,7 @@
 #include <CGAL/Spherical_wavelet/Icosahedral_hierarchy.h>
 #include <CGAL/Spherical_wavelet/Multiresolution_model.h>
 #include <CGAL/Spherical_wavelet/errors.h>
+#include <CGAL/Spherical_wavelet/hierarchy_meshes.h>
 #include <CGAL/Spherical_wavelet/internal/directional_distance.h>
 #include <CGAL/Spherical_wavelet/internal/dome_embedding.h>
 #include <CGAL/Spherical_wavelet/parameters.h>
@@ -446,21 +447,6 @@ std::vector<std::size_t> inliers(const std::vector<Fit_point>& cloud, double rat
   return keep.size() >= 10 ? keep : all;
 }
 
-/// Vertices of the closed surface of `level` (mean of the nodes around each).
-inline std::vector<Fit_point> surface_vertices_from_nodes(const Icosahedral_hierarchy& h, int level,
-                                                          const std::vector<Fit_point>& P) {
-  const Vertex_facets vf = h.vertex_facets(level);
-  std::vector<Fit_point> V(number_of_vertices(level));
-  for (std::size_t v = 0; v < V.size(); ++v) {
-    Fit_point t{0, 0, 0};
-    for (const std::uint32_t* f = vf.begin(v); f != vf.end(v); ++f)
-      for (int c = 0; c < 3; ++c) t[c] += P[*f][c];
-    const double inv = 1.0 / double(vf.valence(v));
-    V[v] = {t[0] * inv, t[1] * inv, t[2] * inv};
-  }
-  return V;
-}
-
 /// Outward unit normal of a node from its 3 neighbours, counter-clockwise
 /// seen from outside (the dome's own orientation, valid for shapes that are
 /// not star-shaped); `fallback` when they are degenerate.
@@ -516,6 +502,27 @@ inline std::vector<std::vector<std::uint32_t>> tangled_faces(
     r[std::size_t(jj)] = checks[std::size_t(jj)]->intersecting_faces();
   }
   return r;
+}
+
+/// Takes back (next[k] = P[k]) the moves of the nodes that shape a crossing of
+/// `next` at any level, round after round, until `next` has no crossing beyond
+/// `tolerated` (nullptr: none). Ends because P itself passes. `reverted` marks
+/// the nodes taken back.
+inline void take_back_tangling_moves(const std::vector<std::unique_ptr<Level_surface_check>>& checks, int level,
+                                     const std::vector<Fit_point>& P, std::vector<Fit_point>& next,
+                                     std::vector<char>& reverted,
+                                     const std::vector<std::vector<std::uint32_t>>* tolerated = nullptr) {
+  std::vector<std::vector<Fit_point>> coarse;
+  std::vector<char> mark(P.size());
+  std::fill(reverted.begin(), reverted.end(), 0);
+  for (;;) {
+    std::fill(mark.begin(), mark.end(), 0);
+    if (!mark_tangled_nodes(checks, level, next, coarse, mark, tolerated)) return;
+    bool changed = false;
+    for (std::size_t k = 0; k < P.size(); ++k)
+      if (mark[k] && !reverted[k]) next[k] = P[k], reverted[k] = 1, changed = true;
+    if (!changed) return; // cannot happen: P itself passes
+  }
 }
 
 /// Untangles a dome whose surfaces self-intersect: the nodes of the crossing
@@ -631,18 +638,11 @@ Fit_level_report fit_level_attraction(const Icosahedral_hierarchy& h, int level,
       // moves at half its pace next time and recovers it when it moves freely.
       // When the start could not be untangled, the defects P has are tolerated
       // and only new ones are taken back, so that they never grow.
-      std::fill(reverted.begin(), reverted.end(), 0);
-      std::vector<char> mark(n);
       std::vector<std::vector<std::uint32_t>> had;
       if (!embedded) had = tangled_faces(checks, level, P, coarse);
-      for (;;) {
-        std::fill(mark.begin(), mark.end(), 0);
-        if (!mark_tangled_nodes(checks, level, next, coarse, mark, embedded ? nullptr : &had)) break;
-        bool changed = false;
-        for (std::size_t k = 0; k < n; ++k)
-          if (mark[k] && !reverted[k]) next[k] = P[k], reverted[k] = 1, step[k] = 0, changed = true;
-        if (!changed) break; // cannot happen: P itself passes
-      }
+      take_back_tangling_moves(checks, level, P, next, reverted, embedded ? nullptr : &had);
+      for (std::size_t k = 0; k < n; ++k)
+        if (reverted[k]) step[k] = 0;
       for (std::size_t k = 0; k < n; ++k) pace[k] = reverted[k] ? 0.5 * pace[k] : std::min(1.0, 1.5 * pace[k]);
     }
     P.swap(next);
@@ -704,18 +704,10 @@ void project_on_local_planes(const Icosahedral_hierarchy& h, int level, const Cl
   if (keep_embedded) {
     std::vector<std::unique_ptr<Level_surface_check>> checks;
     for (int j = 0; j <= level; ++j) checks.emplace_back(new Level_surface_check(h, j));
-    std::vector<std::vector<Fit_point>> coarse;
-    std::vector<char> mark(n), reverted(n, 0);
-    // P must be embedded for the loop below to end clean
+    std::vector<char> reverted(n, 0);
+    // P must be embedded for the moves to be taken back to a clean state
     if (!untangle(h, level, checks, P, 0)) return;
-    for (;;) {
-      std::fill(mark.begin(), mark.end(), 0);
-      if (!mark_tangled_nodes(checks, level, next, coarse, mark)) break;
-      bool changed = false;
-      for (std::size_t i = 0; i < n; ++i)
-        if (mark[i] && !reverted[i]) next[i] = P[i], reverted[i] = 1, changed = true;
-      if (!changed) break;
-    }
+    take_back_tangling_moves(checks, level, P, next, reverted);
   }
   P.swap(next);
 }
@@ -876,7 +868,7 @@ auto fit_geodesic_dome(const PointRange& points, const NamedParameters& np = par
         // children on the flat triangle of their parent in level j-1's surface:
         // the centroids of its 4 midpoint sub-triangles (centre child 0, corner
         // child 1 + i at corner i), so that the new level starts embedded
-        const auto V = internal::surface_vertices_from_nodes(h, j - 1, P);
+        const auto V = surface_vertices_from_facet_values(h, j - 1, P);
         for (std::size_t k = 0; k < P.size(); ++k) {
           const auto& f = h.facet(j - 1, k);
           for (int i = 0; i < 3; ++i) Q[4 * k][i] = (V[f[0]][i] + V[f[1]][i] + V[f[2]][i]) / 3.0;
