@@ -4,6 +4,7 @@
 // commands on files the test writes. Runs the real binary.
 #include <CGAL/Spherical_wavelet/Multiresolution_model.h>
 #include <CGAL/Spherical_wavelet/model_io.h>
+#include <CGAL/Spherical_wavelet/version.h>
 
 #include <CGAL/Simple_cartesian.h>
 
@@ -157,6 +158,42 @@ TEST_F(Cli_test, NoArgumentsUnknownCommandHelp) {
     EXPECT_NE(r.out.find("exit status"), std::string::npos) << c;
     EXPECT_TRUE(r.err.empty()) << r.err;
   }
+}
+
+const char* const all_commands[] = {"fit", "surface", "info", "denoise", "simplify", "label"};
+
+TEST_F(Cli_test, HelpCommandPrintsThatCommandsUsage) {
+  for (const char* c : all_commands) {
+    const Result h = run({"help", c}), own = run({c, "--help"});
+    EXPECT_EQ(h.code, 0) << c << "\n" << h.err;
+    EXPECT_EQ(h.out.rfind(std::string("usage: spherical_wavelet ") + c, 0), 0u) << h.out;
+    EXPECT_EQ(h.out, own.out) << c;
+    EXPECT_TRUE(h.err.empty()) << h.err;
+  }
+  expect_error({"help", "frobnicate"}, 2, "unknown command 'frobnicate'");
+  expect_error({"help", "fit", "surface"}, 2, "at most one command");
+  const Result general = run({"help"});
+  EXPECT_EQ(general.code, 0);
+  EXPECT_EQ(general.out, run({"--help"}).out);
+}
+
+TEST_F(Cli_test, VersionIsThePackagesVersion) {
+  const Result r = run({"--version"});
+  EXPECT_EQ(r.code, 0) << r.err;
+  EXPECT_EQ(r.out, std::string("Spherical_wavelet ") + CGAL_SPHERICAL_WAVELET_VERSION + "\n");
+  EXPECT_TRUE(r.err.empty()) << r.err;
+  // version.h agrees with project(... VERSION x.y.z) of the top-level CMakeLists.txt.
+  const std::string cm = slurp(SW_SOURCE_DIR "/CMakeLists.txt");
+  const std::string key = "project(Spherical_wavelet VERSION ";
+  const std::size_t at = cm.find(key);
+  ASSERT_NE(at, std::string::npos);
+  const std::size_t b = at + key.size();
+  EXPECT_EQ(cm.substr(b, cm.find_first_of(" )", b) - b), CGAL_SPHERICAL_WAVELET_VERSION);
+  EXPECT_EQ(std::to_string(CGAL_SPHERICAL_WAVELET_VERSION_MAJOR) + "." +
+                std::to_string(CGAL_SPHERICAL_WAVELET_VERSION_MINOR) + "." +
+                std::to_string(CGAL_SPHERICAL_WAVELET_VERSION_PATCH),
+            CGAL_SPHERICAL_WAVELET_VERSION);
+  expect_error({"--version", "fit"}, 2, "--version takes no argument");
 }
 
 TEST_F(Cli_test, InfoPrintsTheModel) {
