@@ -196,6 +196,27 @@ TEST_F(Cli_test, VersionIsThePackagesVersion) {
   expect_error({"--version", "fit"}, 2, "--version takes no argument");
 }
 
+TEST_F(Cli_test, QuietIsAcceptedByEveryCommand) {
+  write_sphere_model("m.swm");
+  write_cloud("c.xyz", 1000);
+  const std::vector<std::vector<std::string>> calls = {
+      {"fit", "c.xyz", "-o", "f.swm", "--level", "2", "--quiet"},
+      {"surface", "m.swm", "-o", "s.off", "--quiet"},
+      {"info", "m.swm", "--quiet"},
+      {"denoise", "m.swm", "-o", "d.swm", "--zero-levels", "2", "--quiet"},
+      {"simplify", "m.swm", "-o", "t.off", "--target-faces", "100", "--quiet"},
+      {"label", "c.xyz", "--quiet"},
+      {"label", "m.swm", "--json", "--quiet"}};
+  for (const auto& c : calls) {
+    const Result r = run(c);
+    EXPECT_EQ(r.code, 0) << c[0] << "\n" << r.err;
+    EXPECT_TRUE(r.out.empty() && r.err.empty()) << c[0] << "\n" << r.out << r.err;
+  }
+  // Quiet still fails loudly: info --quiet checks a model file.
+  std::ofstream(file("text.swm")) << "hello\n";
+  expect_error({"info", "text.swm", "--quiet"}, 1, "not a Spherical_wavelet model file");
+}
+
 TEST_F(Cli_test, InfoPrintsTheModel) {
   write_sphere_model("m.swm");
   const Result r = run({"info", "m.swm"});

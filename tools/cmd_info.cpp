@@ -20,7 +20,7 @@ using namespace sw_tool;
 namespace SW = CGAL::Spherical_wavelet;
 
 const char* const usage =
-    "usage: spherical_wavelet info MODEL [--cloud FILE] [--no-report]\n"
+    "usage: spherical_wavelet info MODEL [--cloud FILE] [--no-report] [--quiet]\n"
     "\n"
     "Prints what a model file holds: levels, facets, weighting, attribute channels,\n"
     "the number of input points, their bounding box, the initial sphere, and the\n"
@@ -33,12 +33,13 @@ const char* const usage =
     "options:\n"
     "  --cloud FILE   recompute the fit report against this point cloud\n"
     "  --no-report    do not print the fit report\n"
+    "  --quiet        print nothing: only check the model (and --cloud FILE)\n"
     "  -h, --help     this help\n"
     "\n"
     "exit status: 0 success, 1 bad or unreadable file, 2 usage error\n";
 
 int run(const std::vector<std::string>& argv) {
-  const Args args(argv, {"--cloud"}, {"--no-report"});
+  const Args args(argv, {"--cloud"}, {"--no-report", "--quiet"});
   if (args.positional.empty()) throw Usage_error("missing MODEL (see --help)");
   if (args.positional.size() > 1) throw Usage_error("unexpected argument '" + args.positional[1] + "'");
   if (args.has("--cloud") && args.has("--no-report")) throw Usage_error("--cloud and --no-report exclude each other");
@@ -53,6 +54,7 @@ int run(const std::vector<std::string>& argv) {
     const auto cloud = SW::read_point_cloud<>(args.get("--cloud"));
     report = SW::compute_fit_report(m, cloud.points);
   }
+  if (args.has("--quiet")) return 0;
   struct stat st;
   const long long bytes = ::stat(file.c_str(), &st) == 0 ? (long long)st.st_size : -1;
 

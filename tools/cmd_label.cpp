@@ -144,7 +144,7 @@ void print_text(const SW::Shape_label& r, const Label_input& in) {
 }
 
 int run_label(const std::vector<std::string>& argv) {
-  const sw_tool::Args a(argv, {"--level", "--slices", "--tolerance", "--min-points", "--up"}, {"--json"});
+  const sw_tool::Args a(argv, {"--level", "--slices", "--tolerance", "--min-points", "--up"}, {"--json", "--quiet"});
   if (a.positional.size() != 1) throw sw_tool::Usage_error("expects one input file (see --help)");
   const std::string& file = a.positional[0];
   const std::string ext = SW::internal::lower_extension(file);
@@ -169,6 +169,7 @@ int run_label(const std::vector<std::string>& argv) {
                                      .trend_tolerance(tolerance)
                                      .min_points_per_slice(std::size_t(min_points))
                                      .reference_direction(K::Vector_3(up[0], up[1], up[2])));
+  if (a.has("--quiet")) return 0;
   if (a.has("--json")) print_json(r, in);
   else print_text(r, in);
   return 0;
@@ -192,6 +193,7 @@ const sw_tool::Register_command registered(
      "  --min-points m   fewer points make a slice sparse (10)\n"
      "  --up x,y,z       orient the axis along this direction (default +z, else +y, +x)\n"
      "  --json           JSON output: label, runs of every description level, slices\n"
+     "  --quiet          print nothing (the exit status tells whether the input could be labelled)\n"
      "\n"
      "Exit codes: 0 labelled, 1 unreadable or unusable input, 2 usage error.\n",
      run_label});

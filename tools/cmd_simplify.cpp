@@ -73,7 +73,7 @@ const char* const usage =
     "                       (number >= 1, default 16)\n"
     "  --no-color           do not write vertex colours\n"
     "  --ascii              ASCII PLY instead of binary\n"
-    "  --quiet              print nothing on success\n"
+    "  --quiet              print nothing on success (no note either)\n"
     "  -h, --help           this help\n"
     "\n"
     "exit status: 0 success, 1 bad or unreadable model / output error, 2 usage error\n";
@@ -137,7 +137,7 @@ int run(const std::vector<std::string>& argv) {
     if (!quiet)
       std::printf("wrote %s: surface, %zu triangles from %zu level-%d facets: fusion to %zu, edge collapse of %zu edges\n",
                   out.c_str(), r.faces, SW::number_of_facets(J), J, r.fused_faces, r.collapsed_edges);
-    if (!r.target_reached)
+    if (!r.target_reached && !quiet)
       std::fprintf(stderr, "spherical_wavelet simplify: note: %zu triangles, above the target %d (no collapse left)\n",
                    r.faces, N);
     return 0;
@@ -183,7 +183,7 @@ int run(const std::vector<std::string>& argv) {
       if (facets.count(j)) std::printf(" %d:%zu", j, facets.count(j));
     std::printf("\n");
   }
-  if (by_target && !facets.target_reached)
+  if (by_target && !facets.target_reached && !quiet)
     std::fprintf(stderr, "spherical_wavelet simplify: note: %zu triangles, above the target %d (fusion stops at level %d)\n",
                  facets.surface_faces, N, std::max(0, J - K));
   return 0;
