@@ -463,3 +463,25 @@ TEST(FitLimbs, TorusGivesOneEmbeddedGenusZeroSurface) {
   SW::Icosahedral_hierarchy h(4);
   for (int j = 0; j <= 4; ++j) EXPECT_EQ(self_intersections_at(h, model, j), 0u) << "level " << j;
 }
+
+TEST(FitInput, TensOfThousandsOfRepeatedPoints) {
+  // A scanner's `0 0 0` for missed returns: 40,000 repeats of one position.
+  // They once built a Kd-tree of that depth (a stack overflow); each repeated
+  // position is now indexed once, and as one isolated point it is dropped as
+  // an outlier, so the sphere is fitted as without it.
+  const SY::Sphere<K> sphere(1.0);
+  auto cloud = SY::Sphere<K>(1.0).sample(3000, 4).points;
+  const auto clean = SW::fit_geodesic_dome(cloud, SWP::level(3));
+  for (int i = 0; i < 40000; ++i) cloud.emplace_back(0.0, 0.0, 2.0);
+  const auto dome = SW::fit_geodesic_dome(cloud, SWP::level(3));
+  double worst = 0;
+  for (std::size_t k = 0; k < dome.nodes.size(); ++k) worst = std::max(worst, sphere.distance(dome.nodes[k]));
+  EXPECT_LT(worst, 0.02);
+  // The paper's model sees every point (no outlier removal) and must not crash either.
+  EXPECT_NO_THROW(SW::fit_geodesic_dome(cloud, SWP::level(3).fitting_method(SW::Fitting_method::Deformable_model)));
+  // Only 4 distinct positions, each repeated 10,000 times: a tetrahedron.
+  std::vector<Point> tetra;
+  for (int i = 0; i < 40000; ++i) tetra.push_back(i % 4 == 0 ? Point(0, 0, 0) : i % 4 == 1 ? Point(1, 0, 0) : i % 4 == 2 ? Point(0, 1, 0) : Point(0, 0, 1));
+  EXPECT_NO_THROW(SW::fit_geodesic_dome(tetra, SWP::level(2)));
+  (void)clean;
+}

@@ -16,6 +16,7 @@
 #include <filesystem>
 #include <fstream>
 #include <limits>
+#include <sstream>
 #include <string>
 #include <vector>
 
@@ -203,7 +204,7 @@ TEST(Read, GarbageIsCorrupt) {
   for (const char* name : {"garbage.xyz", "garbage.pwn", "garbage.off", "garbage.ply"})
     expect_error<SW::Corrupt_file>([&] { SW::read_point_cloud(tmp().file(name, "hello world\nthis is not a cloud\n")); },
                                    {name, "not a valid"});
-  // CGAL's own reason is kept, on the same line.
+  // The reason is given, on the same line.
   expect_error<SW::Corrupt_file>([&] { SW::read_point_cloud(tmp().file("bad_line.xyz", "0 0 0\n1 0 0\n0 1 x\n")); },
                                  {"XYZ", "line 3"});
 }
@@ -322,6 +323,199 @@ TEST(Read, OffVariants) {
   EXPECT_DOUBLE_EQ(c.colors[0][0], 1.0);
   EXPECT_DOUBLE_EQ(c.colors[2][2], 1.0);
   EXPECT_DOUBLE_EQ(c.colors[3][1], 0.2);
+}
+
+// ---------------------------------------------------------------- hostile input
+// Each of these once crashed, hung or leaked an undocumented exception out of
+// a reader; all must end in Corrupt_file (or be read correctly) at once.
+
+TEST(Hostile, PlyPropertyBeforeElement) {
+  expect_error<SW::Corrupt_file>(
+      [&] { SW::read_point_cloud(tmp().file("prop_first.ply", "ply\nformat ascii 1.0\nproperty double x\nend_header\n")); },
+      {"PLY", "line 3", "property before any element"});
+}
+
+TEST(Hostile, PlyMixedCoordinateTypesAreRead) {
+  const std::string ply = "ply\nformat ascii 1.0\nelement vertex 4\nproperty float x\nproperty double y\n"
+                          "property int z\nend_header\n0.5 0.25 0\n1 0 0\n0 1 0\n0 0 -3\n";
+  const auto c = SW::read_point_cloud(tmp().file("mixed.ply", ply));
+  ASSERT_EQ(c.size(), 4u);
+  EXPECT_EQ(c.points[0], Point(0.5, 0.25, 0));
+  EXPECT_EQ(c.points[3], Point(0, 0, -3));
+  // Binary, every scalar type, both byte orders.
+  for (const char* order : {"binary_little_endian", "binary_big_endian"}) {
+    std::string b = std::string("ply\nformat ") + order +
+                    " 1.0\ncomment mixed\nelement vertex 4\nproperty char x\nproperty ushort y\nproperty float64 z\n"
+                    "property uint8 red\nproperty ushort green\nproperty float blue\nend_header\n";
+    const bool big = std::string(order) == "binary_big_endian";
+    auto put = [&](const void* v, std::size_t n) {
+      const char* c = static_cast<const char*>(v);
+      for (std::size_t i = 0; i < n; ++i) b.push_back(c[big ? n - 1 - i : i]);
+    };
+    const std::int8_t xs[] = {-1, 2, 0, 0};
+    const std::uint16_t ys[] = {0, 0, 65535, 1};
+    const double zs[] = {0, 0, 0, 0.125};
+    for (int i = 0; i < 4; ++i) {
+      put(&xs[i], 1); put(&ys[i], 2); put(&zs[i], 8);
+      const std::uint8_t r = 255; const std::uint16_t g = 65535; const float bl = 2.f; // blue clamped to 1
+      put(&r, 1); put(&g, 2); put(&bl, 4);
+    }
+    const auto d = SW::read_point_cloud(tmp().file(std::string(order) + ".ply", b));
+    ASSERT_EQ(d.size(), 4u) << order;
+    EXPECT_EQ(d.points[0], Point(-1, 0, 0)) << order;
+    EXPECT_EQ(d.points[2], Point(0, 65535, 0)) << order;
+    EXPECT_EQ(d.points[3], Point(0, 1, 0.125)) << order;
+    ASSERT_EQ(d.colors.size(), 4u);
+    EXPECT_EQ(d.colors[1], (std::array<double, 3>{1.0, 1.0, 1.0}));
+  }
+}
+
+TEST(Hostile, CoffShortVertexLine) {
+  expect_error<SW::Corrupt_file>([&] { SW::read_point_cloud(tmp().file("short_line.off", "COFF\n2 0\n2")); },
+                                 {"OFF", "claims 2 vertices"});
+  expect_error<SW::Corrupt_file>(
+      [&] { SW::read_point_cloud(tmp().file("short_line.off", "COFF\n2 0\n2\n0 0 0 1 1 1 1 0 0 0 0 0 0 0 0\n")); },
+      {"OFF", "line 3", "vertex 0"});
+  expect_error<SW::Corrupt_file>([&] { SW::read_point_cloud(tmp().file("missing.off", "COFF\n2 0\n0 0 0 1 1 1\n")); },
+                                 {"OFF", "ends after 1 of its 2 vertices"});
+}
+
+TEST(Hostile, CoffColourIndexAndOutOfRangeColours) {
+  expect_error<SW::Corrupt_file>([&] { SW::read_point_cloud(tmp().file("index.off", "COFF\n1 0 0\n0 0 0 1e16\n")); },
+                                 {"OFF", "colour-map"});
+  // Out of range: clamped to [0,1] (decimals when one channel is a decimal).
+  const auto c = SW::read_point_cloud(tmp().file("range.off", "COFF\n4 0 0\n0 0 0 300 -1 0.5\n1 0 0 300 -1 128\n"
+                                                              "0 1 0 1e300 nan 1\n0 0 1 0 0 0 0\n"));
+  ASSERT_EQ(c.colors.size(), 4u);
+  EXPECT_EQ(c.colors[0], (std::array<double, 3>{1.0, 0.0, 0.5}));
+  EXPECT_EQ(c.colors[1], (std::array<double, 3>{1.0, 0.0, 128 / 255.0}));
+  EXPECT_EQ(c.colors[2], (std::array<double, 3>{1.0, 0.0, 1.0}));
+}
+
+TEST(Hostile, PlyHugeCountsEndAtOnce) {
+  // An element without properties takes no bytes: its count is never looped over.
+  expect_error<SW::Corrupt_file>(
+      [&] { SW::read_point_cloud(tmp().file("junk.ply", "ply\nformat ascii 1.0\nelement junk 1000000000000\nend_header\n")); },
+      {"PLY", "no 'vertex' element"});
+  const std::string v = "property float x\nproperty float y\nproperty float z\n";
+  for (const char* f : {"ascii", "binary_little_endian"}) {
+    expect_error<SW::Corrupt_file>(
+        [&] {
+          SW::read_point_cloud(tmp().file("huge.ply", std::string("ply\nformat ") + f +
+                                                          " 1.0\nelement vertex 1000000000000000\n" + v + "end_header\n0 0 0\n"));
+        },
+        {"PLY", "claims 1000000000000000 vertices"});
+    // A list before the vertices claiming more entries than the file holds.
+    expect_error<SW::Corrupt_file>(
+        [&] {
+          SW::read_point_cloud(tmp().file("list.ply", std::string("ply\nformat ") + f +
+                                                          " 1.0\nelement face 1\nproperty list uint int idx\nelement vertex 1\n" +
+                                                          v + "end_header\n4000000000 1 2\n"));
+        },
+        {"PLY"});
+  }
+  expect_error<SW::Corrupt_file>(
+      [&] { SW::read_point_cloud(tmp().file("huge.off", "OFF\n100000000000 0 0\n0 0 0\n")); },
+      {"OFF", "claims 100000000000 vertices"});
+}
+
+TEST(Hostile, NegativeOrNonIntegerCounts) {
+  const std::string v = "property float x\nproperty float y\nproperty float z\n";
+  for (const char* count : {"-4", "4.5", "0x10", "", "99999999999999999999999"})
+    expect_error<SW::Corrupt_file>(
+        [&] { SW::read_point_cloud(tmp().file("neg.ply", std::string("ply\nformat ascii 1.0\nelement vertex ") + count + "\n" + v + "end_header\n")); },
+        {"PLY", "line 3"});
+  expect_error<SW::Corrupt_file>([&] { SW::read_point_cloud(tmp().file("neg.off", "OFF\n-4 0 0\n")); }, {"OFF", "counts"});
+}
+
+TEST(Hostile, MalformedHeadersAndBodies) {
+  const std::string v = "element vertex 4\nproperty float x\nproperty float y\nproperty float z\n";
+  const std::pair<const char*, const char*> ply_cases[] = {
+      {"plx\n", "'ply'"},
+      {"ply\nformat ascii 1.0\n", "end_header"},
+      {"ply\nelement vertex 0\nend_header\n", "format"},
+      {"ply\nformat ascii 2.0\nend_header\n", "version"},
+      {"ply\nformat text 1.0\nend_header\n", "format"},
+      {"ply\nformat ascii 1.0\nelement vertex 4\nproperty float128 x\nend_header\n", "property"},
+      {"ply\nformat ascii 1.0\nelement vertex 4\nproperty list float int x\nend_header\n", "property"},
+      {"ply\nformat ascii 1.0\nelement vertex 4\nproperty float x\nproperty float x\nend_header\n", "twice"},
+      {"ply\nformat ascii 1.0\nelement vertex 4\nproperty float x\nproperty float y\nend_header\n", "x, y, z"},
+      {"ply\nformat ascii 1.0\nbogus\nend_header\n", "keyword"},
+  };
+  for (const auto& [text, part] : ply_cases)
+    expect_error<SW::Corrupt_file>([&] { SW::read_point_cloud(tmp().file("bad.ply", text)); }, {"PLY", part});
+  expect_error<SW::Corrupt_file>(
+      [&] { SW::read_point_cloud(tmp().file("bad.ply", "ply\nformat ascii 1.0\n" + v + "end_header\n0 0 0\n1 0 0\n0 1 0\n0 0 q\n")); },
+      {"PLY", "line 11", "'q'"});
+  expect_error<SW::Corrupt_file>(
+      [&] { SW::read_point_cloud(tmp().file("bad.ply", "ply\nformat ascii 1.0\n" + v + "end_header\n0 0 0\n1 0 0\n0 1 0\n0 0      \n")); },
+      {"PLY", "line 12", "ends early"});
+  const std::pair<const char*, const char*> off_cases[] = {
+      {"FOO\n", "OFF header"},
+      {"nOFF\n3\n", "dimension"},
+      {"CCOFF\n4 0 0\n", "unknown OFF header"},
+      {"OFF\n", "vertex count"},
+      {"OFF\n4 0 0\n0 0 0\n1 0 0\n0 1 0\n0 0 1 5\n", "expected 3 numbers"},
+      {"OFF BINARY\n\x01", "ends early"},
+      {"COFF BINARY\n", "not supported"},
+  };
+  for (const auto& [text, part] : off_cases)
+    expect_error<SW::Corrupt_file>([&] { SW::read_point_cloud(tmp().file("bad.off", text)); }, {"OFF", part});
+  expect_error<SW::Corrupt_file>([&] { SW::read_point_cloud(tmp().file("bad.xyz", "0 0 0 1\n")); },
+                                 {"XYZ", "line 1", "found 4"});
+  // Bytes that are not text at all.
+  std::string junk;
+  for (int i = 0; i < 256; ++i) junk.push_back(char(i));
+  for (const char* name : {"junk.xyz", "junk.ply", "junk.off"})
+    expect_error<SW::Corrupt_file>([&] { SW::read_point_cloud(tmp().file(name, junk)); }, {name});
+}
+
+TEST(Hostile, NanAndInfAreNamedAsNonFinite) {
+  expect_error<SW::Invalid_input>(
+      [&] { SW::read_point_cloud(tmp().file("nan.xyz", "0 0 0\n1 0 0\n0 1 0\n0 0 1\nnan 0 0\n")); },
+      {"nan.xyz", "point 4", "non-finite"});
+  expect_error<SW::Invalid_input>(
+      [&] { SW::read_point_cloud(tmp().file("inf.off", "OFF\n5 0 0\n0 0 0\n1 0 0\n0 1 0\n0 0 1\n0 -inf 0\n")); },
+      {"inf.off", "point 4", "non-finite"});
+  expect_error<SW::Invalid_input>(
+      [&] { SW::read_point_cloud(tmp().file("big.xyz", "0 0 0\n1 0 0\n0 1 0\n1e999 0 1\n")); }, {"point 3", "non-finite"});
+}
+
+TEST(Read, OtherOffHeadersAndBinaryOff) {
+  // Comments before the header, counts on the header line, homogeneous coordinates.
+  auto c = SW::read_point_cloud(tmp().file("h.off", "# made by hand\n4OFF 4 0 0\n0 0 0 1\n2 0 0 2\n0 3 0 3\n0 0 4 4 # last\n"));
+  ASSERT_EQ(c.size(), 4u);
+  EXPECT_EQ(c.points[1], Point(1, 0, 0));
+  EXPECT_EQ(c.points[3], Point(0, 0, 1));
+  // NCOFF and STOFF: normals, colours (decimals) and texture coordinates.
+  c = SW::read_point_cloud(tmp().file("nc.off", "STNCOFF\n4 0 0\n0 0 0 0 0 1 0.5 0.5 0.5 1 0 0\n1 0 0 0 0 1 1 1 1 1 0 0\n"
+                                                 "0 1 0 0 0 1 0 0 0 1 0 0\n0 0 1 0 0 1 0.25 0.5 1 0 0\n"));
+  ASSERT_EQ(c.normals.size(), 4u);
+  ASSERT_EQ(c.colors.size(), 4u);
+  EXPECT_EQ(c.colors[0], (std::array<double, 3>{0.5, 0.5, 0.5}));
+  EXPECT_EQ(c.colors[3], (std::array<double, 3>{0.25, 0.5, 1.0}));
+  // Binary OFF: big-endian int32 counts and float32 coordinates.
+  std::string b = "OFF BINARY\n";
+  auto put_be = [&](const void* v) {
+    const char* p = static_cast<const char*>(v);
+    for (int i = 3; i >= 0; --i) b.push_back(p[i]);
+  };
+  const std::int32_t counts[] = {4, 0, 0};
+  for (auto n : counts) put_be(&n);
+  for (float f : {0.f, 0.f, 0.f, 1.f, 0.f, 0.f, 0.f, 1.f, 0.f, 0.f, 0.f, 0.5f}) put_be(&f);
+  c = SW::read_point_cloud(tmp().file("binary.off", b));
+  ASSERT_EQ(c.size(), 4u);
+  EXPECT_EQ(c.points[3], Point(0, 0, 0.5));
+}
+
+TEST(Read, FromStream) {
+  std::istringstream in(tetra_xyz);
+  const auto c = SW::read_point_cloud(in, "XYZ", "standard input");
+  EXPECT_EQ(c.size(), 4u);
+  std::istringstream bad("0 0 0\n");
+  expect_error<SW::Invalid_input>([&] { SW::read_point_cloud(bad, "xyz", "standard input"); }, {"standard input"});
+  std::istringstream any("");
+  expect_error<SW::File_error>([&] { SW::read_point_cloud(any, "stl"); }, {"unknown point cloud format"});
 }
 
 // CGAL's data set (package libcgal-demo), extracted once into the temp dir.

@@ -4,7 +4,7 @@
 /// \brief The plain point cloud the package reads, generates and fits.
 ///
 /// Kept apart from `read_point_cloud.h` so that code using clouds does not
-/// pay for CGAL's IO headers (a translation unit with them compiles ~35 s).
+/// pull in the file parsers.
 #ifndef CGAL_SPHERICAL_WAVELET_POINT_CLOUD_H
 #define CGAL_SPHERICAL_WAVELET_POINT_CLOUD_H
 

@@ -150,7 +150,8 @@ struct Fitted_dome {
   Point_3 centre;                    ///< centre of mass of the cloud
   double radius = 0;                 ///< radius of the initial enclosing sphere
   std::array<double, 6> bbox{{0, 0, 0, 0, 0, 0}};
-  std::size_t input_points = 0;
+  std::size_t input_points = 0;      ///< points given, repeats included
+  std::size_t repeated_points = 0;   ///< points at a position an earlier point has (fitted once)
   std::vector<Fit_level_report> history; ///< one entry per fitted level, coarse to fine
   static constexpr std::size_t npos = std::size_t(-1);
 };
@@ -213,6 +214,12 @@ void fit_for(std::size_t n, const F& f) {
 /// Kd-tree over the cloud's points (or a subset of them), index-based
 /// (DESIGN §6, CGAL_NOTES). Query results are local indices; `point(i)` and
 /// `original(i)` map them back.
+///
+/// A repeated position is indexed once (its first occurrence): CGAL's
+/// Kd_tree cannot split a cell of identical points, so its recursion would
+/// go as deep as they are many (a stack overflow for a scanner's tens of
+/// thousands of `0 0 0` returns), and a repeat adds nothing to a
+/// nearest-point query.
 class Cloud_searcher {
   using SK = CGAL::Simple_cartesian<double>;
   using Base_traits = CGAL::Search_traits_3<SK>;
@@ -229,13 +236,19 @@ public:
   template <bool parallel = false>
   static Cloud_searcher make(const std::vector<Fit_point>& all, const std::vector<std::size_t>& subset = {}) {
     Cloud_searcher c;
-    if (subset.empty()) {
-      c.pts_ = all;
-    } else {
-      c.ids_ = subset;
-      c.pts_.reserve(subset.size());
-      for (std::size_t i : subset) c.pts_.push_back(all[i]);
+    std::vector<std::size_t> ids = subset;
+    if (ids.empty()) {
+      ids.resize(all.size());
+      for (std::size_t i = 0; i < ids.size(); ++i) ids[i] = i;
     }
+    const std::vector<char> repeat = repeats(all, ids);
+    std::size_t kept = 0;
+    for (std::size_t i = 0; i < ids.size(); ++i)
+      if (!repeat[i]) ids[kept++] = ids[i];
+    ids.resize(kept);
+    if (!subset.empty() || kept != all.size()) c.ids_ = ids;
+    c.pts_.reserve(ids.size());
+    for (std::size_t i : ids) c.pts_.push_back(all[i]);
     c.sk_.reserve(c.pts_.size());
     for (const auto& p : c.pts_) c.sk_.emplace_back(p[0], p[1], p[2]);
     std::vector<std::size_t> idx(c.pts_.size());
@@ -249,6 +262,20 @@ public:
 #endif
       c.tree_->build();
     return c;
+  }
+
+  /// Marks the entries of `ids` whose position an earlier entry has.
+  static std::vector<char> repeats(const std::vector<Fit_point>& all, const std::vector<std::size_t>& ids) {
+    std::vector<std::uint32_t> order(ids.size());
+    for (std::size_t i = 0; i < order.size(); ++i) order[i] = std::uint32_t(i);
+    std::sort(order.begin(), order.end(), [&](std::uint32_t a, std::uint32_t b) {
+      const Fit_point &p = all[ids[a]], &q = all[ids[b]];
+      return p != q ? p < q : a < b;
+    });
+    std::vector<char> repeat(ids.size(), 0);
+    for (std::size_t i = 1; i < order.size(); ++i)
+      if (all[ids[order[i]]] == all[ids[order[i - 1]]]) repeat[order[i]] = 1;
+    return repeat;
   }
 
   std::size_t size() const { return pts_.size(); }
@@ -415,7 +442,7 @@ Fit_level_report fit_level(const Icosahedral_hierarchy& h, int level, const Clou
 /// `ratio` times the median of the same measure over those neighbours: a
 /// comparison with its own neighbourhood, so that a sparsely sampled region
 /// (irregular density) is kept while a spike off the surface is not. Repeated
-/// points are kept. Returns all points when fewer than 10 remain otherwise.
+/// points are kept (their neighbours are the nearest other positions). Returns all points when fewer than 10 remain otherwise.
 template <bool parallel>
 std::vector<std::size_t> inliers(const std::vector<Fit_point>& cloud, double ratio) {
   std::vector<std::size_t> all(cloud.size());
@@ -430,8 +457,11 @@ std::vector<std::size_t> inliers(const std::vector<Fit_point>& cloud, double rat
     search.k_nearest(cloud[i], k + 1, q);
     double t = 0;
     unsigned c = 0;
-    for (std::size_t j : q)
-      if (j != i && c < k) t += dist(cloud[i], cloud[j]), ++c, nb[i].push_back(std::uint32_t(j));
+    for (std::size_t l : q) {
+      const std::size_t j = search.original(l);
+      const double d = dist(cloud[i], cloud[j]);
+      if (d > 0 && c < k) t += d, ++c, nb[i].push_back(std::uint32_t(j)); // i's own position is not a neighbour
+    }
     spread[i] = c ? t / double(c) : 0.0;
   });
   std::vector<std::size_t> keep;
@@ -591,7 +621,7 @@ Fit_level_report fit_level_attraction(const Icosahedral_hierarchy& h, int level,
   for (int it = 1; it <= s.max_iterations; ++it) {
     // data → model: each point is claimed by its nearest node
     const Cloud_searcher nodes = Cloud_searcher::make<parallel>(P);
-    fit_for<parallel>(m, [&](std::size_t i) { owner[i] = std::uint32_t(nodes.nearest(search.point(i))); });
+    fit_for<parallel>(m, [&](std::size_t i) { owner[i] = std::uint32_t(nodes.original(nodes.nearest(search.point(i)))); });
     std::fill(sum.begin(), sum.end(), Fit_point{0, 0, 0});
     std::fill(count.begin(), count.end(), 0u);
     for (std::size_t i = 0; i < m; ++i) { // sequential: sums in point order, bitwise reproducible
@@ -716,6 +746,9 @@ void project_on_local_planes(const Icosahedral_hierarchy& h, int level, const Cl
 
 /// \brief Fits the geodesic dome to a point cloud.
 ///
+/// Points at the same position are fitted once (`Fitted_dome::repeated_points`
+/// counts the others); the automatic level follows the distinct points.
+///
 /// \tparam ConcurrencyTag `CGAL::Sequential_tag`, `CGAL::Parallel_tag` or
 ///         `CGAL::Parallel_if_available_tag` (TBB); results are identical.
 /// \param points a range of points (any CGAL kernel), read through `point_map`
@@ -770,6 +803,23 @@ auto fit_geodesic_dome(const PointRange& points, const NamedParameters& np = par
     cloud.reserve(xyz.size());
     for (const auto& p : xyz) cloud.push_back({p.x(), p.y(), p.z()});
   }
+  // A repeated position (a scanner's `0 0 0` for missed returns, overlapping
+  // scans) is fitted once: counted as often as it was recorded it would pull
+  // the centre and the dome towards it, and the automatic level follows the
+  // distinct points. `to_input` maps the distinct points back to the caller's.
+  const std::size_t input_count = cloud.size();
+  std::vector<std::size_t> to_input;
+  {
+    std::vector<std::size_t> ids(cloud.size());
+    for (std::size_t i = 0; i < ids.size(); ++i) ids[i] = i;
+    const std::vector<char> repeat = internal::Cloud_searcher::repeats(cloud, ids);
+    if (std::find(repeat.begin(), repeat.end(), char(1)) != repeat.end()) {
+      std::size_t o = 0;
+      for (std::size_t i = 0; i < cloud.size(); ++i)
+        if (!repeat[i]) cloud[o++] = cloud[i], to_input.push_back(i);
+      cloud.resize(o);
+    }
+  }
 
   internal::Fit_settings s;
   s.method = choose_parameter(get_parameter(np, internal_np::fitting_method), Fitting_method::Surface_attraction);
@@ -806,7 +856,8 @@ auto fit_geodesic_dome(const PointRange& points, const NamedParameters& np = par
 
   Fitted_dome<K> out;
   out.level = J;
-  out.input_points = cloud.size();
+  out.input_points = input_count;
+  out.repeated_points = input_count - cloud.size();
   internal::Fit_point c{0, 0, 0};
   out.bbox = {cloud[0][0], cloud[0][1], cloud[0][2], cloud[0][0], cloud[0][1], cloud[0][2]};
   for (const auto& p : cloud)
@@ -919,6 +970,10 @@ auto fit_geodesic_dome(const PointRange& points, const NamedParameters& np = par
   out.nodes.reserve(P.size());
   for (const auto& p : P) out.nodes.emplace_back(p[0], p[1], p[2]);
   out.matches = match;
+  if (!to_input.empty()) {
+    for (auto& i : out.matches) i = i == out.npos ? i : to_input[i];
+    for (auto& i : out.nearest) i = to_input[i];
+  }
   return out;
 }
 
