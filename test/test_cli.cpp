@@ -298,8 +298,8 @@ TEST_F(Cli_test, SurfaceErrors) {
   expect_error({"surface"}, 2, "missing MODEL");
   expect_error({"surface", "m.swm"}, 2, "missing -o OUT");
   expect_error({"surface", "m.swm", "-o", "x.off", "--all-levels", "d"}, 2, "not both");
-  expect_error({"surface", "m.swm", "-o", "x.stl"}, 1, "unknown mesh format '.stl' (accepted: .off, .ply, .obj)");
-  expect_error({"surface", "m.swm", "-o", "noext"}, 1, "accepted: .off, .ply, .obj");
+  expect_error({"surface", "m.swm", "-o", "x.stl"}, 2, "unknown mesh format '.stl' (accepted: .off, .ply, .obj)");
+  expect_error({"surface", "m.swm", "-o", "noext"}, 2, "accepted: .off, .ply, .obj");
   expect_error({"surface", "m.swm", "--level", "abc", "-o", "x.off"}, 2, "--level expects an integer, got 'abc'");
   expect_error({"surface", "m.swm", "--level", "5", "-o", "x.off"}, 2, "the model has levels 0..2");
   expect_error({"surface", "m.swm", "--level", "-1", "-o", "x.off"}, 2, "--level");
@@ -378,4 +378,90 @@ TEST_F(Cli_test, FitErrors) {
   expect_error({"fit", "c.xyz", "-o", "no/such/dir/m.swm", "--level", "1", "--quiet"}, 1, "m.swm");
   // No output was left behind by any failure.
   EXPECT_EQ(entries(), (std::set<std::string>{"c.xyz", "bad.stl", "flat.xyz"}));
+}
+
+// Every command that writes checks its output before reading anything: an
+// absent or unusable input then cannot be what the error names.
+TEST_F(Cli_test, OutputCheckedBeforeAnyWork) {
+  write_cloud("c.xyz", 500);
+  write_sphere_model("m.swm", 2);
+  fs::create_directory(file("ro"));
+  fs::permissions(file("ro"), fs::perms::owner_read | fs::perms::owner_exec | fs::perms::group_read |
+                                  fs::perms::group_exec | fs::perms::others_read | fs::perms::others_exec);
+  const std::vector<std::vector<std::string>> writers = {
+      {"fit", "absent.xyz", "--level", "1"},
+      {"surface", "absent.swm"},
+      {"denoise", "absent.swm", "--zero-levels", "1"},
+      {"simplify", "absent.swm", "--target-faces", "40"}};
+  for (auto c : writers) {
+    const std::string ext = c[0] == "fit" || c[0] == "denoise" ? ".swm" : ".off";
+    auto with = [&](const std::string& out) {
+      auto v = c;
+      v.insert(v.end(), {"-o", out});
+      return v;
+    };
+    expect_error(with("nodir/x" + ext), 1, "directory 'nodir' does not exist");
+    expect_error(with("ro/x" + ext), 1, "directory 'ro' is read-only");
+    expect_error(with("c.xyz/x" + ext), 1, "c.xyz");
+  }
+  expect_error({"surface", "absent.swm", "--all-levels", "ro/levels"}, 1, "directory 'ro' is read-only");
+  expect_error({"surface", "absent.swm", "--all-levels", "c.xyz/levels"}, 1, "'c.xyz' is not a directory");
+
+  // A read-only output file is left as it is, whoever runs the tool (even root,
+  // whom the system would let replace it).
+  std::ofstream(file("locked.swm")) << "old";
+  std::ofstream(file("locked.off")) << "old";
+  for (const char* f : {"locked.swm", "locked.off"})
+    fs::permissions(file(f), fs::perms::owner_read | fs::perms::group_read | fs::perms::others_read);
+  expect_error({"fit", "c.xyz", "-o", "locked.swm", "--level", "1"}, 1, "'locked.swm': the file is read-only");
+  expect_error({"denoise", "m.swm", "-o", "locked.swm", "--zero-levels", "1"}, 1, "read-only");
+  expect_error({"surface", "m.swm", "-o", "locked.off"}, 1, "read-only");
+  expect_error({"simplify", "m.swm", "-o", "locked.off", "--target-faces", "40"}, 1, "read-only");
+  EXPECT_EQ(slurp(file("locked.swm")), "old");
+  EXPECT_EQ(slurp(file("locked.off")), "old");
+  // --all-levels: one read-only file of the set stops the command before it writes any.
+  fs::create_directory(file("lv"));
+  std::ofstream(file("lv/level_1.off")) << "old";
+  fs::permissions(file("lv/level_1.off"), fs::perms::owner_read);
+  expect_error({"surface", "m.swm", "--all-levels", "lv"}, 1, "read-only");
+  EXPECT_EQ(entries("lv"), (std::set<std::string>{"level_1.off"}));
+
+  // Nothing left behind: no probe file, no output.
+  EXPECT_EQ(entries(), (std::set<std::string>{"c.xyz", "m.swm", "ro", "locked.swm", "locked.off", "lv"}));
+  EXPECT_TRUE(entries("ro").empty());
+  // A writable directory and a writable existing file are fine.
+  Result r = run({"fit", "c.xyz", "-o", "m2.swm", "--level", "1", "--quiet"});
+  EXPECT_EQ(r.code, 0) << r.err;
+  r = run({"fit", "c.xyz", "-o", "m2.swm", "--level", "1", "--quiet"});
+  EXPECT_EQ(r.code, 0) << r.err;
+}
+
+// An output that is an input would replace it; a model must be .swm, a mesh .off/.ply/.obj.
+TEST_F(Cli_test, OutputIsNotAnInputAndHasItsExtension) {
+  write_cloud("self.xyz", 500);
+  const std::string cloud = slurp(file("self.xyz"));
+  write_sphere_model("m.swm", 2);
+  const std::string model = slurp(file("m.swm"));
+  fs::create_directory(file("sub"));
+  fs::create_symlink(file("m.swm"), file("link.swm"));
+  fs::create_hard_link(file("m.swm"), file("hard.swm"));
+  expect_error({"fit", "self.xyz", "-o", "self.xyz", "--level", "1"}, 2, "is the input CLOUD itself");
+  expect_error({"fit", "self.xyz", "-o", "./sub/../self.xyz", "--level", "1"}, 2, "is the input CLOUD itself");
+  expect_error({"denoise", "m.swm", "-o", "m.swm", "--zero-levels", "1"}, 2, "is the input MODEL itself");
+  expect_error({"denoise", "m.swm", "-o", "link.swm", "--zero-levels", "1"}, 2, "is the input MODEL itself");
+  expect_error({"denoise", "hard.swm", "-o", "m.swm", "--zero-levels", "1"}, 2, "is the input MODEL itself");
+  expect_error({"surface", "m.swm", "-o", "m.swm"}, 2, "is the input MODEL itself");
+  expect_error({"simplify", "m.swm", "-o", file("m.swm"), "--target-faces", "40"}, 2, "is the input MODEL itself");
+  EXPECT_EQ(slurp(file("self.xyz")), cloud);
+  EXPECT_EQ(slurp(file("m.swm")), model);
+
+  expect_error({"fit", "self.xyz", "-o", "model.off", "--level", "1"}, 2, "a model file must end in .swm (got '.off'");
+  expect_error({"fit", "self.xyz", "-o", "model", "--level", "1"}, 2, "must end in .swm (got no extension");
+  expect_error({"denoise", "m.swm", "-o", "d.ply", "--zero-levels", "1"}, 2, "must end in .swm");
+  expect_error({"surface", "m.swm", "-o", "s.swm"}, 2, "unknown mesh format '.swm'");
+  expect_error({"simplify", "m.swm", "-o", "s.xyz", "--target-faces", "40"}, 2, "unknown mesh format '.xyz'");
+  EXPECT_EQ(entries(), (std::set<std::string>{"self.xyz", "m.swm", "sub", "link.swm", "hard.swm"}));
+  // Upper-case extensions are the same extensions.
+  const Result r = run({"fit", "self.xyz", "-o", "M.SWM", "--level", "1", "--quiet"});
+  EXPECT_EQ(r.code, 0) << r.err;
 }

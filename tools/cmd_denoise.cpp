@@ -2,6 +2,7 @@
 // `spherical_wavelet denoise`: acquisition-noise filtering of a model in the
 // wavelet domain (paper §6.1; denoise.h, doc/denoising.md), model file → model file.
 #include "commands.h"
+#include "output_checks.h"
 
 #include <CGAL/Spherical_wavelet/denoise.h>
 #include <CGAL/Spherical_wavelet/model_io.h>
@@ -40,7 +41,7 @@ const char* const usage =
     "                        other levels.\n"
     "\n"
     "options:\n"
-    "  -o, --output MODEL2     model file to write (may be MODEL itself)\n"
+    "  -o, --output MODEL2     model file to write, ending in .swm, not MODEL itself\n"
     "  --soft                  soft thresholding: shrink the kept details by the\n"
     "                          threshold (default: hard, keep them as they are)\n"
     "  --factor F              multiply the automatic threshold by F > 0 (default 1)\n"
@@ -154,8 +155,12 @@ int run(const std::vector<std::string>& argv) {
   const std::vector<int> levels = levels_given ? parse_levels("--levels", args.get("--levels")) : std::vector<int>();
   const SW::Level_scaling scaling = parse_scaling(args.get("--scaling", "per-level"));
   const bool quiet = args.has("--quiet");
+  const std::string model_file = args.positional[0];
+  check_not_input("-o", out, model_file, "MODEL");
+  check_model_extension("-o", out);
+  check_output_file(out);
 
-  SW::Multiresolution_model<> model = SW::read_model<>(args.positional[0]);
+  SW::Multiresolution_model<> model = SW::read_model<>(model_file);
   const auto head = SWP::zero_levels(zero)
                         .filter_channels(!args.has("--geometry-only"))
                         .soft_threshold(args.has("--soft"))

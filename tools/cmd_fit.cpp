@@ -2,6 +2,7 @@
 // `spherical_wavelet fit`: point cloud → fitted geodesic dome → multiresolution
 // model file (with the fit report stored in it), the main job of the tool.
 #include "commands.h"
+#include "output_checks.h"
 #include "progress.h"
 
 #include <CGAL/Spherical_wavelet/fit_geodesic_dome.h>
@@ -41,7 +42,8 @@ const char* const usage =
     "level, the distance from the points to that level's closed surface.\n"
     "\n"
     "options:\n"
-    "  -o, --output MODEL      model file to write (e.g. kitten.swm)\n"
+    "  -o, --output MODEL      model file to write, ending in .swm (e.g. kitten.swm); not\n"
+    "                          CLOUD itself; its directory must exist and be writable\n"
     "  --level J               finest level, 0..13 (default: automatic: 20*4^J ~ points/2\n"
     "                          and at least 4 from 1,000 points on; points/4 with\n"
     "                          --method paper)\n"
@@ -118,6 +120,10 @@ int run(const std::vector<std::string>& argv) {
   if (args.has("--threads") && threads < 1) throw Usage_error("--threads expects a count >= 1");
   const bool quiet = args.has("--quiet");
   const bool with_report = !args.has("--no-report");
+  const std::string cloud_file = args.positional[0];
+  check_not_input("-o", out, cloud_file, "CLOUD");
+  check_model_extension("-o", out);
+  check_output_file(out); // before reading: a long fit must not end on an unwritable output
 
 #ifdef CGAL_LINKED_WITH_TBB
   std::unique_ptr<tbb::global_control> cap;
@@ -126,8 +132,8 @@ int run(const std::vector<std::string>& argv) {
 
   const auto t0 = std::chrono::steady_clock::now();
   Progress_bar bar(!quiet);
-  bar.update(0, "reading " + args.positional[0], true);
-  const SW::Point_cloud<K> cloud = SW::read_point_cloud<K>(args.positional[0]);
+  bar.update(0, "reading " + cloud_file, true);
+  const SW::Point_cloud<K> cloud = SW::read_point_cloud<K>(cloud_file);
 
   const int J = args.has("--level") ? level_opt : SW::automatic_fit_level(cloud.size(), method);
   constexpr int max_iterations = 150; // fit_geodesic_dome's default, for the bar only

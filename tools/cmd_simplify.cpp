@@ -3,6 +3,7 @@
 // adaptive set of facets across levels, written as a closed crack-free surface or
 // as the adaptive dome.
 #include "commands.h"
+#include "output_checks.h"
 
 #include <CGAL/Spherical_wavelet/fusion_edge_collapse.h>
 #include <CGAL/Spherical_wavelet/model_io.h>
@@ -50,7 +51,7 @@ const char* const usage =
     "--placement.\n"
     "\n"
     "options:\n"
-    "  -o, --output OUT     output file, .off, .ply or .obj\n"
+    "  -o, --output OUT     output file, .off, .ply or .obj (its directory must exist)\n"
     "  --threshold T        fuse parents with rugosity < T (>= 0; e.g. 0.01)\n"
     "  --target-faces N     fuse, smoothest first, down to at most N triangles\n"
     "  --steps K            at most K fusion steps: level J-K is the coarsest\n"
@@ -123,8 +124,10 @@ int run(const std::vector<std::string>& argv) {
   const double prefusion = args.get_double("--prefusion", 16);
   if (!(prefusion >= 1 && std::isfinite(prefusion))) throw Usage_error("--prefusion expects a number >= 1");
 
-  // An unknown output extension fails before the (possibly large) model is read.
-  SW::internal::check_mesh_extension(out);
+  // The output is checked before the (possibly large) model is read.
+  check_not_input("-o", out, args.positional[0], "MODEL");
+  check_mesh_extension("-o", out);
+  check_output_file(out);
   const auto model = SW::read_model<>(args.positional[0]);
   const int J = model.finest_level();
   const int K = args.has("--steps") ? steps : J;

@@ -2,6 +2,7 @@
 // `spherical_wavelet surface`: the closed surface (or wireframe dome) of a
 // model at one level, or at every level, as OFF / PLY / OBJ.
 #include "commands.h"
+#include "output_checks.h"
 
 #include <CGAL/Spherical_wavelet/model_io.h>
 #include <CGAL/Spherical_wavelet/write_surfaces.h>
@@ -28,7 +29,7 @@ const char* const usage =
     "\n"
     "options:\n"
     "  --level J          level to write (default: the model's finest)\n"
-    "  -o, --output OUT   output file, .off, .ply or .obj\n"
+    "  -o, --output OUT   output file, .off, .ply or .obj (its directory must exist)\n"
     "  --all-levels DIR   write every level into DIR (created if missing) as\n"
     "                     DIR/level_J.EXT (DIR/dome_J.EXT with --wireframe)\n"
     "  --format EXT       extension for --all-levels: off (default), ply or obj\n"
@@ -64,10 +65,17 @@ int run(const std::vector<std::string>& argv) {
   opt.binary_ply = !args.has("--ascii");
   const bool quiet = args.has("--quiet");
 
-  // An unknown output extension fails before the (possibly large) model is read.
-  if (one) SW::internal::check_mesh_extension(args.get("--output"));
+  // The outputs are checked before the (possibly large) model is read.
+  const std::string model_file = args.positional[0];
+  if (one) {
+    check_not_input("-o", args.get("--output"), model_file, "MODEL");
+    check_mesh_extension("-o", args.get("--output"));
+    check_output_file(args.get("--output"));
+  } else {
+    check_output_directory(args.get("--all-levels"));
+  }
 
-  const auto model = SW::read_model<>(args.positional[0]);
+  const auto model = SW::read_model<>(model_file);
   if (one) {
     const int level = args.has("--level") ? level_opt : model.finest_level();
     if (level < model.coarsest_level() || level > model.finest_level())
@@ -79,7 +87,15 @@ int run(const std::vector<std::string>& argv) {
       std::printf("wrote %s: level %d %s\n", out.c_str(), level,
                   opt.kind == SW::Level_mesh_kind::dome ? "dome" : "surface");
   } else {
-    const auto files = SW::write_all_levels(args.get("--all-levels"), model, format, opt);
+    // Every file of the set is checked before the first is written.
+    const std::string dir = args.get("--all-levels");
+    const std::string prefix = opt.kind == SW::Level_mesh_kind::dome ? "/dome_" : "/level_";
+    for (int j = model.coarsest_level(); j <= model.finest_level(); ++j) {
+      const std::string f = dir + prefix + std::to_string(j) + "." + format;
+      check_not_input("--all-levels", f, model_file, "MODEL");
+      check_replaceable(f);
+    }
+    const auto files = SW::write_all_levels(dir, model, format, opt);
     if (!quiet)
       for (const auto& f : files) std::printf("wrote %s\n", f.c_str());
   }

@@ -1,0 +1,136 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+// Checks of the tool's output paths, made before any input is read or any work
+// starts, so that a long fit does not end on an output that cannot be written:
+// the extension, not an input file, a directory that exists and takes a new
+// file, no read-only file replaced. Writing itself stays atomic (the library's
+// internal/atomic_file.h: temporary sibling, then rename), which also covers
+// whatever changes between the check and the write.
+#ifndef SW_TOOLS_OUTPUT_CHECKS_H
+#define SW_TOOLS_OUTPUT_CHECKS_H
+
+#include "commands.h"
+
+#include <algorithm>
+#include <cctype>
+#include <cerrno>
+#include <cstdlib>
+#include <cstring>
+#include <filesystem>
+#include <stdexcept>
+#include <string>
+#include <sys/stat.h>
+#include <unistd.h>
+#include <vector>
+
+namespace sw_tool {
+
+/// An output that cannot be written (missing or read-only directory, read-only
+/// file): a failure of the environment, exit status 1.
+struct Output_error : std::runtime_error {
+  explicit Output_error(const std::string& s) : std::runtime_error(s) {}
+};
+
+/// Extension of the model files `fit` and `denoise` write.
+inline const std::string model_extension = "swm";
+
+/// Lower-case extension of `path` without the dot; empty when there is none.
+inline std::string lower_extension(const std::string& path) {
+  std::string e = std::filesystem::path(path).extension().string();
+  if (!e.empty()) e.erase(0, 1);
+  for (char& c : e) c = char(std::tolower((unsigned char)c));
+  return e;
+}
+
+/// Usage error unless `out` (given with `option`) ends in .swm.
+inline void check_model_extension(const std::string& option, const std::string& out) {
+  const std::string e = lower_extension(out);
+  if (e != model_extension)
+    throw Usage_error(option + " " + out + ": a model file must end in ." + model_extension + " (got " +
+                      (e.empty() ? std::string("no extension") : "'." + e + "'") +
+                      "; `surface` and `simplify` write meshes)");
+}
+
+/// Usage error unless `out` ends in a mesh extension the tool writes.
+inline void check_mesh_extension(const std::string& option, const std::string& out) {
+  const std::string e = lower_extension(out);
+  if (e != "off" && e != "ply" && e != "obj")
+    throw Usage_error(option + " " + out + ": unknown mesh format " +
+                      (e.empty() ? std::string("(no extension)") : "'." + e + "'") + " (accepted: .off, .ply, .obj)");
+}
+
+/// Usage error when `out` names the same file as the input `in` (same path,
+/// a symbolic or hard link to it): writing it would replace the input.
+inline void check_not_input(const std::string& option, const std::string& out, const std::string& in,
+                            const std::string& input_name) {
+  namespace fs = std::filesystem;
+  std::error_code ec1, ec2, ec3;
+  bool same = fs::equivalent(fs::path(in), fs::path(out), ec1);
+  if (!same) {
+    const fs::path a = fs::weakly_canonical(fs::path(in), ec2), b = fs::weakly_canonical(fs::path(out), ec3);
+    same = !ec2 && !ec3 && a == b;
+  }
+  if (same)
+    throw Usage_error(option + " " + out + " is the input " + input_name + " itself: give another output file");
+}
+
+/// Output_error unless `dir` is an existing directory in which a new file can
+/// be created: its permission bits allow writing and a probe file can be made
+/// (and is removed at once). `out` is the output named in the message.
+inline void check_writable_directory(const std::string& dir, const std::string& out) {
+  struct stat st;
+  if (::stat(dir.c_str(), &st) != 0)
+    throw Output_error("cannot write '" + out + "': directory '" + dir + "' " +
+                       (errno == ENOENT ? std::string("does not exist") : std::string(std::strerror(errno))));
+  if (!S_ISDIR(st.st_mode)) throw Output_error("cannot write '" + out + "': '" + dir + "' is not a directory");
+  // No write bit at all: read-only even for a user (root) whom the system would let write.
+  if ((st.st_mode & (S_IWUSR | S_IWGRP | S_IWOTH)) == 0)
+    throw Output_error("cannot write '" + out + "': directory '" + dir + "' is read-only");
+  std::string probe = dir + "/.spherical_wavelet.tmpcheck_XXXXXX";
+  const int fd = ::mkstemp(probe.data());
+  if (fd < 0)
+    throw Output_error("cannot write '" + out + "': cannot create a file in directory '" + dir +
+                       "': " + std::strerror(errno));
+  ::close(fd);
+  ::unlink(probe.c_str());
+}
+
+/// Output_error when an existing `out` may not be replaced: a directory, not a
+/// regular file, or read-only (no write bit, or not writable by this user).
+inline void check_replaceable(const std::string& out) {
+  struct stat st;
+  if (::stat(out.c_str(), &st) != 0) {
+    if (errno == ENOENT) return; // a new file
+    throw Output_error("cannot write '" + out + "': " + std::strerror(errno));
+  }
+  if (S_ISDIR(st.st_mode)) throw Output_error("cannot write '" + out + "': it is a directory");
+  if (!S_ISREG(st.st_mode)) throw Output_error("cannot write '" + out + "': not a regular file");
+  if ((st.st_mode & (S_IWUSR | S_IWGRP | S_IWOTH)) == 0 || ::access(out.c_str(), W_OK) != 0)
+    throw Output_error("cannot write '" + out + "': the file is read-only (left as it is)");
+}
+
+/// Output file `out`: replaceable if it exists, in a writable directory.
+inline void check_output_file(const std::string& out) {
+  if (out.empty()) throw Usage_error("empty output file name");
+  check_replaceable(out);
+  const std::filesystem::path parent = std::filesystem::path(out).parent_path();
+  check_writable_directory(parent.empty() ? std::string(".") : parent.string(), out);
+}
+
+/// Output directory `dir`, created with its missing parents when absent: it,
+/// or its nearest existing ancestor, must be a writable directory.
+inline void check_output_directory(const std::string& dir) {
+  namespace fs = std::filesystem;
+  if (dir.empty()) throw Usage_error("empty output directory name");
+  fs::path p(dir);
+  std::error_code ec;
+  while (!p.empty() && !fs::exists(p, ec)) p = p.parent_path();
+  const std::string existing = p.empty() ? std::string(".") : p.string();
+  struct stat st;
+  if (::stat(existing.c_str(), &st) == 0 && !S_ISDIR(st.st_mode))
+    throw Output_error("cannot write into '" + dir + "': '" + existing + "' is not a directory");
+  check_writable_directory(existing, dir);
+}
+
+} // namespace sw_tool
+
+#endif
