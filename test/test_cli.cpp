@@ -465,3 +465,37 @@ TEST_F(Cli_test, OutputIsNotAnInputAndHasItsExtension) {
   const Result r = run({"fit", "self.xyz", "-o", "M.SWM", "--level", "1", "--quiet"});
   EXPECT_EQ(r.code, 0) << r.err;
 }
+
+// --threshold with the automatic choice of levels may take none: no file that
+// would pass for a denoised model, one line saying why, exit status 1.
+TEST_F(Cli_test, DenoiseThatFiltersNothingSaysSoAndWritesNothing) {
+  write_sphere_model("m3.swm", 3);
+  expect_error({"denoise", "m3.swm", "-o", "d.swm", "--threshold", "auto"}, 1,
+               "nothing done, no file written: the automatic choice of levels considers detail levels 3 and finer, "
+               "and the model's detail levels are 0..2");
+  expect_error({"denoise", "m3.swm", "-o", "d.swm", "--threshold", "0.01", "--quiet"}, 1, "nothing done");
+  write_sphere_model("m4.swm", 4); // exact sphere: its finest details are shape, not noise
+  expect_error({"denoise", "m4.swm", "-o", "d.swm", "--threshold", "auto", "--geometry-only"}, 1,
+               "nothing done, no file written: no detail level looks like noise (the finest, 3, already carries shape");
+  EXPECT_FALSE(fs::exists(file("d.swm")));
+  // Its colour channel is thresholded: written, with a note on the geometry.
+  Result c = run({"denoise", "m4.swm", "-o", "c.swm", "--threshold", "auto"});
+  EXPECT_EQ(c.code, 0) << c.err;
+  EXPECT_NE(c.err.find("note: the geometry was not thresholded: no detail level looks like noise"), std::string::npos)
+      << c.err;
+  EXPECT_NE(c.out.find("color          3 hard"), std::string::npos) << c.out;
+  EXPECT_EQ(c.out.find("geometry "), std::string::npos) << c.out;
+  // Zeroing does something: the model is written, with a note that the
+  // threshold took no level.
+  Result r = run({"denoise", "m3.swm", "-o", "d.swm", "--zero-levels", "2", "--threshold", "auto"});
+  EXPECT_EQ(r.code, 0) << r.err;
+  EXPECT_EQ(r.err_lines(), 1) << r.err;
+  EXPECT_NE(r.err.find("note: the geometry was not thresholded"), std::string::npos) << r.err;
+  EXPECT_NE(r.out.find("geometry       2 zero"), std::string::npos) << r.out;
+  EXPECT_TRUE(fs::exists(file("d.swm")));
+  // Explicit levels are thresholded whatever the automatic rule says.
+  r = run({"denoise", "m3.swm", "-o", "e.swm", "--threshold", "auto", "--levels", "2"});
+  EXPECT_EQ(r.code, 0) << r.err;
+  EXPECT_TRUE(r.err.empty()) << r.err;
+  EXPECT_NE(r.out.find("geometry       2 hard"), std::string::npos) << r.out;
+}

@@ -10,6 +10,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <stdexcept>
 #include <string>
 #include <vector>
 
@@ -59,9 +60,13 @@ const char* const usage =
     "  --quiet                 print nothing but errors\n"
     "  -h, --help              this help\n"
     "\n"
+    "Without --levels, the levels to threshold are chosen automatically (the finest\n"
+    "detail levels that look like noise, never below level 3). When that choice\n"
+    "takes no level and nothing else is filtered, denoise says so on stderr, writes\n"
+    "no file and exits with status 1 (on a model of levels 0..3, say).\n"
     "The fit report stored in MODEL is not copied: it describes the unfiltered\n"
     "surfaces (`info MODEL2 --cloud CLOUD` computes the new one).\n"
-    "exit status: 0 success, 1 bad input or I/O error, 2 usage error\n";
+    "exit status: 0 success, 1 bad input, nothing to filter or I/O error, 2 usage error\n";
 
 /// "2,3" → {2, 3}; a usage error names the bad item.
 std::vector<int> parse_levels(const std::string& option, const std::string& s) {
@@ -106,6 +111,27 @@ SW::Level_scaling parse_scaling(const std::string& s) {
   if (s == "halving") return SW::Level_scaling::Halving;
   if (s == "none") return SW::Level_scaling::None;
   throw Usage_error("--scaling expects per-level, halving or none, got '" + s + "'");
+}
+
+/// The request filtered nothing: the work failed, exit status 1.
+struct Nothing_done : std::runtime_error {
+  explicit Nothing_done(const std::string& s) : std::runtime_error(s) {}
+};
+
+/// Why the automatic choice of levels (denoise.h) took no level of `m`.
+std::string no_automatic_level(const SW::Multiresolution_model<>& m) {
+  const int lowest = std::max(m.coarsest_level(), SW::internal::denoise::lowest_automatic_level);
+  const int finest_detail = m.finest_level() - 1;
+  const std::string force = "; --levels LIST (or --zero-levels LIST) names levels to filter";
+  if (finest_detail < lowest)
+    return "the automatic choice of levels considers detail levels " + std::to_string(lowest) +
+           " and finer, and the model's detail levels are " +
+           (finest_detail < m.coarsest_level()
+                ? std::string("none (it has level ") + std::to_string(m.coarsest_level()) + " only)"
+                : std::to_string(m.coarsest_level()) + ".." + std::to_string(finest_detail)) +
+           force;
+  return "no detail level looks like noise (the finest, " + std::to_string(finest_detail) +
+         ", already carries shape: doc/denoising.md)" + force;
 }
 
 /// The named parameters of the request are built from the options step by
@@ -176,6 +202,19 @@ int run(const std::vector<std::string>& argv) {
     };
     report = with_threshold(model, head, t, has_ct ? &ct : nullptr, factor, finish);
   }
+  // The automatic choice of levels may pick none: then nothing was filtered
+  // and no file is written that would pass for a denoised model.
+  bool zeroed = false, thresholded = false, geometry_thresholded = false;
+  for (const auto& ch : report)
+    for (const auto& l : ch.levels) {
+      if (l.zeroed_level) zeroed = true;
+      else thresholded = true, geometry_thresholded = geometry_thresholded || ch.channel == "geometry";
+    }
+  if (!zeroed && !thresholded)
+    throw Nothing_done("nothing done, no file written: " + no_automatic_level(model));
+  if (thresholding && !levels_given && !geometry_thresholded && !quiet)
+    std::fprintf(stderr, "spherical_wavelet denoise: note: the geometry was not thresholded: %s\n",
+                 no_automatic_level(model).c_str());
   SW::write_model(out, model); // atomic: MODEL2 is the whole new model or untouched
 
   if (!quiet) {
