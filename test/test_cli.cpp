@@ -357,7 +357,7 @@ TEST_F(Cli_test, FitThenInfoThenSurface) {
   r = run({"label", "c.swm", "--level", "2"});
   ASSERT_EQ(r.code, 0) << r.err;
   EXPECT_NE(r.out.find("level 2 (320 nodes) of c.swm"), std::string::npos) << r.out;
-  expect_error({"label", "c.swm", "--level", "7"}, 2, "not in the model's levels 0..3");
+  expect_error({"label", "c.swm", "--level", "7"}, 2, "--level 7: the model has levels 0..3");
 }
 
 TEST_F(Cli_test, FitErrors) {
@@ -498,4 +498,58 @@ TEST_F(Cli_test, DenoiseThatFiltersNothingSaysSoAndWritesNothing) {
   EXPECT_EQ(r.code, 0) << r.err;
   EXPECT_TRUE(r.err.empty()) << r.err;
   EXPECT_NE(r.out.find("geometry       2 hard"), std::string::npos) << r.out;
+}
+
+// Messages speak of the tool's options, not of the library's functions and
+// parameters.
+TEST_F(Cli_test, MessagesNameOptionsNotLibraryFunctions) {
+  write_sphere_model("m.swm", 2);
+  write_cloud("tiny.xyz", 50);
+  write_cloud("small.xyz", 500);
+  std::ofstream flat(file("flat.xyz"));
+  for (int i = 0; i < 100; ++i) flat << i % 10 << " " << i / 10 << " 0\n";
+  flat.close();
+  const std::vector<std::string> library_words = {"label_shape", "denoise:", "zero_levels", "threshold_levels",
+                                                  "min_points_per_slice", "number_of_slices", "trend_tolerance",
+                                                  "reference_direction", "_"};
+  auto check = [&](const std::vector<std::string>& args, int code, const std::string& part) {
+    expect_error(args, code, part);
+    const Result r = run(args);
+    // what follows "spherical_wavelet COMMAND: "
+    const std::string msg = r.err.substr(std::min(r.err.size(), r.err.find(": ") + 2));
+    for (const auto& w : library_words) EXPECT_EQ(msg.find(w), std::string::npos) << w << " in: " << r.err;
+  };
+  check({"denoise", "m.swm", "-o", "d.swm", "--zero-levels", "5"}, 2,
+        "--zero-levels 5: the model has detail levels 0..1");
+  check({"denoise", "m.swm", "-o", "d.swm", "--threshold", "auto", "--levels", "1,2"}, 2,
+        "--levels 2: the model has detail levels 0..1");
+  check({"label", "tiny.xyz"}, 1, "50 points, at least 60 needed (6 x --min-points)");
+  check({"label", "small.xyz", "--min-points", "100"}, 1, "at least 600 needed (6 x --min-points)");
+  check({"label", "small.xyz", "--slices", "200"}, 1, "slices have at least 10 points");
+  check({"label", "flat.xyz", "--min-points", "3"}, 1, "coplanar");
+  check({"label", "small.xyz", "--tolerance", "inf"}, 2, "--tolerance must be a positive number");
+}
+
+// A level the model does not have is a bad option value in every command: exit 2.
+TEST_F(Cli_test, MissingLevelIsAUsageErrorEverywhere) {
+  write_sphere_model("m.swm", 2);
+  expect_error({"surface", "m.swm", "--level", "3", "-o", "s.off"}, 2, "--level 3: the model has levels 0..2");
+  expect_error({"label", "m.swm", "--level", "3"}, 2, "--level 3: the model has levels 0..2");
+  expect_error({"denoise", "m.swm", "-o", "d.swm", "--zero-levels", "2"}, 2,
+               "--zero-levels 2: the model has detail levels 0..1");
+  expect_error({"denoise", "m.swm", "-o", "d.swm", "--zero-levels", "-1"}, 2, "--zero-levels -1");
+  expect_error({"denoise", "m.swm", "-o", "d.swm", "--threshold", "auto", "--levels", "3"}, 2, "--levels 3");
+  write_sphere_model("m0.swm", 0);
+  expect_error({"denoise", "m0.swm", "-o", "d.swm", "--zero-levels", "0"}, 2,
+               "--zero-levels 0: the model has level 0 only, no detail level");
+  EXPECT_FALSE(fs::exists(file("d.swm")));
+}
+
+TEST_F(Cli_test, LabelRefusesADegenerateUpDirection) {
+  write_cloud("c.xyz", 1000);
+  for (const char* up : {"0,0,0", "0,-0,0", "1e999,0,0", "nan,1,0", "1,inf,0"})
+    expect_error({"label", "c.xyz", "--up", up}, 2, "--up");
+  expect_error({"label", "c.xyz", "--up", "0,0,0"}, 2, "non-zero finite direction");
+  const Result r = run({"label", "c.xyz", "--up", "0,0,-2"});
+  EXPECT_EQ(r.code, 0) << r.err;
 }

@@ -113,6 +113,18 @@ SW::Level_scaling parse_scaling(const std::string& s) {
   throw Usage_error("--scaling expects per-level, halving or none, got '" + s + "'");
 }
 
+/// Usage error unless every item of `levels` (given with `option`) is a detail
+/// level of `m`: a level the model does not have is a bad option value.
+void check_detail_levels(const std::string& option, const std::vector<int>& levels, const SW::Multiresolution_model<>& m) {
+  const int c = m.coarsest_level(), J = m.finest_level();
+  for (int j : levels)
+    if (j < c || j >= J)
+      throw Usage_error(option + " " + std::to_string(j) + ": " +
+                        (J == c ? "the model has level " + std::to_string(c) + " only, no detail level"
+                                : "the model has detail levels " + std::to_string(c) + ".." + std::to_string(J - 1) +
+                                      " (detail level j holds what level j+1 adds)"));
+}
+
 /// The request filtered nothing: the work failed, exit status 1.
 struct Nothing_done : std::runtime_error {
   explicit Nothing_done(const std::string& s) : std::runtime_error(s) {}
@@ -187,6 +199,8 @@ int run(const std::vector<std::string>& argv) {
   check_output_file(out);
 
   SW::Multiresolution_model<> model = SW::read_model<>(model_file);
+  check_detail_levels("--zero-levels", zero, model);
+  check_detail_levels("--levels", levels, model);
   const auto head = SWP::zero_levels(zero)
                         .filter_channels(!args.has("--geometry-only"))
                         .soft_threshold(args.has("--soft"))
@@ -235,6 +249,10 @@ int run(const std::vector<std::string>& argv) {
   return 0;
 }
 
-const Register_command reg("denoise", {"filter a model's details: zero levels or threshold (paper 6.1)", usage, run});
+const Register_command reg("denoise", {"filter a model's details: zero levels or threshold (paper 6.1)", usage, run,
+                                       {{"zero_levels", "--zero-levels"},
+                                        {"threshold_levels", "--levels"},
+                                        {"channel_threshold", "--channel-threshold"},
+                                        {"level_scaling", "--scaling"}}});
 
 } // namespace

@@ -9,6 +9,7 @@
 
 #include <CGAL/Simple_cartesian.h>
 
+#include <cmath>
 #include <cstdio>
 #include <functional>
 #include <map>
@@ -48,9 +49,9 @@ std::map<std::string, Label_loader>& label_loaders() {
     m["swm"] = [](const std::string& file, const std::optional<int>& level) {
       const SW::Multiresolution_model<K> model = SW::read_model<K>(file);
       const int j = level ? *level : std::min(SW::default_label_level, model.finest_level());
-      if (j < 0 || j > model.finest_level())
-        throw sw_tool::Usage_error("--level " + std::to_string(j) + " is not in the model's levels 0.." +
-                                   std::to_string(model.finest_level()));
+      if (j < model.coarsest_level() || j > model.finest_level())
+        throw sw_tool::Usage_error("--level " + std::to_string(j) + ": the model has levels " +
+                                   std::to_string(model.coarsest_level()) + ".." + std::to_string(model.finest_level()));
       Label_input in;
       in.points = model.level_points(j);
       in.what = "level " + std::to_string(j) + " (" + std::to_string(in.points.size()) + " nodes) of " + file;
@@ -67,6 +68,10 @@ std::array<double, 3> parse_vector(const std::string& option, const std::string&
   char c1 = 0, c2 = 0;
   if (!(in >> v[0] >> c1 >> v[1] >> c2 >> v[2]) || c1 != ',' || c2 != ',' || !(in >> std::ws).eof())
     throw sw_tool::Usage_error("option " + option + " expects x,y,z, got '" + text + "'");
+  // A direction: finite, and not zero (which would orient nothing).
+  if (!std::isfinite(v[0]) || !std::isfinite(v[1]) || !std::isfinite(v[2]) ||
+      (v[0] == 0 && v[1] == 0 && v[2] == 0))
+    throw sw_tool::Usage_error("option " + option + " expects a non-zero finite direction x,y,z, got '" + text + "'");
   return v;
 }
 
@@ -160,7 +165,7 @@ int run_label(const std::vector<std::string>& argv) {
   const double tolerance = a.get_double("--tolerance", SW::default_trend_tolerance);
   if (a.has("--slices") && slices < 3) throw sw_tool::Usage_error("--slices must be at least 3");
   if (min_points < 3) throw sw_tool::Usage_error("--min-points must be at least 3");
-  if (!(tolerance > 0)) throw sw_tool::Usage_error("--tolerance must be positive");
+  if (!(tolerance > 0) || !std::isfinite(tolerance)) throw sw_tool::Usage_error("--tolerance must be a positive number");
   const std::array<double, 3> up = a.has("--up") ? parse_vector("--up", a.get("--up")) : std::array<double, 3>{0, 0, 0};
 
   const Label_input in = loader->second(file, level);
@@ -195,7 +200,11 @@ const sw_tool::Register_command registered(
      "  --json           JSON output: label, runs of every description level, slices\n"
      "  --quiet          print nothing (the exit status tells whether the input could be labelled)\n"
      "\n"
-     "Exit codes: 0 labelled, 1 unreadable or unusable input, 2 usage error.\n",
-     run_label});
+     "exit status: 0 labelled, 1 unreadable or unusable input, 2 usage error\n",
+     run_label,
+     {{"min_points_per_slice", "--min-points"},
+      {"number_of_slices", "--slices"},
+      {"trend_tolerance", "--tolerance"},
+      {"reference_direction", "--up"}}});
 
 } // namespace

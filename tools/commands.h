@@ -11,6 +11,7 @@
 #include <map>
 #include <stdexcept>
 #include <string>
+#include <utility>
 #include <vector>
 
 namespace sw_tool {
@@ -24,6 +25,9 @@ struct Command {
   std::string summary; ///< one line for `spherical_wavelet --help`
   std::string usage;   ///< full help of the sub-command (`spherical_wavelet CMD --help`)
   std::function<int(const std::vector<std::string>& args)> run; ///< args after the command name
+  /// Library parameter names in error messages and the options that set them
+  /// ({"min_points_per_slice", "--min-points"}, ...): see `cli_message`.
+  std::vector<std::pair<std::string, std::string>> parameter_options = {};
 };
 
 inline std::map<std::string, Command>& registry() {
@@ -91,6 +95,50 @@ struct Args {
     }
   }
 };
+
+/// A library error message as the tool prints it. The library's messages start
+/// with the function that threw ("label_shape: ...", "denoise: zero_levels: ...")
+/// and name its parameters; the tool's speak of options: the parameter names in
+/// `parameter_options` become their options, then the leading function names go.
+inline std::string cli_message(std::string m, const std::vector<std::pair<std::string, std::string>>& parameter_options) {
+  auto word = [](char c) { return std::isalnum((unsigned char)c) || c == '_'; };
+  for (const auto& [name, option] : parameter_options)
+    for (std::size_t at = m.find(name); at != std::string::npos; at = m.find(name, at)) {
+      const std::size_t end = at + name.size();
+      if ((at > 0 && word(m[at - 1])) || (end < m.size() && word(m[end]))) {
+        at = end;
+        continue;
+      }
+      m.replace(at, name.size(), option);
+      at += option.size();
+    }
+  static const char* const functions[] = {
+      "adaptive dome", "adaptive facets", "adaptive surface", "analyze", "compute_fit_report", "denoise",
+      "dome_to_face_graph", "estimate_detail_noise", "Exact_spherical_area", "Face_area_map", "fit_geodesic_dome",
+      "fusion_edge_collapse", "Icosahedral_hierarchy", "label_shape", "make_multiresolution_model",
+      "Multiresolution_coefficients", "node_attributes", "rugosity", "rugosity_levels", "selective_fusion",
+      "surface_from_facet_values", "synthesize", "threshold_details", "Transform_weights", "write_model",
+      "zero_detail_levels"};
+  for (bool again = true; again;) {
+    again = false;
+    for (const char* f : functions) {
+      const std::string name(f);
+      if (m.compare(0, name.size(), name) != 0) continue;
+      std::size_t end = name.size();
+      // an argument list or a parenthesised detail may follow: "write_model('x'): "
+      if (end < m.size() && (m[end] == '(' || (m[end] == ' ' && end + 1 < m.size() && m[end + 1] == '('))) {
+        const std::size_t close = m.find(')', end);
+        if (close == std::string::npos) continue;
+        end = close + 1;
+      }
+      if (m.compare(end, 2, ": ") != 0) continue;
+      m.erase(0, end + 2);
+      again = true;
+      break;
+    }
+  }
+  return m;
+}
 
 /// True when the help of a sub-command was asked for.
 inline bool wants_help(const std::vector<std::string>& a) {

@@ -67,7 +67,8 @@ int main(int argc, char** argv) {
     std::fprintf(stderr, "spherical_wavelet %s: out of memory\n", args[0].c_str());
     return 1;
   } catch (const std::exception& e) {
-    std::fprintf(stderr, "spherical_wavelet %s: %s\n", args[0].c_str(), e.what());
+    std::fprintf(stderr, "spherical_wavelet %s: %s\n", args[0].c_str(),
+                 cli_message(e.what(), it->second.parameter_options).c_str());
     return 1;
   }
 }
