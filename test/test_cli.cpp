@@ -553,3 +553,69 @@ TEST_F(Cli_test, LabelRefusesADegenerateUpDirection) {
   const Result r = run({"label", "c.xyz", "--up", "0,0,-2"});
   EXPECT_EQ(r.code, 0) << r.err;
 }
+
+// The summary line of `label` names the tags of the runs of its trend, as the
+// run lines below it show them (CGAL's kitten, fitted with the paper's model:
+// its slices are mostly "irregular" while its runs are ellipse and polygon).
+TEST_F(Cli_test, LabelSummaryAgreesWithItsRuns) {
+  auto check = [&](const std::vector<std::string>& args) {
+    const Result r = run(args);
+    ASSERT_EQ(r.code, 0) << r.err;
+    std::istringstream in(r.out);
+    std::string line, trend, shapes;
+    std::map<std::string, double> runs; // shape -> % of the axis, runs of the label's trend
+    bool final_runs = false;
+    while (std::getline(in, line)) {
+      if (line.rfind("label: ", 0) == 0) {
+        trend = line.substr(7, line.find(' ', 7) - 7);
+        shapes = line.substr(line.find("cross-sections ") + 15);
+      } else if (line.rfind("runs (", 0) == 0) {
+        final_runs = true;
+      } else if (final_runs && line.rfind("  slices", 0) == 0) {
+        std::istringstream f(line.substr(8));
+        std::string range, t, shape;
+        double pc = 0;
+        f >> range >> t >> shape >> pc;
+        if (t == trend) runs[shape] += pc;
+      }
+    }
+    ASSERT_FALSE(trend.empty()) << r.out;
+    // "polygon", or "polygon (60%) and ellipse (40%)"
+    std::map<std::string, double> named;
+    std::string rest = shapes;
+    for (const std::string sep : {", ", " and "})
+      for (std::size_t at; (at = rest.find(sep)) != std::string::npos;) rest.replace(at, sep.size(), "|");
+    std::istringstream parts(rest);
+    for (std::string p; std::getline(parts, p, '|');) {
+      const std::size_t open = p.find(" (");
+      named[p.substr(0, open)] = open == std::string::npos ? 100 : std::stod(p.substr(open + 2));
+    }
+    ASSERT_EQ(named.size(), runs.size()) << r.out;
+    for (const auto& [shape, pc] : runs) {
+      ASSERT_TRUE(named.count(shape)) << shape << " missing from the summary:\n" << r.out;
+      if (named.size() > 1) {
+        EXPECT_NEAR(named[shape], pc, 0.6) << r.out;
+      }
+    }
+    // The JSON carries the same tags.
+    std::vector<std::string> json_args = args;
+    json_args.push_back("--json");
+    const Result j = run(json_args);
+    ASSERT_EQ(j.code, 0) << j.err;
+    for (const auto& [shape, pc] : runs)
+      EXPECT_NE(j.out.find("{\"shape\": \"" + shape + "\", \"coverage\": "), std::string::npos) << shape << j.out;
+  };
+  write_cloud("c.xyz", 3000);
+  check({"label", "c.xyz"});
+  write_sphere_model("m.swm", 3);
+  check({"label", "m.swm"});
+  const std::string archive = "/usr/share/doc/libcgal-dev/data.tar.gz";
+  if (!fs::exists(archive)) {
+    GTEST_SKIP() << archive << " absent (Debian's libcgal-demo): kitten case not run";
+  }
+  const std::string cmd = "tar xzf " + quote(archive) + " -C " + quote(file("")) + " data/points_3/kitten.xyz";
+  ASSERT_EQ(std::system(cmd.c_str()), 0);
+  const Result f = run({"fit", "data/points_3/kitten.xyz", "-o", "k.swm", "--method", "paper", "--quiet"});
+  ASSERT_EQ(f.code, 0) << f.err;
+  check({"label", "k.swm"});
+}

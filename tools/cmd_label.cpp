@@ -9,6 +9,8 @@
 
 #include <CGAL/Simple_cartesian.h>
 
+#include <algorithm>
+#include <array>
 #include <cmath>
 #include <cstdio>
 #include <functional>
@@ -16,6 +18,7 @@
 #include <optional>
 #include <sstream>
 #include <string>
+#include <utility>
 #include <vector>
 
 namespace {
@@ -110,9 +113,43 @@ std::string json_runs(const std::vector<SW::Shape_run>& runs) {
   return s + "]";
 }
 
+/// The tags of the runs of the label's trend, each with the share of the axis
+/// its runs cover, largest first (ties in enum order): what the summary names,
+/// so that it agrees with the runs printed below it. (`Shape_label::shape`
+/// counts the slices instead, and a tag frequent in every run without leading
+/// any, "irregular" often, may win there.)
+std::vector<std::pair<SW::Section_shape, double>> label_section_shapes(const SW::Shape_label& r) {
+  std::array<double, 5> cover{};
+  for (const SW::Shape_run& run : r.runs())
+    if (run.trend == r.label) cover[std::size_t(run.shape)] += run.coverage;
+  std::vector<std::pair<SW::Section_shape, double>> v;
+  for (std::size_t k = 0; k < cover.size(); ++k)
+    if (cover[k] > 0) v.emplace_back(SW::Section_shape(k), cover[k]);
+  std::stable_sort(v.begin(), v.end(), [](const auto& a, const auto& b) { return a.second > b.second; });
+  return v;
+}
+
+/// "polygon", or "polygon (60%) and ellipse (40%)".
+std::string section_shapes_text(const std::vector<std::pair<SW::Section_shape, double>>& v) {
+  if (v.size() == 1) return SW::to_string(v[0].first);
+  std::string s;
+  for (std::size_t k = 0; k < v.size(); ++k) {
+    char pc[32];
+    std::snprintf(pc, sizeof pc, " (%.0f%%)", 100 * v[k].second);
+    s += std::string(k == 0 ? "" : k + 1 == v.size() ? " and " : ", ") + SW::to_string(v[k].first) + pc;
+  }
+  return s;
+}
+
 void print_json(const SW::Shape_label& r, const Label_input& in) {
   std::printf("{\n  \"input\": %s,\n  \"label\": \"%s\",\n  \"coverage\": %s,\n  \"shape\": \"%s\",\n",
               json_string(in.what).c_str(), SW::to_string(r.label), num(r.coverage).c_str(), SW::to_string(r.shape));
+  std::printf("  \"section_shapes\": [");
+  const auto shapes = label_section_shapes(r);
+  for (std::size_t k = 0; k < shapes.size(); ++k)
+    std::printf("%s{\"shape\": \"%s\", \"coverage\": %s}", k ? ", " : "", SW::to_string(shapes[k].first),
+                num(shapes[k].second).c_str());
+  std::printf("],\n");
   std::printf("  \"axis\": %s,\n  \"axis_point\": %s,\n  \"eigenvalues\": %s,\n", triple(r.axis).c_str(),
               triple(r.axis_point).c_str(), triple(r.eigenvalues).c_str());
   std::printf("  \"number_of_points\": %zu,\n  \"axis_start\": %s,\n  \"slice_thickness\": %s,\n",
@@ -135,7 +172,7 @@ void print_json(const SW::Shape_label& r, const Label_input& in) {
 void print_text(const SW::Shape_label& r, const Label_input& in) {
   std::printf("%s\n", in.what.c_str());
   std::printf("label: %s circumference over %.0f%% of the axis, cross-sections %s\n", SW::to_string(r.label),
-              100 * r.coverage, SW::to_string(r.shape));
+              100 * r.coverage, section_shapes_text(label_section_shapes(r)).c_str());
   std::printf("axis (MEA): (%.4f, %.4f, %.4f) through (%.6g, %.6g, %.6g)\n", r.axis[0], r.axis[1], r.axis[2],
               r.axis_point[0], r.axis_point[1], r.axis_point[2]);
   std::printf("slices: %zu of thickness %.6g\n", r.slices.size(), r.slice_thickness);
@@ -188,7 +225,8 @@ const sw_tool::Register_command registered(
      "Global shape label (paper 6.3): the cloud is aligned on its maximum elongation\n"
      "axis, cut into slices, each slice tagged in 2-D (circle, ellipse, polygon,\n"
      "irregular, sparse), and consecutive slices grouped into runs by the trend of their\n"
-     "size. Prints the trend covering most of the axis and the runs. Rules: doc/labelling.md.\n"
+     "size. Prints the trend covering most of the axis, the tags of its runs (with the\n"
+     "share of the axis of each) and the runs. Rules: doc/labelling.md.\n"
      "\n"
      "  MODEL            a .swm model (from `fit`): the nodes of one level are labelled\n"
      "  CLOUD            .xyz, .pwn, .ply or .off point cloud\n"
@@ -198,6 +236,8 @@ const sw_tool::Register_command registered(
      "  --min-points m   fewer points make a slice sparse (10)\n"
      "  --up x,y,z       orient the axis along this direction (default +z, else +y, +x)\n"
      "  --json           JSON output: label, runs of every description level, slices\n"
+     "                   (\"shape\": the most frequent tag of the label's slices;\n"
+     "                   \"section_shapes\": the tags of the label's runs, as in the text)\n"
      "  --quiet          print nothing (the exit status tells whether the input could be labelled)\n"
      "\n"
      "exit status: 0 labelled, 1 unreadable or unusable input, 2 usage error\n",
