@@ -619,3 +619,43 @@ TEST_F(Cli_test, LabelSummaryAgreesWithItsRuns) {
   ASSERT_EQ(f.code, 0) << f.err;
   check({"label", "k.swm"});
 }
+
+// scripts/demo.sh on a cloud given relative to the caller's directory (the
+// script changes directory to the repository), with an earlier run's deeper
+// levels and picture left in out/: only this run's levels remain.
+TEST_F(Cli_test, DemoScriptTakesARelativeCloudAndClearsItsStaleOutputs) {
+  fs::create_directories(file("repo/scripts"));
+  for (const char* s : {"demo.sh", "render_levels.sh", "install_deps.sh"})
+    fs::copy_file(std::string(SW_SOURCE_DIR "/scripts/") + s, file(std::string("repo/scripts/") + s));
+  fs::create_directories(file("repo/out"));
+  for (const char* f : {"level_0.off", "level_7.off", "levels.png", "notes.txt"})
+    std::ofstream(file(std::string("repo/out/") + f)) << "old";
+  fs::create_directories(file("clouds"));
+  write_cloud("clouds/c.xyz", 1500);
+  const std::string cmd = "cd " + quote(file("")) + " && SPHERICAL_WAVELET_TOOL=" + quote(tool) +
+                          " bash repo/scripts/demo.sh clouds/c.xyz >demo.out 2>demo.err </dev/null";
+  const int st = std::system(cmd.c_str());
+  const std::string out = slurp(file("demo.out")), err = slurp(file("demo.err"));
+  ASSERT_TRUE(WIFEXITED(st) && WEXITSTATUS(st) == 0) << out << err;
+  const auto m = SW::read_model<K>(file("repo/out/c.swm"));
+  std::set<std::string> expected{"c.swm", "notes.txt"};
+  for (int j = 0; j <= m.finest_level(); ++j) expected.insert("level_" + std::to_string(j) + ".off");
+  std::set<std::string> got = entries("repo/out");
+  got.erase("levels.png"); // present only when a renderer is installed
+  EXPECT_EQ(got, expected) << out << err;
+  EXPECT_EQ(slurp(file("repo/out/notes.txt")), "old");
+  EXPECT_NE(slurp(file("repo/out/level_0.off")), "old");
+  // The picture is this run's, or the script says there is none.
+  if (fs::exists(file("repo/out/levels.png"))) {
+    EXPECT_NE(slurp(file("repo/out/levels.png")), "old");
+    EXPECT_NE(out.find("== picture: out/levels.png"), std::string::npos) << out;
+  } else {
+    EXPECT_NE(out.find("== no picture"), std::string::npos) << out;
+  }
+  // A cloud that does not exist: one clear line, exit 2.
+  const std::string bad = "cd " + quote(file("")) + " && SPHERICAL_WAVELET_TOOL=" + quote(tool) +
+                          " bash repo/scripts/demo.sh clouds/none.xyz >demo.out 2>demo.err </dev/null";
+  const int st2 = std::system(bad.c_str());
+  EXPECT_TRUE(WIFEXITED(st2) && WEXITSTATUS(st2) == 2);
+  EXPECT_EQ(slurp(file("demo.err")), "demo.sh: no such file: clouds/none.xyz\n");
+}
