@@ -139,6 +139,8 @@ private:
 
 } // namespace
 
+const char* const all_commands[] = {"fit", "surface", "info", "denoise", "simplify", "label"};
+
 TEST_F(Cli_test, NoArgumentsUnknownCommandHelp) {
   Result r = run({});
   EXPECT_EQ(r.code, 2);
@@ -151,7 +153,7 @@ TEST_F(Cli_test, NoArgumentsUnknownCommandHelp) {
   for (const char* c : {"fit", "surface", "info"}) EXPECT_NE(r.out.find(std::string("  ") + c), std::string::npos) << c;
   EXPECT_TRUE(r.err.empty());
 
-  for (const char* c : {"fit", "surface", "info"}) {
+  for (const char* c : all_commands) {
     r = run({c, "--help"});
     EXPECT_EQ(r.code, 0) << c;
     EXPECT_EQ(r.out.rfind(std::string("usage: spherical_wavelet ") + c, 0), 0u) << r.out;
@@ -159,8 +161,6 @@ TEST_F(Cli_test, NoArgumentsUnknownCommandHelp) {
     EXPECT_TRUE(r.err.empty()) << r.err;
   }
 }
-
-const char* const all_commands[] = {"fit", "surface", "info", "denoise", "simplify", "label"};
 
 TEST_F(Cli_test, HelpCommandPrintsThatCommandsUsage) {
   for (const char* c : all_commands) {

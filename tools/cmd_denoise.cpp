@@ -66,7 +66,8 @@ const char* const usage =
     "no file and exits with status 1 (on a model of levels 0..3, say).\n"
     "The fit report stored in MODEL is not copied: it describes the unfiltered\n"
     "surfaces (`info MODEL2 --cloud CLOUD` computes the new one).\n"
-    "exit status: 0 success, 1 bad input, nothing to filter or I/O error, 2 usage error\n";
+    "exit status: 0 success, 1 bad input, nothing to filter or I/O error, 2 usage error\n"
+    "(also: a level the model does not have, MODEL2 not .swm or MODEL itself)\n";
 
 /// "2,3" → {2, 3}; a usage error names the bad item.
 std::vector<int> parse_levels(const std::string& option, const std::string& s) {

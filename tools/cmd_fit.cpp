@@ -59,7 +59,8 @@ const char* const usage =
     "  -h, --help              this help\n"
     "\n"
     "A progress bar is drawn on stderr when it is a terminal.\n"
-    "exit status: 0 success, 1 bad input or I/O error, 2 usage error\n";
+    "exit status: 0 success, 1 bad input or I/O error (output directory missing or\n"
+    "read-only, read-only MODEL), 2 usage error (MODEL not .swm or CLOUD itself)\n";
 
 /// Progress of the fit from the fitting visitor: the work of a level grows
 /// with its node count, so each level weighs F_j in the bar.

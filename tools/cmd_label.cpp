@@ -233,12 +233,13 @@ const sw_tool::Register_command registered(
      "  --level j        level of a MODEL input to label (default min(4, finest level))\n"
      "  --slices N       number of slices, >= 3 (default: adaptive, about sqrt(n/2))\n"
      "  --tolerance t    slope that starts a trend, in largest size per axis length (0.25)\n"
-     "  --min-points m   fewer points make a slice sparse (10)\n"
-     "  --up x,y,z       orient the axis along this direction (default +z, else +y, +x)\n"
+     "  --min-points m   fewer points make a slice sparse, >= 3 (10); the input needs 6*m points\n"
+     "  --up x,y,z       orient the axis along this non-zero direction (default +z, else +y, +x)\n"
      "  --json           JSON output: label, runs of every description level, slices\n"
      "                   (\"shape\": the most frequent tag of the label's slices;\n"
      "                   \"section_shapes\": the tags of the label's runs, as in the text)\n"
      "  --quiet          print nothing (the exit status tells whether the input could be labelled)\n"
+     "  -h, --help       this help\n"
      "\n"
      "exit status: 0 labelled, 1 unreadable or unusable input, 2 usage error\n",
      run_label,

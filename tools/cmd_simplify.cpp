@@ -77,7 +77,8 @@ const char* const usage =
     "  --quiet              print nothing on success (no note either)\n"
     "  -h, --help           this help\n"
     "\n"
-    "exit status: 0 success, 1 bad or unreadable model / output error, 2 usage error\n";
+    "exit status: 0 success, 1 bad or unreadable model / output error, 2 usage error\n"
+    "(also: an unknown OUT extension, OUT = MODEL)\n";
 
 int run(const std::vector<std::string>& argv) {
   std::vector<std::string> a = argv;

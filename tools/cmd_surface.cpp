@@ -39,7 +39,8 @@ const char* const usage =
     "  --quiet            print nothing on success\n"
     "  -h, --help         this help\n"
     "\n"
-    "exit status: 0 success, 1 bad or unreadable model / output error, 2 usage error\n";
+    "exit status: 0 success, 1 bad or unreadable model / output error, 2 usage error\n"
+    "(also: a level the model does not have, an unknown OUT extension, OUT = MODEL)\n";
 
 int run(const std::vector<std::string>& argv) {
   std::vector<std::string> a = argv;
