@@ -485,3 +485,23 @@ TEST(FitInput, TensOfThousandsOfRepeatedPoints) {
   EXPECT_NO_THROW(SW::fit_geodesic_dome(tetra, SWP::level(2)));
   (void)clean;
 }
+
+TEST(FitInput, MemoryGuardCoversTheWholeFit) {
+  // The hierarchy of level 9 takes ~250 MB, the whole fit ~2.9 GB: a 1 GB limit
+  // must refuse the fit before it starts, naming what it needed.
+  const auto cloud = SY::Sphere<K>(1.0).sample(500, 2).points;
+  EXPECT_GT(SW::fit_memory_needed(9, cloud.size()), std::uint64_t(1) << 30);
+  EXPECT_LT(SW::Icosahedral_hierarchy::memory_needed(9), std::uint64_t(1) << 30);
+  try {
+    SW::fit_geodesic_dome(cloud, SWP::level(9).memory_limit(std::uint64_t(1) << 30));
+    ADD_FAILURE() << "no exception";
+  } catch (const SW::Memory_limit_exceeded& e) {
+    EXPECT_NE(std::string(e.what()).find("fitting level 9 (5242880 nodes) to 500 points"), std::string::npos) << e.what();
+  }
+  // Five points at level 12 (335 million nodes): refused at once with the
+  // machine's own limit (a machine with 170 GB free would try it).
+  const std::vector<Point> five = {Point(0, 0, 0), Point(1, 0, 0), Point(0, 1, 0), Point(0, 0, 1), Point(1, 1, 1)};
+  if (SW::internal::available_memory_bytes() < SW::fit_memory_needed(12, 5)) {
+    EXPECT_THROW(SW::fit_geodesic_dome(five, SWP::level(12)), SW::Memory_limit_exceeded);
+  }
+}

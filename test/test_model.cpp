@@ -213,6 +213,7 @@ TEST(ModelIo, FitReportSectionRoundTrip) {
   expect_bit_identical(m, SW::read_model<K>(d.file("r.swm"), &back));
   ASSERT_TRUE(back.has_value());
   EXPECT_EQ(back->number_of_points, 999u);
+  EXPECT_EQ(back->number_of_input_points, 999u); // not sampled: no extra section
   EXPECT_EQ(back->bbox_diagonal, rep.bbox_diagonal);
   ASSERT_EQ(back->levels.size(), 3u);
   for (int j = 0; j <= 2; ++j) {
@@ -429,6 +430,38 @@ TEST(FitReport, SphereDistancesSmallAndDecreasing) {
     EXPECT_EQ(one.levels[j].p99, r.levels[j].p99);
     EXPECT_EQ(one.levels[j].max, r.levels[j].max);
   }
+}
+
+TEST(FitReport, LargeCloudsAreMeasuredOnAnEvenSample) {
+  const double R = 1.0;
+  const Point c(0, 0, 0);
+  const Model m = sphere_model(4, R, c);
+  const auto pts = sphere_points(30000, R, c);
+  const SW::Fit_report all = SW::compute_fit_report(m, pts, SW::parameters::maximum_points(0));
+  const SW::Fit_report some = SW::compute_fit_report(m, pts, SW::parameters::maximum_points(5000));
+  EXPECT_EQ(all.number_of_points, 30000u);
+  EXPECT_EQ(all.number_of_input_points, 30000u);
+  EXPECT_EQ(some.number_of_points, 5000u);
+  EXPECT_EQ(some.number_of_input_points, 30000u);
+  EXPECT_EQ(some.bbox_diagonal, all.bbox_diagonal); // the whole cloud's
+  for (int j = 0; j <= 4; ++j) {
+    EXPECT_NEAR(some.levels[j].mean, all.levels[j].mean, 0.03 * all.levels[j].mean) << j;
+    EXPECT_NEAR(some.levels[j].p99, all.levels[j].p99, 0.05 * all.levels[j].p99) << j;
+    EXPECT_LE(some.levels[j].max, all.levels[j].max) << j;
+  }
+  // The table and the model file say that a sample was measured.
+  std::ostringstream os;
+  SW::print_fit_report(os, some);
+  EXPECT_NE(os.str().find("a sample of 5000 of the 30000 input points"), std::string::npos) << os.str();
+  Temp_dir d;
+  SW::write_model(d.file("s.swm"), m, &some);
+  std::optional<SW::Fit_report> back;
+  SW::read_model<K>(d.file("s.swm"), &back);
+  ASSERT_TRUE(back.has_value());
+  EXPECT_EQ(back->number_of_points, 5000u);
+  EXPECT_EQ(back->number_of_input_points, 30000u);
+  // Below the default size nothing is sampled.
+  EXPECT_EQ(SW::compute_fit_report(m, pts).number_of_points, 30000u);
 }
 
 TEST(FitReport, PointsOnTheSurfaceHaveZeroDistance) {

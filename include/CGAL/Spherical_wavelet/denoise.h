@@ -57,6 +57,7 @@
 #include <CGAL/Spherical_wavelet/Value_traits.h>
 #include <CGAL/Spherical_wavelet/bio_haar_transform.h>
 #include <CGAL/Spherical_wavelet/errors.h>
+#include <CGAL/Spherical_wavelet/internal/memory.h>
 #include <CGAL/Spherical_wavelet/parameters.h>
 
 #include <CGAL/Point_3.h>
@@ -671,6 +672,11 @@ Denoise_report denoise(Multiresolution_model<K>& model, const NamedParameters& n
   namespace D = internal::denoise;
   const bool channels = choose_parameter(get_parameter(np, internal_np::filter_channels), true);
   const int c = model.geometry.coarsest_level(), J = model.geometry.finest_level();
+  // the filter works on a copy of each channel's coefficients and their
+  // reconstruction: about twice the model's own size
+  internal::check_memory(2 * (1 + std::uint64_t(channels ? model.channels.size() : 0)) * 4 / 3 *
+                             std::uint64_t(number_of_facets(J)) * sizeof(typename K::Point_3),
+                         0, "denoising level " + std::to_string(J));
   // every check first, so that a bad request leaves the model as it was
   const std::vector<int> zero = D::checked_levels(D::read_zero_levels(np), c, J, "denoise: zero_levels");
   if (channels)

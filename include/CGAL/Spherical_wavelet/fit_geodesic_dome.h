@@ -744,6 +744,17 @@ void project_on_local_planes(const Icosahedral_hierarchy& h, int level, const Cl
 
 } // namespace internal
 
+/// \brief Bytes `fit_geodesic_dome` needs at its peak to fit level `level` to
+/// `points` points: the hierarchy, about 500 bytes a node (positions, matches,
+/// the node search tree, the embedding checks of every level) and 240 a point
+/// (copies of the cloud, its search tree, the outlier test), as measured on
+/// the command-line tool (benchmark/README.md, "Scale"). The fit refuses a
+/// level whose estimate exceeds the memory allowed.
+inline std::uint64_t fit_memory_needed(int level, std::size_t points) {
+  return Icosahedral_hierarchy::memory_needed(level) + 500 * std::uint64_t(number_of_facets(level)) +
+         240 * std::uint64_t(points);
+}
+
 /// \brief Fits the geodesic dome to a point cloud.
 ///
 /// Points at the same position are fitted once (`Fitted_dome::repeated_points`
@@ -766,12 +777,12 @@ void project_on_local_planes(const Icosahedral_hierarchy& h, int level, const Cl
 ///    relative to the bounding-box diagonal)
 ///  - `coarse_to_fine(bool)` (default true), `coarse_level(j)` (default min(J, 3))
 ///  - `visitor(v)`: a `Fit_visitor_base`-like object (by reference: wrap in std::ref)
-///  - `memory_limit(bytes)`: for the hierarchy (default: what the machine has)
+///  - `memory_limit(bytes)`: for the whole fit, `fit_memory_needed` (default: what the machine has)
 ///  - CGAL's `point_map(pm)`
 /// \returns the fitted dome of level J
 /// \throws Invalid_input on a bad cloud (empty, non-finite, < 4 distinct points,
 ///  coincident, collinear, coplanar) or bad parameters; Memory_limit_exceeded if
-///  level J does not fit; Cancelled if the visitor stops the fit.
+///  `fit_memory_needed(J, n)` exceeds the memory allowed; Cancelled if the visitor stops the fit.
 template <class ConcurrencyTag = CGAL::Sequential_tag, class PointRange,
           class NamedParameters = parameters::Default_named_parameters>
 auto fit_geodesic_dome(const PointRange& points, const NamedParameters& np = parameters::default_values()) {
@@ -852,6 +863,9 @@ auto fit_geodesic_dome(const PointRange& points, const NamedParameters& np = par
   if (!c2f) J0 = J;
   J0 = std::max(0, std::min(J0, J));
 
+  internal::check_memory(fit_memory_needed(J, cloud.size()), mem,
+                         "fitting level " + std::to_string(J) + " (" + std::to_string(number_of_facets(J)) +
+                             " nodes) to " + std::to_string(cloud.size()) + " points");
   Icosahedral_hierarchy h(J, parameters::memory_limit(mem));
 
   Fitted_dome<K> out;

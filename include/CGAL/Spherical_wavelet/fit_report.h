@@ -17,6 +17,13 @@
 /// does not depend on the thread count: every distance is computed
 /// independently and the sums are taken in point order afterwards.
 ///
+/// Clouds larger than `default_report_points` are measured on a sample of
+/// that many points, spread evenly in space (every k-th point along a Hilbert
+/// curve): the mean, RMS and 99th percentile of a 100,000-point sample are
+/// within a fraction of a percent of the whole cloud's, at a cost that no
+/// longer grows with the cloud; the maximum is the sample's. The report says
+/// when it was sampled (`Fit_report::number_of_input_points`).
+///
 /// This header pulls in `Surface_mesh` and the AABB tree (slow to compile);
 /// the report type and its table are in the light `fit_report_table.h`.
 #ifndef CGAL_SPHERICAL_WAVELET_FIT_REPORT_H
@@ -53,6 +60,9 @@
 
 namespace CGAL {
 namespace Spherical_wavelet {
+
+/// Points measured by `compute_fit_report` unless `maximum_points` says otherwise.
+constexpr std::size_t default_report_points = 100000;
 
 namespace internal {
 
@@ -125,7 +135,9 @@ inline std::vector<double> distances_to_mesh(const std::vector<Report_kernel::Po
 /// \param np     optional: `point_map` (CGAL's), `level(j)`: measure only levels
 ///               ≤ j (default: all); the package's `number_of_threads(1)` runs
 ///               on one thread (default: in parallel with TBB when available;
-///               cap the threads with `tbb::global_control`)
+///               cap the threads with `tbb::global_control`);
+///               `maximum_points(n)`: measure at most n points, an even sample
+///               of the cloud beyond (default `default_report_points`; 0: all)
 /// \returns one row per level, coarsest first; the diagonal is the points' bounding box's
 /// \throws Invalid_input when `points` is empty or holds a non-finite coordinate
 /// \throws Memory_limit_exceeded when the model's hierarchy does not fit in memory
@@ -140,6 +152,8 @@ Fit_report compute_fit_report(const Multiresolution_model<K>& model, const Point
                                      CGAL::Identity_property_map<Range_value>());
   const int finest = choose_parameter(get_parameter(np, internal_np::level), model.finest_level());
   const int threads = choose_parameter(get_parameter(np, internal_np::number_of_threads), -1);
+  const std::size_t max_points =
+      choose_parameter(get_parameter(np, internal_np::maximum_points), default_report_points);
   if (finest < model.coarsest_level() || finest > model.finest_level())
     throw Invalid_input("compute_fit_report: level " + std::to_string(finest) + " not in [" +
                         std::to_string(model.coarsest_level()) + ", " + std::to_string(model.finest_level()) + "]");
@@ -173,6 +187,17 @@ Fit_report compute_fit_report(const Multiresolution_model<K>& model, const Point
     using Pmap = CGAL::Pointer_property_map<P>::const_type;
     using Traits = CGAL::Spatial_sort_traits_adapter_3<internal::Report_kernel, Pmap>;
     CGAL::spatial_sort(order.begin(), order.end(), Traits(CGAL::make_property_map(std::as_const(pts))));
+  }
+  report.number_of_input_points = pts.size();
+  if (max_points > 0 && pts.size() > max_points) {
+    // every k-th point along the Hilbert curve: an even sample of the cloud
+    std::vector<P> sample;
+    sample.reserve(max_points);
+    for (std::size_t r = 0; r < max_points; ++r) sample.push_back(pts[order[r * pts.size() / max_points]]);
+    pts.swap(sample);
+    order.resize(pts.size());
+    for (std::size_t i = 0; i < order.size(); ++i) order[i] = i; // the sample is in Hilbert order already
+    report.number_of_points = pts.size();
   }
   const Icosahedral_hierarchy h(finest);
   for (int j = model.coarsest_level(); j <= finest; ++j) {

@@ -43,6 +43,8 @@ struct Level_fit_error {
 /// \brief Per-level fit errors of a model against the cloud it was fitted to.
 struct Fit_report {
   std::size_t number_of_points = 0; ///< points measured
+  /// points of the cloud; more than `number_of_points` when a sample was measured
+  std::size_t number_of_input_points = 0;
   double bbox_diagonal = 0;         ///< diagonal of the points' bounding box
   std::vector<Level_fit_error> levels; ///< one row per level, coarsest first
 };
@@ -52,8 +54,14 @@ struct Fit_report {
 /// \param os output stream (not modified beyond the text written)
 inline void print_fit_report(std::ostream& os, const Fit_report& report) {
   char line[256];
-  std::snprintf(line, sizeof line, "distance from %zu input points to each level's closed surface (bbox diagonal %.6g)\n",
-                report.number_of_points, report.bbox_diagonal);
+  if (report.number_of_input_points > report.number_of_points)
+    std::snprintf(line, sizeof line,
+                  "distance from a sample of %zu of the %zu input points (spread evenly in space) to each level's "
+                  "closed surface (bbox diagonal %.6g)\n",
+                  report.number_of_points, report.number_of_input_points, report.bbox_diagonal);
+  else
+    std::snprintf(line, sizeof line, "distance from %zu input points to each level's closed surface (bbox diagonal %.6g)\n",
+                  report.number_of_points, report.bbox_diagonal);
   os << line;
   std::snprintf(line, sizeof line, "%5s %10s %11s %11s %11s %11s %10s %10s %10s %10s\n", "level", "faces", "mean",
                 "rms", "p99", "max", "mean/diag", "rms/diag", "p99/diag", "max/diag");

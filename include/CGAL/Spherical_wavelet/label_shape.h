@@ -19,6 +19,7 @@
 #include <CGAL/Spherical_wavelet/errors.h>
 #include <CGAL/Spherical_wavelet/internal/label_shape_section.h>
 #include <CGAL/Spherical_wavelet/internal/label_shape_trends.h>
+#include <CGAL/Spherical_wavelet/internal/memory.h>
 #include <CGAL/Spherical_wavelet/parameters.h>
 
 #include <CGAL/Eigen_diagonalize_traits.h>
@@ -31,6 +32,7 @@
 #include <array>
 #include <cmath>
 #include <cstddef>
+#include <iterator>
 #include <string>
 #include <type_traits>
 #include <vector>
@@ -318,6 +320,9 @@ Shape_label label_shape(const PointRange& points, const NamedParameters& np = pa
   using NP_helper = CGAL::Point_set_processing_3_np_helper<PointRange, NamedParameters>;
   using Vector_3 = typename NP_helper::Geom_traits::Vector_3;
   const auto point_map = NP_helper::get_const_point_map(points, np);
+  // the coordinates, their projections on the axis and the slices' copies
+  internal::check_memory(128 * std::uint64_t(std::distance(std::begin(points), std::end(points))), 0,
+                         "labelling the points");
   std::vector<std::array<double, 3>> xyz;
   for (const auto& v : points) {
     const auto& q = get(point_map, v);

@@ -55,6 +55,8 @@ constexpr std::uint32_t max_name_length = 255;
 constexpr std::uint32_t max_channels = 64;
 constexpr std::uint32_t max_sections = 1024;
 constexpr std::uint32_t fit_report_tag = 0x52544946u; // bytes "FITR"
+// The cloud's point count when the fit report measured a sample of it.
+constexpr std::uint32_t fit_report_sample_tag = 0x53525246u; // bytes "FRRS"
 constexpr std::size_t fit_report_row_bytes = 4 + 8 + 4 * 8;
 
 inline bool is_known_weighting(const std::string& w) {
@@ -282,6 +284,14 @@ private:
   Crc32 crc_;
 };
 
+/// A string read from a file, fit for a one-line message: bytes outside
+/// printable ASCII shown as '?'.
+inline std::string printable(std::string s) {
+  for (char& c : s)
+    if (!(c >= ' ' && c < 127)) c = '?';
+  return s;
+}
+
 inline bool valid_channel_name(const std::string& s) {
   if (s.empty() || s.size() > max_name_length) return false;
   for (char c : s)
@@ -378,7 +388,8 @@ void write_model(const std::string& file, const Multiresolution_model<K>& model,
       for (const auto& v : ch.data())
         for (double x : v) w.f64(x);
     }
-    w.u32(report ? 1u : 0u); // sections
+    const bool sampled = report && report->number_of_input_points > report->number_of_points;
+    w.u32(report ? (sampled ? 2u : 1u) : 0u); // sections
     if (report) {
       w.u32(io::fit_report_tag);
       w.u64(8 + 8 + 4 + report->levels.size() * io::fit_report_row_bytes);
@@ -393,6 +404,11 @@ void write_model(const std::string& file, const Multiresolution_model<K>& model,
         w.f64(l.p99);
         w.f64(l.max);
       }
+    }
+    if (sampled) {
+      w.u32(io::fit_report_sample_tag);
+      w.u64(8);
+      w.u64(report->number_of_input_points);
     }
     w.finish();
   });
@@ -477,7 +493,8 @@ Multiresolution_model<K> read_model(const std::string& file, std::optional<Fit_r
   for (std::uint32_t i = 0; i < nch; ++i) {
     names.push_back(r.str("channel name", io::max_name_length));
     const std::uint32_t comp = r.u32("channel components");
-    if (comp != 3) throw corrupt("channel '" + names.back() + "' has " + std::to_string(comp) + " components (3 expected)");
+    if (comp != 3)
+      throw corrupt("channel '" + io::printable(names.back()) + "' has " + std::to_string(comp) + " components (3 expected)");
   }
   // Before allocating anything big: does the file hold the announced coefficients?
   const std::uint64_t coeff_bytes = (1 + std::uint64_t(nch)) * n * 24;
@@ -510,10 +527,10 @@ Multiresolution_model<K> read_model(const std::string& file, std::optional<Fit_r
   auto& g = m.geometry.data();
   read_values([&](std::size_t i, const double* v) { g[i] = typename K::Point_3(v[0], v[1], v[2]); }, "geometry");
   for (const std::string& name : names) {
-    if (m.channels.count(name)) defer("channel '" + name + "' appears twice");
+    if (m.channels.count(name)) defer("channel '" + io::printable(name) + "' appears twice");
     Multiresolution_coefficients<Channel_value> ch(c, J);
     auto& d = ch.data();
-    read_values([&](std::size_t i, const double* v) { d[i] = {v[0], v[1], v[2]}; }, "channel '" + name + "'");
+    read_values([&](std::size_t i, const double* v) { d[i] = {v[0], v[1], v[2]}; }, "channel '" + io::printable(name) + "'");
     m.channels[name] = std::move(ch);
   }
 
@@ -528,7 +545,9 @@ Multiresolution_model<K> read_model(const std::string& file, std::optional<Fit_r
       if (len < 20 || (len - 20) % io::fit_report_row_bytes != 0) throw corrupt("fit report section has a bad length");
       Fit_report fr;
       fr.number_of_points = std::size_t(r.u64("fit report"));
+      fr.number_of_input_points = fr.number_of_points;
       fr.bbox_diagonal = r.f64("fit report");
+      if (!std::isfinite(fr.bbox_diagonal)) defer("fit report diagonal is not finite");
       const std::uint32_t rows = r.u32("fit report");
       if (std::uint64_t(rows) * io::fit_report_row_bytes != len - 20)
         throw corrupt("fit report section length disagrees with its row count");
@@ -546,6 +565,10 @@ Multiresolution_model<K> read_model(const std::string& file, std::optional<Fit_r
         fr.levels.push_back(l);
       }
       rep = std::move(fr);
+    } else if (tag == io::fit_report_sample_tag && len == 8 && rep) {
+      const std::uint64_t total = r.u64("fit report sample");
+      if (total < rep->number_of_points) defer("fit report sample is larger than its cloud");
+      rep->number_of_input_points = std::size_t(total);
     } else {
       r.skip(len, "section"); // unknown (newer) or repeated section: ignored, but checksummed
     }
@@ -563,9 +586,9 @@ Multiresolution_model<K> read_model(const std::string& file, std::optional<Fit_r
     throw corrupt(buf);
   }
 
-  if (!io::is_known_weighting(m.weighting)) defer("unknown weighting '" + m.weighting + "'");
+  if (!io::is_known_weighting(m.weighting)) defer("unknown weighting '" + io::printable(m.weighting) + "'");
   for (const std::string& name : names)
-    if (!io::valid_channel_name(name)) defer("bad channel name '" + name + "'");
+    if (!io::valid_channel_name(name)) defer("bad channel name '" + io::printable(name) + "'");
   for (double x : m.centre)
     if (!std::isfinite(x)) defer("centre is not finite");
   if (!std::isfinite(m.radius) || m.radius < 0) defer("radius is negative or not finite");

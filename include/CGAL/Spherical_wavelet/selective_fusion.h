@@ -649,6 +649,11 @@ Adaptive_facets selective_fusion(const Multiresolution_model<K>& model, const Ic
   constexpr bool has_target = !std::is_same<std::decay_t<decltype(get_parameter(np, internal_np::target_faces))>,
                                             CGAL::internal_np::Param_not_found>::value;
   const int J = model.finest_level();
+  // rugosities of every level, the active set and the triangulation that
+  // follows: about 260 bytes a level-J facet at the peak of `simplify`
+  // (benchmark/README.md, "Scale")
+  internal::check_memory(260 * std::uint64_t(number_of_facets(J)), 0,
+                         "selective fusion from level " + std::to_string(J));
   const int steps = int(choose_parameter(get_parameter(np, internal_np::fusion_steps), J));
   const auto r = rugosity_levels(model, h, has_target ? Rugosity_measure::deviation : Rugosity_measure::relative,
                                  std::max(0, J - std::max(steps, 0)));

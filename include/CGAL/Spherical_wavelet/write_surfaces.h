@@ -26,6 +26,7 @@
 #include <CGAL/Spherical_wavelet/errors.h>
 #include <CGAL/Spherical_wavelet/hierarchy_meshes.h>
 #include <CGAL/Spherical_wavelet/internal/atomic_file.h>
+#include <CGAL/Spherical_wavelet/internal/memory.h>
 
 #include <CGAL/IO/Color.h>
 #include <CGAL/Simple_cartesian.h>
@@ -108,12 +109,17 @@ inline CGAL::IO::Color to_color(const Channel_value& c) {
 /// \param mesh  output; with colours, a vertex property "v:color" (`CGAL::IO::Color`)
 ///              that CGAL's OFF and PLY writers pick up
 /// \throws Invalid_input when `level` is out of range
+/// \throws Memory_limit_exceeded when the mesh would not fit in the memory available
 template <class K>
 void make_level_mesh(const Multiresolution_model<K>& model, int level, const Icosahedral_hierarchy& h,
                      Level_surface_mesh& mesh, const Level_mesh_options& options = Level_mesh_options()) {
   if (level < model.coarsest_level() || level > model.finest_level())
     throw Invalid_input("level " + std::to_string(level) + " is not in the model's levels " +
                         std::to_string(model.coarsest_level()) + ".." + std::to_string(model.finest_level()));
+  // a Surface_mesh with its colours, the node positions and their vertex means:
+  // about 240 bytes a face at the peak of `surface` (benchmark/README.md, "Scale")
+  internal::check_memory(240 * std::uint64_t(number_of_facets(level)), 0,
+                         "the level-" + std::to_string(level) + " surface");
   mesh.clear();
   const auto nodes = model.level_points(level);
   if (options.kind == Level_mesh_kind::surface) surface_from_facet_values(h, level, nodes, mesh);

@@ -42,3 +42,4 @@ CGAL_SW_add_named_parameter(number_of_slices_t, number_of_slices, number_of_slic
 CGAL_SW_add_named_parameter(trend_tolerance_t, trend_tolerance, trend_tolerance)
 CGAL_SW_add_named_parameter(min_points_per_slice_t, min_points_per_slice, min_points_per_slice)
 CGAL_SW_add_named_parameter(reference_direction_t, reference_direction, reference_direction)
+CGAL_SW_add_named_parameter(maximum_points_t, maximum_points, maximum_points)
