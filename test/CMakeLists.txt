@@ -20,3 +20,7 @@ add_test(NAME install.consumer
   COMMAND ${CMAKE_COMMAND} -DSOURCE_DIR=${PROJECT_SOURCE_DIR} -DWORK_DIR=${CMAKE_CURRENT_BINARY_DIR}/install_check
           -DGENERATOR=${CMAKE_GENERATOR} -P ${CMAKE_CURRENT_SOURCE_DIR}/consumer/run_consumer.cmake)
 set_tests_properties(install.consumer PROPERTIES TIMEOUT 600)
+
+# Replays of the fuzz harnesses' corpora and past reproducers (fuzz/README.md):
+# fuzz.replay.xyz, .ply, .off, .model.
+add_subdirectory(fuzz)
