@@ -423,9 +423,11 @@ inline Raw_cloud parse_ply(const char* begin, const char* end) {
 
   Raw_cloud c;
   auto read_vertices = [&](auto& r) {
-    // Each vertex takes at least one byte per property (binary) or two (text).
-    const std::uint64_t min_bytes = (format == Format::ascii ? 2 : 1) * v.properties.size();
-    if (v.count > r.remaining() / std::max<std::uint64_t>(min_bytes, 1))
+    // Each vertex takes at least one byte per property (binary) or two (text:
+    // a value and a separator, which the file's last value may lack).
+    const bool text = format == Format::ascii;
+    const std::uint64_t min_bytes = (text ? 2 : 1) * v.properties.size();
+    if (v.count > (r.remaining() + (text ? 1 : 0)) / std::max<std::uint64_t>(min_bytes, 1))
       throw Format_error("the header claims " + std::to_string(v.count) + " vertices, more than the file's " +
                          std::to_string(r.remaining()) + " bytes of data can hold");
     c.points.resize(v.count);
