@@ -572,7 +572,7 @@ TEST(DenoiseCli, SameAsTheApiAndOneLineErrors) {
     EXPECT_NE(r.code, 0) << bad;
     EXPECT_EQ(std::count(r.err.begin(), r.err.end(), '\n'), 1) << bad << ": " << r.err;
   }
-  EXPECT_EQ(run_tool(in + " -o " + out + " --zero-levels 4", d).code, 1); // level without details: bad input
+  EXPECT_EQ(run_tool(in + " -o " + out + " --zero-levels 4", d).code, 2); // a level the model does not have: usage
   EXPECT_EQ(run_tool(in + " -o " + out + " --zero-levels 1,x", d).code, 2);
   EXPECT_EQ(run_tool(d + "/missing.swm -o " + out + " --zero-levels 1", d).code, 1);
   EXPECT_EQ(fs::last_write_time(out), before);
