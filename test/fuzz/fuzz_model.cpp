@@ -34,8 +34,8 @@ using sw_fuzz::same_bits;
 void check_same_report(const std::optional<SW::Fit_report>& a, const std::optional<SW::Fit_report>& b) {
   SW_FUZZ_CHECK(a.has_value() == b.has_value(), "fit report lost or gained in the round trip");
   if (!a) return;
-  SW_FUZZ_CHECK(a->number_of_points == b->number_of_points && same_bits(a->bbox_diagonal, b->bbox_diagonal) &&
-                    a->levels.size() == b->levels.size(),
+  SW_FUZZ_CHECK(a->number_of_points == b->number_of_points && a->number_of_input_points == b->number_of_input_points &&
+                    same_bits(a->bbox_diagonal, b->bbox_diagonal) && a->levels.size() == b->levels.size(),
                 "fit report header differs after the round trip");
   for (std::size_t i = 0; i < a->levels.size(); ++i) {
     const auto &x = a->levels[i], &y = b->levels[i];

@@ -2,7 +2,8 @@
 // Writes the seed corpora of the fuzz harnesses, corpus/<harness>/: a few small
 // valid inputs per format, each exercising other features (normals, colours,
 // binary byte orders, skipped elements, OFF prefixes; model channels, levels,
-// fit report, unknown section). Run by hand after changing a format:
+// fit report, sampled fit report, unknown section). Run by hand after a
+// format change:
 //   cmake --build build-fuzz --target make_seeds && build-fuzz/bin/make_seeds test/fuzz/corpus
 #include <CGAL/Simple_cartesian.h>
 #include <CGAL/Spherical_wavelet/Multiresolution_model.h>
@@ -145,6 +146,10 @@ void models() {
   put("model", "level0_uniform.swm", model_bytes(model(0, "uniform", false), nullptr));
   const SW::Fit_report r0 = report(0), r1 = report(1);
   put("model", "level0_spherical_colour_report.swm", model_bytes(model(0, "spherical", true), &r0));
+  // A report measured on a sample of the cloud: the extra FRRS section.
+  SW::Fit_report sampled = r0;
+  sampled.number_of_input_points = 1000;
+  put("model", "level0_uniform_sampled_report.swm", model_bytes(model(0, "uniform", false), &sampled));
   // Coarsest level 1: 80 scaling coefficients and no details.
   Model m = model(1, "planar", false);
   m.geometry = SW::analyze(m.level_points(1), m.weights(), 1);
