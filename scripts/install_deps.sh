@@ -7,8 +7,10 @@
 #   --bench adds CGAL's data set and Open3D, the peer of benchmark/bench_fit_suite
 set -euo pipefail
 
+# clang, llvm (llvm-symbolizer) and libclang-rt-dev (libFuzzer and clang's
+# sanitizer runtimes) serve scripts/fuzz.sh.
 pkgs=(build-essential cmake ccache libcgal-dev libeigen3-dev libboost-dev libgmp-dev
-      libmpfr-dev libgtest-dev libbenchmark-dev libtbb-dev)
+      libmpfr-dev libgtest-dev libbenchmark-dev libtbb-dev clang llvm libclang-rt-dev)
 for arg in "$@"; do
   case "$arg" in
     --demo|--bench) ;;
