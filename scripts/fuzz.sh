@@ -34,11 +34,12 @@ cxx=clang++
 probe=$(mktemp -d)
 trap 'rm -rf "$probe"' EXIT
 echo 'extern "C" int LLVMFuzzerTestOneInput(const unsigned char*, unsigned long) { return 0; }' >"$probe/probe.cpp"
+: >"$probe/err"
 if ! command -v "$cxx" >/dev/null ||
    ! "$cxx" -fsanitize=fuzzer,address,undefined "$probe/probe.cpp" -o "$probe/probe" 2>"$probe/err"; then
   echo "fuzz.sh: SKIPPED: '$cxx' cannot build a libFuzzer program (install clang and libclang-rt-dev:" \
        "scripts/install_deps.sh does); no fuzzing done" >&2
-  sed 's/^/  /' "$probe/err" >&2 || true
+  sed 's/^/  /' "$probe/err" >&2
   exit 0
 fi
 
