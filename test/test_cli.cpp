@@ -380,6 +380,32 @@ TEST_F(Cli_test, FitErrors) {
   EXPECT_EQ(entries(), (std::set<std::string>{"c.xyz", "bad.stl", "flat.xyz"}));
 }
 
+// A scanner's `0 0 0` for missed returns, 40,000 times: once a stack overflow
+// (SIGSEGV, nothing on stderr); now fitted once, and said.
+TEST_F(Cli_test, TensOfThousandsOfRepeatedPoints) {
+  write_cloud("c.xyz", 3000);
+  {
+    std::ofstream os(file("c.xyz"), std::ios::app);
+    for (int i = 0; i < 40000; ++i) os << "0 0 0\n";
+  }
+  const Result r = run({"fit", "c.xyz", "-o", "m.swm", "--no-report"});
+  EXPECT_EQ(r.code, 0) << r.err;
+  EXPECT_NE(r.out.find("39999 points repeat the position of an earlier one"), std::string::npos) << r.out;
+  EXPECT_NE(r.out.find("3001 distinct points"), std::string::npos) << r.out; // the automatic level's count
+}
+
+// Five points at level 12: a warning, then a refusal before any allocation
+// (once OOM-killed after 20 GB), naming what the fit would need.
+TEST_F(Cli_test, AbsurdLevelIsWarnedAndRefusedByTheMemoryGuard) {
+  std::ofstream(file("five.xyz")) << "0 0 0\n1 0 0\n0 1 0\n0 0 1\n1 1 1\n";
+  const Result r = run({"fit", "five.xyz", "-o", "m.swm", "--level", "12"});
+  EXPECT_EQ(r.code, 1) << r.err;
+  EXPECT_NE(r.err.find("warning: level 12 has 335544320 nodes for 5 distinct points"), std::string::npos) << r.err;
+  EXPECT_NE(r.err.find("fitting level 12 (335544320 nodes) to 5 points needs"), std::string::npos) << r.err;
+  EXPECT_EQ(r.err_lines(), 2) << r.err;
+  EXPECT_FALSE(fs::exists(file("m.swm")));
+}
+
 // Every command that writes checks its output before reading anything: an
 // absent or unusable input then cannot be what the error names.
 TEST_F(Cli_test, OutputCheckedBeforeAnyWork) {

@@ -16,6 +16,7 @@
 #include <tbb/global_control.h>
 #endif
 
+#include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <cstdio>
@@ -136,7 +137,22 @@ int run(const std::vector<std::string>& argv) {
   bar.update(0, "reading " + cloud_file, true);
   const SW::Point_cloud<K> cloud = SW::read_point_cloud<K>(cloud_file);
 
-  const int J = args.has("--level") ? level_opt : SW::automatic_fit_level(cloud.size(), method);
+  // The fit counts a repeated position once; so does its automatic level.
+  std::size_t distinct = 0;
+  {
+    std::vector<K::Point_3> sorted(cloud.points);
+    std::sort(sorted.begin(), sorted.end());
+    distinct = std::size_t(std::unique(sorted.begin(), sorted.end()) - sorted.begin());
+  }
+  const int automatic = SW::automatic_fit_level(distinct, method);
+  const int J = args.has("--level") ? level_opt : automatic;
+  if (!quiet && double(SW::number_of_facets(J)) > 16.0 * double(distinct)) {
+    bar.clear();
+    std::fprintf(stderr,
+                 "spherical_wavelet fit: warning: level %d has %zu nodes for %zu distinct points (%.0f a point): "
+                 "nodes that far outnumber the points only interpolate between them (automatic level: %d)\n",
+                 J, SW::number_of_facets(J), distinct, double(SW::number_of_facets(J)) / double(distinct), automatic);
+  }
   constexpr int max_iterations = 150; // fit_geodesic_dome's default, for the bar only
   Progress_visitor visitor(&bar, std::min(J, 3), J, max_iterations);
   namespace SWP = SW::parameters;
@@ -158,6 +174,7 @@ int run(const std::vector<std::string>& argv) {
   }
   const auto model = SW::make_multiresolution_model(dome, weighting, channels);
 
+  const double fit_seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   std::optional<SW::Fit_report> report;
   if (with_report) {
     bar.update(0.93, "measuring the distance from the points to every level", true);
@@ -170,22 +187,26 @@ int run(const std::vector<std::string>& argv) {
   if (quiet) return 0;
 
   if (method == SW::Fitting_method::Surface_attraction)
-    std::printf("fitted level %d (%zu nodes) to %zu points with surface attraction in %.2f s\n", J,
-                dome.nodes.size(), cloud.size(), seconds);
+    std::printf("fitted level %d (%zu nodes) to %zu points with surface attraction in %.2f s", J, dome.nodes.size(),
+                cloud.size(), fit_seconds);
   else
-    std::printf("fitted level %d (%zu nodes) to %zu points with the paper's model, %s matching, in %.2f s\n", J,
+    std::printf("fitted level %d (%zu nodes) to %zu points with the paper's model, %s matching, in %.2f s", J,
                 dome.nodes.size(), cloud.size(), matching == SW::Matching::Directional ? "directional" : "euclidean",
-                seconds);
+                fit_seconds);
+  std::printf(" (reading included; %.2f s in all)\n", seconds);
+  if (dome.repeated_points > 0)
+    std::printf("%zu points repeat the position of an earlier one: each position is fitted once (%zu distinct)\n",
+                dome.repeated_points, cloud.size() - dome.repeated_points);
   if (!args.has("--level")) {
     if (method == SW::Fitting_method::Surface_attraction)
-      std::printf("level %d chosen automatically: %zu points / %zu nodes = %.2f points per node (target %.0f, and at "
-                  "least level %d from %zu points on; --level J overrides)\n",
-                  J, cloud.size(), dome.nodes.size(), double(cloud.size()) / double(dome.nodes.size()),
+      std::printf("level %d chosen automatically: %zu distinct points / %zu nodes = %.2f points per node (target %.0f, "
+                  "and at least level %d from %zu points on; --level J overrides)\n",
+                  J, distinct, dome.nodes.size(), double(distinct) / double(dome.nodes.size()),
                   SW::attraction_points_per_node, SW::attraction_minimum_level, SW::dense_cloud_points);
     else
-      std::printf("level %d chosen automatically: %zu points / %zu nodes = %.2f points per node (target %.0f; --level "
-                  "J overrides)\n",
-                  J, cloud.size(), dome.nodes.size(), double(cloud.size()) / double(dome.nodes.size()),
+      std::printf("level %d chosen automatically: %zu distinct points / %zu nodes = %.2f points per node (target %.0f; "
+                  "--level J overrides)\n",
+                  J, distinct, dome.nodes.size(), double(distinct) / double(dome.nodes.size()),
                   SW::default_points_per_node);
   }
   for (const auto& h : dome.history)
