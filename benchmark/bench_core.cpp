@@ -1,20 +1,31 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 // Copyright (c) 2026 Spherical_wavelet developers.
 /// \file bench_core.cpp
-/// \brief Benchmarks of the core (issue 2 §5, DESIGN §3–§4).
+/// \brief Benchmarks of the core (DESIGN §3–§4).
 ///
 /// 1. Analysis and synthesis (eqs 12–17) of `Point_3<Simple_cartesian<double>>`
 ///    values at levels 6..10, uniform and spherical-area weights, one thread and
-///    TBB. Every iteration times a `memcpy` of the same number of bytes (the
-///    F·24 bytes of the values) and then the transform, in the same process and
-///    under the same conditions, so the counter `ratio` = Σ transform / Σ memcpy
-///    is robust to the machine's noise. The parallel rows are compared with the
-///    same single-threaded memcpy.
+///    TBB. Every iteration times a copy of the same number of bytes (the F·24
+///    bytes of the values) and then the transform, in the same process and under
+///    the same conditions, so the counter `ratio` = Σ transform / Σ copy is robust
+///    to the machine's noise. The parallel rows are compared with the same
+///    single-threaded copy.
 ///    - `BM_analysis` / `BM_synthesis`: the `_into` overloads writing into the
-///      caller's storage (reused across calls, like the memcpy's destination);
-///    - `BM_analysis_alloc` / `BM_synthesis_alloc`: the value-returning API,
-///      which also pays for allocating (page faults) and zeroing its result.
-/// 2. `BM_area_precompute`: every facet area of one level with
+///      caller's storage (reused across calls), against a `memcpy` into a
+///      destination already touched;
+///    - `BM_analysis_alloc` / `BM_synthesis_alloc`: the value-returning API, which
+///      allocates its result and first touches its pages, against a value-returning
+///      copy: a fresh buffer of the same size, memcpy into it (what
+///      `std::vector<T> copy(src)` costs); both results are freed outside the
+///      timing. A second baseline, the same copy into a fresh buffer advised to use
+///      huge pages as the results are, gives `ratio_thp`; a third, the memcpy of the
+///      `_into` rows (destination already touched), gives `ratio_touched`. Every buffer of 1 MiB or
+///      more gets new pages from the kernel (`main`);
+///    - `BM_model`: `make_multiresolution_model` of the same values (geometry only),
+///      against the same two baselines, with uniform weights, with spherical weights
+///      precomputed and passed in, and with spherical weights named (built in the call).
+/// 2. `BM_weights_in_cache`: where the area-weights analysis spends its extra time.
+/// 3. `BM_area_precompute`: every facet area of one level with
 ///    `Exact_spherical_area` vs `Spherical_area` (doubles), `ratio` = exact / double;
 ///    `BM_area_precompute_mpfr`: the same with the pure MPFR evaluation it replaces.
 ///
@@ -23,6 +34,7 @@
 ///   ./bin/bench_core --benchmark_repetitions=3 --benchmark_report_aggregates_only=true
 /// \endcode
 #include <CGAL/Spherical_wavelet/Icosahedral_hierarchy.h>
+#include <CGAL/Spherical_wavelet/Multiresolution_model.h>
 #include <CGAL/Spherical_wavelet/bio_haar_transform.h>
 #include <CGAL/Spherical_wavelet/weighting.h>
 
@@ -34,6 +46,9 @@
 
 #include <chrono>
 #include <cstring>
+#if defined(__GLIBC__)
+#include <malloc.h>
+#endif
 #include <memory>
 #include <random>
 #include <vector>
@@ -91,9 +106,11 @@ const std::vector<Point>& values(int level) {
 
 /// Accumulates the memcpy and transform laps of every iteration and reports
 /// `ratio` = Σ transform / Σ memcpy (wall clock), `ratio_cpu` (thread CPU time,
-/// single-thread rows), the memcpy's own time and the transform's throughput.
+/// single-thread rows), the memcpy's own time and the transform's throughput; the
+/// value-returning rows add `ratio_thp` / `thp_ms` and `ratio_touched` / `touched_ms`
+/// against their second and third baselines.
 struct Timing {
-  Lap transform, copy;
+  Lap transform, copy, copy_thp, copy_touched;
   void add(benchmark::State& state, Lap c, Lap t) {
     copy.wall += c.wall;
     copy.cpu += c.cpu;
@@ -101,17 +118,70 @@ struct Timing {
     transform.cpu += t.cpu;
     state.SetIterationTime(t.wall);
   }
+  void add(benchmark::State& state, Lap c, Lap c_thp, Lap c_touched, Lap t) {
+    copy_thp.wall += c_thp.wall;
+    copy_touched.wall += c_touched.wall;
+    add(state, c, t);
+  }
   void report(benchmark::State& state, std::size_t bytes, bool parallel) const {
     state.counters["ratio"] = transform.wall / copy.wall;
     if (!parallel) state.counters["ratio_cpu"] = transform.cpu / copy.cpu;
     state.counters["memcpy_ms"] = 1e3 * copy.wall / double(state.iterations());
     state.counters["GB/s"] = double(bytes) * double(state.iterations()) / transform.wall * 1e-9;
+    if (copy_thp.wall > 0) {
+      state.counters["ratio_thp"] = transform.wall / copy_thp.wall;
+      state.counters["thp_ms"] = 1e3 * copy_thp.wall / double(state.iterations());
+    }
+    if (copy_touched.wall > 0) {
+      state.counters["ratio_touched"] = transform.wall / copy_touched.wall;
+      state.counters["touched_ms"] = 1e3 * copy_touched.wall / double(state.iterations());
+    }
   }
 };
 
-/// The memcpy baseline: the same number of bytes, into a destination already touched.
+/// The baseline of the `_into` rows: the same number of bytes, into a destination already touched.
 Lap timed_memcpy(void* dst, const void* src, std::size_t bytes) {
   return timed([&] { std::memcpy(dst, src, bytes); });
+}
+
+/// The baseline of the value-returning rows: a fresh buffer of the same size and a
+/// memcpy into it (what `std::vector<T> copy(src)` costs: allocation, first touch
+/// of its pages, copy); freed after the timing, as the transform's result is.
+/// With `huge_pages`, the buffer is first advised to use huge pages as the
+/// transform's results are (`internal::reserve_with_huge_pages`): the second
+/// baseline, which separates the allocation strategy from the transform.
+Lap timed_fresh_copy(const void* src, std::size_t bytes, bool huge_pages = false) {
+  std::unique_ptr<unsigned char[]> dst;
+  return timed([&] {
+    dst.reset(new unsigned char[bytes]); // default-initialised: not written before the memcpy
+    if (huge_pages && bytes >= SW::internal::huge_page_buffer_bytes) SW::internal::advise_huge_pages(dst.get(), bytes);
+    std::memcpy(dst.get(), src, bytes);
+    benchmark::DoNotOptimize(dst.get());
+  });
+}
+
+/// The three baselines of a value-returning row and the transform `f` (its result
+/// freed outside the timing), into `t`: a fresh copy, a fresh copy into huge pages
+/// and a memcpy into a destination already touched (the `_into` rows' baseline).
+/// Each allocation finds the memory as the previous one freed it (4 KiB pages, or
+/// huge pages), which changes what its page faults cost, so the fresh copies and the
+/// transform take turns in the three orders, one order per iteration.
+template <class F>
+void time_value_returning(benchmark::State& state, Timing& t, const void* src, std::size_t bytes, const F& f) {
+  static unsigned round = 0;
+  static std::vector<unsigned char> touched;
+  if (touched.size() != bytes) {
+    std::vector<unsigned char>().swap(touched);
+    touched.assign(bytes, 1); // every page touched before the timing
+  }
+  Lap lap[3];
+  for (int i = 0; i < 3; ++i) {
+    const int which = int((round + unsigned(i)) % 3);
+    lap[which] = which == 2 ? f() : timed_fresh_copy(src, bytes, which == 1);
+  }
+  ++round;
+  const Lap c_touched = timed_memcpy(touched.data(), src, bytes);
+  t.add(state, lap[0], lap[1], c_touched, lap[2]);
 }
 
 // args: level, area weights (0/1), parallel (0/1)
@@ -149,20 +219,17 @@ void BM_synthesis(benchmark::State& state) {
   t.report(state, bytes, parallel);
 }
 
-/// The value-returning API: also allocates its result (page faults) and, for the
-/// coefficients, zero-fills it (Multiresolution_coefficients' constructor).
+/// The value-returning API: also allocates its result and first touches its pages.
 void BM_analysis_alloc(benchmark::State& state) {
   const int level = int(state.range(0));
   const SW::Transform_weights& w = weights(state.range(1) != 0);
   const bool parallel = state.range(2) != 0;
   const std::vector<Point>& f = values(level);
   const std::size_t bytes = f.size() * sizeof(Point);
-  std::vector<Point> dst(f);
   Timing t;
   for (auto _ : state) {
-    const Lap c = timed_memcpy(dst.data(), f.data(), bytes);
     SW::Multiresolution_coefficients<Point> m;
-    t.add(state, c, timed([&] { m = SW::analyze(f, w, 0, parallel); }));
+    time_value_returning(state, t, f.data(), bytes, [&] { return timed([&] { m = SW::analyze(f, w, 0, parallel); }); });
   }
   t.report(state, bytes, parallel);
 }
@@ -173,14 +240,38 @@ void BM_synthesis_alloc(benchmark::State& state) {
   const bool parallel = state.range(2) != 0;
   const auto m = SW::analyze(values(level), w);
   const std::size_t bytes = m.size() * sizeof(Point);
-  std::vector<Point> dst(m.data());
   Timing t;
   for (auto _ : state) {
-    const Lap c = timed_memcpy(dst.data(), m.data().data(), bytes);
     std::vector<Point> g;
-    t.add(state, c, timed([&] { g = SW::synthesize(m, w, parallel); }));
+    time_value_returning(state, t, m.data().data(), bytes,
+                         [&] { return timed([&] { g = SW::synthesize(m, w, parallel); }); });
   }
   t.report(state, bytes, parallel);
+}
+
+/// `make_multiresolution_model` of level-j values (no channels); arg `weights` =
+/// 0: "uniform"; 1: spherical, the level's weights precomputed and passed in;
+/// 2: "spherical" by name, so that the call builds a hierarchy and the weights.
+void BM_model(benchmark::State& state) {
+  using K = CGAL::Simple_cartesian<double>;
+  const int level = int(state.range(0));
+  const int mode = int(state.range(1));
+  const std::vector<Point>& f = values(level);
+  const std::size_t bytes = f.size() * sizeof(Point);
+  std::shared_ptr<const SW::Transform_weights> w;
+  if (mode == 1)
+    w = std::make_shared<const SW::Transform_weights>(SW::make_transform_weights(hierarchy(), "spherical", level));
+  Timing t;
+  for (auto _ : state) {
+    SW::Multiresolution_model<K> m;
+    time_value_returning(state, t, f.data(), bytes, [&] {
+      return timed([&] {
+        m = mode == 1 ? SW::make_multiresolution_model<K>(f, w)
+                      : SW::make_multiresolution_model<K>(f, mode == 0 ? "uniform" : "spherical");
+      });
+    });
+  }
+  t.report(state, bytes, false);
 }
 
 void transform_args(benchmark::internal::Benchmark* b) {
@@ -195,6 +286,11 @@ BENCHMARK(BM_analysis)->Apply(transform_args);
 BENCHMARK(BM_synthesis)->Apply(transform_args);
 BENCHMARK(BM_analysis_alloc)->Apply(transform_args);
 BENCHMARK(BM_synthesis_alloc)->Apply(transform_args);
+BENCHMARK(BM_model)
+    ->ArgNames({"level", "weights"})
+    ->ArgsProduct({{6, 7, 8, 9, 10}, {0, 1, 2}})
+    ->UseManualTime()
+    ->Unit(benchmark::kMillisecond);
 
 #ifdef __SSE2__
 /// Diagnostic for the area-weights analysis (benchmark/README.md §Core): the
@@ -292,4 +388,19 @@ BENCHMARK(BM_area_precompute_mpfr)->ArgName("level")->DenseRange(6, 8)->UseManua
 
 } // namespace
 
-BENCHMARK_MAIN();
+// glibc serves a large block from its heap or from its own mapping depending on the
+// blocks freed before (a threshold that moves up to 32 MiB, heap trimming), so the
+// same allocation of a level below 32 MiB would find recycled pages in one
+// iteration and new ones in the next. A fixed threshold gives every buffer of the
+// value-returning rows (≥ 1.9 MiB: level 6 and up) its own mapping, new pages,
+// freed at once, as glibc does anyway above 32 MiB (levels 9 and 10).
+int main(int argc, char** argv) {
+#if defined(__GLIBC__) && defined(M_MMAP_THRESHOLD)
+  mallopt(M_MMAP_THRESHOLD, 1 << 20);
+#endif
+  benchmark::Initialize(&argc, argv);
+  if (benchmark::ReportUnrecognizedArguments(argc, argv)) return 1;
+  benchmark::RunSpecifiedBenchmarks();
+  benchmark::Shutdown();
+  return 0;
+}

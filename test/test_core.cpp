@@ -1007,6 +1007,83 @@ TEST(FastPaths, IntoVariantsReuseStorageAndAgree) {
 }
 
 namespace {
+template <>
+std::array<double, 3> random_value<std::array<double, 3>>(std::mt19937_64& rng) {
+  std::normal_distribution<double> n(0, 1);
+  return {n(rng), n(rng), n(rng)};
+}
+
+/// The value-returning API sizes its result without zero fill and lets the transform
+/// write every value; `_into` reuses storage holding other values. Both must give the
+/// same bits: fresh, reshaped, reused, and, for synthesis, shrunk or grown within capacity.
+template <class T>
+void check_value_returning_equals_into(const SW::Transform_weights& w, int J) {
+  std::mt19937_64 rng(300 + J);
+  std::vector<T> f(number_of_facets(J)), other(f.size());
+  for (auto& x : f) x = random_value<T>(rng);
+  for (auto& x : other) x = random_value<T>(rng);
+  for (int c : {0, J / 2, J - 1, J}) { // c = J: the values themselves, no details
+    if (c < 0) continue;
+    for (const bool par : {false, true}) {
+      const SW::Multiresolution_coefficients<T> m = SW::analyze(f, w, c, par);
+      ASSERT_EQ(m.coarsest_level(), c);
+      ASSERT_EQ(m.finest_level(), J);
+      ASSERT_EQ(m.size(), f.size());
+      SW::Multiresolution_coefficients<T> fresh, reshaped = SW::analyze(other, w, c == 0 ? J : 0),
+                                                 reused = SW::analyze(other, w, c);
+      SW::analyze_into(f, w, fresh, c, par);
+      SW::analyze_into(f, w, reshaped, c, par);
+      const T* storage = reused.data().data();
+      SW::analyze_into(f.begin(), f.end(), w, reused, c, par);
+      ASSERT_EQ(reused.data().data(), storage);
+      for (const auto* into : {&fresh, &reshaped, &reused}) {
+        ASSERT_EQ(into->coarsest_level(), c);
+        ASSERT_EQ(into->size(), m.size());
+        ASSERT_TRUE(same_bits(into->data().data(), m.data().data(), m.size())) << w.name() << " J " << J << " c " << c;
+      }
+      for (int L : {c, (c + J) / 2, J}) {
+        const std::vector<T> g = SW::synthesize(m, L, w, par);
+        ASSERT_EQ(g.size(), number_of_facets(L));
+        std::vector<T> empty, full(other), small;
+        small.reserve(other.size());
+        small.assign(other.begin(), other.begin() + 5);
+        for (std::vector<T>* out : {&empty, &full, &small}) {
+          SW::synthesize_into(m, L, w, *out, par);
+          ASSERT_EQ(out->size(), g.size());
+          ASSERT_TRUE(same_bits(out->data(), g.data(), g.size()))
+              << w.name() << " J " << J << " c " << c << " L " << L;
+        }
+      }
+      const std::vector<T> finest = SW::synthesize(m, w, par);
+      ASSERT_TRUE(same_bits(finest.data(), SW::synthesize(m, J, w, par).data(), finest.size()));
+    }
+  }
+}
+} // namespace
+
+TEST(FastPaths, ValueReturningAndIntoAgreeBitwise) {
+  const auto& h = hier6();
+  for (int J : {0, 1, 2, 4}) {
+    for (const SW::Transform_weights& w :
+         {SW::Transform_weights(J), SW::Transform_weights(h, SW::Spherical_area(), J)}) {
+      check_value_returning_equals_into<Point>(w, J); // the packed kernels, no zero fill
+      check_value_returning_equals_into<std::array<double, 3>>(w, J);
+      check_value_returning_equals_into<double>(w, J);
+    }
+  }
+  // level 6: enough values for the parallel split, face-interleaved walk
+  const SW::Transform_weights w6(h, SW::Spherical_area(), 6);
+  check_value_returning_equals_into<Point>(w6, 6);
+  check_value_returning_equals_into<double>(w6, 6);
+  // the storage-only construction of the result keeps the levels' checks and size
+  const auto z = SW::Multiresolution_coefficients<double>(1, 3);
+  EXPECT_EQ(z.size(), number_of_facets(3));
+  for (double x : z.data()) ASSERT_EQ(x, 0.0); // the public constructor still zero-fills
+  EXPECT_THROW(SW::internal::Coefficients_access::for_overwrite<Point>(2, 1), SW::Invalid_input);
+  EXPECT_EQ(SW::internal::Coefficients_access::for_overwrite<Point>(0, 3).size(), number_of_facets(3));
+}
+
+namespace {
 /// |dd value − 256-bit MPFR area| for facet k of `level`, and the dd bound ρ.
 std::pair<double, double> dd_error_and_bound(const SW::Icosahedral_hierarchy& h, int level, std::size_t k) {
   const auto& root = h.facet(0, k >> (2 * level));

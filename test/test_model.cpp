@@ -4,6 +4,7 @@
 // write_surfaces.h (formats, colours, atomic writes).
 #include <CGAL/Spherical_wavelet/Icosahedral_hierarchy.h>
 #include <CGAL/Spherical_wavelet/Multiresolution_model.h>
+#include <CGAL/Spherical_wavelet/fit_geodesic_dome.h>
 #include <CGAL/Spherical_wavelet/fit_report.h>
 #include <CGAL/Spherical_wavelet/model_io.h>
 #include <CGAL/Spherical_wavelet/parameters.h>
@@ -21,6 +22,7 @@
 #include <filesystem>
 #include <fstream>
 #include <iterator>
+#include <memory>
 #include <random>
 #include <set>
 #include <string>
@@ -189,6 +191,88 @@ TEST(ModelIo, RoundTripLevel0NoChannelsAndCoarsestAboveZero) {
   const Model r = SW::read_model<K>(d.file("c2.swm"));
   EXPECT_EQ(r.coarsest_level(), 2);
   expect_bit_identical(m, r);
+}
+
+namespace {
+/// A policy the model cannot name: its weights are "user".
+struct Unnamed_policy {
+  static constexpr bool is_uniform = false;
+  std::string name() const { return "user"; }
+  std::vector<double> facet_areas(const SW::Icosahedral_hierarchy&, int level) const {
+    return std::vector<double>(SW::number_of_facets(level), 1.0);
+  }
+};
+} // namespace
+
+TEST(Model, PrecomputedWeightsGiveTheSameModelAndFileBitwise) {
+  // the weights of a level never change: built once (from any hierarchy deep enough,
+  // to that level or a finer one) and shared, they give the model the named weighting
+  // gives, bit for bit, file bytes included
+  Temp_dir d;
+  const SW::Icosahedral_hierarchy h(4);
+  for (const std::string w : {"uniform", "planar", "spherical", "exact"}) {
+    for (int J : {0, 3}) {
+      const Model a = random_model(J, w);
+      const std::vector<Point> nodes = a.level_points(J);
+      std::map<std::string, std::vector<SW::Channel_value>> ch;
+      for (const auto& [name, c] : a.channels) ch[name] = a.level_channel(name, J);
+      const Model named = SW::make_multiresolution_model<K>(nodes, w, ch);
+      for (int L : {J, 4}) {
+        const auto weights = std::make_shared<const SW::Transform_weights>(SW::make_transform_weights(h, w, L));
+        const Model b = SW::make_multiresolution_model<K>(nodes, weights, ch);
+        expect_bit_identical(named, b);
+        EXPECT_EQ(&b.weights(), weights.get()) << "shared, not copied or rebuilt";
+        const Model copy = b;
+        EXPECT_EQ(&copy.weights(), weights.get());
+        SW::write_model(d.file("named.swm"), named);
+        SW::write_model(d.file("shared.swm"), b);
+        EXPECT_EQ(read_bytes(d.file("named.swm")), read_bytes(d.file("shared.swm"))) << w << " J " << J << " L " << L;
+        for (int j = 0; j <= J; ++j) {
+          const auto p = named.level_points(j), q = b.level_points(j);
+          ASSERT_EQ(0, std::memcmp(p.data(), q.data(), p.size() * sizeof(Point))) << w << " level " << j;
+        }
+        // the dome's factory takes either
+        SW::Fitted_dome<K> dome;
+        dome.level = J;
+        dome.nodes = nodes;
+        dome.centre = Point(0.5, 0.25, -1);
+        dome.radius = 2;
+        dome.bbox = {-1, -2, -3, 1, 2, 3};
+        dome.input_points = 99;
+        const Model from_name = SW::make_multiresolution_model(dome, w, ch);
+        const Model from_weights = SW::make_multiresolution_model(dome, weights, ch);
+        expect_bit_identical(from_name, from_weights);
+        EXPECT_EQ(from_weights.input_points, 99u);
+        EXPECT_EQ(from_weights.radius, 2.0);
+      }
+    }
+  }
+}
+
+TEST(Model, PrecomputedWeightsThatDoNotFitAreRefused) {
+  const Model a = random_model(3, "spherical");
+  const std::vector<Point> nodes = a.level_points(3);
+  const SW::Icosahedral_hierarchy h(3);
+  auto spherical2 = std::make_shared<const SW::Transform_weights>(SW::make_transform_weights(h, "spherical", 2));
+  auto uniform2 = std::make_shared<const SW::Transform_weights>(2);
+  auto user = std::make_shared<const SW::Transform_weights>(h, Unnamed_policy());
+  EXPECT_THROW(SW::make_multiresolution_model<K>(nodes, std::shared_ptr<const SW::Transform_weights>()),
+               SW::Invalid_input);
+  EXPECT_THROW(SW::make_multiresolution_model<K>(nodes, spherical2), SW::Invalid_input); // to level 2 only
+  EXPECT_THROW(SW::make_multiresolution_model<K>(nodes, uniform2), SW::Invalid_input);
+  EXPECT_THROW(SW::make_multiresolution_model<K>(nodes, user), SW::Invalid_input);     // no name a file can hold
+  const std::map<std::string, std::vector<SW::Channel_value>> short_channel{{"color", {{0, 0, 0}}}};
+  auto spherical3 = std::make_shared<const SW::Transform_weights>(SW::make_transform_weights(h, "spherical"));
+  EXPECT_THROW(SW::make_multiresolution_model<K>(nodes, spherical3, short_channel), SW::Invalid_input);
+  // set_weights: the model's own policy, covering its level
+  Model m = a;
+  EXPECT_THROW(m.set_weights(nullptr), SW::Invalid_input);
+  EXPECT_THROW(m.set_weights(spherical2), SW::Invalid_input);
+  EXPECT_THROW(m.set_weights(std::make_shared<const SW::Transform_weights>(3)), SW::Invalid_input); // "uniform"
+  m.set_weights(spherical3);
+  EXPECT_EQ(&m.weights(), spherical3.get());
+  m.weighting = "uniform"; // another policy: rebuilt
+  EXPECT_TRUE(m.weights().is_uniform());
 }
 
 TEST(ModelIo, FitReportSectionRoundTrip) {

@@ -19,12 +19,39 @@
 #include <CGAL/Spherical_wavelet/errors.h>
 #include <CGAL/Spherical_wavelet/internal/memory.h>
 
+#include <algorithm>
 #include <cstddef>
 #include <string>
+#include <type_traits>
 #include <vector>
 
 namespace CGAL {
 namespace Spherical_wavelet {
+
+namespace internal {
+/// \brief Gives `v` n values that the caller overwrites, every one, before reading
+/// any: the old contents are dropped (no copy on growth), a new large buffer is
+/// advised to use huge pages (`reserve_with_huge_pages`), then `resize(n)`.
+///
+/// `resize` value-initialises the new values. For a class whose user-provided
+/// default constructor leaves its members uninitialised (CGAL's `Point_3` and
+/// `Vector_3` on double kernels, fixed-size Eigen vectors) that writes nothing, so
+/// every page is first touched by the transform's own write, in the thread that
+/// writes it. For trivially default-constructible types (`double`, `std::array`)
+/// it writes zeros: a `std::vector<T>` with the standard allocator, the type that
+/// `data()` exposes, has no way to grow without writing such values, and another
+/// allocator would change that type. Types without a default constructor get
+/// `Value_traits<T>::zero()`.
+template <class T>
+void resize_for_overwrite(std::vector<T>& v, std::size_t n) {
+  if (v.capacity() < n) std::vector<T>().swap(v);
+  reserve_with_huge_pages(v, n);
+  if constexpr (std::is_default_constructible<T>::value) v.resize(n);
+  else v.assign(n, Value_traits<T>::zero());
+}
+
+struct Coefficients_access;
+} // namespace internal
 
 /// \brief Coefficients of the bio-Haar transform of F_J values of type `T`, in the flat
 /// layout above; produced by `analyze()`, consumed by `synthesize()`.
@@ -37,10 +64,7 @@ public:
   /// Zero coefficients for levels `coarsest_level`..`finest_level`.
   Multiresolution_coefficients(int coarsest_level, int finest_level)
       : coarsest_(coarsest_level), finest_(finest_level) {
-    if (coarsest_level < 0 || finest_level < coarsest_level || finest_level > maximum_supported_level)
-      throw Invalid_input("Multiresolution_coefficients: levels " + std::to_string(coarsest_level) + ".." +
-                          std::to_string(finest_level) + " are not 0 <= coarsest <= finest <= " +
-                          std::to_string(maximum_supported_level));
+    check_levels();
     // huge pages: the first touch of 4 KiB pages would cost more than the analysis filling them
     internal::reserve_with_huge_pages(data_, number_of_facets(finest_level));
     data_.assign(number_of_facets(finest_level), Value_traits<T>::zero());
@@ -97,6 +121,22 @@ public:
   static std::size_t detail_offset(int j) { return number_of_facets(j); }
 
 private:
+  friend struct internal::Coefficients_access;
+  struct For_overwrite {};
+  /// Levels as above, F_J values left for the analysis to write, all of them:
+  /// no zero fill, so each page is first touched where the analysis writes it.
+  Multiresolution_coefficients(For_overwrite, int coarsest_level, int finest_level)
+      : coarsest_(coarsest_level), finest_(finest_level) {
+    check_levels();
+    internal::resize_for_overwrite(data_, number_of_facets(finest_level));
+  }
+
+  void check_levels() const {
+    if (coarsest_ < 0 || finest_ < coarsest_ || finest_ > maximum_supported_level)
+      throw Invalid_input("Multiresolution_coefficients: levels " + std::to_string(coarsest_) + ".." +
+                          std::to_string(finest_) + " are not 0 <= coarsest <= finest <= " +
+                          std::to_string(maximum_supported_level));
+  }
   void check_detail_level(int j) const {
     if (j < coarsest_ || j >= finest_)
       throw Invalid_input("Multiresolution_coefficients: no details at level " + std::to_string(j) +
@@ -121,6 +161,18 @@ private:
   int finest_ = 0;
   std::vector<T> data_;
 };
+
+namespace internal {
+/// The transform's access to the storage-only constructor.
+struct Coefficients_access {
+  /// Coefficients of levels c..J whose F_J values the caller then writes, every one.
+  template <class T>
+  static Multiresolution_coefficients<T> for_overwrite(int coarsest_level, int finest_level) {
+    return Multiresolution_coefficients<T>(typename Multiresolution_coefficients<T>::For_overwrite{}, coarsest_level,
+                                           finest_level);
+  }
+};
+} // namespace internal
 
 } // namespace Spherical_wavelet
 } // namespace CGAL

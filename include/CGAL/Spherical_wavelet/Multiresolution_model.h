@@ -10,6 +10,9 @@
 ///   auto dome  = fit_geodesic_dome(points);                        // fit_geodesic_dome.h
 ///   auto model = make_multiresolution_model(dome, "spherical");
 ///   auto lambda3 = model.level_points(3);                           // λ_3: node positions of level 3
+///   // many models of level J: the weights built once, shared
+///   auto w = std::make_shared<const Transform_weights>(make_transform_weights(h, "spherical", J));
+///   auto other = make_multiresolution_model(dome2, w);
 /// \endcode
 #ifndef CGAL_SPHERICAL_WAVELET_MULTIRESOLUTION_MODEL_H
 #define CGAL_SPHERICAL_WAVELET_MULTIRESOLUTION_MODEL_H
@@ -26,6 +29,7 @@
 #include <map>
 #include <memory>
 #include <string>
+#include <utility>
 #include <vector>
 
 namespace CGAL {
@@ -33,6 +37,20 @@ namespace Spherical_wavelet {
 
 /// Per-node attribute values (colour in [0,1]³, unit normal, ...).
 using Channel_value = std::array<double, 3>;
+
+namespace internal {
+/// The policies a model can name (and a model file store).
+inline bool is_built_in_weighting(const std::string& name) {
+  return name == "uniform" || name == "planar" || name == "spherical" || name == "exact";
+}
+
+/// The weights of the built-in policy `name` to level J, built from a hierarchy of level J.
+inline std::shared_ptr<const Transform_weights> model_weights(const std::string& name, int J) {
+  if (name == "uniform") return std::make_shared<const Transform_weights>(J);
+  Icosahedral_hierarchy h(J);
+  return std::make_shared<const Transform_weights>(make_transform_weights(h, name, J));
+}
+} // namespace internal
 
 /// \brief A multiresolution model. Plain data: copyable, comparable, written
 /// and read by `model_io.h`.
@@ -65,19 +83,26 @@ struct Multiresolution_model {
     return std::sqrt(dx * dx + dy * dy + dz * dz);
   }
 
-  /// The child weights of the model's policy (built on first use, cached; the
-  /// areas depend only on the hierarchy).
+  /// The child weights of the model's policy (built on first use, or given by
+  /// `set_weights`; shared by the model's copies: the areas depend only on the hierarchy).
   const Transform_weights& weights() const {
-    if (!cache_ || cache_->weights.finest_level() != finest_level() || cache_->weights.name() != weighting) {
-      auto c = std::make_shared<Cache>();
-      if (weighting == "uniform") c->weights = Transform_weights(finest_level());
-      else {
-        Icosahedral_hierarchy h(finest_level());
-        c->weights = make_transform_weights(h, weighting, finest_level());
-      }
-      cache_ = c;
-    }
-    return cache_->weights;
+    if (!weights_ || weights_->name() != weighting || weights_->finest_level() < finest_level())
+      weights_ = internal::model_weights(weighting, finest_level());
+    return *weights_;
+  }
+
+  /// \brief Gives the model precomputed weights of its policy, shared, not copied
+  /// (building them costs a hierarchy and every facet area of level J).
+  /// `w` must be the weights of the built-in policy named `weighting`
+  /// (`make_transform_weights(h, weighting[, L])`, L ≥ J, any hierarchy h deep enough).
+  /// \throws Invalid_input if `w` is null, has another name or covers fewer levels.
+  void set_weights(std::shared_ptr<const Transform_weights> w) {
+    if (!w || w->name() != weighting || w->finest_level() < finest_level())
+      throw Invalid_input("Multiresolution_model::set_weights: " +
+                          (w ? "weights '" + w->name() + "' to level " + std::to_string(w->finest_level())
+                             : std::string("no weights")) +
+                          " for a model weighted '" + weighting + "' to level " + std::to_string(finest_level()));
+    weights_ = std::move(w);
   }
 
   /// λ_j of the geometry: the F_j node positions of level j.
@@ -90,33 +115,56 @@ struct Multiresolution_model {
   }
 
 private:
-  struct Cache {
-    Transform_weights weights;
-  };
-  mutable std::shared_ptr<Cache> cache_;
+  mutable std::shared_ptr<const Transform_weights> weights_;
 };
+
+/// \brief Builds a model from node values at level J (critically sampled), with
+/// precomputed child weights shared with the caller: those of a level never change,
+/// so one `Transform_weights` serves every model of that level.
+/// \param nodes F_J node positions
+/// \param weights the weights of a built-in policy ("uniform", "planar", "spherical",
+///        "exact", its `name()` becomes the model's `weighting`) covering level J, e.g.
+///        `std::make_shared<const Transform_weights>(make_transform_weights(h, "spherical", J))`
+/// \param channels optional per-node attributes, each F_J values
+/// \throws Invalid_input on a size that is not 20·4^J, null weights, weights of
+///         another policy ("user") or not covering J, or a channel of another size
+template <class K>
+Multiresolution_model<K> make_multiresolution_model(
+    const std::vector<typename K::Point_3>& nodes, std::shared_ptr<const Transform_weights> weights,
+    const std::map<std::string, std::vector<Channel_value>>& channels = {}) {
+  const int J = internal::level_of_size(nodes.size(), "make_multiresolution_model");
+  if (!weights || !internal::is_built_in_weighting(weights->name()) || weights->finest_level() < J)
+    throw Invalid_input("make_multiresolution_model: " +
+                        (weights ? "weights '" + weights->name() + "' to level " +
+                                       std::to_string(weights->finest_level())
+                                 : std::string("no weights")) +
+                        " for nodes of level " + std::to_string(J) +
+                        " (expected a built-in policy: uniform, planar, spherical or exact)");
+  for (const auto& [name, values] : channels)
+    if (values.size() != nodes.size())
+      throw Invalid_input("make_multiresolution_model: channel '" + name + "' has " + std::to_string(values.size()) +
+                          " values for " + std::to_string(nodes.size()) + " nodes");
+  Multiresolution_model<K> m;
+  m.weighting = weights->name();
+  m.geometry = analyze(nodes, *weights);
+  for (const auto& [name, values] : channels) m.channels[name] = analyze(values, *weights);
+  m.set_weights(std::move(weights));
+  return m;
+}
 
 /// \brief Builds a model from node values at level J (critically sampled).
 /// \param nodes F_J node positions
-/// \param weighting policy name ("uniform", "planar", "spherical", "exact")
+/// \param weighting policy name ("uniform", "planar", "spherical", "exact"); its
+///        weights are built in every call (for "planar", "spherical" and "exact" a
+///        hierarchy and every facet area of level J, benchmark/README.md §Core; the
+///        overload above takes them precomputed)
 /// \param channels optional per-node attributes, each F_J values
 template <class K>
 Multiresolution_model<K> make_multiresolution_model(
     const std::vector<typename K::Point_3>& nodes, const std::string& weighting,
     const std::map<std::string, std::vector<Channel_value>>& channels = {}) {
   const int J = internal::level_of_size(nodes.size(), "make_multiresolution_model");
-  Multiresolution_model<K> m;
-  m.weighting = weighting;
-  m.geometry = Multiresolution_coefficients<typename K::Point_3>(0, J);
-  const Transform_weights& w = m.weights();
-  m.geometry = analyze(nodes, w);
-  for (const auto& [name, values] : channels) {
-    if (values.size() != nodes.size())
-      throw Invalid_input("make_multiresolution_model: channel '" + name + "' has " + std::to_string(values.size()) +
-                          " values for " + std::to_string(nodes.size()) + " nodes");
-    m.channels[name] = analyze(values, w);
-  }
-  return m;
+  return make_multiresolution_model<K>(nodes, internal::model_weights(weighting, J), channels);
 }
 
 } // namespace Spherical_wavelet

@@ -768,12 +768,6 @@ void fused_synthesis(const T* in, int c, int L, const Transform_weights& w, T* o
   for_face_interleaved_nodes(r0, parallel, sc, [&](std::size_t i, Fused_scratch<T>& s) { f.node(r0, i, lam + i, s); });
 }
 
-/// Resizes `v` to n values, with huge pages for a new large buffer.
-template <class T>
-void resize_result(std::vector<T>& v, std::size_t n) {
-  reserve_with_huge_pages(v, n);
-  v.resize(n);
-}
 
 /// The analysis behind `analyze` and `analyze_into`, after the checks.
 template <class T, class VT, class It>
@@ -837,7 +831,7 @@ Multiresolution_coefficients<T> analyze(InputIterator first, InputIterator last,
   internal::with_random_access<T, VT>(first, last, [&](auto it, std::size_t n) {
     const int J = internal::level_of_size(n, "analyze");
     internal::check_analysis(J, coarsest, w);
-    m = Multiresolution_coefficients<T>(coarsest, J);
+    m = internal::Coefficients_access::for_overwrite<T>(coarsest, J); // no zero fill: the analysis writes all
     internal::analyze_checked<T, VT>(it, J, coarsest, w, m, parallel);
   });
   return m;
@@ -859,7 +853,7 @@ void analyze_into(InputIterator first, InputIterator last, const Transform_weigh
     const int J = internal::level_of_size(n, "analyze");
     internal::check_analysis(J, coarsest, w);
     if (m.coarsest_level() != coarsest || m.finest_level() != J || m.size() != n)
-      m = Multiresolution_coefficients<T>(coarsest, J);
+      m = internal::Coefficients_access::for_overwrite<T>(coarsest, J);
     internal::analyze_checked<T, VT>(it, J, coarsest, w, m, parallel);
   });
 }
@@ -877,7 +871,7 @@ template <class T, class VT = Value_traits<T>>
 void synthesize_into(const Multiresolution_coefficients<T>& m, int level, const Transform_weights& w,
                      std::vector<T>& out, bool parallel = false) {
   internal::check_synthesis(m, level, w);
-  internal::resize_result(out, number_of_facets(level));
+  internal::resize_for_overwrite(out, number_of_facets(level)); // the synthesis writes every value
   internal::fused_synthesis<T, VT>(m.data().data(), m.coarsest_level(), level, w, out.data(), parallel);
 }
 

@@ -1003,11 +1003,14 @@ std::vector<T> node_attributes(const Fitted_dome<K>& dome, const std::vector<T>&
   return r;
 }
 
-/// \brief The model of a fitted dome: analysis of its nodes (and channels) with
-/// the named weighting, plus the dome's bounding information.
-template <class K>
+/// \brief The model of a fitted dome: analysis of its nodes (and channels), plus the
+/// dome's bounding information. `weighting` is a policy name (`std::string`, whose
+/// weights are built in the call) or precomputed weights shared with the caller
+/// (`std::shared_ptr<const Transform_weights>`): the two overloads for node values
+/// in Multiresolution_model.h.
+template <class K, class Weighting>
 Multiresolution_model<K> make_multiresolution_model(
-    const Fitted_dome<K>& dome, const std::string& weighting,
+    const Fitted_dome<K>& dome, const Weighting& weighting,
     const std::map<std::string, std::vector<Channel_value>>& channels = {}) {
   Multiresolution_model<K> m = make_multiresolution_model<K>(dome.nodes, weighting, channels);
   m.centre = {CGAL::to_double(dome.centre.x()), CGAL::to_double(dome.centre.y()), CGAL::to_double(dome.centre.z())};

@@ -55,27 +55,36 @@ inline void check_memory(std::uint64_t needed, std::uint64_t limit, const std::s
   }
 }
 
-/// \brief Gives `v` room for n values, *dropping its contents* when it must grow
-/// (for result buffers about to be overwritten); a new large buffer is first advised to use
-/// transparent huge pages (Linux), since first-touch page faults in 4 KiB pages cost
-/// more than the transform that fills it (≈ 20 µs a page on the benchmark machine,
-/// i.e. ≈ 0.2 GB/s, against ≈ 10 GB/s for the transform). A hint: without THP, or
-/// when `madvise` fails, nothing changes.
-template <class T>
-void reserve_with_huge_pages(std::vector<T>& v, std::size_t n) {
+/// A buffer of at least this many bytes is advised to use transparent huge pages.
+constexpr std::size_t huge_page_buffer_bytes = std::size_t(8) << 20;
+
+/// \brief Advises the kernel to back the 2 MiB-aligned interior of [p, p + bytes)
+/// with transparent huge pages (Linux). A hint: without THP, or when `madvise`
+/// fails, nothing changes.
+inline void advise_huge_pages(void* p, std::size_t bytes) {
 #if defined(__linux__) && defined(MADV_HUGEPAGE)
   constexpr std::size_t huge = std::size_t(2) << 20;
-  if (v.capacity() < n && n * sizeof(T) >= 4 * huge) {
+  const std::uintptr_t b = reinterpret_cast<std::uintptr_t>(p), e = b + bytes;
+  const std::uintptr_t hb = (b + huge - 1) & ~(huge - 1), he = e & ~(huge - 1);
+  if (he > hb) madvise(reinterpret_cast<void*>(hb), he - hb, MADV_HUGEPAGE);
+#else
+  (void)p;
+  (void)bytes;
+#endif
+}
+
+/// \brief Gives `v` room for n values, *dropping its contents* when it must grow
+/// (for result buffers about to be overwritten); a new buffer of at least
+/// `huge_page_buffer_bytes` is first advised to use transparent huge pages, since
+/// first-touch page faults in 4 KiB pages cost more than the transform that fills
+/// it (benchmark/README.md §Core).
+template <class T>
+void reserve_with_huge_pages(std::vector<T>& v, std::size_t n) {
+  if (v.capacity() < n && n * sizeof(T) >= huge_page_buffer_bytes) {
     std::vector<T>().swap(v);
     v.reserve(n);
-    const std::uintptr_t b = reinterpret_cast<std::uintptr_t>(v.data()), e = b + n * sizeof(T);
-    const std::uintptr_t hb = (b + huge - 1) & ~(huge - 1), he = e & ~(huge - 1);
-    if (he > hb) madvise(reinterpret_cast<void*>(hb), he - hb, MADV_HUGEPAGE);
+    advise_huge_pages(v.data(), n * sizeof(T));
   }
-#else
-  (void)v;
-  (void)n;
-#endif
 }
 
 } // namespace internal
