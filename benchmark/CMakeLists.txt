@@ -13,6 +13,7 @@ endforeach()
 # SW_DATA_DIR or --data override) and, when found, Open3D's screened Poisson in its
 # own library, so that Open3D's headers never meet CGAL's in one translation unit.
 target_compile_definitions(bench_fit_suite PRIVATE SW_FIT_SUITE_DEFAULT_DATA="${CMAKE_BINARY_DIR}/data")
+target_compile_definitions(bench_genus PRIVATE SW_BENCH_DEFAULT_DATA="${CMAKE_BINARY_DIR}/data")
 find_package(Open3D QUIET)
 if(TARGET Open3D::Open3D)
   add_library(sw_fit_suite_open3d STATIC fit_suite_open3d.cpp)

@@ -394,6 +394,33 @@ TEST_F(Cli_test, TensOfThousandsOfRepeatedPoints) {
   EXPECT_NE(r.out.find("3001 distinct points"), std::string::npos) << r.out; // the automatic level's count
 }
 
+// A genus-1 cloud: one line says the fitted genus-0 surface spans its handle; a
+// genus-0 cloud and --quiet say nothing of handles.
+TEST_F(Cli_test, FitSaysWhenTheCloudHasAHandle) {
+  {
+    std::ofstream os(file("torus.xyz"));
+    os.precision(17);
+    std::mt19937 rng(4);
+    std::uniform_real_distribution<double> u(0, 2 * 3.14159265358979);
+    for (int i = 0; i < 8000; ++i) { // R = 1, r = 0.35 (not area-uniform: density varies)
+      const double a = u(rng), b = u(rng);
+      os << (1 + 0.35 * std::cos(b)) * std::cos(a) << " " << (1 + 0.35 * std::cos(b)) * std::sin(a) << " "
+         << 0.35 * std::sin(b) << "\n";
+    }
+  }
+  const Result t = run({"fit", "torus.xyz", "-o", "t.swm", "--no-report"});
+  ASSERT_EQ(t.code, 0) << t.err;
+  EXPECT_NE(t.out.find("the cloud has 1 handle at a scale of"), std::string::npos) << t.out;
+  EXPECT_NE(t.out.find("the fitted surface has genus 0 and spans it"), std::string::npos) << t.out;
+  const Result q = run({"fit", "torus.xyz", "-o", "q.swm", "--quiet"});
+  ASSERT_EQ(q.code, 0) << q.err;
+  EXPECT_EQ(q.out, "");
+  write_cloud("e.xyz", 4000);
+  const Result e = run({"fit", "e.xyz", "-o", "e.swm", "--no-report"});
+  ASSERT_EQ(e.code, 0) << e.err;
+  EXPECT_EQ(e.out.find("handle"), std::string::npos) << e.out;
+}
+
 // Five points at level 12: a warning, then a refusal before any allocation
 // (once OOM-killed after 20 GB), naming what the fit would need.
 TEST_F(Cli_test, AbsurdLevelIsWarnedAndRefusedByTheMemoryGuard) {

@@ -1,6 +1,7 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
-// Tests of fit_geodesic_dome.h (and internal/directional_distance.h): synthetic
-// shapes with known truth, fixed seeds.
+// Tests of fit_geodesic_dome.h (and internal/directional_distance.h) and of
+// estimate_genus.h: synthetic shapes with known truth, fixed seeds.
+#include <CGAL/Spherical_wavelet/estimate_genus.h>
 #include <CGAL/Spherical_wavelet/fit_geodesic_dome.h>
 #include <CGAL/Spherical_wavelet/hierarchy_meshes.h>
 #include <CGAL/Spherical_wavelet/synthetic_shapes.h>
@@ -21,6 +22,7 @@
 #include <fstream>
 #include <limits>
 #include <random>
+#include <sstream>
 
 namespace SW = CGAL::Spherical_wavelet;
 namespace SY = CGAL::Spherical_wavelet::synthetic;
@@ -504,4 +506,154 @@ TEST(FitInput, MemoryGuardCoversTheWholeFit) {
   if (SW::internal::available_memory_bytes() < SW::fit_memory_needed(12, 5)) {
     EXPECT_THROW(SW::fit_geodesic_dome(five, SWP::level(12)), SW::Memory_limit_exceeded);
   }
+}
+
+// ---------------------------------------------------------------- estimate_genus.h
+
+namespace {
+/// The cubical complex of a hand-made grid (one empty layer around it).
+SW::internal::Voxel_grid grid_of(int n) {
+  SW::internal::Voxel_grid g;
+  g.nx = g.ny = g.nz = n;
+  g.cell.assign(std::size_t(n) * std::size_t(n) * std::size_t(n), 0);
+  return g;
+}
+} // namespace
+
+TEST(EstimateGenus, BettiNumbersOfHandMadeGrids) {
+  std::vector<std::uint32_t> label;
+  {
+    auto g = grid_of(5); // one cube: contractible, encloses nothing
+    g.cell[g.index(2, 2, 2)] = 1;
+    const auto t = SW::internal::voxel_topology(g, label);
+    EXPECT_EQ(t.b2, 0);
+    EXPECT_EQ(t.b1_outside, -1); // no inside
+  }
+  {
+    auto g = grid_of(9); // a hollow 7³ box (χ = 2) around a 5³ cavity
+    for (int k = 1; k < 8; ++k)
+      for (int j = 1; j < 8; ++j)
+        for (int i = 1; i < 8; ++i)
+          if (i == 1 || i == 7 || j == 1 || j == 7 || k == 1 || k == 7) g.cell[g.index(i, j, k)] = 1;
+    const auto t = SW::internal::voxel_topology(g, label);
+    EXPECT_EQ(t.b2, 1);
+    EXPECT_EQ(t.inside_cells, 125u);
+    EXPECT_EQ(t.b1_outside, 0);
+    EXPECT_EQ(t.b1_inside, 0);
+  }
+  {
+    auto g = grid_of(13); // a hollow box pierced by a hollow square tube: a torus shell
+    for (int k = 1; k < 12; ++k)
+      for (int j = 1; j < 12; ++j)
+        for (int i = 1; i < 12; ++i) {
+          const bool wall = i == 1 || i == 11 || j == 1 || j == 11 || k == 1 || k == 11;
+          const bool hole = i >= 5 && i <= 7 && j >= 5 && j <= 7;
+          const bool tube = hole && (i == 5 || i == 7 || j == 5 || j == 7);
+          if ((wall && !hole) || tube) g.cell[g.index(i, j, k)] = 1;
+        }
+    const auto t = SW::internal::voxel_topology(g, label);
+    EXPECT_EQ(t.b2, 1);
+    EXPECT_EQ(t.b1_outside, 1);
+    EXPECT_EQ(t.b1_inside, 1);
+  }
+  {
+    // an octahedral shell of cells |i−6| + |j−6| + |k−6| = 5, which touch only along
+    // edges: their closed cubes still enclose the 129 cells inside (empty cells are
+    // 6-connected), a sphere
+    auto g = grid_of(13);
+    for (int k = 0; k < 13; ++k)
+      for (int j = 0; j < 13; ++j)
+        for (int i = 0; i < 13; ++i)
+          if (std::abs(i - 6) + std::abs(j - 6) + std::abs(k - 6) == 5) g.cell[g.index(i, j, k)] = 1;
+    const auto t = SW::internal::voxel_topology(g, label);
+    EXPECT_EQ(t.b2, 1);
+    EXPECT_EQ(t.inside_cells, 129u);
+    EXPECT_EQ(t.b1_outside, 0);
+    EXPECT_EQ(t.b1_inside, 0);
+  }
+}
+
+TEST(EstimateGenus, DistanceTransformIsExact) {
+  const int n = 11;
+  std::vector<float> d(std::size_t(n * n * n), SW::internal::edt_infinity);
+  const int seeds[3][3] = {{5, 5, 5}, {1, 2, 3}, {9, 0, 10}};
+  for (const auto& s : seeds) d[std::size_t(s[0] + n * (s[1] + n * s[2]))] = 0;
+  SW::internal::squared_distance_transform(d, n, n, n);
+  for (int k = 0; k < n; ++k)
+    for (int j = 0; j < n; ++j)
+      for (int i = 0; i < n; ++i) {
+        float best = SW::internal::edt_infinity;
+        for (const auto& s : seeds)
+          best = std::min(best, float((i - s[0]) * (i - s[0]) + (j - s[1]) * (j - s[1]) + (k - s[2]) * (k - s[2])));
+        ASSERT_EQ(d[std::size_t(i + n * (j + n * k))], best) << i << " " << j << " " << k;
+      }
+}
+
+TEST(EstimateGenus, SyntheticShapesCleanNoisyAndIrregular) {
+  // genus 1: a torus, clean, with σ = 0.5 % of the diagonal, and sampled 10× more
+  // sparsely on one half; genus 0: an ellipsoid and the non-star-shaped capsule bodies
+  SY::Torus<K> torus(1.0, 0.35);
+  for (int variant = 0; variant < 3; ++variant) {
+    auto c = torus.sample(20000, 11);
+    if (variant == 1) SY::add_gaussian_noise(c, 0.005, 12);
+    if (variant == 2) SY::subsample_half(c, 10, K::Vector_3(1, 0.3, 0));
+    const SW::Genus_estimate g = SW::estimate_genus(c.points);
+    EXPECT_EQ(g.genus, 1) << "torus, variant " << variant;
+    EXPECT_GT(g.radius, 0);
+    EXPECT_LT(g.radius, 0.35) << "read at a radius below the tube's";
+  }
+  // a genus-0 shape is never given a handle: 0, or −1 when its first closed shell is ambiguous
+  SY::Ellipsoid<K> e(1.0, 0.7, 0.4);
+  auto ce = e.sample(20000, 13);
+  EXPECT_EQ(SW::estimate_genus(ce.points).genus, 0);
+  SY::add_gaussian_noise(ce, 0.005, 14);
+  EXPECT_LE(SW::estimate_genus(ce.points).genus, 0);
+  using CU = SY::Capsule_union<K>;
+  for (const CU& shape : {CU::l_shape(), CU::u_shape(), CU::long_neck()}) {
+    for (const bool noisy : {false, true}) {
+      auto c = shape.sample(20000, 15);
+      if (noisy) SY::add_gaussian_noise(c, 0.005, 16);
+      EXPECT_LE(SW::estimate_genus(c.points).genus, 0) << shape.name() << (noisy ? " noisy" : "");
+    }
+  }
+  // repeated points change nothing
+  auto ct = torus.sample(5000, 17);
+  const int before = SW::estimate_genus(ct.points).genus;
+  ct.points.insert(ct.points.end(), 20000, ct.points.front());
+  EXPECT_EQ(SW::estimate_genus(ct.points).genus, before);
+}
+
+TEST(EstimateGenus, OpenSamplingIsNotClosedAndBadInputIsRefused) {
+  // a sphere with a cap of 60° unsampled: no radius below the grid's limit closes it
+  SY::Sphere<K> sphere;
+  auto c = sphere.sample(10000, 18);
+  SY::cut_hole(c, K::Vector_3(0, 0, 1), 1.05);
+  const SW::Genus_estimate g = SW::estimate_genus(c.points);
+  EXPECT_EQ(g.genus, -1);
+  EXPECT_EQ(g.radius, 0);
+  std::vector<Point> none;
+  EXPECT_THROW(SW::estimate_genus(none), SW::Invalid_input);
+  std::vector<Point> nan_cloud = sphere.sample(100, 1).points;
+  nan_cloud[7] = Point(std::nan(""), 0, 0);
+  EXPECT_THROW(SW::estimate_genus(nan_cloud), SW::Invalid_input);
+  const auto ok = sphere.sample(1000, 2).points;
+  EXPECT_THROW(SW::estimate_genus(ok, SWP::maximum_grid_cells(8)), SW::Invalid_input);
+  EXPECT_THROW(SW::estimate_genus(ok, SWP::maximum_grid_cells(5000)), SW::Invalid_input);
+  EXPECT_EQ(SW::estimate_genus(ok, SWP::maximum_grid_cells(16)).genus, 0);
+}
+
+TEST(EstimateGenus, KittenFromCgalDataHasOneHandle) {
+  // CGAL's kitten (points_3/kitten.xyz): genus 1, the handle its fit spans
+  const char* env = std::getenv("SW_DATA_DIR");
+  const std::string file = std::string(env ? env : SW_BINARY_DIR "/data/data") + "/points_3/kitten.xyz";
+  std::ifstream in(file);
+  if (!in) GTEST_SKIP() << "no " << file << " (install libcgal-demo and unpack its data.tar.gz there, or set SW_DATA_DIR)";
+  std::vector<Point> pts; // x y z nx ny nz a line
+  for (std::string line; std::getline(in, line);) {
+    std::istringstream ls(line);
+    double x, y, z;
+    if (ls >> x >> y >> z) pts.emplace_back(x, y, z);
+  }
+  ASSERT_EQ(pts.size(), 5210u);
+  EXPECT_EQ(SW::estimate_genus(pts).genus, 1);
 }

@@ -5,6 +5,7 @@
 #include "output_checks.h"
 #include "progress.h"
 
+#include <CGAL/Spherical_wavelet/estimate_genus.h>
 #include <CGAL/Spherical_wavelet/fit_geodesic_dome.h>
 #include <CGAL/Spherical_wavelet/fit_report.h>
 #include <CGAL/Spherical_wavelet/model_io.h>
@@ -180,6 +181,12 @@ int run(const std::vector<std::string>& argv) {
     bar.update(0.93, "measuring the distance from the points to every level", true);
     report = SW::compute_fit_report(model, cloud.points);
   }
+  // a genus-0 dome spans every handle: said in one line (not with --quiet)
+  SW::Genus_estimate genus;
+  if (!quiet) {
+    bar.update(0.96, "looking for handles in the cloud", true);
+    genus = SW::estimate_genus(cloud.points);
+  }
   bar.update(0.99, "writing " + out, true);
   SW::write_model(out, model, report ? &*report : nullptr);
   bar.clear();
@@ -197,6 +204,11 @@ int run(const std::vector<std::string>& argv) {
   if (dome.repeated_points > 0)
     std::printf("%zu points repeat the position of an earlier one: each position is fitted once (%zu distinct)\n",
                 dome.repeated_points, cloud.size() - dome.repeated_points);
+  if (genus.genus > 0)
+    std::printf("the cloud has %d handle%s at a scale of %.3g (genus %d, or parts closer than %.3g): the fitted "
+                "surface has genus 0 and spans %s (doc/fitting.md, where the method loses)\n",
+                genus.genus, genus.genus > 1 ? "s" : "", genus.radius, genus.genus, 2 * genus.radius,
+                genus.genus > 1 ? "them" : "it");
   if (!args.has("--level")) {
     if (method == SW::Fitting_method::Surface_attraction)
       std::printf("level %d chosen automatically: %zu distinct points / %zu nodes = %.2f points per node (target %.0f, "
