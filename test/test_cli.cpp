@@ -578,7 +578,8 @@ TEST_F(Cli_test, MessagesNameOptionsNotLibraryFunctions) {
         "--levels 2: the model has detail levels 0..1");
   check({"label", "tiny.xyz"}, 1, "50 points, at least 60 needed (6 x --min-points)");
   check({"label", "small.xyz", "--min-points", "100"}, 1, "at least 600 needed (6 x --min-points)");
-  check({"label", "small.xyz", "--slices", "200"}, 1, "slices have at least 10 points");
+  check({"label", "small.xyz", "--slices", "200"}, 1,
+        "slices have at least 10 points; use fewer slices (--slices) or a lower --min-points");
   check({"label", "flat.xyz", "--min-points", "3"}, 1, "coplanar");
   check({"label", "small.xyz", "--tolerance", "inf"}, 2, "--tolerance must be a positive number");
 }

@@ -259,7 +259,8 @@ inline Shape_label label_points(const std::vector<std::array<double, 3>>& p, std
       if (out.slices[k].shape != Section_shape::sparse) v.push_back(k);
     if (v.size() < 3)
       throw Invalid_input(who + "only " + std::to_string(v.size()) + " of " + std::to_string(N) +
-                          " slices have at least " + std::to_string(min_points) + " points; use fewer slices");
+                          " slices have at least " + std::to_string(min_points) +
+                          " points; use fewer slices (number_of_slices) or a lower min_points_per_slice");
     return v;
   };
   // The points' principal axis leans towards densely sampled parts; the line
