@@ -638,7 +638,8 @@ TEST(EstimateGenus, OpenSamplingIsNotClosedAndBadInputIsRefused) {
   EXPECT_THROW(SW::estimate_genus(nan_cloud), SW::Invalid_input);
   const auto ok = sphere.sample(1000, 2).points;
   EXPECT_THROW(SW::estimate_genus(ok, SWP::maximum_grid_cells(8)), SW::Invalid_input);
-  EXPECT_THROW(SW::estimate_genus(ok, SWP::maximum_grid_cells(5000)), SW::Invalid_input);
+  EXPECT_THROW(SW::estimate_genus(ok, SWP::maximum_grid_cells(257)), SW::Invalid_input);
+  EXPECT_EQ(SW::estimate_genus(ok, SWP::maximum_grid_cells(256)).genus, 0);
   EXPECT_EQ(SW::estimate_genus(ok, SWP::maximum_grid_cells(16)).genus, 0);
 }
 

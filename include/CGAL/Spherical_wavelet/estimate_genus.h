@@ -275,20 +275,21 @@ inline void squared_distance_transform(std::vector<float>& g, int nx, int ny, in
 /// \tparam PointRange a range of CGAL `Point_3`.
 /// \param points the cloud: as `validate_point_cloud()` accepts it (repeats allowed).
 /// \param np `maximum_grid_cells(n)`: cells of the grid along the bounding box's
-///           longest side, at most, 16..1024 (default `default_genus_grid_cells` = 256;
-///           memory about 10 bytes a cell, at most 10·n³).
+///           longest side, at most, 16..256 (default `default_genus_grid_cells` = 128;
+///           9 bytes a cell with a margin of up to 16 cells a side: at most 220 MB
+///           at 256, 38 MB at 128).
 /// \returns the genus (≥ 0) and the radius, or genus −1 when no radius gave a closed
 ///          shell or the first one was ambiguous.
 /// \throws Invalid_input on a cloud `validate_point_cloud()` refuses, or
-///         `maximum_grid_cells` outside 16..1024.
+///         `maximum_grid_cells` outside 16..256.
 template <class PointRange, class NamedParameters = parameters::Default_named_parameters>
 Genus_estimate estimate_genus(const PointRange& points,
                               const NamedParameters& np = parameters::default_values()) {
   using parameters::choose_parameter;
   using parameters::get_parameter;
   const int max_cells = choose_parameter(get_parameter(np, internal_np::maximum_grid_cells), default_genus_grid_cells);
-  if (max_cells < 16 || max_cells > 1024)
-    throw Invalid_input("estimate_genus: maximum_grid_cells " + std::to_string(max_cells) + " is not in 16..1024");
+  if (max_cells < 16 || max_cells > 256)
+    throw Invalid_input("estimate_genus: maximum_grid_cells " + std::to_string(max_cells) + " is not in 16..256");
   validate_point_cloud(points);
 
   std::array<double, 3> lo{}, hi{};
