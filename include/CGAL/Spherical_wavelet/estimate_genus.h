@@ -311,7 +311,7 @@ Genus_estimate estimate_genus(const PointRange& points,
   const int cells = int(std::clamp(1.5 * std::sqrt(double(n_points)), 16.0, double(max_cells)));
   const double h = side / cells;
   // a margin of the largest radius tried around the box, so that balls stay inside
-  const int max_radius = std::clamp(cells / 8, 2, 16);
+  const int max_radius = std::clamp(cells / 4, 2, 16);
   internal::Voxel_grid g;
   int n[3];
   for (std::size_t d = 0; d < 3; ++d) n[d] = int(std::floor((hi[d] - lo[d]) / h)) + 1;
