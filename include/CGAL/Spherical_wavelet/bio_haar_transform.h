@@ -229,9 +229,8 @@ void for_range(std::size_t n, bool parallel, const F& f, std::size_t grain = 204
 /// values, 6 KiB of `Point_3`) goes through all its B levels while in L1, so each
 /// value crosses the memory bus once (DESIGN §4: one streaming pass). Measured at
 /// level 10 (benchmark/README.md): B = 4 beats 2, 3 and 5 (B = 5: input block,
-/// details and λ no longer fit in L1 beside the output lines). Tried and dropped,
-/// all slower or no faster here: non-temporal stores of the details (≈ 1.6×
-/// slower), software prefetch, 4-wide AVX kernels (faster in cache only).
+/// details and λ no longer fit in L1 beside the output lines). Non-temporal stores
+/// of the details, software prefetch and 4-wide AVX kernels do not help here.
 constexpr int fused_block_depth = 4;
 
 /// \brief Whether T is a `CGAL::Point_3` stored as 3 contiguous doubles (x, y, z),
@@ -294,8 +293,8 @@ struct Packed_point3 {
   }
 #if CGAL_SW_AVX_TARGET
   /// The same kernels, same operations, in AVX (VEX) encoding: its 3-operand
-  /// instructions drop the register copies of the 2-operand SSE2 ones (≈ 10–15 %
-  /// faster in cache on the project's machine). No FMA: the bits are the same.
+  /// instructions drop the register copies of the 2-operand SSE2 ones (faster in
+  /// cache). No FMA: the bits are the same.
   __attribute__((target("avx"))) static void analysis_avx(const double* f, std::size_t n, const double* W,
                                                           double* coarse, double* det) {
     W ? analysis_loop<true>(f, n, W, coarse, det) : analysis_loop<false>(f, n, W, coarse, det);
