@@ -643,6 +643,34 @@ TEST(EstimateGenus, OpenSamplingIsNotClosedAndBadInputIsRefused) {
   EXPECT_EQ(SW::estimate_genus(ok, SWP::maximum_grid_cells(16)).genus, 0);
 }
 
+TEST(EstimateGenus, HostileCloudsClaimNothingFalse) {
+  SY::Torus<K> torus(1.0, 0.35);
+  const auto base = torus.sample(8000, 21).points;
+  // a far outlier shrinks the torus into a few cells: no reading, no crash
+  auto outlier = base;
+  outlier.emplace_back(1e6, -1e6, 1e6);
+  EXPECT_LE(SW::estimate_genus(outlier).genus, 1);
+  // extreme scales: the same reading at 1e-100 and 1e100 as at 1
+  const int g1 = SW::estimate_genus(base).genus;
+  EXPECT_EQ(g1, 1);
+  for (const double scale : {1e-100, 1e100}) {
+    std::vector<Point> scaled;
+    for (const auto& p : base) scaled.emplace_back(p.x() * scale, p.y() * scale, p.z() * scale);
+    EXPECT_EQ(SW::estimate_genus(scaled).genus, g1) << scale;
+  }
+  // a thin slab (flat to 1e-4 of its size) and a few hundred points: nothing claimed
+  std::mt19937_64 rng(22);
+  std::uniform_real_distribution<double> u(-1, 1);
+  std::vector<Point> slab;
+  for (int i = 0; i < 300; ++i) slab.emplace_back(u(rng), u(rng), 1e-4 * u(rng));
+  EXPECT_LE(SW::estimate_genus(slab).genus, 0);
+  // coplanar and coincident clouds are refused, as the fit refuses them
+  std::vector<Point> flat;
+  for (int i = 0; i < 100; ++i) flat.emplace_back(i % 10, i / 10, 0);
+  EXPECT_THROW(SW::estimate_genus(flat), SW::Invalid_input);
+  EXPECT_THROW(SW::estimate_genus(std::vector<Point>(50, Point(1, 2, 3))), SW::Invalid_input);
+}
+
 TEST(EstimateGenus, KittenFromCgalDataHasOneHandle) {
   // CGAL's kitten (points_3/kitten.xyz): genus 1, the handle its fit spans
   const char* env = std::getenv("SW_DATA_DIR");
