@@ -67,7 +67,7 @@ namespace internal {
 
 /// What `voxel_topology()` reads of one grid.
 struct Voxel_topology {
-  long long b0 = 0, b2 = 0;
+  long long b2 = 0;
   long long b1_outside = -1, b1_inside = -1; ///< b1 of the outside and of the largest enclosed region
   std::size_t inside_cells = 0;              ///< cells of the largest enclosed region
 };
@@ -189,7 +189,6 @@ constexpr std::size_t minimum_inside_cells = 64;
 inline Voxel_topology voxel_topology(Voxel_grid& g, std::vector<std::uint32_t>& label) {
   Voxel_topology r;
   if (keep_largest_component(g, label) == 0) return r;
-  r.b0 = 1;
   const std::vector<std::size_t> size = label_empty_components(g, label);
   r.b2 = (long long)size.size() - 1;
   if (size.size() > 1) {
@@ -306,8 +305,8 @@ Genus_estimate estimate_genus(const PointRange& points,
     ++n_points;
   }
   const double side = std::max({hi[0] - lo[0], hi[1] - lo[1], hi[2] - lo[2]});
-  // about 2·√n cells along the longest side: a sampled surface then has about as
-  // many cells as points, so that a radius of a cell or two closes it
+  // about 1.5·√n cells along the longest side: a sampled surface then has about as
+  // many cells as points, so that a radius of a few cells closes it
   const int cells = int(std::clamp(1.5 * std::sqrt(double(n_points)), 16.0, double(max_cells)));
   const double h = side / cells;
   // a margin of the largest radius tried around the box, so that balls stay inside
@@ -335,10 +334,6 @@ Genus_estimate estimate_genus(const PointRange& points,
     g.cell.resize(dist2.size());
     for (std::size_t s = 0; s < dist2.size(); ++s) g.cell[s] = dist2[s] <= limit ? 1 : 0;
     const internal::Voxel_topology t = internal::voxel_topology(g, label);
-#ifdef SW_GENUS_DEBUG
-    std::fprintf(stderr, "r %.2f cells %d b2 %lld out %lld in %lld incells %zu\n", radius, cells, t.b2,
-                 t.b1_outside, t.b1_inside, t.inside_cells);
-#endif
     if (t.b1_outside < 0) continue; // not closed yet
     // the first closed shell: its two sides must agree, or the reading is ambiguous
     // (a thick, noisy shell or parts fused on one side) and larger radii only fuse more
