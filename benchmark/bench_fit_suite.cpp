@@ -251,16 +251,23 @@ void write_result(const std::string& dir, const std::string& stem, const Mesh& m
 }
 
 /// Ours: fit, multiresolution model, level-J surface; then every level's SI.
-Row run_ours(const Input& in, const std::vector<Point>& cloud, SW::Fitting_method method, int level, Mesh& m) {
+/// `nearest_node`: surface attraction with the Lloyd pull (`Data_attraction::Nearest_node`),
+/// coarse to fine from level 3 and nodes ended on local planes, for comparison.
+Row run_ours(const Input& in, const std::vector<Point>& cloud, SW::Fitting_method method, int level, Mesh& m,
+             bool nearest_node = false) {
   Row r;
   const bool sa = method == SW::Fitting_method::Surface_attraction;
-  r.method = std::string("ours ") + (sa ? "surface attraction" : "deformable model") + (level < 0 ? "" : " L4");
-  r.token = std::string("ours_") + (sa ? "sa" : "dm") + (level < 0 ? "_auto" : "_l" + std::to_string(level));
+  r.method = std::string("ours ") + (sa ? (nearest_node ? "nearest-node pull" : "surface attraction") : "deformable model") +
+             (level < 0 ? "" : " L4");
+  r.token = std::string("ours_") + (sa ? (nearest_node ? "nn" : "sa") : "dm") +
+            (level < 0 ? "_auto" : "_l" + std::to_string(level));
   try {
     const auto t0 = Clock::now();
-    auto dome = level < 0 ? SW::fit_geodesic_dome<CGAL::Parallel_if_available_tag>(cloud, SWP::fitting_method(method))
-                          : SW::fit_geodesic_dome<CGAL::Parallel_if_available_tag>(
-                                cloud, SWP::fitting_method(method).level(level));
+    const auto np = SWP::fitting_method(method).data_attraction(nearest_node ? SW::Data_attraction::Nearest_node
+                                                                             : SW::Data_attraction::Nearest_surface_point);
+    auto dome = level < 0 ? SW::fit_geodesic_dome<CGAL::Parallel_if_available_tag>(cloud, np)
+              : nearest_node ? SW::fit_geodesic_dome<CGAL::Parallel_if_available_tag>(cloud, np.level(level).coarse_level(3))
+                             : SW::fit_geodesic_dome<CGAL::Parallel_if_available_tag>(cloud, np.level(level));
     const auto model = SW::make_multiresolution_model(dome, "spherical");
     const int J = dome.level;
     SW::Icosahedral_hierarchy h(J);
@@ -560,6 +567,10 @@ int main(int argc, char** argv) {
           Row r = run_ours(in, cloud, fm, level, m);
           keep(std::move(r), &m);
         }
+      {
+        Mesh m;
+        keep(run_ours(in, cloud, SW::Fitting_method::Surface_attraction, 4, m, true), &m);
+      }
       {
         Mesh m;
         std::string note;

@@ -86,8 +86,15 @@ Case make_case(const std::string& name, const Shape& shape, double noise, double
   // Spikes are fitted with the paper's deformable model: the default (surface
   // attraction) drops isolated spikes before fitting, so the damage these cases
   // measure the denoising on would mostly not be there (FitLimbs.SpikesAreMostlyDropped).
-  auto dome = SW::fit_geodesic_dome(cloud.points, spikes > 0 ? SWP::level(J).fitting_method(SW::Fitting_method::Deformable_model)
-                                                             : SWP::level(J).fitting_method(SW::Fitting_method::Surface_attraction));
+  // Noise is fitted with the nearest-node pull from level 3, the fit doc/denoising.md
+  // was measured on; on the default's surface pull the automatic rule reads the
+  // finest details as curvature, not noise (DenoiseGain.DefaultFitAutomaticLevels).
+  // (two calls: a ?: between two named-parameter chains would slice the longer one)
+  auto dome = spikes > 0 ? SW::fit_geodesic_dome(cloud.points,
+                                                 SWP::level(J).fitting_method(SW::Fitting_method::Deformable_model))
+                         : SW::fit_geodesic_dome(cloud.points, SWP::level(J)
+                                                                   .data_attraction(SW::Data_attraction::Nearest_node)
+                                                                   .coarse_level(3));
   Case c;
   c.name = name;
   auto s = std::make_shared<Shape>(shape);
@@ -316,6 +323,34 @@ TEST(DenoiseGain, GaussianNoiseEllipsoid) {
   for (const auto& l : rep[0].levels)
     std::printf("  level %d: %zu normal components, sigma %.3e, t %.3e, zeroed %zu, shrunk %zu\n", l.level,
                 l.coefficients, l.sigma, l.threshold, l.zeroed, l.shrunk);
+}
+
+double noisy_ellipsoid_raw_mean() { return surface_error(noisy_ellipsoid(), noisy_ellipsoid().model).mean; }
+
+// The default fit (surface pull, from level 0) of the same noisy ellipsoid: as
+// accurate before any filtering (measured 2.94e-3 R against the nearest-node pull's
+// 2.82e-3), but its finest details carry the curvature bias
+// above the rule's 0.1 σ, so the automatic threshold filters little (measured
+// −5 % against −41 % for zeroing levels 3 and 4): explicit levels are the remedy.
+TEST(DenoiseGain, DefaultFitAutomaticLevels) {
+  auto cloud = SY::Ellipsoid<K>(1.0, 0.6, 0.3).sample(50000, 5);
+  SY::add_gaussian_noise(cloud, 0.005, 6);
+  const auto dome = SW::fit_geodesic_dome(cloud.points, SWP::level(J));
+  Case c;
+  c.name = "ellipsoid default";
+  auto sh = std::make_shared<SY::Ellipsoid<K>>(1.0, 0.6, 0.3);
+  c.distance = [sh](const Point& p) { return sh->distance(p); };
+  c.R = sh->bounding_radius();
+  c.model = SW::make_multiresolution_model(dome, "spherical");
+  const Errors raw = filtered(c, "none", [](Model&) {});
+  const Errors z2 = filtered(c, "zero levels 3,4", [](Model& m) { SW::zero_detail_levels(m, {3, 4}); });
+  const Errors th = filtered(c, "threshold auto hard", [](Model& m) {
+    SW::denoise(m, SWP::threshold(SW::Universal_threshold()));
+  });
+  EXPECT_LT(raw.mean, 1.1 * noisy_ellipsoid_raw_mean());
+  EXPECT_LT(z2.mean, 0.75 * raw.mean);
+  EXPECT_LE(th.mean, raw.mean);
+  EXPECT_GT(th.mean, z2.mean); // where the rule loses
 }
 
 TEST(DenoiseGain, GaussianNoiseVase) {

@@ -88,41 +88,43 @@ Errors fit_and_measure_paper(const Shape& shape, std::size_t n) {
 
 // Bounds: about twice the values measured when the test was written (printed above
 // each check by the test itself), all relative to the shape's bounding radius.
-// The node bounds of 2e-4 were set for the paper's model, whose nodes sit on
-// matched points; the default's nodes end on local planes through 8 points,
-// inside a sphere by about half the planes' sagitta (measured 3.5e-4).
+// The node bounds of 2e-4 are for the paper's model, whose nodes sit on matched
+// points. The default puts the surface (each vertex the mean of the nodes around
+// it) on the data, so its nodes sit outside a convex part by the sagitta of that
+// mean (sphere: 1.2e-3) and its surface is 4-10x closer than the paper's; its
+// bounds are on the surface first.
 TEST(FitShapes, Sphere) {
   auto p = fit_and_measure_paper(SY::Sphere<K>(1.0), 20000);
   EXPECT_LT(p.node_mean, 2e-4);
   auto e = fit_and_measure(SY::Sphere<K>(1.0), 20000, 0, false);
-  EXPECT_LT(e.node_mean, 7e-4);
-  EXPECT_LT(e.vert_mean, 3e-3);
-  EXPECT_LT(e.vert_max, 6e-3);
+  EXPECT_LT(e.node_mean, 2.5e-3);
+  EXPECT_LT(e.vert_mean, 6e-4);
+  EXPECT_LT(e.vert_max, 1.5e-3);
 }
 
 TEST(FitShapes, Ellipsoid) {
   auto p = fit_and_measure_paper(SY::Ellipsoid<K>(1.0, 0.6, 0.3), 20000);
   EXPECT_LT(p.node_mean, 2e-4);
   auto e = fit_and_measure(SY::Ellipsoid<K>(1.0, 0.6, 0.3), 20000, 0, false);
-  EXPECT_LT(e.node_mean, 5e-4);
-  EXPECT_LT(e.vert_mean, 2e-3);
-  EXPECT_LT(e.vert_max, 2e-2);
+  EXPECT_LT(e.node_mean, 1.7e-3);
+  EXPECT_LT(e.vert_mean, 6e-4);
+  EXPECT_LT(e.vert_max, 4e-3);
 }
 
 TEST(FitShapes, Superquadric) {
   auto e = fit_and_measure(SY::Superquadric<K>(), 20000, 0, false);
-  EXPECT_LT(e.node_mean, 5e-4);
-  EXPECT_LT(e.vert_mean, 3e-3);
-  EXPECT_LT(e.vert_max, 3e-2);
+  EXPECT_LT(e.node_mean, 1.5e-3);
+  EXPECT_LT(e.vert_mean, 4e-4);
+  EXPECT_LT(e.vert_max, 1.6e-3);
 }
 
 TEST(FitShapes, VaseAndAmphora) {
   auto v = fit_and_measure(SY::Surface_of_revolution<K>::vase(), 20000, 0, false);
-  EXPECT_LT(v.node_mean, 4e-4);
-  EXPECT_LT(v.vert_mean, 3e-3);
+  EXPECT_LT(v.node_mean, 2.2e-3);
+  EXPECT_LT(v.vert_mean, 8e-4);
   auto a = fit_and_measure(SY::Surface_of_revolution<K>::amphora(), 20000, 0, false);
-  EXPECT_LT(a.node_mean, 4e-4);
-  EXPECT_LT(a.vert_mean, 3e-3);
+  EXPECT_LT(a.node_mean, 1.5e-3);
+  EXPECT_LT(a.vert_mean, 8e-4);
 }
 
 TEST(FitShapes, HalfSubsampledTenTimesLikeFig7) {
@@ -245,10 +247,11 @@ TEST(FitConvergence, ReportsAndStoppingRules) {
   EXPECT_EQ(d1.history[0].reason, SW::Stop_reason::Max_iterations);
   // the default (surface attraction): the distance to the nearest point, which
   // ends at the sampling's own spacing, falls from the enclosing sphere's
+  // (measured 4.7x: the nodes end off the points, the surface on them)
   errs.clear();
   auto d2 = SW::fit_geodesic_dome(cloud.points, SWP::level(4).coarse_level(2).visitor(std::ref(vis)));
   ASSERT_EQ(d2.history.size(), 3u);
-  EXPECT_GT(errs.front(), 5 * errs.back());
+  EXPECT_GT(errs.front(), 4 * errs.back());
   EXPECT_NE(d2.history.back().reason, SW::Stop_reason::Max_iterations);
   auto d3 = SW::fit_geodesic_dome(cloud.points, SWP::level(3).max_iterations(2).coarse_to_fine(false));
   EXPECT_EQ(d3.history[0].iterations, 2);

@@ -11,11 +11,11 @@
 /// \endcode
 ///
 /// Two methods (`fitting_method`). The default, `Fitting_method::Surface_attraction`
-/// (beyond the paper), pulls each node towards the centroid of the points nearest to
-/// it and to its own nearest point, redistributes the nodes tangentially, and keeps the
+/// (beyond the paper), lets every input point pull the nearest place of the dome's
+/// surface and each node its own nearest point, redistributes the nodes tangentially, and keeps the
 /// closed surface of every level free of self-intersections (a move that would make
-/// two triangles cross is taken back; internal/dome_embedding.h); the finest nodes end
-/// on planes fitted to their 8 nearest points. See `internal::fit_level_attraction`
+/// two triangles cross is taken back; internal/dome_embedding.h); it starts from the
+/// icosahedron (coarse to fine from level 0). See `internal::fit_level_attraction`
 /// and doc/fitting.md §0.
 ///
 /// `Fitting_method::Deformable_model`, the paper's §4. The dome of level J has one
@@ -50,6 +50,7 @@
 #include <CGAL/Spherical_wavelet/hierarchy_meshes.h>
 #include <CGAL/Spherical_wavelet/internal/directional_distance.h>
 #include <CGAL/Spherical_wavelet/internal/dome_embedding.h>
+#include <CGAL/Spherical_wavelet/internal/nearest_surface_pull.h>
 #include <CGAL/Spherical_wavelet/parameters.h>
 #include <CGAL/Spherical_wavelet/validate_point_cloud.h>
 
@@ -94,14 +95,29 @@ enum class Matching {
 
 /// How the dome is pulled onto the cloud (DESIGN §6).
 enum class Fitting_method {
-  /// Beyond the paper (default): every input point pulls the node nearest to it
-  /// (data → model, a Lloyd step over the cloud), every node is pulled to its
+  /// Beyond the paper (default): every input point pulls the nearest place of the
+  /// dome's surface (data → model, `Data_attraction`), every node is pulled to its
   /// nearest point (model → data), and the nodes are redistributed tangentially,
   /// so that points of a limb that no node has reached still pull the dome out.
   Surface_attraction,
   /// The paper's deformable model (§4): node → point matching (eq. 11, or
   /// Euclidean) plus a curvature force.
   Deformable_model
+};
+
+/// Where, with `Fitting_method::Surface_attraction`, each input point pulls the
+/// dome (data → model).
+enum class Data_attraction {
+  /// Default: the nearest place of the level's closed surface (a point of a
+  /// triangle, found with an AABB tree); the residual is shared by the nodes that
+  /// shape the triangle in proportion to their barycentric weight. A flat
+  /// triangle spanning a gap is pulled in by the points behind it, wherever on it
+  /// they project, so that the surface enters concavities.
+  Nearest_surface_point,
+  /// The nearest node (a Lloyd step: each node moves towards the centroid of the
+  /// points it claims). A large triangle claims nothing in its interior, so the
+  /// points behind it pull only its corners.
+  Nearest_node
 };
 
 /// Why a level's iterations stopped.
@@ -333,13 +349,14 @@ inline void node_normal(const Fit_point& p, const Fit_point& a, const Fit_point&
 
 struct Fit_settings {
   Fitting_method method = Fitting_method::Surface_attraction;
-  double data_weight = 0.5;       // surface attraction: share of the data → model pull
+  Data_attraction data_attraction = Data_attraction::Nearest_surface_point;
+  double data_weight = 0.7;       // surface attraction: share of the data → model pull (0.5 with Nearest_node)
   double smoothing = 0.5;         // surface attraction: tangential redistribution
   double normal_smooth = 0.1;     // surface attraction: smoothing across the surface
   double step_limit = 0.5;        // surface attraction: largest step / mean edge length at the node
   double move_tolerance = 2e-4;   // surface attraction: mean step / diagonal that ends a level
   bool keep_embedded = true;      // surface attraction: take back moves that make the level's surface self-intersect
-  int projection_neighbours = 8;  // surface attraction: points of the plane each node ends on (0: none)
+  int projection_neighbours = 8;  // surface attraction, Nearest_node: points of the plane each node ends on (0: none)
   double outlier_ratio = 3.0;     // surface attraction: isolation of a point that counts as an outlier (0: keep all)
   int untangle_rounds = 50;       // surface attraction: smoothing rounds allowed to untangle a level
   double normal_smoothing = 0.3;   // fraction of F_c's normal component kept (1: the paper)
@@ -585,11 +602,14 @@ inline bool untangle(const Icosahedral_hierarchy& h, int level,
 
 /// One level of `Fitting_method::Surface_attraction`. Each iteration, with all
 /// nodes moving at once (Jacobi: independent of the thread count):
-/// - data → model: every point x of the cloud is claimed by its nearest node;
-///   C_k is the centroid of the points node k claims (a Lloyd step);
+/// - data → model (`Data_attraction::Nearest_surface_point`, the default): every
+///   point x of the cloud pulls the nearest place y of the level's surface;
+///   C_k = P_k + the weighted mean of the residuals x − y that node k shapes
+///   (internal/nearest_surface_pull.h). With `Nearest_node`, x is claimed by its
+///   nearest node and C_k is the centroid of the points node k claims (a Lloyd step);
 /// - model → data: q_k, the point nearest to node k;
-/// - the node moves by a·(T_k − P_k) with T_k = w·C_k + (1 − w)·q_k (q_k alone if it
-///   claims nothing), plus s·L_t + s_n·L_n, the tangential and normal parts of
+/// - the node moves by a·(T_k − P_k) with T_k = w·C_k + (1 − w)·q_k (q_k alone if no
+///   point pulls it), plus s·L_t + s_n·L_n, the tangential and normal parts of
 ///   L = mean of its 3 neighbours − P_k;
 /// - the step is capped at `step_limit` × the node's mean edge length, so that
 ///   no node jumps over its neighbours (the cause of folds).
@@ -600,7 +620,9 @@ Fit_level_report fit_level_attraction(const Icosahedral_hierarchy& h, int level,
   const std::size_t n = P.size(), m = search.size();
   const auto& N = h.neighbours(level);
   std::vector<Fit_point> next(n), sum(n);
-  std::vector<std::uint32_t> count(n);
+  std::vector<double> weight(n);
+  std::vector<Surface_hit> hits;
+  const bool to_surface = s.data_attraction == Data_attraction::Nearest_surface_point;
   std::vector<double> err(n), step(n), pace(n, 1.0);
   std::vector<char> reverted(n);
   std::vector<std::unique_ptr<Level_surface_check>> checks;
@@ -610,7 +632,7 @@ Fit_level_report fit_level_attraction(const Icosahedral_hierarchy& h, int level,
   // the moves are checked against an embedded start; a start that is not
   // (a subdivision can fold a tight spot) is untangled first
   bool embedded = !checks.empty() && untangle(h, level, checks, P, s.untangle_rounds);
-  std::vector<std::uint32_t> owner(m);
+  std::vector<std::uint32_t> owner(to_surface ? 0 : m);
   match.assign(n, std::size_t(-1));
   Fit_level_report rep;
   rep.level = level;
@@ -619,16 +641,23 @@ Fit_level_report fit_level_attraction(const Icosahedral_hierarchy& h, int level,
   double best = std::numeric_limits<double>::max();
   int since_best = 0;
   for (int it = 1; it <= s.max_iterations; ++it) {
-    // data → model: each point is claimed by its nearest node
-    const Cloud_searcher nodes = Cloud_searcher::make<parallel>(P);
-    fit_for<parallel>(m, [&](std::size_t i) { owner[i] = std::uint32_t(nodes.original(nodes.nearest(search.point(i)))); });
-    std::fill(sum.begin(), sum.end(), Fit_point{0, 0, 0});
-    std::fill(count.begin(), count.end(), 0u);
-    for (std::size_t i = 0; i < m; ++i) { // sequential: sums in point order, bitwise reproducible
-      const Fit_point& x = search.point(i);
-      Fit_point& t = sum[owner[i]];
-      t[0] += x[0], t[1] += x[1], t[2] += x[2];
-      ++count[owner[i]];
+    if (to_surface) {
+      // data → model: each point pulls the nearest place of the level's surface
+      nearest_surface_pull(
+          h, level, P, m, [&](std::size_t i) -> const Fit_point& { return search.point(i); },
+          [](std::size_t count, const auto& f) { fit_for<parallel>(count, f); }, sum, weight, hits);
+    } else {
+      // data → model: each point is claimed by its nearest node
+      const Cloud_searcher nodes = Cloud_searcher::make<parallel>(P);
+      fit_for<parallel>(m, [&](std::size_t i) { owner[i] = std::uint32_t(nodes.original(nodes.nearest(search.point(i)))); });
+      std::fill(sum.begin(), sum.end(), Fit_point{0, 0, 0});
+      std::fill(weight.begin(), weight.end(), 0.0);
+      for (std::size_t i = 0; i < m; ++i) { // sequential: sums in point order, bitwise reproducible
+        const Fit_point& x = search.point(i);
+        Fit_point& t = sum[owner[i]];
+        t[0] += x[0], t[1] += x[1], t[2] += x[2];
+        weight[owner[i]] += 1;
+      }
     }
     fit_for<parallel>(n, [&](std::size_t k) {
       const Fit_point& p = P[k];
@@ -638,9 +667,11 @@ Fit_level_report fit_level_attraction(const Icosahedral_hierarchy& h, int level,
       match[k] = search.original(qi);
       err[k] = dist(q, p);
       Fit_point T = q;
-      if (count[k] > 0) {
-        const double inv = 1.0 / double(count[k]);
-        for (int i = 0; i < 3; ++i) T[i] = s.data_weight * sum[k][i] * inv + (1 - s.data_weight) * q[i];
+      if (weight[k] > 0) {
+        // the data's target: the node moved by its mean residual, or the centroid it claims
+        const double inv = 1.0 / weight[k];
+        for (int i = 0; i < 3; ++i)
+          T[i] = s.data_weight * (to_surface ? p[i] + sum[k][i] * inv : sum[k][i] * inv) + (1 - s.data_weight) * q[i];
       }
       const Fit_point radial = {p[0] - centre[0], p[1] - centre[1], p[2] - centre[2]};
       const double rl = std::sqrt(radial[0] * radial[0] + radial[1] * radial[1] + radial[2] * radial[2]);
@@ -704,9 +735,12 @@ Fit_level_report fit_level_attraction(const Icosahedral_hierarchy& h, int level,
 /// Lloyd centroids of the fit sit inside curved parts of the surface by about
 /// (spacing)²/(2·radius), and the plane removes that bias and averages noise.
 /// Moves that would tangle a level are taken back, as in the fit.
+/// With `flat_only`, only the nodes whose k points lie on a plane (out-of-plane
+/// variance ≤ 1e-8 of the total: a CAD part's faces) move; the surface pull puts
+/// the surface on curved data with its nodes off it, which a plane would undo.
 template <bool parallel>
 void project_on_local_planes(const Icosahedral_hierarchy& h, int level, const Cloud_searcher& search, unsigned k,
-                             std::vector<Fit_point>& P, bool keep_embedded) {
+                             std::vector<Fit_point>& P, bool keep_embedded, bool flat_only = false) {
   const std::size_t n = P.size();
   std::vector<Fit_point> next(n);
   fit_for<parallel>(n, [&](std::size_t i) {
@@ -727,6 +761,7 @@ void project_on_local_planes(const Icosahedral_hierarchy& h, int level, const Cl
     std::array<double, 3> ev;
     std::array<double, 9> evec;
     CGAL::Eigen_diagonalize_traits<double, 3>::diagonalize_selfadjoint_covariance_matrix(cov, ev, evec);
+    if (flat_only && !(ev[0] <= 1e-8 * (ev[0] + ev[1] + ev[2]))) return;
     const double nx = evec[0], ny = evec[1], nz = evec[2]; // smallest eigenvalue first: the normal
     const double t = (P[i][0] - c[0]) * nx + (P[i][1] - c[1]) * ny + (P[i][2] - c[2]) * nz;
     next[i] = {P[i][0] - t * nx, P[i][1] - t * ny, P[i][2] - t * nz};
@@ -769,13 +804,16 @@ inline std::uint64_t fit_memory_needed(int level, std::size_t points) {
 ///    attraction, 4 with the paper's model; see `automatic_fit_level`)
 ///  - `fitting_method(Fitting_method)`: `Surface_attraction` (default) or
 ///    `Deformable_model` (the paper's); the next four apply to the paper's model only
+///  - `data_attraction(Data_attraction)`: surface attraction only: `Nearest_surface_point`
+///    (default) or `Nearest_node` (a Lloyd step)
 ///  - `matching(Matching)`: `Directional` (default) or `Euclidean`
 ///  - `directional_weight(w)`: weight of |l| in eq. 11 (default 0.2)
 ///  - `approximation_force(a)` (default 0.5; both methods), `curvature_force(c)` (0.2),
 ///    `damping(d)` (0.3)
 ///  - `max_iterations(n)` per level (default 150), `tolerance(t)` (default 1e-3,
 ///    relative to the bounding-box diagonal)
-///  - `coarse_to_fine(bool)` (default true), `coarse_level(j)` (default min(J, 3))
+///  - `coarse_to_fine(bool)` (default true), `coarse_level(j)`: where coarse to fine
+///    starts (default 0 with surface attraction, min(J, 3) with the paper's model)
 ///  - `visitor(v)`: a `Fit_visitor_base`-like object (by reference: wrap in std::ref)
 ///  - `memory_limit(bytes)`: for the whole fit, `fit_memory_needed` (default: what the machine has)
 ///  - CGAL's `point_map(pm)`
@@ -835,6 +873,9 @@ auto fit_geodesic_dome(const PointRange& points, const NamedParameters& np = par
   internal::Fit_settings s;
   s.method = choose_parameter(get_parameter(np, internal_np::fitting_method), Fitting_method::Surface_attraction);
   s.matching = choose_parameter(get_parameter(np, internal_np::matching), Matching::Directional);
+  s.data_attraction =
+      choose_parameter(get_parameter(np, internal_np::data_attraction), Data_attraction::Nearest_surface_point);
+  if (s.data_attraction == Data_attraction::Nearest_node) s.data_weight = 0.5;
   s.directional_weight = choose_parameter(get_parameter(np, internal_np::directional_weight), 0.2);
   s.a = choose_parameter(get_parameter(np, internal_np::approximation_force), 0.5);
   s.c = choose_parameter(get_parameter(np, internal_np::curvature_force), 0.2);
@@ -847,7 +888,11 @@ auto fit_geodesic_dome(const PointRange& points, const NamedParameters& np = par
     throw Invalid_input("fit_geodesic_dome: points_per_node must be positive");
   const int J = choose_parameter(get_parameter(np, internal_np::level), automatic_fit_level(cloud.size(), s.method, ppn));
   const bool c2f = choose_parameter(get_parameter(np, internal_np::coarse_to_fine), true);
-  int J0 = choose_parameter(get_parameter(np, internal_np::coarse_level), std::min(J, 3));
+  // surface attraction starts from the icosahedron: each level then starts from a
+  // coarser surface that already has the object's parts, where a sphere shrunk at
+  // level 3 spans them (doc/fitting.md §0)
+  int J0 = choose_parameter(get_parameter(np, internal_np::coarse_level),
+                            s.method == Fitting_method::Surface_attraction ? 0 : std::min(J, 3));
   const std::uint64_t mem = choose_parameter(get_parameter(np, internal_np::memory_limit), std::uint64_t(0));
   Fit_visitor_base default_visitor;
   auto&& visitor = choose_parameter(get_parameter_reference(np, internal_np::visitor), default_visitor);
@@ -971,8 +1016,13 @@ auto fit_geodesic_dome(const PointRange& points, const NamedParameters& np = par
       out.history.push_back(internal::fit_level_attraction<parallel>(h, j, search, c, diag, s, P, match, visitor));
     else
       out.history.push_back(internal::fit_level<parallel>(h, j, search, c, diag, s, P, match, visitor));
+    // the Lloyd centroids sit inside curved parts: the finest nodes end on local
+    // planes. The surface pull puts the surface, not the nodes, on curved data (a
+    // node on the data would put the surface inside): only its nodes over flat data
+    // end on their plane, which the iterations reach only to their tolerance.
     if (j == J && s.method == Fitting_method::Surface_attraction && s.projection_neighbours > 0)
-      internal::project_on_local_planes<parallel>(h, j, search, unsigned(s.projection_neighbours), P, s.keep_embedded);
+      internal::project_on_local_planes<parallel>(h, j, search, unsigned(s.projection_neighbours), P, s.keep_embedded,
+                                                  s.data_attraction == Data_attraction::Nearest_surface_point);
     if (j == J) {
       out.nearest.resize(P.size());
       internal::fit_for<parallel>(P.size(), [&](std::size_t k) { out.nearest[k] = search.original(search.nearest(P[k])); });
