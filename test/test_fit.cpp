@@ -302,9 +302,10 @@ TEST(FitLevel, AutomaticLevelFollowsPointsPerNode) {
   EXPECT_EQ(SW::automatic_level(20 * 16 * 256, 16), 4);
   EXPECT_EQ(SW::automatic_level(std::size_t(1) << 40), 9);
   EXPECT_THROW(SW::automatic_level(100, 0.0), SW::Invalid_input);
-  // the fit's choice: surface attraction 2 points per node, level 4 at least from 1,000 points
-  EXPECT_EQ(SW::automatic_fit_level(999, SW::Fitting_method::Surface_attraction), 2);
-  EXPECT_EQ(SW::automatic_fit_level(1000, SW::Fitting_method::Surface_attraction), 4);
+  // the fit's choice: surface attraction 2 points per node, level 4 at least from 250 points
+  EXPECT_EQ(SW::automatic_fit_level(249, SW::Fitting_method::Surface_attraction), 1);
+  EXPECT_EQ(SW::automatic_fit_level(250, SW::Fitting_method::Surface_attraction), 4);
+  EXPECT_EQ(SW::automatic_fit_level(620, SW::Fitting_method::Surface_attraction), 4); // CGAL's cactus
   EXPECT_EQ(SW::automatic_fit_level(37706, SW::Fitting_method::Surface_attraction), 5); // bunny00
   EXPECT_EQ(SW::automatic_fit_level(37706, SW::Fitting_method::Deformable_model), 4);
   EXPECT_EQ(SW::automatic_fit_level(2000, SW::Fitting_method::Deformable_model), 2);

@@ -47,7 +47,7 @@ const char* const usage =
     "  -o, --output MODEL      model file to write, ending in .swm (e.g. kitten.swm); not\n"
     "                          CLOUD itself; its directory must exist and be writable\n"
     "  --level J               finest level, 0..13 (default: automatic: 20*4^J ~ points/2\n"
-    "                          and at least 4 from 1,000 points on; points/4 with\n"
+    "                          and at least 4 from 250 points on; points/4 with\n"
     "                          --method paper)\n"
     "  --method M              attraction (default: every point pulls the dome, every\n"
     "                          level kept free of self-intersections) or paper (the\n"

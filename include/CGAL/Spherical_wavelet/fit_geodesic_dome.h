@@ -182,11 +182,11 @@ constexpr double default_points_per_node = 4.0;
 /// Points-per-node ratio of the automatic level with surface attraction, and the
 /// level below which it does not go for clouds of `dense_cloud_points` or more:
 /// finer domes fit real shapes better even with fewer points than nodes (CGAL's
-/// hand, 1,197 points: mean error 0.55 % of the diagonal at level 4, 1.5 % at
+/// cactus, 620 points: mean error 0.12 % of the diagonal at level 4, 0.87 % at
 /// level 2; benchmark/README.md, fitting suite).
 constexpr double attraction_points_per_node = 2.0;
 constexpr int attraction_minimum_level = 4;
-constexpr std::size_t dense_cloud_points = 1000;
+constexpr std::size_t dense_cloud_points = 250;
 
 /// \brief The level chosen automatically for n points: the J whose F_J = 20·4^J is
 /// closest (in log scale) to n / r, clamped to [1, max_level].
