@@ -34,9 +34,11 @@
 /// paper Fig. 4b), for comparison. All nodes move at once (Jacobi), so the result
 /// does not depend on the number of threads.
 ///
-/// Coarse to fine (default on): the dome is fitted at `coarse_level`, subdivided
-/// (synthesis with zero details: the 4 children start at their parent's position,
-/// spread by a few curvature-only steps) and fitted again, up to level J.
+/// Coarse to fine (default on): the dome is fitted at `coarse_level` (0 with surface
+/// attraction, 3 with the paper's model), subdivided and fitted again, up to level J.
+/// With surface attraction the 4 children start on their parent's triangle of the
+/// coarser surface; with the paper's model at their parent's position (synthesis
+/// with zero details), spread by a few curvature-only steps.
 ///
 /// Stopping rule per level: the mean node-to-match distance relative to the
 /// cloud's bounding-box diagonal falls below `tolerance`, or has not improved by
