@@ -625,6 +625,7 @@ Fit_level_report fit_level_attraction(const Icosahedral_hierarchy& h, int level,
   std::vector<double> weight(n);
   std::vector<Surface_hit> hits;
   const bool to_surface = s.data_attraction == Data_attraction::Nearest_surface_point;
+  const Vertex_facets vf = to_surface ? h.vertex_facets(level) : Vertex_facets();
   std::vector<double> err(n), step(n), pace(n, 1.0);
   std::vector<char> reverted(n);
   std::vector<std::unique_ptr<Level_surface_check>> checks;
@@ -646,7 +647,7 @@ Fit_level_report fit_level_attraction(const Icosahedral_hierarchy& h, int level,
     if (to_surface) {
       // data → model: each point pulls the nearest place of the level's surface
       nearest_surface_pull(
-          h, level, P, m, [&](std::size_t i) -> const Fit_point& { return search.point(i); },
+          h, level, vf, P, m, [&](std::size_t i) -> const Fit_point& { return search.point(i); },
           [](std::size_t count, const auto& f) { fit_for<parallel>(count, f); }, sum, weight, hits);
     } else {
       // data → model: each point is claimed by its nearest node
@@ -768,6 +769,7 @@ void project_on_local_planes(const Icosahedral_hierarchy& h, int level, const Cl
     const double t = (P[i][0] - c[0]) * nx + (P[i][1] - c[1]) * ny + (P[i][2] - c[2]) * nz;
     next[i] = {P[i][0] - t * nx, P[i][1] - t * ny, P[i][2] - t * nz};
   });
+  if (next == P) return; // nothing moved (with flat_only, curved data): nothing to check
   if (keep_embedded) {
     std::vector<std::unique_ptr<Level_surface_check>> checks;
     for (int j = 0; j <= level; ++j) checks.emplace_back(new Level_surface_check(h, j));

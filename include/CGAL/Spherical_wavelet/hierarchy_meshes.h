@@ -81,6 +81,27 @@ void level_to_face_graph(const Icosahedral_hierarchy& h, int level, FaceGraph& g
   internal::add_polygons(g, pts, polys);
 }
 
+namespace internal {
+/// The vertex means of `surface_vertices_from_facet_values` with the level's
+/// vertex → facets table `vf` given (built once by a caller that needs it often).
+template <class PointRange>
+std::vector<std::array<double, 3>> surface_vertices_from_facet_values(const Vertex_facets& vf,
+                                                                      const PointRange& values) {
+  const std::size_t nv = vf.offsets.size() - 1;
+  std::vector<std::array<double, 3>> pts(nv);
+  for (std::size_t v = 0; v < nv; ++v) {
+    std::array<double, 3> s{0, 0, 0};
+    for (const std::uint32_t* f = vf.begin(v); f != vf.end(v); ++f) {
+      const auto p = to_array3(values[*f]);
+      for (int c = 0; c < 3; ++c) s[c] += p[c];
+    }
+    const double inv = 1.0 / double(vf.valence(v));
+    pts[v] = {s[0] * inv, s[1] * inv, s[2] * inv};
+  }
+  return pts;
+}
+} // namespace internal
+
 /// \brief Vertex positions of the closed surface of level j: vertex v is the mean
 /// of the values of its 5 or 6 incident facets (DESIGN §5).
 /// \param values F_j facet values with `operator[]` for x, y, z (e.g. `Point_3`)
@@ -91,19 +112,7 @@ std::vector<std::array<double, 3>> surface_vertices_from_facet_values(const Icos
   if (std::size_t(values.size()) != number_of_facets(level))
     throw Invalid_input("surface_from_facet_values: " + std::to_string(values.size()) + " values for level " +
                         std::to_string(level) + ", which has " + std::to_string(number_of_facets(level)) + " facets");
-  const Vertex_facets vf = h.vertex_facets(level);
-  const std::size_t nv = number_of_vertices(level);
-  std::vector<std::array<double, 3>> pts(nv);
-  for (std::size_t v = 0; v < nv; ++v) {
-    std::array<double, 3> s{0, 0, 0};
-    for (const std::uint32_t* f = vf.begin(v); f != vf.end(v); ++f) {
-      const auto p = internal::to_array3(values[*f]);
-      for (int c = 0; c < 3; ++c) s[c] += p[c];
-    }
-    const double inv = 1.0 / double(vf.valence(v));
-    pts[v] = {s[0] * inv, s[1] * inv, s[2] * inv};
-  }
-  return pts;
+  return internal::surface_vertices_from_facet_values(h.vertex_facets(level), values);
 }
 
 /// \brief Closed triangle surface of level j from the level-j scaling

@@ -62,9 +62,11 @@ inline std::array<double, 2> barycentric_weights(const std::array<double, 3>& t0
 /// residuals) and `weight[k]` (their weights; 0 when no point pulls node k).
 /// `point(i)` gives input point i of `m`; `pfor(m, f)` runs f(i) for i < m, in
 /// parallel or not. The sums run in point order: the result does not depend on
-/// the number of threads. `hits` is scratch storage, reused between calls.
+/// the number of threads. `vf` is the level's `h.vertex_facets(level)`; `hits` is
+/// scratch storage, reused between calls.
 template <class PointAt, class ParallelFor>
-void nearest_surface_pull(const Icosahedral_hierarchy& h, int level, const std::vector<std::array<double, 3>>& P,
+void nearest_surface_pull(const Icosahedral_hierarchy& h, int level, const Vertex_facets& vf,
+                          const std::vector<std::array<double, 3>>& P,
                           std::size_t m, const PointAt& point, const ParallelFor& pfor,
                           std::vector<std::array<double, 3>>& sum, std::vector<double>& weight,
                           std::vector<Surface_hit>& hits) {
@@ -72,7 +74,7 @@ void nearest_surface_pull(const Icosahedral_hierarchy& h, int level, const std::
   using Triangle = SK::Triangle_3;
   using Iterator = std::vector<Triangle>::const_iterator;
   using Tree = CGAL::AABB_tree<CGAL::AABB_traits<SK, CGAL::AABB_triangle_primitive<SK, Iterator>>>;
-  const auto V = surface_vertices_from_facet_values(h, level, P);
+  const auto V = surface_vertices_from_facet_values(vf, P);
   const auto& F = h.facets(level);
   const auto pt = [&](std::uint32_t v) { return SK::Point_3(V[v][0], V[v][1], V[v][2]); };
   std::vector<Triangle> triangles;
@@ -90,7 +92,6 @@ void nearest_surface_pull(const Icosahedral_hierarchy& h, int level, const std::
     const auto b = barycentric_weights(V[F[f][0]], V[F[f][1]], V[F[f][2]], y);
     hits[i] = {f, float(b[0]), float(b[1]), {x[0] - y[0], x[1] - y[1], x[2] - y[2]}};
   });
-  const Vertex_facets vf = h.vertex_facets(level);
   sum.assign(P.size(), {0, 0, 0});
   weight.assign(P.size(), 0.0);
   for (const Surface_hit& t : hits) { // sequential: sums in point order, bitwise reproducible
