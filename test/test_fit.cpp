@@ -690,3 +690,154 @@ TEST(EstimateGenus, KittenFromCgalDataHasOneHandle) {
   ASSERT_EQ(pts.size(), 5210u);
   EXPECT_EQ(SW::estimate_genus(pts).genus, 1);
 }
+
+// ---- internal/dome_embedding.h and internal/nearest_surface_pull.h ----
+
+namespace {
+
+// A level-L dome around the unit sphere with its nodes moved at random by
+// sigma (large sigma: a tangled surface); every 3rd case snapped on a z grid
+// so that coplanar and flat-folded pairs occur.
+std::vector<std::array<double, 3>> random_dome(const SW::Icosahedral_hierarchy& h, int L, double sigma,
+                                               unsigned seed, bool snap) {
+  std::mt19937 rng(seed);
+  std::normal_distribution<double> g(0, sigma);
+  std::vector<std::array<double, 3>> P(SW::number_of_facets(L));
+  for (std::size_t k = 0; k < P.size(); ++k) {
+    const auto d = h.facet_direction(L, k);
+    for (int i = 0; i < 3; ++i) P[k][i] = d[i] + g(rng);
+    if (snap) P[k][2] = std::round(P[k][2] * 4) / 4;
+  }
+  return P;
+}
+
+std::vector<std::uint32_t> pmp_crossing_faces(const SW::Icosahedral_hierarchy& h, int L,
+                                              const std::vector<std::array<double, 3>>& P) {
+  using EK = CGAL::Exact_predicates_inexact_constructions_kernel;
+  CGAL::Surface_mesh<EK::Point_3> m;
+  SW::surface_from_facet_values(h, L, P, m);
+  std::vector<std::pair<CGAL::Surface_mesh<EK::Point_3>::Face_index, CGAL::Surface_mesh<EK::Point_3>::Face_index>> pairs;
+  CGAL::Polygon_mesh_processing::self_intersections(m, std::back_inserter(pairs));
+  std::vector<std::uint32_t> r;
+  for (const auto& p : pairs) r.push_back(std::uint32_t(p.first)), r.push_back(std::uint32_t(p.second));
+  std::sort(r.begin(), r.end());
+  r.erase(std::unique(r.begin(), r.end()), r.end());
+  return r;
+}
+
+} // namespace
+
+// The fit's own crossing test (hierarchy topology, no halfedge mesh) reports the
+// faces CGAL's self_intersections reports, on tangled, flat-folded and clean domes.
+TEST(DomeEmbedding, SameFacesAsPolygonMeshProcessing) {
+  int tangled = 0;
+  for (unsigned trial = 0; trial < 120; ++trial) {
+    const int L = int(trial % 4);
+    SW::Icosahedral_hierarchy h(L);
+    const auto P = random_dome(h, L, 0.06 * (1 + trial % 7), trial, trial % 3 == 0);
+    SW::internal::Level_surface_check chk(h, L);
+    chk.place(P);
+    const auto ref = pmp_crossing_faces(h, L, P);
+    tangled += !ref.empty();
+    ASSERT_EQ(chk.intersecting_faces(), ref) << "trial " << trial;
+  }
+  EXPECT_GE(tangled, 30) << tangled; // a third of the cases cross (40 measured): the comparison is not vacuous
+}
+
+// The incremental test (pairs with a face in a subset) reports exactly the
+// crossing pairs that have a face in the subset.
+TEST(DomeEmbedding, SubsetTestReportsThePairsOfTheSubset) {
+  using EK = CGAL::Exact_predicates_inexact_constructions_kernel;
+  using Mesh = CGAL::Surface_mesh<EK::Point_3>;
+  for (unsigned trial = 0; trial < 40; ++trial) {
+    const int L = 2 + int(trial % 2);
+    SW::Icosahedral_hierarchy h(L);
+    const auto P = random_dome(h, L, 0.03, 100 + trial, false);
+    SW::internal::Level_surface_check chk(h, L);
+    chk.place(P);
+    std::mt19937 rng(trial);
+    std::vector<std::uint32_t> subset;
+    for (std::uint32_t f = 0; f < SW::number_of_facets(L); ++f)
+      if (rng() % 5 == 0) subset.push_back(f);
+    Mesh m;
+    SW::surface_from_facet_values(h, L, P, m);
+    std::vector<std::pair<Mesh::Face_index, Mesh::Face_index>> pairs;
+    CGAL::Polygon_mesh_processing::self_intersections(m, std::back_inserter(pairs));
+    std::vector<char> in(SW::number_of_facets(L), 0);
+    for (auto f : subset) in[f] = 1;
+    std::vector<std::uint32_t> expected;
+    for (const auto& p : pairs)
+      if (in[std::uint32_t(p.first)] || in[std::uint32_t(p.second)])
+        expected.push_back(std::uint32_t(p.first)), expected.push_back(std::uint32_t(p.second));
+    std::sort(expected.begin(), expected.end());
+    expected.erase(std::unique(expected.begin(), expected.end()), expected.end());
+    ASSERT_EQ(chk.intersecting_faces_among(subset), expected) << "trial " << trial;
+  }
+}
+
+// Closest point on a triangle: never farther than a dense sampling of the
+// triangle finds, weights inside the triangle, and degenerate triangles
+// (a point, a segment) answered without NaN.
+TEST(NearestSurfacePull, ClosestPointOnTriangleAgainstSampling) {
+  using SW::internal::closest_point_on_triangle;
+  std::mt19937 rng(5);
+  std::uniform_real_distribution<double> U(-1, 1);
+  const auto rnd = [&] { return std::array<double, 3>{U(rng), U(rng), U(rng)}; };
+  for (int trial = 0; trial < 400; ++trial) {
+    std::array<double, 3> a = rnd(), b = rnd(), c = rnd();
+    if (trial % 10 == 1) c = b;                                                          // a segment
+    if (trial % 10 == 2) b = c = a;                                                      // a point
+    if (trial % 10 == 3) for (int i = 0; i < 3; ++i) c[i] = 0.25 * a[i] + 0.75 * b[i];   // collinear
+    const auto p = rnd();
+    double b1 = -1, b2 = -1;
+    const double e = closest_point_on_triangle(p, a, b, c, b1, b2);
+    ASSERT_TRUE(std::isfinite(e) && std::isfinite(b1) && std::isfinite(b2));
+    EXPECT_GE(b1, -1e-12);
+    EXPECT_GE(b2, -1e-12);
+    EXPECT_LE(b1 + b2, 1 + 1e-12);
+    double y[3], d = 0;
+    for (int i = 0; i < 3; ++i) y[i] = a[i] + b1 * (b[i] - a[i]) + b2 * (c[i] - a[i]), d += (p[i] - y[i]) * (p[i] - y[i]);
+    EXPECT_NEAR(d, e, 1e-12);
+    double best = std::numeric_limits<double>::max();
+    const int n = 60;
+    for (int u = 0; u <= n; ++u)
+      for (int v = 0; u + v <= n; ++v) {
+        double s = 0;
+        for (int i = 0; i < 3; ++i) {
+          const double q = a[i] + (b[i] - a[i]) * u / double(n) + (c[i] - a[i]) * v / double(n);
+          s += (p[i] - q) * (p[i] - q);
+        }
+        best = std::min(best, s);
+      }
+    EXPECT_LE(e, best + 1e-12) << "trial " << trial;
+  }
+}
+
+// The hierarchy's triangle tree finds the nearest triangle a scan of all of them
+// finds, with or without a hint (a good one, a wrong one), on a tangled dome.
+TEST(NearestSurfacePull, HierarchyTreeAgainstBruteForce) {
+  const int L = 3;
+  SW::Icosahedral_hierarchy h(L);
+  const auto P = random_dome(h, L, 0.05, 9, false);
+  const auto V = SW::surface_vertices_from_facet_values(h, L, P);
+  const auto& F = h.facets(L);
+  const SW::internal::Hierarchy_triangle_tree tree(h, L, V);
+  std::mt19937 rng(11);
+  std::uniform_real_distribution<double> U(-1.5, 1.5);
+  for (int i = 0; i < 2000; ++i) {
+    const std::array<double, 3> x = {U(rng), U(rng), U(rng)};
+    double best = std::numeric_limits<double>::max();
+    for (std::uint32_t f = 0; f < F.size(); ++f) {
+      double b1, b2;
+      best = std::min(best, SW::internal::closest_point_on_triangle(x, V[F[f][0]], V[F[f][1]], V[F[f][2]], b1, b2));
+    }
+    for (std::int64_t hint : {std::int64_t(-1), std::int64_t(rng() % F.size())}) {
+      std::uint32_t f = 0;
+      double b1 = 0, b2 = 0;
+      const double e = tree.nearest(x, hint, f, b1, b2);
+      ASSERT_EQ(e, best) << "point " << i << " hint " << hint;
+      double u, v;
+      EXPECT_EQ(SW::internal::closest_point_on_triangle(x, V[F[f][0]], V[F[f][1]], V[F[f][2]], u, v), e);
+    }
+  }
+}

@@ -36,6 +36,7 @@
 ///
 /// Coarse to fine (default on): the dome is fitted at `coarse_level` (0 with surface
 /// attraction, 3 with the paper's model), subdivided and fitted again, up to level J.
+/// Coarse levels see a random subset of the cloud (16 points per node at most).
 /// With surface attraction the 4 children start on their parent's triangle of the
 /// coarser surface; with the paper's model at their parent's position (synthesis
 /// with zero details), spread by a few curvature-only steps.
@@ -111,7 +112,8 @@ enum class Fitting_method {
 /// dome (data → model).
 enum class Data_attraction {
   /// Default: the nearest place of the level's closed surface (a point of a
-  /// triangle, found with an AABB tree); the residual is shared by the nodes that
+  /// triangle, found in a box hierarchy that is the icosahedral hierarchy itself,
+  /// internal/nearest_surface_pull.h); the residual is shared by the nodes that
   /// shape the triangle in proportion to their barycentric weight. A flat
   /// triangle spanning a gap is pulled in by the points behind it, wherever on it
   /// they project, so that the surface enters concavities.
@@ -508,13 +510,31 @@ inline Fit_point dome_normal(const Fit_point& a, const Fit_point& b, const Fit_p
   return {n[0] / len, n[1] / len, n[2] / len};
 }
 
+/// Marks (in `mark`) the level-`level` nodes that shape the faces `bad` of level
+/// jj, less those `tolerated` lists for jj; returns whether any face was left.
+inline bool mark_nodes_of_faces(const Level_surface_check& chk, int jj, int level, std::vector<std::uint32_t> bad,
+                                const std::vector<std::vector<std::uint32_t>>* tolerated, std::vector<char>& mark) {
+  if (tolerated) {
+    const auto& t = (*tolerated)[std::size_t(jj)];
+    std::vector<std::uint32_t> fresh;
+    std::set_difference(bad.begin(), bad.end(), t.begin(), t.end(), std::back_inserter(fresh));
+    bad.swap(fresh);
+  }
+  const std::size_t span = std::size_t(1) << (2 * (level - jj));
+  for (std::uint32_t f : bad)
+    chk.for_each_node_of_face(f, [&](std::uint32_t g) {
+      for (std::size_t k = g * span; k < (g + 1) * span; ++k) mark[k] = 1;
+    });
+  return !bad.empty();
+}
+
 /// Marks (in `mark`) the nodes of `level` that shape a self-intersecting
 /// triangle of this level or of a coarser one (as the analysis of eq. 12
-/// gives them). Returns false when every level is embedded.
+/// gives them). Returns the level of the triangles, -1 when every level is embedded.
 /// Only the finest level with a defect is examined, so a repair starts there.
 /// With `tolerated`, the faces it lists per level (sorted) do not count: the
 /// defects a state already had, so that only new ones are marked.
-inline bool mark_tangled_nodes(const std::vector<std::unique_ptr<Level_surface_check>>& checks, int level,
+inline int mark_tangled_nodes(const std::vector<std::unique_ptr<Level_surface_check>>& checks, int level,
                                const std::vector<Fit_point>& P, std::vector<std::vector<Fit_point>>& coarse,
                                std::vector<char>& mark,
                                const std::vector<std::vector<std::uint32_t>>* tolerated = nullptr) {
@@ -522,22 +542,9 @@ inline bool mark_tangled_nodes(const std::vector<std::unique_ptr<Level_surface_c
   for (int jj = level; jj >= 0; --jj) {
     Level_surface_check& chk = *checks[std::size_t(jj)];
     chk.place(coarse[std::size_t(jj)]);
-    std::vector<std::uint32_t> bad = chk.intersecting_faces();
-    if (tolerated) {
-      const auto& t = (*tolerated)[std::size_t(jj)];
-      std::vector<std::uint32_t> fresh;
-      std::set_difference(bad.begin(), bad.end(), t.begin(), t.end(), std::back_inserter(fresh));
-      bad.swap(fresh);
-    }
-    if (bad.empty()) continue;
-    const std::size_t span = std::size_t(1) << (2 * (level - jj));
-    for (std::uint32_t f : bad)
-      chk.for_each_node_of_face(f, [&](std::uint32_t g) {
-        for (std::size_t k = g * span; k < (g + 1) * span; ++k) mark[k] = 1;
-      });
-    return true;
+    if (mark_nodes_of_faces(chk, jj, level, chk.intersecting_faces(), tolerated, mark)) return jj;
   }
-  return false;
+  return -1;
 }
 
 /// The self-intersecting faces of every level 0..`level` of P, sorted.
@@ -557,49 +564,94 @@ inline std::vector<std::vector<std::uint32_t>> tangled_faces(
 /// `next` at any level, round after round, until `next` has no crossing beyond
 /// `tolerated` (nullptr: none). Ends because P itself passes. `reverted` marks
 /// the nodes taken back.
+/// The first round tests every level in full, finest first, up to the first with
+/// a crossing; a later round tests a level in full only if no round has yet, and
+/// otherwise only the pairs with a face that the last take-back changed: the faces
+/// of a crossing get back their P shape, and the other pairs were tested already.
 inline void take_back_tangling_moves(const std::vector<std::unique_ptr<Level_surface_check>>& checks, int level,
                                      const std::vector<Fit_point>& P, std::vector<Fit_point>& next,
                                      std::vector<char>& reverted,
                                      const std::vector<std::vector<std::uint32_t>>* tolerated = nullptr) {
   std::vector<std::vector<Fit_point>> coarse;
-  std::vector<char> mark(P.size());
+  std::vector<char> taken(P.size());
   std::fill(reverted.begin(), reverted.end(), 0);
+  std::vector<char> tested(std::size_t(level) + 1, 0);
+  std::vector<std::vector<std::uint32_t>> changed(std::size_t(level) + 1);
   for (;;) {
-    std::fill(mark.begin(), mark.end(), 0);
-    if (!mark_tangled_nodes(checks, level, next, coarse, mark, tolerated)) return;
-    bool changed = false;
+    average_levels(next, level, checks, coarse);
+    std::fill(taken.begin(), taken.end(), 0);
+    bool found = false;
+    for (int jj = level; jj >= 0 && !found; --jj) {
+      Level_surface_check& chk = *checks[std::size_t(jj)];
+      if (tested[std::size_t(jj)] && changed[std::size_t(jj)].empty()) continue;
+      chk.place(coarse[std::size_t(jj)]);
+      std::vector<std::uint32_t> bad =
+          tested[std::size_t(jj)] ? chk.intersecting_faces_among(changed[std::size_t(jj)]) : chk.intersecting_faces();
+      tested[std::size_t(jj)] = 1;
+      found = mark_nodes_of_faces(chk, jj, level, std::move(bad), tolerated, taken);
+    }
+    if (!found) return;
+    // the nodes taken back in this round, and the faces they change on every level
+    std::vector<std::vector<char>> moved(std::size_t(level) + 1);
+    for (int jj = 0; jj <= level; ++jj) moved[std::size_t(jj)].assign(number_of_facets(jj), 0);
+    bool changed_any = false;
     for (std::size_t k = 0; k < P.size(); ++k)
-      if (mark[k] && !reverted[k]) next[k] = P[k], reverted[k] = 1, changed = true;
-    if (!changed) return; // cannot happen: P itself passes
+      if (taken[k] && !reverted[k]) {
+        next[k] = P[k], reverted[k] = 1, changed_any = true;
+        for (int jj = 0; jj <= level; ++jj) moved[std::size_t(jj)][k >> (2 * (level - jj))] = 1;
+      }
+    if (!changed_any) return; // cannot happen: P itself passes
+    for (int jj = 0; jj <= level; ++jj) {
+      std::vector<char> face(number_of_facets(jj), 0);
+      const Level_surface_check& chk = *checks[std::size_t(jj)];
+      for (std::uint32_t g = 0; g < face.size(); ++g)
+        if (moved[std::size_t(jj)][g]) chk.for_each_node_of_face(g, [&](std::uint32_t f) { face[f] = 1; });
+      changed[std::size_t(jj)].clear();
+      for (std::uint32_t f = 0; f < face.size(); ++f)
+        if (face[f]) changed[std::size_t(jj)].push_back(f);
+    }
   }
 }
 
 /// Untangles a dome whose surfaces self-intersect: the nodes of the crossing
-/// triangles move half-way to the mean of their 3 neighbours, round after
-/// round, until every level is embedded or `max_rounds` have passed. Returns
-/// true when embedded.
-inline bool untangle(const Icosahedral_hierarchy& h, int level,
-                     const std::vector<std::unique_ptr<Level_surface_check>>& checks, std::vector<Fit_point>& P,
-                     int max_rounds) {
+/// triangles (and one ring around them) move half-way to the mean of their 3
+/// neighbours, round after round, until every level is embedded, `max_rounds`
+/// have passed, or 10 rounds have not reduced the nodes to move. P becomes the
+/// state with the fewest crossing faces, P itself when the rounds did not reduce
+/// them; returns their number over all levels (0: embedded).
+inline std::size_t untangle(const Icosahedral_hierarchy& h, int level,
+                            const std::vector<std::unique_ptr<Level_surface_check>>& checks,
+                            std::vector<Fit_point>& P, int max_rounds) {
   const auto& N = h.neighbours(level);
   std::vector<std::vector<Fit_point>> coarse;
+  std::size_t start = 0;
+  for (const auto& f : tangled_faces(checks, level, P, coarse)) start += f.size();
+  if (start == 0) return 0;
+  std::vector<Fit_point> R = P, Q;
   std::vector<char> mark(P.size());
-  std::vector<Fit_point> Q;
-  for (int r = 0; r < max_rounds; ++r) {
+  std::size_t fewest = std::numeric_limits<std::size_t>::max();
+  for (int r = 0, since = 0; r < max_rounds && since < 10; ++r, ++since) {
     std::fill(mark.begin(), mark.end(), 0);
-    if (!mark_tangled_nodes(checks, level, P, coarse, mark)) return true;
-    // grow the region by one ring so that the smoothing has room
+    if (mark_tangled_nodes(checks, level, R, coarse, mark) < 0) {
+      P.swap(R);
+      return 0;
+    }
+    const std::size_t marked = std::size_t(std::count(mark.begin(), mark.end(), char(1)));
+    if (marked < fewest) fewest = marked, since = 0;
     std::vector<char> grown = mark;
-    for (std::size_t k = 0; k < P.size(); ++k)
+    for (std::size_t k = 0; k < R.size(); ++k)
       if (mark[k]) grown[N[k][0]] = grown[N[k][1]] = grown[N[k][2]] = 1;
-    Q = P;
-    for (std::size_t k = 0; k < P.size(); ++k)
+    Q = R;
+    for (std::size_t k = 0; k < R.size(); ++k)
       if (grown[k])
-        for (int i = 0; i < 3; ++i) Q[k][i] = 0.5 * P[k][i] + 0.5 * (P[N[k][0]][i] + P[N[k][1]][i] + P[N[k][2]][i]) / 3.0;
-    P.swap(Q);
+        for (int i = 0; i < 3; ++i) Q[k][i] = 0.5 * R[k][i] + 0.5 * (R[N[k][0]][i] + R[N[k][1]][i] + R[N[k][2]][i]) / 3.0;
+    R.swap(Q);
   }
-  std::fill(mark.begin(), mark.end(), 0);
-  return !mark_tangled_nodes(checks, level, P, coarse, mark);
+  std::size_t left = 0;
+  for (const auto& f : tangled_faces(checks, level, R, coarse)) left += f.size();
+  if (left >= start) return start;
+  P.swap(R);
+  return left;
 }
 
 /// One level of `Fitting_method::Surface_attraction`. Each iteration, with all
@@ -618,7 +670,8 @@ inline bool untangle(const Icosahedral_hierarchy& h, int level,
 template <bool parallel, class Visitor>
 Fit_level_report fit_level_attraction(const Icosahedral_hierarchy& h, int level, const Cloud_searcher& search,
                                       const Fit_point& centre, double diag, const Fit_settings& s,
-                                      std::vector<Fit_point>& P, std::vector<std::size_t>& match, Visitor& visitor) {
+                                      std::vector<Fit_point>& P, std::vector<std::size_t>& match, Visitor& visitor,
+                                      const std::vector<Fit_point>* flat = nullptr) {
   const std::size_t n = P.size(), m = search.size();
   const auto& N = h.neighbours(level);
   std::vector<Fit_point> next(n), sum(n);
@@ -632,9 +685,21 @@ Fit_level_report fit_level_attraction(const Icosahedral_hierarchy& h, int level,
   std::vector<std::vector<Fit_point>> coarse;
   if (s.keep_embedded)
     for (int jj = 0; jj <= level; ++jj) checks.emplace_back(new Level_surface_check(h, jj));
-  // the moves are checked against an embedded start; a start that is not
-  // (a subdivision can fold a tight spot) is untangled first
-  bool embedded = !checks.empty() && untangle(h, level, checks, P, s.untangle_rounds);
+  // The moves are checked against an embedded start; a start that is not is
+  // untangled first. A subdivision's children carry their parent's offset from
+  // the coarser surface (the coarser levels stay as fitted), which in a narrow
+  // gap (between legs) can push the two sides through each other: if untangling
+  // fails, the children start with half that offset, then on their parent's
+  // triangle (`flat`), where the coarser levels follow the children.
+  const std::vector<Fit_point> start = flat ? P : std::vector<Fit_point>();
+  bool embedded = !checks.empty() && untangle(h, level, checks, P, s.untangle_rounds) == 0;
+  for (double lambda : {0.5, 0.0}) {
+    if (checks.empty() || embedded || !flat) break;
+    std::vector<Fit_point> Q(n);
+    for (std::size_t k = 0; k < n; ++k)
+      for (int i = 0; i < 3; ++i) Q[k][i] = (*flat)[k][i] + lambda * (start[k][i] - (*flat)[k][i]);
+    if (untangle(h, level, checks, Q, s.untangle_rounds) == 0) P.swap(Q), embedded = true;
+  }
   std::vector<std::uint32_t> owner(to_surface ? 0 : m);
   match.assign(n, std::size_t(-1));
   Fit_level_report rep;
@@ -710,7 +775,10 @@ Fit_level_report fit_level_attraction(const Icosahedral_hierarchy& h, int level,
       for (std::size_t k = 0; k < n; ++k) pace[k] = reverted[k] ? 0.5 * pace[k] : std::min(1.0, 1.5 * pace[k]);
     }
     P.swap(next);
-    if (!checks.empty() && !embedded) embedded = untangle(h, level, checks, P, 1);
+    // a start that could not be untangled is tried again as the fit moves it (the
+    // data, embedded, pulls the folded parts apart); a try that leaves more
+    // crossings is not kept, so that they never spread
+    if (!checks.empty() && !embedded) embedded = untangle(h, level, checks, P, 5) == 0;
     double e = 0, mv = 0;
     for (std::size_t k = 0; k < n; ++k) e += err[k], mv += step[k];
     rep.unmatched = 0;
@@ -775,7 +843,7 @@ void project_on_local_planes(const Icosahedral_hierarchy& h, int level, const Cl
     for (int j = 0; j <= level; ++j) checks.emplace_back(new Level_surface_check(h, j));
     std::vector<char> reverted(n, 0);
     // P must be embedded for the moves to be taken back to a clean state
-    if (!untangle(h, level, checks, P, 0)) return;
+    if (untangle(h, level, checks, P, 0) != 0) return;
     take_back_tangling_moves(checks, level, P, next, reverted);
   }
   P.swap(next);
@@ -940,8 +1008,16 @@ auto fit_geodesic_dome(const PointRange& points, const NamedParameters& np = par
   // Coarse levels are fitted to a random subset of the cloud (at most
   // coarse_points_per_node points per node): they cannot resolve more, and the
   // first iterations, far from the cloud, are the most expensive queries.
-  std::vector<std::size_t> order(cloud.size());
-  for (std::size_t i = 0; i < order.size(); ++i) order[i] = i;
+  // Surface attraction draws the subset from the inliers: every point pulls in
+  // that method, and isolated outliers (spikes) would pull nodes off the surface.
+  std::vector<std::size_t> pool;
+  if (s.method == Fitting_method::Surface_attraction)
+    pool = internal::inliers<parallel>(cloud, s.outlier_ratio);
+  else {
+    pool.resize(cloud.size());
+    for (std::size_t i = 0; i < pool.size(); ++i) pool[i] = i;
+  }
+  std::vector<std::size_t> order = pool;
   {
     std::mt19937_64 rng(0x5eed);
     for (std::size_t i = order.size(); i > 1; --i) std::swap(order[i - 1], order[rng() % i]);
@@ -949,16 +1025,8 @@ auto fit_geodesic_dome(const PointRange& points, const NamedParameters& np = par
   std::unique_ptr<internal::Cloud_searcher> full, coarse;
   auto searcher_for_level = [&](int j) -> const internal::Cloud_searcher& {
     const std::size_t m = std::size_t(coarse_points_per_node) * number_of_facets(j);
-    if (s.method == Fitting_method::Surface_attraction) {
-      // every point pulls in this method: isolated outliers (spikes) would pull
-      // nodes off the surface, so the fit sees the cloud without them
-      if (!full)
-        full.reset(new internal::Cloud_searcher(
-            internal::Cloud_searcher::make<parallel>(cloud, internal::inliers<parallel>(cloud, s.outlier_ratio))));
-      return *full;
-    }
-    if (j == J || m >= cloud.size()) {
-      if (!full) full.reset(new internal::Cloud_searcher(internal::Cloud_searcher::make<parallel>(cloud)));
+    if (j == J || m >= pool.size()) {
+      if (!full) full.reset(new internal::Cloud_searcher(internal::Cloud_searcher::make<parallel>(cloud, pool)));
       return *full;
     }
     std::vector<std::size_t> sub(order.begin(), order.begin() + std::ptrdiff_t(m));
@@ -973,12 +1041,14 @@ auto fit_geodesic_dome(const PointRange& points, const NamedParameters& np = par
     P[k] = {c[0] + R * d[0], c[1] + R * d[1], c[2] + R * d[2]};
   }
   std::vector<std::size_t> match;
+  std::vector<internal::Fit_point> flat; // children on their parent's triangle, before the shift
   for (int j = J0; j <= J; ++j) {
     if (j > J0) {
       // subdivide: synthesis with zero details (children = parent), then a few
       // curvature-only steps to separate the coincident children
       std::vector<internal::Fit_point> Q(4 * P.size());
       if (s.method == Fitting_method::Surface_attraction) {
+        flat.resize(Q.size());
         // children on the flat triangle of their parent in level j-1's surface:
         // the centroids of its 4 midpoint sub-triangles (centre child 0, corner
         // child 1 + i at corner i), so that the new level starts embedded
@@ -999,8 +1069,10 @@ auto fit_geodesic_dome(const PointRange& points, const NamedParameters& np = par
             wsum += w;
             for (int i = 0; i < 3; ++i) mean[i] += w * Q[4 * k + l][i];
           }
-          for (std::size_t l = 0; l < 4; ++l)
+          for (std::size_t l = 0; l < 4; ++l) {
+            flat[4 * k + l] = Q[4 * k + l];
             for (int i = 0; i < 3; ++i) Q[4 * k + l][i] += P[k][i] - mean[i] / wsum;
+          }
         }
       } else
       for (std::size_t k = 0; k < Q.size(); ++k) Q[k] = P[k / 4];
@@ -1017,7 +1089,8 @@ auto fit_geodesic_dome(const PointRange& points, const NamedParameters& np = par
     }
     const internal::Cloud_searcher& search = searcher_for_level(j);
     if (s.method == Fitting_method::Surface_attraction)
-      out.history.push_back(internal::fit_level_attraction<parallel>(h, j, search, c, diag, s, P, match, visitor));
+      out.history.push_back(internal::fit_level_attraction<parallel>(h, j, search, c, diag, s, P, match, visitor,
+                                                                      j > J0 ? &flat : nullptr));
     else
       out.history.push_back(internal::fit_level<parallel>(h, j, search, c, diag, s, P, match, visitor));
     // the Lloyd centroids sit inside curved parts: the finest nodes end on local

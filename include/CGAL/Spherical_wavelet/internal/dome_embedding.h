@@ -12,8 +12,9 @@
 #include <CGAL/Spherical_wavelet/internal/spherical_area_double.h>
 
 #include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
-#include <CGAL/Polygon_mesh_processing/self_intersections.h>
-#include <CGAL/Surface_mesh.h>
+#include <CGAL/box_intersection_d.h>
+#include <CGAL/Intersections_3/Segment_3_Triangle_3.h>
+#include <CGAL/Intersections_3/Triangle_3_Triangle_3.h>
 
 #include <algorithm>
 #include <array>
@@ -28,18 +29,20 @@ namespace internal {
 
 /// The closed surface of one level, rebuilt in place from node positions, and
 /// its self-intersection test (exact predicates: a near-degenerate pair must
-/// not be missed, or a fold could pass).
+/// not be missed, or a fold could pass). The topology is the hierarchy's, fixed:
+/// triangles that share an edge cross only when folded flat onto each other,
+/// triangles that share a corner when an opposite side pierces the other one
+/// (the rules of CGAL::Polygon_mesh_processing::self_intersections); a
+/// degenerate (collinear) triangle counts as a crossing of its own.
 class Level_surface_check {
   using EK = CGAL::Exact_predicates_inexact_constructions_kernel;
-  using Mesh = CGAL::Surface_mesh<EK::Point_3>;
+  using Box = CGAL::Box_intersection_d::Box_with_info_d<double, 3, std::uint32_t,
+                                                        CGAL::Box_intersection_d::ID_FROM_BOX_ADDRESS>;
 
 public:
-  Level_surface_check(const Icosahedral_hierarchy& h, int level) : level_(level), vf_(h.vertex_facets(level)) {
-    const std::size_t nv = number_of_vertices(level);
-    for (std::size_t v = 0; v < nv; ++v) mesh_.add_vertex(EK::Point_3(0, 0, 0));
-    for (const auto& f : h.facets(level))
-      mesh_.add_face(Mesh::Vertex_index(f[0]), Mesh::Vertex_index(f[1]), Mesh::Vertex_index(f[2]));
-    facets_ = h.facets(level);
+  Level_surface_check(const Icosahedral_hierarchy& h, int level)
+      : level_(level), vf_(h.vertex_facets(level)), facets_(h.facets(level)),
+        points_(number_of_vertices(level), EK::Point_3(0, 0, 0)) {
     areas_.resize(facets_.size());
     for (std::size_t k = 0; k < facets_.size(); ++k)
       areas_[k] = spherical_triangle_area(h.vertex(facets_[k][0]), h.vertex(facets_[k][1]), h.vertex(facets_[k][2]));
@@ -53,25 +56,22 @@ public:
   /// Places the surface's vertices from the F_level node positions `P`.
   template <class Point>
   void place(const std::vector<Point>& P) {
-    for (std::size_t v = 0; v < mesh_.number_of_vertices(); ++v) {
+    for (std::size_t v = 0; v < points_.size(); ++v) {
       double s[3] = {0, 0, 0};
       for (const std::uint32_t* f = vf_.begin(v); f != vf_.end(v); ++f)
         for (int c = 0; c < 3; ++c) s[c] += P[*f][c];
       const double inv = 1.0 / double(vf_.valence(v));
-      mesh_.point(Mesh::Vertex_index(std::uint32_t(v))) = EK::Point_3(s[0] * inv, s[1] * inv, s[2] * inv);
+      points_[v] = EK::Point_3(s[0] * inv, s[1] * inv, s[2] * inv);
     }
   }
 
   /// Faces (= node indices of this level) in a self-intersecting pair.
-  std::vector<std::uint32_t> intersecting_faces() const {
-    std::vector<std::pair<Mesh::Face_index, Mesh::Face_index>> pairs;
-    CGAL::Polygon_mesh_processing::self_intersections(mesh_, std::back_inserter(pairs));
-    std::vector<std::uint32_t> r;
-    r.reserve(2 * pairs.size());
-    for (const auto& p : pairs) r.push_back(std::uint32_t(p.first)), r.push_back(std::uint32_t(p.second));
-    std::sort(r.begin(), r.end());
-    r.erase(std::unique(r.begin(), r.end()), r.end());
-    return r;
+  std::vector<std::uint32_t> intersecting_faces() const { return crossing_faces(nullptr); }
+
+  /// The same, for the pairs with at least one face in `among` (sorted, unique):
+  /// after a change of those faces only, the pairs it can have made.
+  std::vector<std::uint32_t> intersecting_faces_among(const std::vector<std::uint32_t>& among) const {
+    return crossing_faces(&among);
   }
 
   /// The nodes whose positions shape face f: the nodes around its 3 vertices.
@@ -84,11 +84,77 @@ public:
   }
 
 private:
+  /// Whether faces f and g (distinct) cross, given the corners they share.
+  bool cross(std::uint32_t f, std::uint32_t g) const {
+    const auto &a = facets_[f], &b = facets_[g];
+    int shared = 0, ia = 0, ib = 0;
+    bool in_b[3] = {false, false, false}, in_a[3] = {false, false, false};
+    for (int i = 0; i < 3; ++i)
+      for (int j = 0; j < 3; ++j)
+        if (a[i] == b[j]) ++shared, ia = i, ib = j, in_b[i] = true, in_a[j] = true;
+    const auto P = [&](std::uint32_t v) -> const EK::Point_3& { return points_[v]; };
+    if (shared == 0)
+      return CGAL::do_intersect(EK::Triangle_3(P(a[0]), P(a[1]), P(a[2])), EK::Triangle_3(P(b[0]), P(b[1]), P(b[2])));
+    if (shared == 1) {
+      // an intersection other than the corner: a side opposite it pierces the other triangle
+      return CGAL::do_intersect(EK::Triangle_3(P(a[0]), P(a[1]), P(a[2])),
+                                EK::Segment_3(P(b[(ib + 1) % 3]), P(b[(ib + 2) % 3]))) ||
+             CGAL::do_intersect(EK::Triangle_3(P(b[0]), P(b[1]), P(b[2])),
+                                EK::Segment_3(P(a[(ia + 1) % 3]), P(a[(ia + 2) % 3])));
+    }
+    if (shared == 2) {
+      // a shared edge pq: folded when the opposite corners r, s are coplanar with it, on one side
+      int ra = 0, rb = 0;
+      while (in_b[ra]) ++ra;
+      while (in_a[rb]) ++rb;
+      const EK::Point_3 &p = P(a[(ra + 1) % 3]), &q = P(a[(ra + 2) % 3]), &r = P(a[ra]), &t = P(b[rb]);
+      return CGAL::coplanar(p, q, r, t) && CGAL::coplanar_orientation(p, q, r, t) == CGAL::POSITIVE;
+    }
+    return false; // the same corners: not a pair of the closed surface
+  }
+
+  std::vector<std::uint32_t> crossing_faces(const std::vector<std::uint32_t>* among) const {
+    std::vector<std::uint32_t> r;
+    std::vector<Box> boxes;
+    boxes.reserve(facets_.size());
+    std::vector<char> degenerate(facets_.size(), 0);
+    for (std::uint32_t f = 0; f < facets_.size(); ++f) {
+      const EK::Point_3 &p = points_[facets_[f][0]], &q = points_[facets_[f][1]], &s = points_[facets_[f][2]];
+      if (CGAL::collinear(p, q, s))
+        degenerate[f] = 1;
+      else
+        boxes.emplace_back(p.bbox() + q.bbox() + s.bbox(), f);
+    }
+    const auto report = [&](const Box* x, const Box* y) {
+      if (x->info() != y->info() && cross(x->info(), y->info())) r.push_back(x->info()), r.push_back(y->info());
+    };
+    std::vector<const Box*> all;
+    all.reserve(boxes.size());
+    for (const Box& b : boxes) all.push_back(&b);
+    if (among) {
+      for (std::uint32_t f : *among)
+        if (degenerate[f]) r.push_back(f);
+      std::vector<char> in(facets_.size(), 0);
+      for (std::uint32_t f : *among) in[f] = 1;
+      std::vector<const Box*> some;
+      for (const Box* b : all)
+        if (in[b->info()]) some.push_back(b);
+      if (!some.empty()) CGAL::box_intersection_d(some.begin(), some.end(), all.begin(), all.end(), report, std::ptrdiff_t(256));
+    } else {
+      for (std::uint32_t f = 0; f < facets_.size(); ++f)
+        if (degenerate[f]) r.push_back(f);
+      CGAL::box_self_intersection_d(all.begin(), all.end(), report, std::ptrdiff_t(256));
+    }
+    std::sort(r.begin(), r.end());
+    r.erase(std::unique(r.begin(), r.end()), r.end());
+    return r;
+  }
+
   int level_;
   Vertex_facets vf_;
   std::vector<Icosahedral_hierarchy::Facet> facets_;
   std::vector<double> areas_;
-  Mesh mesh_;
+  std::vector<EK::Point_3> points_;
 };
 
 /// The coarser levels' nodes as the analysis gives them from the finest ones:

@@ -17,15 +17,11 @@
 #include <CGAL/Spherical_wavelet/Icosahedral_hierarchy.h>
 #include <CGAL/Spherical_wavelet/hierarchy_meshes.h>
 
-#include <CGAL/AABB_traits.h>
-#include <CGAL/AABB_tree.h>
-#include <CGAL/AABB_triangle_primitive.h>
-#include <CGAL/Simple_cartesian.h>
-
 #include <algorithm>
 #include <array>
 #include <cstddef>
 #include <cstdint>
+#include <limits>
 #include <vector>
 
 namespace CGAL {
@@ -40,57 +36,178 @@ struct Surface_hit {
   double r[3];
 };
 
-/// Barycentric weights (b1, b2) of `y` in triangle (t0, t1, t2), clamped to the
-/// triangle; (1/3, 1/3) for a degenerate triangle.
-inline std::array<double, 2> barycentric_weights(const std::array<double, 3>& t0, const std::array<double, 3>& t1,
-                                                 const std::array<double, 3>& t2, const std::array<double, 3>& y) {
-  double u[3], v[3], w[3];
-  for (int i = 0; i < 3; ++i) u[i] = t1[i] - t0[i], v[i] = t2[i] - t0[i], w[i] = y[i] - t0[i];
-  const double uu = u[0] * u[0] + u[1] * u[1] + u[2] * u[2], uv = u[0] * v[0] + u[1] * v[1] + u[2] * v[2],
-               vv = v[0] * v[0] + v[1] * v[1] + v[2] * v[2], wu = w[0] * u[0] + w[1] * u[1] + w[2] * u[2],
-               wv = w[0] * v[0] + w[1] * v[1] + w[2] * v[2];
-  const double den = uu * vv - uv * uv;
-  if (!(den > 1e-300)) return {1.0 / 3, 1.0 / 3};
-  double b1 = std::max(0.0, (vv * wu - uv * wv) / den), b2 = std::max(0.0, (uu * wv - uv * wu) / den);
-  const double s = b1 + b2;
-  if (s > 1) b1 /= s, b2 /= s;
-  return {b1, b2};
+using Point_3d = std::array<double, 3>;
+
+/// The point y of triangle (a, b, c) nearest to p, as y = a + b1·(b − a) + b2·(c − a)
+/// with b1, b2 ≥ 0, b1 + b2 ≤ 1; returns |p − y|². The Voronoi regions of the
+/// corners, then of the sides, then the interior, in that order (Ericson, *Real-Time
+/// Collision Detection*, §5.1.5); a degenerate side or triangle (collinear corners,
+/// to 1e-12 relative) falls back to a corner or a side, never divides by zero.
+inline double closest_point_on_triangle(const Point_3d& p, const Point_3d& a, const Point_3d& b, const Point_3d& c,
+                                        double& b1, double& b2) {
+  const auto dot = [](const double* u, const double* v) { return u[0] * v[0] + u[1] * v[1] + u[2] * v[2]; };
+  double ab[3], ac[3], ap[3], bp[3], cp[3];
+  for (int i = 0; i < 3; ++i)
+    ab[i] = b[i] - a[i], ac[i] = c[i] - a[i], ap[i] = p[i] - a[i], bp[i] = p[i] - b[i], cp[i] = p[i] - c[i];
+  const double d1 = dot(ab, ap), d2 = dot(ac, ap), d3 = dot(ab, bp), d4 = dot(ac, bp), d5 = dot(ab, cp),
+               d6 = dot(ac, cp);
+  const double va = d3 * d6 - d5 * d4, vb = d5 * d2 - d1 * d6, vc = d1 * d4 - d3 * d2;
+  if (d1 <= 0 && d2 <= 0) b1 = 0, b2 = 0;                                      // corner a
+  else if (d3 >= 0 && d4 <= d3) b1 = 1, b2 = 0;                                // corner b
+  else if (d6 >= 0 && d5 <= d6) b1 = 0, b2 = 1;                                // corner c
+  else if (vc <= 0 && d1 >= 0 && d3 <= 0) b1 = d1 - d3 > 0 ? d1 / (d1 - d3) : 0, b2 = 0; // side ab
+  else if (vb <= 0 && d2 >= 0 && d6 <= 0) b1 = 0, b2 = d2 - d6 > 0 ? d2 / (d2 - d6) : 0; // side ac
+  else if (va <= 0 && d4 - d3 >= 0 && d5 - d6 >= 0) {                         // side bc
+    const double den = (d4 - d3) + (d5 - d6);
+    b2 = den > 0 ? (d4 - d3) / den : 0, b1 = 1 - b2;
+  } else if (va + vb + vc > 1e-12 * dot(ab, ab) * dot(ac, ac)) { // |ab × ac|², relative
+    const double inv = 1 / (va + vb + vc);
+    b1 = vb * inv, b2 = vc * inv;
+  } else {
+    // a triangle whose corners are collinear (to rounding): the nearest of its sides
+    double best = std::numeric_limits<double>::max();
+    const Point_3d* q[3] = {&a, &b, &c};
+    for (int s = 0; s < 3; ++s) {
+      const Point_3d &u = *q[s], &v = *q[(s + 1) % 3];
+      double uv[3], up[3];
+      for (int i = 0; i < 3; ++i) uv[i] = v[i] - u[i], up[i] = p[i] - u[i];
+      const double l = dot(uv, uv);
+      const double t = l > 0 ? std::min(1.0, std::max(0.0, dot(up, uv) / l)) : 0.0;
+      double e = 0;
+      for (int i = 0; i < 3; ++i) e += (up[i] - t * uv[i]) * (up[i] - t * uv[i]);
+      if (e < best) {
+        best = e;
+        const double w[3] = {s == 0 ? 1 - t : s == 2 ? t : 0, s == 0 ? t : s == 1 ? 1 - t : 0, s == 1 ? t : s == 2 ? 1 - t : 0};
+        b1 = w[1], b2 = w[2];
+      }
+    }
+  }
+  double e = 0;
+  for (int i = 0; i < 3; ++i) {
+    const double d = ap[i] - b1 * ab[i] - b2 * ac[i];
+    e += d * d;
+  }
+  return e;
 }
+
+/// A bounding-volume hierarchy of a level's closed surface that is the
+/// icosahedral hierarchy itself: the box of facet k of level jj < J bounds the
+/// boxes of its 4 children 4k..4k+3, the 20 facets of level 0 are the roots.
+/// Built bottom-up in O(F_J) from the vertex positions; no sorting, no pointers.
+class Hierarchy_triangle_tree {
+public:
+  Hierarchy_triangle_tree(const Icosahedral_hierarchy& h, int level, const std::vector<Point_3d>& V)
+      : level_(level), F_(h.facets(level)), V_(V), boxes_(std::size_t(level) + 1) {
+    auto& leaf = boxes_[std::size_t(level)];
+    leaf.resize(6 * F_.size());
+    for (std::size_t k = 0; k < F_.size(); ++k)
+      for (int i = 0; i < 3; ++i) {
+        const double x = V[F_[k][0]][i], y = V[F_[k][1]][i], z = V[F_[k][2]][i];
+        leaf[6 * k + std::size_t(i)] = std::min(x, std::min(y, z));
+        leaf[6 * k + 3 + std::size_t(i)] = std::max(x, std::max(y, z));
+      }
+    for (int jj = level - 1; jj >= 0; --jj) {
+      const auto& c = boxes_[std::size_t(jj) + 1];
+      auto& b = boxes_[std::size_t(jj)];
+      b.resize(c.size() / 4);
+      for (std::size_t k = 0; k < b.size() / 6; ++k)
+        for (int i = 0; i < 3; ++i) {
+          double lo = c[24 * k + std::size_t(i)], hi = c[24 * k + 3 + std::size_t(i)];
+          for (std::size_t l = 1; l < 4; ++l) {
+            lo = std::min(lo, c[24 * k + 6 * l + std::size_t(i)]);
+            hi = std::max(hi, c[24 * k + 6 * l + 3 + std::size_t(i)]);
+          }
+          b[6 * k + std::size_t(i)] = lo, b[6 * k + 3 + std::size_t(i)] = hi;
+        }
+    }
+  }
+
+  /// The facet nearest to x, its barycentric weights (b1, b2) and squared
+  /// distance. `hint`, a facet of the level or -1, bounds the search from the
+  /// start (the previous iteration's answer). Ties go to the facet met first in
+  /// a fixed order: the answer depends on x, the surface and the hint only.
+  double nearest(const Point_3d& x, std::int64_t hint, std::uint32_t& face, double& b1, double& b2) const {
+    double best = std::numeric_limits<double>::infinity();
+    if (hint >= 0) try_facet(x, std::uint32_t(hint), best, face, b1, b2);
+    struct Item {
+      int level;
+      std::uint32_t k;
+    };
+    Item stack[4 * 32 + 20];
+    int top = 0;
+    for (std::uint32_t k = 20; k-- > 0;) stack[top++] = {0, k};
+    while (top > 0) {
+      const Item it = stack[--top];
+      if (!(box_distance(x, it.level, it.k) < best)) continue;
+      if (it.level == level_) {
+        try_facet(x, it.k, best, face, b1, b2);
+        continue;
+      }
+      // children nearest first: pushed in decreasing order of box distance
+      double d[4];
+      int o[4] = {0, 1, 2, 3};
+      for (int l = 0; l < 4; ++l) d[l] = box_distance(x, it.level + 1, 4 * it.k + std::uint32_t(l));
+      for (int a = 1; a < 4; ++a)
+        for (int b = a; b > 0 && d[o[b]] > d[o[b - 1]]; --b) std::swap(o[b], o[b - 1]);
+      for (int l = 0; l < 4; ++l)
+        if (d[o[l]] < best) stack[top++] = {it.level + 1, 4 * it.k + std::uint32_t(o[l])};
+    }
+    return best;
+  }
+
+private:
+  double box_distance(const Point_3d& x, int jj, std::uint32_t k) const {
+    const double* b = boxes_[std::size_t(jj)].data() + 6 * std::size_t(k);
+    double e = 0;
+    for (int i = 0; i < 3; ++i) {
+      const double d = x[i] < b[i] ? b[i] - x[i] : x[i] > b[3 + i] ? x[i] - b[3 + i] : 0.0;
+      e += d * d;
+    }
+    return e;
+  }
+
+  void try_facet(const Point_3d& x, std::uint32_t k, double& best, std::uint32_t& face, double& b1,
+                 double& b2) const {
+    double u, v;
+    const double e = closest_point_on_triangle(x, V_[F_[k][0]], V_[F_[k][1]], V_[F_[k][2]], u, v);
+    if (e < best) best = e, face = k, b1 = u, b2 = v;
+  }
+
+  int level_;
+  const std::vector<Icosahedral_hierarchy::Facet>& F_;
+  const std::vector<Point_3d>& V_;
+  std::vector<std::vector<double>> boxes_; // per level: (xmin, ymin, zmin, xmax, ymax, zmax) per facet
+};
 
 /// Sums, for every node of `level` with positions `P`, the residuals of the input
 /// points whose nearest surface place its corners shape: `sum[k]` (weighted
 /// residuals) and `weight[k]` (their weights; 0 when no point pulls node k).
 /// `point(i)` gives input point i of `m`; `pfor(m, f)` runs f(i) for i < m, in
 /// parallel or not. The sums run in point order: the result does not depend on
-/// the number of threads. `vf` is the level's `h.vertex_facets(level)`; `hits` is
-/// scratch storage, reused between calls.
+/// the number of threads. `vf` is the level's `h.vertex_facets(level)`; `hits`
+/// holds the previous call's answers (their facets start the searches when it has
+/// `m` of them: pass it back unchanged while the level and the points stay) and
+/// receives this call's.
 template <class PointAt, class ParallelFor>
 void nearest_surface_pull(const Icosahedral_hierarchy& h, int level, const Vertex_facets& vf,
                           const std::vector<std::array<double, 3>>& P,
                           std::size_t m, const PointAt& point, const ParallelFor& pfor,
                           std::vector<std::array<double, 3>>& sum, std::vector<double>& weight,
                           std::vector<Surface_hit>& hits) {
-  using SK = CGAL::Simple_cartesian<double>;
-  using Triangle = SK::Triangle_3;
-  using Iterator = std::vector<Triangle>::const_iterator;
-  using Tree = CGAL::AABB_tree<CGAL::AABB_traits<SK, CGAL::AABB_triangle_primitive<SK, Iterator>>>;
   const auto V = surface_vertices_from_facet_values(vf, P);
   const auto& F = h.facets(level);
-  const auto pt = [&](std::uint32_t v) { return SK::Point_3(V[v][0], V[v][1], V[v][2]); };
-  std::vector<Triangle> triangles;
-  triangles.reserve(F.size());
-  for (const auto& f : F) triangles.emplace_back(pt(f[0]), pt(f[1]), pt(f[2]));
-  Tree tree(triangles.cbegin(), triangles.cend());
-  tree.build(); // before the parallel queries
-  tree.accelerate_distance_queries();
-  hits.resize(m);
+  const Hierarchy_triangle_tree tree(h, level, V);
+  const bool hinted = hits.size() == m;
+  if (!hinted) hits.resize(m);
   pfor(m, [&](std::size_t i) {
     const std::array<double, 3>& x = point(i);
-    const auto cp = tree.closest_point_and_primitive(SK::Point_3(x[0], x[1], x[2]));
-    const std::uint32_t f = std::uint32_t(cp.second - triangles.cbegin());
-    const std::array<double, 3> y = {cp.first.x(), cp.first.y(), cp.first.z()};
-    const auto b = barycentric_weights(V[F[f][0]], V[F[f][1]], V[F[f][2]], y);
-    hits[i] = {f, float(b[0]), float(b[1]), {x[0] - y[0], x[1] - y[1], x[2] - y[2]}};
+    std::uint32_t f = 0;
+    double b1 = 1.0 / 3, b2 = 1.0 / 3;
+    tree.nearest(x, hinted ? std::int64_t(hits[i].face) : -1, f, b1, b2);
+    const auto &a = V[F[f][0]], &b = V[F[f][1]], &c = V[F[f][2]];
+    Surface_hit t{f, float(b1), float(b2), {0, 0, 0}};
+    for (int k = 0; k < 3; ++k) t.r[k] = x[k] - (a[k] + b1 * (b[k] - a[k]) + b2 * (c[k] - a[k]));
+    hits[i] = t;
   });
   sum.assign(P.size(), {0, 0, 0});
   weight.assign(P.size(), 0.0);
