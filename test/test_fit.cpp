@@ -411,28 +411,52 @@ TEST(FitLimbs, NoisyNeckStaysEmbedded) {
   EXPECT_LT(r.max, 0.18);
 }
 
-TEST(FitLimbs, Bunny00FromCgalDataIsEmbedded) {
-  // CGAL's bunny00 (libcgal-demo's data set, unpacked by scripts/install_deps.sh
-  // --demo or pointed to by SW_DATA_DIR): vertices only, as a scan gives them
+namespace {
+// The vertices of a mesh of CGAL's data set (libcgal-demo's, unpacked by
+// scripts/install_deps.sh --demo or pointed to by SW_DATA_DIR), as a scan gives
+// them; empty when the file is not there.
+std::vector<Point> cgal_mesh_vertices(const std::string& name, std::string& file) {
   const char* env = std::getenv("SW_DATA_DIR");
-  const std::string file = std::string(env ? env : SW_BINARY_DIR "/data/data") + "/meshes/bunny00.off";
+  file = std::string(env ? env : SW_BINARY_DIR "/data/data") + "/meshes/" + name;
   std::ifstream in(file);
-  if (!in) GTEST_SKIP() << "no " << file << " (install libcgal-demo and unpack its data.tar.gz there, or set SW_DATA_DIR)";
+  std::vector<Point> pts;
+  if (!in) return pts;
   std::string tok;
   std::size_t nv = 0, nf = 0, ne = 0;
   in >> tok >> nv >> nf >> ne;
-  ASSERT_EQ(tok, "OFF");
-  std::vector<Point> pts(nv);
+  if (tok != "OFF") return pts;
+  pts.resize(nv);
   for (auto& p : pts) {
     double x, y, z;
     in >> x >> y >> z;
     p = Point(x, y, z);
   }
-  ASSERT_TRUE(in.good());
+  if (!in.good()) pts.clear();
+  return pts;
+}
+} // namespace
+
+TEST(FitLimbs, Bunny00FromCgalDataIsEmbedded) {
+  std::string file;
+  const auto pts = cgal_mesh_vertices("bunny00.off", file);
+  if (pts.empty()) GTEST_SKIP() << "no " << file << " (install libcgal-demo and unpack its data.tar.gz there, or set SW_DATA_DIR)";
   auto dome = SW::fit_geodesic_dome<CGAL::Parallel_if_available_tag>(pts, SWP::level(4));
   auto model = SW::make_multiresolution_model(dome, "spherical");
   SW::Icosahedral_hierarchy h(4);
   for (int j = 0; j <= 4; ++j) EXPECT_EQ(self_intersections_at(h, model, j), 0u) << "level " << j;
+}
+
+// The bull at level 5: legs, horns and tail in a dome of 20,480 nodes, where the
+// take-back of tangling moves runs over many rounds and every level (a level
+// tested early in a round must be tested again after each later take-back).
+TEST(FitLimbs, BullFromCgalDataIsEmbeddedAtLevel5) {
+  std::string file;
+  const auto pts = cgal_mesh_vertices("bull.off", file);
+  if (pts.empty()) GTEST_SKIP() << "no " << file << " (install libcgal-demo and unpack its data.tar.gz there, or set SW_DATA_DIR)";
+  auto dome = SW::fit_geodesic_dome<CGAL::Parallel_if_available_tag>(pts, SWP::level(5));
+  auto model = SW::make_multiresolution_model(dome, "spherical");
+  SW::Icosahedral_hierarchy h(5);
+  for (int j = 0; j <= 5; ++j) EXPECT_EQ(self_intersections_at(h, model, j), 0u) << "level " << j;
 }
 
 TEST(FitLimbs, SpikesAreMostlyDropped) {
@@ -840,4 +864,29 @@ TEST(NearestSurfacePull, HierarchyTreeAgainstBruteForce) {
       EXPECT_EQ(SW::internal::closest_point_on_triangle(x, V[F[f][0]], V[F[f][1]], V[F[f][2]], u, v), e);
     }
   }
+}
+
+// Taking back the moves that tangle: from an embedded dome, large random moves
+// of every node; whatever is kept leaves every level (as the analysis averages
+// it) free of crossings, and most moves are kept.
+TEST(DomeEmbedding, TakingBackLeavesEveryLevelEmbedded) {
+  const int L = 3;
+  SW::Icosahedral_hierarchy h(L);
+  std::vector<std::unique_ptr<SW::internal::Level_surface_check>> checks;
+  for (int j = 0; j <= L; ++j) checks.emplace_back(new SW::internal::Level_surface_check(h, j));
+  const auto P = random_dome(h, L, 0.0, 0, false);
+  std::vector<std::vector<std::array<double, 3>>> coarse;
+  for (const auto& t : SW::internal::tangled_faces(checks, L, P, coarse)) ASSERT_TRUE(t.empty());
+  std::size_t kept = 0, tangled_before = 0;
+  for (unsigned seed = 0; seed < 30; ++seed) {
+    auto next = random_dome(h, L, 0.05 + 0.02 * (seed % 6), 200 + seed, false);
+    for (const auto& t : SW::internal::tangled_faces(checks, L, next, coarse)) tangled_before += !t.empty();
+    std::vector<char> reverted(P.size());
+    SW::internal::take_back_tangling_moves(checks, L, P, next, reverted);
+    const auto after = SW::internal::tangled_faces(checks, L, next, coarse);
+    for (int j = 0; j <= L; ++j) ASSERT_TRUE(after[std::size_t(j)].empty()) << "seed " << seed << " level " << j;
+    kept += std::size_t(std::count(reverted.begin(), reverted.end(), char(0)));
+  }
+  EXPECT_GT(tangled_before, 10u); // the moves tangle levels (17 measured): the take-back has work
+  EXPECT_GT(kept, 30 * P.size() / 4);
 }

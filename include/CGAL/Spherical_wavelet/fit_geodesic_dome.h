@@ -528,6 +528,41 @@ inline bool mark_nodes_of_faces(const Level_surface_check& chk, int jj, int leve
   return !bad.empty();
 }
 
+/// Marks (in `mark`) the level-`level` nodes that shape both faces of the
+/// crossing pairs `bad` of level jj, less the pairs `tolerated` lists for jj;
+/// returns whether any pair was left. Taking back the nodes of both faces gives
+/// the pair its shape in the state that `tolerated` describes: it then crosses
+/// only if tolerated, so that taking back ends.
+inline bool mark_nodes_of_pairs(const Level_surface_check& chk, int jj, int level, std::vector<Face_pair> bad,
+                                const std::vector<std::vector<Face_pair>>* tolerated, std::vector<char>& mark) {
+  if (tolerated) {
+    const auto& t = (*tolerated)[std::size_t(jj)];
+    std::vector<Face_pair> fresh;
+    std::set_difference(bad.begin(), bad.end(), t.begin(), t.end(), std::back_inserter(fresh));
+    bad.swap(fresh);
+  }
+  const std::size_t span = std::size_t(1) << (2 * (level - jj));
+  for (const Face_pair& p : bad)
+    for (std::uint32_t f : {p.first, p.second})
+      chk.for_each_node_of_face(f, [&](std::uint32_t g) {
+        for (std::size_t k = g * span; k < (g + 1) * span; ++k) mark[k] = 1;
+      });
+  return !bad.empty();
+}
+
+/// The self-intersecting pairs of every level 0..`level` of P, sorted.
+inline std::vector<std::vector<Face_pair>> tangled_pairs(
+    const std::vector<std::unique_ptr<Level_surface_check>>& checks, int level, const std::vector<Fit_point>& P,
+    std::vector<std::vector<Fit_point>>& coarse) {
+  average_levels(P, level, checks, coarse);
+  std::vector<std::vector<Face_pair>> r(std::size_t(level) + 1);
+  for (int jj = level; jj >= 0; --jj) {
+    checks[std::size_t(jj)]->place(coarse[std::size_t(jj)]);
+    r[std::size_t(jj)] = checks[std::size_t(jj)]->intersecting_pairs();
+  }
+  return r;
+}
+
 /// Marks (in `mark`) the nodes of `level` that shape a self-intersecting
 /// triangle of this level or of a coarser one (as the analysis of eq. 12
 /// gives them). Returns the level of the triangles, -1 when every level is embedded.
@@ -566,29 +601,38 @@ inline std::vector<std::vector<std::uint32_t>> tangled_faces(
 /// the nodes taken back.
 /// The first round tests every level in full, finest first, up to the first with
 /// a crossing; a later round tests a level in full only if no round has yet, and
-/// otherwise only the pairs with a face that the last take-back changed: the faces
-/// of a crossing get back their P shape, and the other pairs were tested already.
+/// otherwise only the pairs with a face that a take-back changed since its last
+/// test: the faces of a crossing get back their P shape, and the other pairs were
+/// tested already.
 inline void take_back_tangling_moves(const std::vector<std::unique_ptr<Level_surface_check>>& checks, int level,
                                      const std::vector<Fit_point>& P, std::vector<Fit_point>& next,
                                      std::vector<char>& reverted,
-                                     const std::vector<std::vector<std::uint32_t>>* tolerated = nullptr) {
+                                     const std::vector<std::vector<Face_pair>>* tolerated = nullptr) {
   std::vector<std::vector<Fit_point>> coarse;
   std::vector<char> taken(P.size());
   std::fill(reverted.begin(), reverted.end(), 0);
   std::vector<char> tested(std::size_t(level) + 1, 0);
-  std::vector<std::vector<std::uint32_t>> changed(std::size_t(level) + 1);
+  // per level, the faces changed since the level was last tested
+  std::vector<std::vector<char>> dirty(std::size_t(level) + 1);
+  for (int jj = 0; jj <= level; ++jj) dirty[std::size_t(jj)].assign(number_of_facets(jj), 0);
   for (;;) {
     average_levels(next, level, checks, coarse);
     std::fill(taken.begin(), taken.end(), 0);
     bool found = false;
     for (int jj = level; jj >= 0 && !found; --jj) {
       Level_surface_check& chk = *checks[std::size_t(jj)];
-      if (tested[std::size_t(jj)] && changed[std::size_t(jj)].empty()) continue;
+      std::vector<char>& d = dirty[std::size_t(jj)];
+      std::vector<std::uint32_t> among;
+      if (tested[std::size_t(jj)]) {
+        for (std::uint32_t f = 0; f < d.size(); ++f)
+          if (d[f]) among.push_back(f);
+        if (among.empty()) continue;
+      }
+      std::fill(d.begin(), d.end(), 0);
       chk.place(coarse[std::size_t(jj)]);
-      std::vector<std::uint32_t> bad =
-          tested[std::size_t(jj)] ? chk.intersecting_faces_among(changed[std::size_t(jj)]) : chk.intersecting_faces();
+      std::vector<Face_pair> bad = tested[std::size_t(jj)] ? chk.intersecting_pairs_among(among) : chk.intersecting_pairs();
       tested[std::size_t(jj)] = 1;
-      found = mark_nodes_of_faces(chk, jj, level, std::move(bad), tolerated, taken);
+      found = mark_nodes_of_pairs(chk, jj, level, std::move(bad), tolerated, taken);
     }
     if (!found) return;
     // the nodes taken back in this round, and the faces they change on every level
@@ -602,42 +646,74 @@ inline void take_back_tangling_moves(const std::vector<std::unique_ptr<Level_sur
       }
     if (!changed_any) return; // cannot happen: P itself passes
     for (int jj = 0; jj <= level; ++jj) {
-      std::vector<char> face(number_of_facets(jj), 0);
       const Level_surface_check& chk = *checks[std::size_t(jj)];
-      for (std::uint32_t g = 0; g < face.size(); ++g)
-        if (moved[std::size_t(jj)][g]) chk.for_each_node_of_face(g, [&](std::uint32_t f) { face[f] = 1; });
-      changed[std::size_t(jj)].clear();
-      for (std::uint32_t f = 0; f < face.size(); ++f)
-        if (face[f]) changed[std::size_t(jj)].push_back(f);
+      std::vector<char>& d = dirty[std::size_t(jj)];
+      for (std::uint32_t g = 0; g < d.size(); ++g)
+        if (moved[std::size_t(jj)][g]) chk.for_each_node_of_face(g, [&](std::uint32_t f) { d[f] = 1; });
     }
   }
+}
+
+/// The crossing faces of P on all levels, and on the levels coarser than `level`:
+/// the order in which untangling compares states (fewer in all, then fewer on
+/// the coarser levels, which every finer level inherits).
+inline std::pair<std::size_t, std::size_t> crossing_counts(
+    const std::vector<std::unique_ptr<Level_surface_check>>& checks, int level, const std::vector<Fit_point>& P,
+    std::vector<std::vector<Fit_point>>& coarse) {
+  const auto t = tangled_faces(checks, level, P, coarse);
+  std::size_t below = 0;
+  for (int jj = 0; jj < level; ++jj) below += t[std::size_t(jj)].size();
+  return {below + t[std::size_t(level)].size(), below};
 }
 
 /// Untangles a dome whose surfaces self-intersect: the nodes of the crossing
 /// triangles (and one ring around them) move half-way to the mean of their 3
 /// neighbours, round after round, until every level is embedded, `max_rounds`
 /// have passed, or 10 rounds have not reduced the nodes to move. P becomes the
-/// state with the fewest crossing faces, P itself when the rounds did not reduce
-/// them; returns their number over all levels (0: embedded).
+/// better of itself and the last round's state (`crossing_counts`: fewer
+/// crossings in all, then on the coarser levels); returns its number of crossing
+/// faces over all levels (0: embedded). With `keep_parents`,
+/// the moves keep each parent's area-weighted mean of its 4 children (eq. 12):
+/// the coarser levels do not move. A crossing of a coarser level is smoothed on
+/// that level, its moves carried down to every node below.
 inline std::size_t untangle(const Icosahedral_hierarchy& h, int level,
                             const std::vector<std::unique_ptr<Level_surface_check>>& checks,
-                            std::vector<Fit_point>& P, int max_rounds) {
+                            std::vector<Fit_point>& P, int max_rounds, bool keep_parents = false) {
   const auto& N = h.neighbours(level);
   std::vector<std::vector<Fit_point>> coarse;
-  std::size_t start = 0;
-  for (const auto& f : tangled_faces(checks, level, P, coarse)) start += f.size();
-  if (start == 0) return 0;
+  const auto start = crossing_counts(checks, level, P, coarse);
+  if (start.first == 0) return 0;
   std::vector<Fit_point> R = P, Q;
   std::vector<char> mark(P.size());
   std::size_t fewest = std::numeric_limits<std::size_t>::max();
   for (int r = 0, since = 0; r < max_rounds && since < 10; ++r, ++since) {
     std::fill(mark.begin(), mark.end(), 0);
-    if (mark_tangled_nodes(checks, level, R, coarse, mark) < 0) {
+    const int at = mark_tangled_nodes(checks, level, R, coarse, mark);
+    if (at < 0) {
       P.swap(R);
       return 0;
     }
     const std::size_t marked = std::size_t(std::count(mark.begin(), mark.end(), char(1)));
     if (marked < fewest) fewest = marked, since = 0;
+    if (at < level) {
+      // A crossing of a coarser level: smoothing the finest nodes hardly moves
+      // their means, so the smoothing is done on level `at`, and every node of
+      // `level` below a moved node moves with it (its mean moves as much).
+      const auto& Nc = h.neighbours(at);
+      const auto& C = coarse[std::size_t(at)];
+      const std::size_t span = std::size_t(1) << (2 * (level - at));
+      std::vector<char> grown(C.size(), 0);
+      for (std::size_t g = 0; g < C.size(); ++g)
+        if (mark[g * span]) grown[g] = grown[Nc[g][0]] = grown[Nc[g][1]] = grown[Nc[g][2]] = 1;
+      for (std::size_t g = 0; g < C.size(); ++g) {
+        if (!grown[g]) continue;
+        double d[3];
+        for (int i = 0; i < 3; ++i) d[i] = 0.5 * ((C[Nc[g][0]][i] + C[Nc[g][1]][i] + C[Nc[g][2]][i]) / 3.0 - C[g][i]);
+        for (std::size_t k = g * span; k < (g + 1) * span; ++k)
+          for (int i = 0; i < 3; ++i) R[k][i] += d[i];
+      }
+      continue;
+    }
     std::vector<char> grown = mark;
     for (std::size_t k = 0; k < R.size(); ++k)
       if (mark[k]) grown[N[k][0]] = grown[N[k][1]] = grown[N[k][2]] = 1;
@@ -645,13 +721,25 @@ inline std::size_t untangle(const Icosahedral_hierarchy& h, int level,
     for (std::size_t k = 0; k < R.size(); ++k)
       if (grown[k])
         for (int i = 0; i < 3; ++i) Q[k][i] = 0.5 * R[k][i] + 0.5 * (R[N[k][0]][i] + R[N[k][1]][i] + R[N[k][2]][i]) / 3.0;
+    if (keep_parents && level > 0) {
+      const std::vector<double>& a = checks[std::size_t(level)]->areas();
+      for (std::size_t g = 0; g < R.size() / 4; ++g) {
+        if (!(grown[4 * g] || grown[4 * g + 1] || grown[4 * g + 2] || grown[4 * g + 3])) continue;
+        double w = 0, d[3] = {0, 0, 0};
+        for (std::size_t k = 4 * g; k < 4 * g + 4; ++k) {
+          w += a[k];
+          for (int i = 0; i < 3; ++i) d[i] += a[k] * (Q[k][i] - R[k][i]);
+        }
+        for (std::size_t k = 4 * g; k < 4 * g + 4; ++k)
+          for (int i = 0; i < 3; ++i) Q[k][i] -= d[i] / w;
+      }
+    }
     R.swap(Q);
   }
-  std::size_t left = 0;
-  for (const auto& f : tangled_faces(checks, level, R, coarse)) left += f.size();
-  if (left >= start) return start;
+  const auto left = crossing_counts(checks, level, R, coarse);
+  if (!(left < start)) return start.first;
   P.swap(R);
-  return left;
+  return left.first;
 }
 
 /// One level of `Fitting_method::Surface_attraction`. Each iteration, with all
@@ -688,17 +776,29 @@ Fit_level_report fit_level_attraction(const Icosahedral_hierarchy& h, int level,
   // The moves are checked against an embedded start; a start that is not is
   // untangled first. A subdivision's children carry their parent's offset from
   // the coarser surface (the coarser levels stay as fitted), which in a narrow
-  // gap (between legs) can push the two sides through each other: if untangling
-  // fails, the children start with half that offset, then on their parent's
-  // triangle (`flat`), where the coarser levels follow the children.
-  const std::vector<Fit_point> start = flat ? P : std::vector<Fit_point>();
-  bool embedded = !checks.empty() && untangle(h, level, checks, P, s.untangle_rounds) == 0;
-  for (double lambda : {0.5, 0.0}) {
-    if (checks.empty() || embedded || !flat) break;
-    std::vector<Fit_point> Q(n);
-    for (std::size_t k = 0; k < n; ++k)
-      for (int i = 0; i < 3; ++i) Q[k][i] = (*flat)[k][i] + lambda * (start[k][i] - (*flat)[k][i]);
-    if (untangle(h, level, checks, Q, s.untangle_rounds) == 0) P.swap(Q), embedded = true;
+  // gap (between legs) can push the two sides through each other. Tried in turn
+  // until one is embedded, each followed by smoothing: the start as it is; the
+  // start with smoothing that keeps the parents; the children with half the
+  // offset; the children on their parent's triangle (`flat`; the coarser levels
+  // then follow the children). Else the candidate with the fewest crossings in
+  // all, then on the coarser levels.
+  bool embedded = checks.empty();
+  if (!embedded) {
+    std::vector<std::vector<Fit_point>> cc;
+    const auto score = [&](const std::vector<Fit_point>& X) { return crossing_counts(checks, level, X, cc); };
+    std::vector<Fit_point> best = P;
+    std::pair<std::size_t, std::size_t> best_score = score(P);
+    for (int attempt = 0; attempt < (flat ? 4 : 2) && best_score.first > 0; ++attempt) {
+      std::vector<Fit_point> Q = P;
+      if (attempt > 1)
+        for (std::size_t k = 0; k < n; ++k)
+          for (int i = 0; i < 3; ++i) Q[k][i] = (*flat)[k][i] + (attempt == 2 ? 0.5 : 0.0) * (P[k][i] - (*flat)[k][i]);
+      untangle(h, level, checks, Q, s.untangle_rounds, attempt == 1);
+      const auto sc = score(Q);
+      if (sc < best_score) best.swap(Q), best_score = sc;
+    }
+    P.swap(best);
+    embedded = best_score.first == 0;
   }
   std::vector<std::uint32_t> owner(to_surface ? 0 : m);
   match.assign(n, std::size_t(-1));
@@ -767,8 +867,8 @@ Fit_level_report fit_level_attraction(const Icosahedral_hierarchy& h, int level,
       // moves at half its pace next time and recovers it when it moves freely.
       // When the start could not be untangled, the defects P has are tolerated
       // and only new ones are taken back, so that they never grow.
-      std::vector<std::vector<std::uint32_t>> had;
-      if (!embedded) had = tangled_faces(checks, level, P, coarse);
+      std::vector<std::vector<Face_pair>> had;
+      if (!embedded) had = tangled_pairs(checks, level, P, coarse);
       take_back_tangling_moves(checks, level, P, next, reverted, embedded ? nullptr : &had);
       for (std::size_t k = 0; k < n; ++k)
         if (reverted[k]) step[k] = 0;

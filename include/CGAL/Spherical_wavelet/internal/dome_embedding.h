@@ -27,6 +27,9 @@ namespace CGAL {
 namespace Spherical_wavelet {
 namespace internal {
 
+/// Two faces of a level (f ≤ g).
+using Face_pair = std::pair<std::uint32_t, std::uint32_t>;
+
 /// The closed surface of one level, rebuilt in place from node positions, and
 /// its self-intersection test (exact predicates: a near-degenerate pair must
 /// not be missed, or a fold could pass). The topology is the hierarchy's, fixed:
@@ -66,12 +69,20 @@ public:
   }
 
   /// Faces (= node indices of this level) in a self-intersecting pair.
-  std::vector<std::uint32_t> intersecting_faces() const { return crossing_faces(nullptr); }
+  std::vector<std::uint32_t> intersecting_faces() const { return faces_of(crossing_pairs(nullptr)); }
 
   /// The same, for the pairs with at least one face in `among` (sorted, unique):
   /// after a change of those faces only, the pairs it can have made.
   std::vector<std::uint32_t> intersecting_faces_among(const std::vector<std::uint32_t>& among) const {
-    return crossing_faces(&among);
+    return faces_of(crossing_pairs(&among));
+  }
+
+  /// The self-intersecting pairs (f < g; (f, f) for a degenerate face f), sorted.
+  std::vector<Face_pair> intersecting_pairs() const { return crossing_pairs(nullptr); }
+
+  /// The same, for the pairs with at least one face in `among` (sorted, unique).
+  std::vector<Face_pair> intersecting_pairs_among(const std::vector<std::uint32_t>& among) const {
+    return crossing_pairs(&among);
   }
 
   /// The nodes whose positions shape face f: the nodes around its 3 vertices.
@@ -113,8 +124,17 @@ private:
     return false; // the same corners: not a pair of the closed surface
   }
 
-  std::vector<std::uint32_t> crossing_faces(const std::vector<std::uint32_t>* among) const {
+  static std::vector<std::uint32_t> faces_of(const std::vector<Face_pair>& pairs) {
     std::vector<std::uint32_t> r;
+    r.reserve(2 * pairs.size());
+    for (const Face_pair& p : pairs) r.push_back(p.first), r.push_back(p.second);
+    std::sort(r.begin(), r.end());
+    r.erase(std::unique(r.begin(), r.end()), r.end());
+    return r;
+  }
+
+  std::vector<Face_pair> crossing_pairs(const std::vector<std::uint32_t>* among) const {
+    std::vector<Face_pair> r;
     std::vector<Box> boxes;
     boxes.reserve(facets_.size());
     std::vector<char> degenerate(facets_.size(), 0);
@@ -126,14 +146,15 @@ private:
         boxes.emplace_back(p.bbox() + q.bbox() + s.bbox(), f);
     }
     const auto report = [&](const Box* x, const Box* y) {
-      if (x->info() != y->info() && cross(x->info(), y->info())) r.push_back(x->info()), r.push_back(y->info());
+      if (x->info() != y->info() && cross(x->info(), y->info()))
+        r.emplace_back(std::min(x->info(), y->info()), std::max(x->info(), y->info()));
     };
     std::vector<const Box*> all;
     all.reserve(boxes.size());
     for (const Box& b : boxes) all.push_back(&b);
     if (among) {
       for (std::uint32_t f : *among)
-        if (degenerate[f]) r.push_back(f);
+        if (degenerate[f]) r.emplace_back(f, f);
       std::vector<char> in(facets_.size(), 0);
       for (std::uint32_t f : *among) in[f] = 1;
       std::vector<const Box*> some;
@@ -142,7 +163,7 @@ private:
       if (!some.empty()) CGAL::box_intersection_d(some.begin(), some.end(), all.begin(), all.end(), report, std::ptrdiff_t(256));
     } else {
       for (std::uint32_t f = 0; f < facets_.size(); ++f)
-        if (degenerate[f]) r.push_back(f);
+        if (degenerate[f]) r.emplace_back(f, f);
       CGAL::box_self_intersection_d(all.begin(), all.end(), report, std::ptrdiff_t(256));
     }
     std::sort(r.begin(), r.end());
