@@ -672,13 +672,11 @@ inline std::pair<std::size_t, std::size_t> crossing_counts(
 /// have passed, or 10 rounds have not reduced the nodes to move. P becomes the
 /// better of itself and the last round's state (`crossing_counts`: fewer
 /// crossings in all, then on the coarser levels); returns its number of crossing
-/// faces over all levels (0: embedded). With `keep_parents`,
-/// the moves keep each parent's area-weighted mean of its 4 children (eq. 12):
-/// the coarser levels do not move. A crossing of a coarser level is smoothed on
-/// that level, its moves carried down to every node below.
+/// faces over all levels (0: embedded). A crossing of a coarser level is
+/// smoothed on that level, its moves carried down to every node below.
 inline std::size_t untangle(const Icosahedral_hierarchy& h, int level,
                             const std::vector<std::unique_ptr<Level_surface_check>>& checks,
-                            std::vector<Fit_point>& P, int max_rounds, bool keep_parents = false) {
+                            std::vector<Fit_point>& P, int max_rounds) {
   const auto& N = h.neighbours(level);
   std::vector<std::vector<Fit_point>> coarse;
   const auto start = crossing_counts(checks, level, P, coarse);
@@ -721,19 +719,6 @@ inline std::size_t untangle(const Icosahedral_hierarchy& h, int level,
     for (std::size_t k = 0; k < R.size(); ++k)
       if (grown[k])
         for (int i = 0; i < 3; ++i) Q[k][i] = 0.5 * R[k][i] + 0.5 * (R[N[k][0]][i] + R[N[k][1]][i] + R[N[k][2]][i]) / 3.0;
-    if (keep_parents && level > 0) {
-      const std::vector<double>& a = checks[std::size_t(level)]->areas();
-      for (std::size_t g = 0; g < R.size() / 4; ++g) {
-        if (!(grown[4 * g] || grown[4 * g + 1] || grown[4 * g + 2] || grown[4 * g + 3])) continue;
-        double w = 0, d[3] = {0, 0, 0};
-        for (std::size_t k = 4 * g; k < 4 * g + 4; ++k) {
-          w += a[k];
-          for (int i = 0; i < 3; ++i) d[i] += a[k] * (Q[k][i] - R[k][i]);
-        }
-        for (std::size_t k = 4 * g; k < 4 * g + 4; ++k)
-          for (int i = 0; i < 3; ++i) Q[k][i] -= d[i] / w;
-      }
-    }
     R.swap(Q);
   }
   const auto left = crossing_counts(checks, level, R, coarse);
@@ -778,22 +763,21 @@ Fit_level_report fit_level_attraction(const Icosahedral_hierarchy& h, int level,
   // the coarser surface (the coarser levels stay as fitted), which in a narrow
   // gap (between legs) can push the two sides through each other. Tried in turn
   // until one is embedded, each followed by smoothing: the start as it is; the
-  // start with smoothing that keeps the parents; the children with half the
-  // offset; the children on their parent's triangle (`flat`; the coarser levels
-  // then follow the children). Else the candidate with the fewest crossings in
-  // all, then on the coarser levels.
+  // children with half the offset; the children on their parent's triangle
+  // (`flat`; the coarser levels then follow the children). Else the candidate
+  // with the fewest crossings in all, then on the coarser levels.
   bool embedded = checks.empty();
   if (!embedded) {
     std::vector<std::vector<Fit_point>> cc;
     const auto score = [&](const std::vector<Fit_point>& X) { return crossing_counts(checks, level, X, cc); };
     std::vector<Fit_point> best = P;
     std::pair<std::size_t, std::size_t> best_score = score(P);
-    for (int attempt = 0; attempt < (flat ? 4 : 2) && best_score.first > 0; ++attempt) {
+    for (int attempt = 0; attempt < (flat ? 3 : 1) && best_score.first > 0; ++attempt) {
       std::vector<Fit_point> Q = P;
-      if (attempt > 1)
+      if (attempt > 0)
         for (std::size_t k = 0; k < n; ++k)
-          for (int i = 0; i < 3; ++i) Q[k][i] = (*flat)[k][i] + (attempt == 2 ? 0.5 : 0.0) * (P[k][i] - (*flat)[k][i]);
-      untangle(h, level, checks, Q, s.untangle_rounds, attempt == 1);
+          for (int i = 0; i < 3; ++i) Q[k][i] = (*flat)[k][i] + (attempt == 1 ? 0.5 : 0.0) * (P[k][i] - (*flat)[k][i]);
+      untangle(h, level, checks, Q, s.untangle_rounds);
       const auto sc = score(Q);
       if (sc < best_score) best.swap(Q), best_score = sc;
     }
