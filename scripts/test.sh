@@ -5,11 +5,12 @@
 set -euo pipefail
 cd "$(dirname "$0")/.."
 ./scripts/install_deps.sh --demo
-# CGAL's bunny00 and kitten for the tests on real data (skipped when the archive is absent)
+# CGAL's bunny00, bull and kitten for the tests on real data (skipped when the archive is absent)
 archive=/usr/share/doc/libcgal-dev/data.tar.gz
-if [[ -f "$archive" && ! ( -f build/data/data/meshes/bunny00.off && -f build/data/data/points_3/kitten.xyz ) ]]; then
+if [[ -f "$archive" && ! ( -f build/data/data/meshes/bunny00.off && -f build/data/data/meshes/bull.off &&
+                           -f build/data/data/points_3/kitten.xyz ) ]]; then
   mkdir -p build/data
-  tar xzf "$archive" -C build/data data/meshes/bunny00.off data/points_3/kitten.xyz
+  tar xzf "$archive" -C build/data data/meshes/bunny00.off data/meshes/bull.off data/points_3/kitten.xyz
 fi
 jobs=$(nproc 2>/dev/null || echo 2)
 cmake -S . -B build -DCMAKE_BUILD_TYPE=Release
