@@ -436,28 +436,24 @@ std::vector<Point> cgal_mesh_vertices(const std::string& name, std::string& file
 }
 } // namespace
 
-TEST(FitLimbs, Bunny00FromCgalDataIsEmbedded) {
+// Fits the vertices of CGAL's mesh `name` at `level` and checks that no level of
+// the model self-intersects; skipped without the data set.
+void expect_cgal_mesh_fit_embedded(const std::string& name, int level) {
   std::string file;
-  const auto pts = cgal_mesh_vertices("bunny00.off", file);
+  const auto pts = cgal_mesh_vertices(name, file);
   if (pts.empty()) GTEST_SKIP() << "no " << file << " (install libcgal-demo and unpack its data.tar.gz there, or set SW_DATA_DIR)";
-  auto dome = SW::fit_geodesic_dome<CGAL::Parallel_if_available_tag>(pts, SWP::level(4));
+  auto dome = SW::fit_geodesic_dome<CGAL::Parallel_if_available_tag>(pts, SWP::level(level));
   auto model = SW::make_multiresolution_model(dome, "spherical");
-  SW::Icosahedral_hierarchy h(4);
-  for (int j = 0; j <= 4; ++j) EXPECT_EQ(self_intersections_at(h, model, j), 0u) << "level " << j;
+  SW::Icosahedral_hierarchy h(level);
+  for (int j = 0; j <= level; ++j) EXPECT_EQ(self_intersections_at(h, model, j), 0u) << "level " << j;
 }
+
+TEST(FitLimbs, Bunny00FromCgalDataIsEmbedded) { expect_cgal_mesh_fit_embedded("bunny00.off", 4); }
 
 // The bull at level 5: legs, horns and tail in a dome of 20,480 nodes, where the
 // take-back of tangling moves runs over many rounds and every level (a level
 // tested early in a round must be tested again after each later take-back).
-TEST(FitLimbs, BullFromCgalDataIsEmbeddedAtLevel5) {
-  std::string file;
-  const auto pts = cgal_mesh_vertices("bull.off", file);
-  if (pts.empty()) GTEST_SKIP() << "no " << file << " (install libcgal-demo and unpack its data.tar.gz there, or set SW_DATA_DIR)";
-  auto dome = SW::fit_geodesic_dome<CGAL::Parallel_if_available_tag>(pts, SWP::level(5));
-  auto model = SW::make_multiresolution_model(dome, "spherical");
-  SW::Icosahedral_hierarchy h(5);
-  for (int j = 0; j <= 5; ++j) EXPECT_EQ(self_intersections_at(h, model, j), 0u) << "level " << j;
-}
+TEST(FitLimbs, BullFromCgalDataIsEmbeddedAtLevel5) { expect_cgal_mesh_fit_embedded("bull.off", 5); }
 
 TEST(FitLimbs, SpikesAreMostlyDropped) {
   // 1 % spikes of 2.5-5 % of the diagonal along the normal (add_spikes): isolated
@@ -789,13 +785,14 @@ TEST(DomeEmbedding, SubsetTestReportsThePairsOfTheSubset) {
     CGAL::Polygon_mesh_processing::self_intersections(m, std::back_inserter(pairs));
     std::vector<char> in(SW::number_of_facets(L), 0);
     for (auto f : subset) in[f] = 1;
-    std::vector<std::uint32_t> expected;
-    for (const auto& p : pairs)
-      if (in[std::uint32_t(p.first)] || in[std::uint32_t(p.second)])
-        expected.push_back(std::uint32_t(p.first)), expected.push_back(std::uint32_t(p.second));
+    std::vector<SW::internal::Face_pair> expected;
+    for (const auto& p : pairs) {
+      const std::uint32_t f = std::uint32_t(p.first), g = std::uint32_t(p.second);
+      if (in[f] || in[g]) expected.emplace_back(std::min(f, g), std::max(f, g));
+    }
     std::sort(expected.begin(), expected.end());
     expected.erase(std::unique(expected.begin(), expected.end()), expected.end());
-    ASSERT_EQ(chk.intersecting_faces_among(subset), expected) << "trial " << trial;
+    ASSERT_EQ(chk.intersecting_pairs_among(subset), expected) << "trial " << trial;
   }
 }
 

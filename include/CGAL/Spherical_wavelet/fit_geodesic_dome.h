@@ -510,24 +510,6 @@ inline Fit_point dome_normal(const Fit_point& a, const Fit_point& b, const Fit_p
   return {n[0] / len, n[1] / len, n[2] / len};
 }
 
-/// Marks (in `mark`) the level-`level` nodes that shape the faces `bad` of level
-/// jj, less those `tolerated` lists for jj; returns whether any face was left.
-inline bool mark_nodes_of_faces(const Level_surface_check& chk, int jj, int level, std::vector<std::uint32_t> bad,
-                                const std::vector<std::vector<std::uint32_t>>* tolerated, std::vector<char>& mark) {
-  if (tolerated) {
-    const auto& t = (*tolerated)[std::size_t(jj)];
-    std::vector<std::uint32_t> fresh;
-    std::set_difference(bad.begin(), bad.end(), t.begin(), t.end(), std::back_inserter(fresh));
-    bad.swap(fresh);
-  }
-  const std::size_t span = std::size_t(1) << (2 * (level - jj));
-  for (std::uint32_t f : bad)
-    chk.for_each_node_of_face(f, [&](std::uint32_t g) {
-      for (std::size_t k = g * span; k < (g + 1) * span; ++k) mark[k] = 1;
-    });
-  return !bad.empty();
-}
-
 /// Marks (in `mark`) the level-`level` nodes that shape both faces of the
 /// crossing pairs `bad` of level jj, less the pairs `tolerated` lists for jj;
 /// returns whether any pair was left. Taking back the nodes of both faces gives
@@ -567,17 +549,14 @@ inline std::vector<std::vector<Face_pair>> tangled_pairs(
 /// triangle of this level or of a coarser one (as the analysis of eq. 12
 /// gives them). Returns the level of the triangles, -1 when every level is embedded.
 /// Only the finest level with a defect is examined, so a repair starts there.
-/// With `tolerated`, the faces it lists per level (sorted) do not count: the
-/// defects a state already had, so that only new ones are marked.
 inline int mark_tangled_nodes(const std::vector<std::unique_ptr<Level_surface_check>>& checks, int level,
-                               const std::vector<Fit_point>& P, std::vector<std::vector<Fit_point>>& coarse,
-                               std::vector<char>& mark,
-                               const std::vector<std::vector<std::uint32_t>>* tolerated = nullptr) {
+                              const std::vector<Fit_point>& P, std::vector<std::vector<Fit_point>>& coarse,
+                              std::vector<char>& mark) {
   average_levels(P, level, checks, coarse);
   for (int jj = level; jj >= 0; --jj) {
     Level_surface_check& chk = *checks[std::size_t(jj)];
     chk.place(coarse[std::size_t(jj)]);
-    if (mark_nodes_of_faces(chk, jj, level, chk.intersecting_faces(), tolerated, mark)) return jj;
+    if (mark_nodes_of_pairs(chk, jj, level, chk.intersecting_pairs(), nullptr, mark)) return jj;
   }
   return -1;
 }
@@ -586,12 +565,8 @@ inline int mark_tangled_nodes(const std::vector<std::unique_ptr<Level_surface_ch
 inline std::vector<std::vector<std::uint32_t>> tangled_faces(
     const std::vector<std::unique_ptr<Level_surface_check>>& checks, int level, const std::vector<Fit_point>& P,
     std::vector<std::vector<Fit_point>>& coarse) {
-  average_levels(P, level, checks, coarse);
-  std::vector<std::vector<std::uint32_t>> r(std::size_t(level) + 1);
-  for (int jj = level; jj >= 0; --jj) {
-    checks[std::size_t(jj)]->place(coarse[std::size_t(jj)]);
-    r[std::size_t(jj)] = checks[std::size_t(jj)]->intersecting_faces();
-  }
+  std::vector<std::vector<std::uint32_t>> r;
+  for (const auto& pairs : tangled_pairs(checks, level, P, coarse)) r.push_back(faces_of_pairs(pairs));
   return r;
 }
 
@@ -671,16 +646,16 @@ inline std::pair<std::size_t, std::size_t> crossing_counts(
 /// neighbours, round after round, until every level is embedded, `max_rounds`
 /// have passed, or 10 rounds have not reduced the nodes to move. P becomes the
 /// better of itself and the last round's state (`crossing_counts`: fewer
-/// crossings in all, then on the coarser levels); returns its number of crossing
-/// faces over all levels (0: embedded). A crossing of a coarser level is
-/// smoothed on that level, its moves carried down to every node below.
-inline std::size_t untangle(const Icosahedral_hierarchy& h, int level,
+/// crossings in all, then on the coarser levels), whose `crossing_counts` are
+/// returned (first 0: embedded). A crossing of a coarser level is smoothed on
+/// that level, its moves carried down to every node below.
+inline std::pair<std::size_t, std::size_t> untangle(const Icosahedral_hierarchy& h, int level,
                             const std::vector<std::unique_ptr<Level_surface_check>>& checks,
                             std::vector<Fit_point>& P, int max_rounds) {
   const auto& N = h.neighbours(level);
   std::vector<std::vector<Fit_point>> coarse;
   const auto start = crossing_counts(checks, level, P, coarse);
-  if (start.first == 0) return 0;
+  if (start.first == 0) return start;
   std::vector<Fit_point> R = P, Q;
   std::vector<char> mark(P.size());
   std::size_t fewest = std::numeric_limits<std::size_t>::max();
@@ -689,7 +664,7 @@ inline std::size_t untangle(const Icosahedral_hierarchy& h, int level,
     const int at = mark_tangled_nodes(checks, level, R, coarse, mark);
     if (at < 0) {
       P.swap(R);
-      return 0;
+      return {0, 0};
     }
     const std::size_t marked = std::size_t(std::count(mark.begin(), mark.end(), char(1)));
     if (marked < fewest) fewest = marked, since = 0;
@@ -722,9 +697,9 @@ inline std::size_t untangle(const Icosahedral_hierarchy& h, int level,
     R.swap(Q);
   }
   const auto left = crossing_counts(checks, level, R, coarse);
-  if (!(left < start)) return start.first;
+  if (!(left < start)) return start;
   P.swap(R);
-  return left.first;
+  return left;
 }
 
 /// One level of `Fitting_method::Surface_attraction`. Each iteration, with all
@@ -768,17 +743,15 @@ Fit_level_report fit_level_attraction(const Icosahedral_hierarchy& h, int level,
   // with the fewest crossings in all, then on the coarser levels.
   bool embedded = checks.empty();
   if (!embedded) {
-    std::vector<std::vector<Fit_point>> cc;
-    const auto score = [&](const std::vector<Fit_point>& X) { return crossing_counts(checks, level, X, cc); };
+    // untangle keeps P when it does not reduce the crossings: the first try's
+    // result is P's own score at worst
     std::vector<Fit_point> best = P;
-    std::pair<std::size_t, std::size_t> best_score = score(P);
-    for (int attempt = 0; attempt < (flat ? 3 : 1) && best_score.first > 0; ++attempt) {
-      std::vector<Fit_point> Q = P;
-      if (attempt > 0)
-        for (std::size_t k = 0; k < n; ++k)
-          for (int i = 0; i < 3; ++i) Q[k][i] = (*flat)[k][i] + (attempt == 1 ? 0.5 : 0.0) * (P[k][i] - (*flat)[k][i]);
-      untangle(h, level, checks, Q, s.untangle_rounds);
-      const auto sc = score(Q);
+    auto best_score = untangle(h, level, checks, best, s.untangle_rounds);
+    for (int attempt = 1; attempt < (flat ? 3 : 1) && best_score.first > 0; ++attempt) {
+      std::vector<Fit_point> Q(n);
+      for (std::size_t k = 0; k < n; ++k)
+        for (int i = 0; i < 3; ++i) Q[k][i] = (*flat)[k][i] + (attempt == 1 ? 0.5 : 0.0) * (P[k][i] - (*flat)[k][i]);
+      const auto sc = untangle(h, level, checks, Q, s.untangle_rounds);
       if (sc < best_score) best.swap(Q), best_score = sc;
     }
     P.swap(best);
@@ -862,7 +835,7 @@ Fit_level_report fit_level_attraction(const Icosahedral_hierarchy& h, int level,
     // a start that could not be untangled is tried again as the fit moves it (the
     // data, embedded, pulls the folded parts apart); a try that leaves more
     // crossings is not kept, so that they never spread
-    if (!checks.empty() && !embedded) embedded = untangle(h, level, checks, P, 5) == 0;
+    if (!checks.empty() && !embedded) embedded = untangle(h, level, checks, P, 5).first == 0;
     double e = 0, mv = 0;
     for (std::size_t k = 0; k < n; ++k) e += err[k], mv += step[k];
     rep.unmatched = 0;
@@ -927,7 +900,7 @@ void project_on_local_planes(const Icosahedral_hierarchy& h, int level, const Cl
     for (int j = 0; j <= level; ++j) checks.emplace_back(new Level_surface_check(h, j));
     std::vector<char> reverted(n, 0);
     // P must be embedded for the moves to be taken back to a clean state
-    if (untangle(h, level, checks, P, 0) != 0) return;
+    if (untangle(h, level, checks, P, 0).first != 0) return;
     take_back_tangling_moves(checks, level, P, next, reverted);
   }
   P.swap(next);

@@ -9,6 +9,7 @@
 #define CGAL_SPHERICAL_WAVELET_INTERNAL_DOME_EMBEDDING_H
 
 #include <CGAL/Spherical_wavelet/Icosahedral_hierarchy.h>
+#include <CGAL/Spherical_wavelet/hierarchy_meshes.h>
 #include <CGAL/Spherical_wavelet/internal/spherical_area_double.h>
 
 #include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
@@ -29,6 +30,16 @@ namespace internal {
 
 /// Two faces of a level (f ≤ g).
 using Face_pair = std::pair<std::uint32_t, std::uint32_t>;
+
+/// The faces of `pairs`, sorted, each once.
+inline std::vector<std::uint32_t> faces_of_pairs(const std::vector<Face_pair>& pairs) {
+  std::vector<std::uint32_t> r;
+  r.reserve(2 * pairs.size());
+  for (const Face_pair& p : pairs) r.push_back(p.first), r.push_back(p.second);
+  std::sort(r.begin(), r.end());
+  r.erase(std::unique(r.begin(), r.end()), r.end());
+  return r;
+}
 
 /// The closed surface of one level, rebuilt in place from node positions, and
 /// its self-intersection test (exact predicates: a near-degenerate pair must
@@ -59,28 +70,18 @@ public:
   /// Places the surface's vertices from the F_level node positions `P`.
   template <class Point>
   void place(const std::vector<Point>& P) {
-    for (std::size_t v = 0; v < points_.size(); ++v) {
-      double s[3] = {0, 0, 0};
-      for (const std::uint32_t* f = vf_.begin(v); f != vf_.end(v); ++f)
-        for (int c = 0; c < 3; ++c) s[c] += P[*f][c];
-      const double inv = 1.0 / double(vf_.valence(v));
-      points_[v] = EK::Point_3(s[0] * inv, s[1] * inv, s[2] * inv);
-    }
+    const auto V = surface_vertices_from_facet_values(vf_, P);
+    for (std::size_t v = 0; v < points_.size(); ++v) points_[v] = EK::Point_3(V[v][0], V[v][1], V[v][2]);
   }
 
   /// Faces (= node indices of this level) in a self-intersecting pair.
-  std::vector<std::uint32_t> intersecting_faces() const { return faces_of(crossing_pairs(nullptr)); }
-
-  /// The same, for the pairs with at least one face in `among` (sorted, unique):
-  /// after a change of those faces only, the pairs it can have made.
-  std::vector<std::uint32_t> intersecting_faces_among(const std::vector<std::uint32_t>& among) const {
-    return faces_of(crossing_pairs(&among));
-  }
+  std::vector<std::uint32_t> intersecting_faces() const { return faces_of_pairs(crossing_pairs(nullptr)); }
 
   /// The self-intersecting pairs (f < g; (f, f) for a degenerate face f), sorted.
   std::vector<Face_pair> intersecting_pairs() const { return crossing_pairs(nullptr); }
 
-  /// The same, for the pairs with at least one face in `among` (sorted, unique).
+  /// The same, for the pairs with at least one face in `among` (sorted, unique):
+  /// after a change of those faces only, the pairs it can have made.
   std::vector<Face_pair> intersecting_pairs_among(const std::vector<std::uint32_t>& among) const {
     return crossing_pairs(&among);
   }
@@ -122,15 +123,6 @@ private:
       return CGAL::coplanar(p, q, r, t) && CGAL::coplanar_orientation(p, q, r, t) == CGAL::POSITIVE;
     }
     return false; // the same corners: not a pair of the closed surface
-  }
-
-  static std::vector<std::uint32_t> faces_of(const std::vector<Face_pair>& pairs) {
-    std::vector<std::uint32_t> r;
-    r.reserve(2 * pairs.size());
-    for (const Face_pair& p : pairs) r.push_back(p.first), r.push_back(p.second);
-    std::sort(r.begin(), r.end());
-    r.erase(std::unique(r.begin(), r.end()), r.end());
-    return r;
   }
 
   std::vector<Face_pair> crossing_pairs(const std::vector<std::uint32_t>* among) const {
