@@ -796,6 +796,40 @@ TEST(DomeEmbedding, SubsetTestReportsThePairsOfTheSubset) {
   }
 }
 
+// Kept up to date after local moves, the crossing pairs of every level are
+// those a full test finds; the parallel narrow phase finds the same pairs.
+TEST(DomeEmbedding, IncrementalCrossingsMatchAFullTest) {
+  const int L = 3;
+  SW::Icosahedral_hierarchy h(L);
+  std::vector<std::unique_ptr<SW::internal::Level_surface_check>> checks, parallel;
+  for (int j = 0; j <= L; ++j) {
+    checks.emplace_back(new SW::internal::Level_surface_check(h, j));
+    parallel.emplace_back(new SW::internal::Level_surface_check(h, j, true));
+  }
+  auto P = random_dome(h, L, 0.04, 7, false);
+  SW::internal::Level_crossings crossings(checks, L, P);
+  std::mt19937 rng(8);
+  std::normal_distribution<double> g(0, 0.25);
+  std::vector<std::vector<std::array<double, 3>>> coarse;
+  std::size_t seen = 0;
+  for (int round = 0; round < 40; ++round) {
+    // a patch of nodes (one level-1 facet's descendants, or a few nodes) moves
+    std::vector<char> moved(P.size(), 0);
+    const std::size_t patch = rng() % SW::number_of_facets(1), span = P.size() / SW::number_of_facets(1);
+    for (std::size_t k = 0; k < P.size(); ++k)
+      if ((round % 2 == 0 && k / span == patch) || rng() % 50 == 0) {
+        moved[k] = 1;
+        for (int i = 0; i < 3; ++i) P[k][i] += g(rng);
+      }
+    crossings.update(P, moved);
+    const auto full = SW::internal::tangled_pairs(checks, L, P, coarse);
+    ASSERT_EQ(crossings.pairs(), full) << "round " << round;
+    ASSERT_EQ(SW::internal::tangled_pairs(parallel, L, P, coarse), full) << "round " << round;
+    for (const auto& p : full) seen += p.size();
+  }
+  EXPECT_GT(seen, 1000u) << seen; // the moves tangle the levels (11,127 measured): the comparison is not vacuous
+}
+
 // Closest point on a triangle: never farther than a dense sampling of the
 // triangle finds, weights inside the triangle, and degenerate triangles
 // (a point, a segment) answered without NaN.

@@ -545,22 +545,6 @@ inline std::vector<std::vector<Face_pair>> tangled_pairs(
   return r;
 }
 
-/// Marks (in `mark`) the nodes of `level` that shape a self-intersecting
-/// triangle of this level or of a coarser one (as the analysis of eq. 12
-/// gives them). Returns the level of the triangles, -1 when every level is embedded.
-/// Only the finest level with a defect is examined, so a repair starts there.
-inline int mark_tangled_nodes(const std::vector<std::unique_ptr<Level_surface_check>>& checks, int level,
-                              const std::vector<Fit_point>& P, std::vector<std::vector<Fit_point>>& coarse,
-                              std::vector<char>& mark) {
-  average_levels(P, level, checks, coarse);
-  for (int jj = level; jj >= 0; --jj) {
-    Level_surface_check& chk = *checks[std::size_t(jj)];
-    chk.place(coarse[std::size_t(jj)]);
-    if (mark_nodes_of_pairs(chk, jj, level, chk.intersecting_pairs(), nullptr, mark)) return jj;
-  }
-  return -1;
-}
-
 /// The self-intersecting faces of every level 0..`level` of P, sorted.
 inline std::vector<std::vector<std::uint32_t>> tangled_faces(
     const std::vector<std::unique_ptr<Level_surface_check>>& checks, int level, const std::vector<Fit_point>& P,
@@ -629,43 +613,94 @@ inline void take_back_tangling_moves(const std::vector<std::unique_ptr<Level_sur
   }
 }
 
-/// The crossing faces of P on all levels, and on the levels coarser than `level`:
-/// the order in which untangling compares states (fewer in all, then fewer on
-/// the coarser levels, which every finer level inherits).
-inline std::pair<std::size_t, std::size_t> crossing_counts(
-    const std::vector<std::unique_ptr<Level_surface_check>>& checks, int level, const std::vector<Fit_point>& P,
-    std::vector<std::vector<Fit_point>>& coarse) {
-  const auto t = tangled_faces(checks, level, P, coarse);
-  std::size_t below = 0;
-  for (int jj = 0; jj < level; ++jj) below += t[std::size_t(jj)].size();
-  return {below + t[std::size_t(level)].size(), below};
-}
+/// The crossing pairs of every level 0..`level` of a dome, kept up to date as its
+/// nodes move: after a move, only the pairs with a face the move changed (on
+/// each level, as the analysis averages it) are tested again.
+class Level_crossings {
+public:
+  Level_crossings(const std::vector<std::unique_ptr<Level_surface_check>>& checks, int level,
+                  const std::vector<Fit_point>& P)
+      : checks_(checks), level_(level), pairs_(tangled_pairs(checks, level, P, coarse_)) {}
+
+  /// P, of which only the nodes with `moved[k]` changed since the last call.
+  void update(const std::vector<Fit_point>& P, const std::vector<char>& moved) {
+    average_levels(P, level_, checks_, coarse_);
+    for (int jj = level_; jj >= 0; --jj) {
+      Level_surface_check& chk = *checks_[std::size_t(jj)];
+      const int shift = 2 * (level_ - jj);
+      std::vector<char> node(number_of_facets(jj), 0), dirty(number_of_facets(jj), 0);
+      for (std::size_t k = 0; k < moved.size(); ++k)
+        if (moved[k]) node[k >> shift] = 1;
+      for (std::uint32_t g = 0; g < node.size(); ++g)
+        if (node[g]) chk.for_each_node_of_face(g, [&](std::uint32_t f) { dirty[f] = 1; });
+      std::vector<std::uint32_t> among;
+      for (std::uint32_t f = 0; f < dirty.size(); ++f)
+        if (dirty[f]) among.push_back(f);
+      if (among.empty()) continue;
+      chk.place(coarse_[std::size_t(jj)]);
+      std::vector<Face_pair>& p = pairs_[std::size_t(jj)];
+      p.erase(std::remove_if(p.begin(), p.end(), [&](const Face_pair& q) { return dirty[q.first] || dirty[q.second]; }),
+              p.end());
+      const std::vector<Face_pair> fresh = chk.intersecting_pairs_among(among);
+      const std::size_t old = p.size();
+      p.insert(p.end(), fresh.begin(), fresh.end());
+      std::inplace_merge(p.begin(), p.begin() + std::ptrdiff_t(old), p.end());
+    }
+  }
+
+  /// Per level, the crossing pairs, sorted.
+  const std::vector<std::vector<Face_pair>>& pairs() const { return pairs_; }
+
+  /// The finest level with a crossing, -1 when every level is embedded.
+  int finest_tangled() const {
+    for (int jj = level_; jj >= 0; --jj)
+      if (!pairs_[std::size_t(jj)].empty()) return jj;
+    return -1;
+  }
+
+  /// The crossing faces on all levels, and on the levels coarser than `level`:
+  /// the order in which untangling compares states (fewer in all, then fewer on
+  /// the coarser levels, which every finer level inherits).
+  std::pair<std::size_t, std::size_t> counts() const {
+    std::size_t below = 0;
+    for (int jj = 0; jj < level_; ++jj) below += faces_of_pairs(pairs_[std::size_t(jj)]).size();
+    return {below + faces_of_pairs(pairs_[std::size_t(level_)]).size(), below};
+  }
+
+private:
+  const std::vector<std::unique_ptr<Level_surface_check>>& checks_;
+  int level_;
+  std::vector<std::vector<Fit_point>> coarse_;
+  std::vector<std::vector<Face_pair>> pairs_;
+};
 
 /// Untangles a dome whose surfaces self-intersect: the nodes of the crossing
 /// triangles (and one ring around them) move half-way to the mean of their 3
 /// neighbours, round after round, until every level is embedded, `max_rounds`
 /// have passed, or 10 rounds have not reduced the nodes to move. P becomes the
-/// better of itself and the last round's state (`crossing_counts`: fewer
-/// crossings in all, then on the coarser levels), whose `crossing_counts` are
+/// better of itself and the last round's state (`Level_crossings::counts`: fewer
+/// crossings in all, then on the coarser levels), whose `Level_crossings::counts` are
 /// returned (first 0: embedded). A crossing of a coarser level is smoothed on
 /// that level, its moves carried down to every node below.
 inline std::pair<std::size_t, std::size_t> untangle(const Icosahedral_hierarchy& h, int level,
                             const std::vector<std::unique_ptr<Level_surface_check>>& checks,
                             std::vector<Fit_point>& P, int max_rounds) {
   const auto& N = h.neighbours(level);
-  std::vector<std::vector<Fit_point>> coarse;
-  const auto start = crossing_counts(checks, level, P, coarse);
+  Level_crossings crossings(checks, level, P);
+  const auto start = crossings.counts();
   if (start.first == 0) return start;
-  std::vector<Fit_point> R = P, Q;
-  std::vector<char> mark(P.size());
+  std::vector<Fit_point> R = P, Q, C;
+  std::vector<char> mark(P.size()), moved(P.size());
   std::size_t fewest = std::numeric_limits<std::size_t>::max();
   for (int r = 0, since = 0; r < max_rounds && since < 10; ++r, ++since) {
-    std::fill(mark.begin(), mark.end(), 0);
-    const int at = mark_tangled_nodes(checks, level, R, coarse, mark);
+    const int at = crossings.finest_tangled();
     if (at < 0) {
       P.swap(R);
       return {0, 0};
     }
+    std::fill(mark.begin(), mark.end(), 0);
+    std::fill(moved.begin(), moved.end(), 0);
+    mark_nodes_of_pairs(*checks[std::size_t(at)], at, level, crossings.pairs()[std::size_t(at)], nullptr, mark);
     const std::size_t marked = std::size_t(std::count(mark.begin(), mark.end(), char(1)));
     if (marked < fewest) fewest = marked, since = 0;
     if (at < level) {
@@ -673,7 +708,9 @@ inline std::pair<std::size_t, std::size_t> untangle(const Icosahedral_hierarchy&
       // their means, so the smoothing is done on level `at`, and every node of
       // `level` below a moved node moves with it (its mean moves as much).
       const auto& Nc = h.neighbours(at);
-      const auto& C = coarse[std::size_t(at)];
+      std::vector<std::vector<Fit_point>> coarse;
+      average_levels(R, level, checks, coarse);
+      C.swap(coarse[std::size_t(at)]);
       const std::size_t span = std::size_t(1) << (2 * (level - at));
       std::vector<char> grown(C.size(), 0);
       for (std::size_t g = 0; g < C.size(); ++g)
@@ -682,21 +719,25 @@ inline std::pair<std::size_t, std::size_t> untangle(const Icosahedral_hierarchy&
         if (!grown[g]) continue;
         double d[3];
         for (int i = 0; i < 3; ++i) d[i] = 0.5 * ((C[Nc[g][0]][i] + C[Nc[g][1]][i] + C[Nc[g][2]][i]) / 3.0 - C[g][i]);
-        for (std::size_t k = g * span; k < (g + 1) * span; ++k)
+        for (std::size_t k = g * span; k < (g + 1) * span; ++k) {
           for (int i = 0; i < 3; ++i) R[k][i] += d[i];
+          moved[k] = 1;
+        }
       }
-      continue;
+    } else {
+      std::vector<char>& grown = moved;
+      grown = mark;
+      for (std::size_t k = 0; k < R.size(); ++k)
+        if (mark[k]) grown[N[k][0]] = grown[N[k][1]] = grown[N[k][2]] = 1;
+      Q = R;
+      for (std::size_t k = 0; k < R.size(); ++k)
+        if (grown[k])
+          for (int i = 0; i < 3; ++i) Q[k][i] = 0.5 * R[k][i] + 0.5 * (R[N[k][0]][i] + R[N[k][1]][i] + R[N[k][2]][i]) / 3.0;
+      R.swap(Q);
     }
-    std::vector<char> grown = mark;
-    for (std::size_t k = 0; k < R.size(); ++k)
-      if (mark[k]) grown[N[k][0]] = grown[N[k][1]] = grown[N[k][2]] = 1;
-    Q = R;
-    for (std::size_t k = 0; k < R.size(); ++k)
-      if (grown[k])
-        for (int i = 0; i < 3; ++i) Q[k][i] = 0.5 * R[k][i] + 0.5 * (R[N[k][0]][i] + R[N[k][1]][i] + R[N[k][2]][i]) / 3.0;
-    R.swap(Q);
+    crossings.update(R, moved);
   }
-  const auto left = crossing_counts(checks, level, R, coarse);
+  const auto left = crossings.counts();
   if (!(left < start)) return start;
   P.swap(R);
   return left;
@@ -732,7 +773,7 @@ Fit_level_report fit_level_attraction(const Icosahedral_hierarchy& h, int level,
   std::vector<std::unique_ptr<Level_surface_check>> checks;
   std::vector<std::vector<Fit_point>> coarse;
   if (s.keep_embedded)
-    for (int jj = 0; jj <= level; ++jj) checks.emplace_back(new Level_surface_check(h, jj));
+    for (int jj = 0; jj <= level; ++jj) checks.emplace_back(new Level_surface_check(h, jj, parallel));
   // The moves are checked against an embedded start; a start that is not is
   // untangled first. A subdivision's children carry their parent's offset from
   // the coarser surface (the coarser levels stay as fitted), which in a narrow
@@ -897,7 +938,7 @@ void project_on_local_planes(const Icosahedral_hierarchy& h, int level, const Cl
   if (next == P) return; // nothing moved (with flat_only, curved data): nothing to check
   if (keep_embedded) {
     std::vector<std::unique_ptr<Level_surface_check>> checks;
-    for (int j = 0; j <= level; ++j) checks.emplace_back(new Level_surface_check(h, j));
+    for (int j = 0; j <= level; ++j) checks.emplace_back(new Level_surface_check(h, j, parallel));
     std::vector<char> reverted(n, 0);
     // P must be embedded for the moves to be taken back to a clean state
     if (untangle(h, level, checks, P, 0).first != 0) return;

@@ -10,10 +10,10 @@
 
 #include <CGAL/Spherical_wavelet/Icosahedral_hierarchy.h>
 #include <CGAL/Spherical_wavelet/hierarchy_meshes.h>
+#include <CGAL/Spherical_wavelet/internal/hierarchy_boxes.h>
 #include <CGAL/Spherical_wavelet/internal/spherical_area_double.h>
 
 #include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
-#include <CGAL/box_intersection_d.h>
 #include <CGAL/Intersections_3/Segment_3_Triangle_3.h>
 #include <CGAL/Intersections_3/Triangle_3_Triangle_3.h>
 
@@ -23,6 +23,11 @@
 #include <iterator>
 #include <utility>
 #include <vector>
+
+#ifdef CGAL_LINKED_WITH_TBB
+#include <tbb/blocked_range.h>
+#include <tbb/parallel_for.h>
+#endif
 
 namespace CGAL {
 namespace Spherical_wavelet {
@@ -50,12 +55,11 @@ inline std::vector<std::uint32_t> faces_of_pairs(const std::vector<Face_pair>& p
 /// degenerate (collinear) triangle counts as a crossing of its own.
 class Level_surface_check {
   using EK = CGAL::Exact_predicates_inexact_constructions_kernel;
-  using Box = CGAL::Box_intersection_d::Box_with_info_d<double, 3, std::uint32_t,
-                                                        CGAL::Box_intersection_d::ID_FROM_BOX_ADDRESS>;
-
 public:
-  Level_surface_check(const Icosahedral_hierarchy& h, int level)
-      : level_(level), vf_(h.vertex_facets(level)), facets_(h.facets(level)),
+  /// `parallel`: the exact tests of a large level run on TBB's threads (the
+  /// result does not depend on it).
+  Level_surface_check(const Icosahedral_hierarchy& h, int level, bool parallel = false)
+      : level_(level), parallel_(parallel), vf_(h.vertex_facets(level)), facets_(h.facets(level)),
         points_(number_of_vertices(level), EK::Point_3(0, 0, 0)) {
     areas_.resize(facets_.size());
     for (std::size_t k = 0; k < facets_.size(); ++k)
@@ -125,45 +129,104 @@ private:
     return false; // the same corners: not a pair of the closed surface
   }
 
-  std::vector<Face_pair> crossing_pairs(const std::vector<std::uint32_t>* among) const {
-    std::vector<Face_pair> r;
-    std::vector<Box> boxes;
-    boxes.reserve(facets_.size());
-    std::vector<char> degenerate(facets_.size(), 0);
-    for (std::uint32_t f = 0; f < facets_.size(); ++f) {
-      const EK::Point_3 &p = points_[facets_[f][0]], &q = points_[facets_[f][1]], &s = points_[facets_[f][2]];
-      if (CGAL::collinear(p, q, s))
-        degenerate[f] = 1;
-      else
-        boxes.emplace_back(p.bbox() + q.bbox() + s.bbox(), f);
+  // Broad phase on the hierarchy itself (internal/hierarchy_boxes.h): the box
+  // of facet k of level l < level_ bounds its children 4k..4k+3, so a
+  // pair of patches whose boxes are apart has no crossing pair of faces below
+  // it. Every pair of faces is reached once, below the two children of their
+  // lowest common patch; the fixed topology needs no sorting. With `among`,
+  // only patches holding a face of `among` are entered.
+  struct Broad_phase {
+    const std::vector<std::vector<double>>& box;
+    const std::vector<std::vector<char>>* dirty;
+    int leaf;
+    std::vector<Face_pair>& out;
+
+    bool apart(int l, std::uint32_t a, std::uint32_t b) const {
+      const double *p = &box[std::size_t(l)][6 * std::size_t(a)], *q = &box[std::size_t(l)][6 * std::size_t(b)];
+      return p[0] > q[3] || q[0] > p[3] || p[1] > q[4] || q[1] > p[4] || p[2] > q[5] || q[2] > p[5];
     }
-    const auto report = [&](const Box* x, const Box* y) {
-      if (x->info() != y->info() && cross(x->info(), y->info()))
-        r.emplace_back(std::min(x->info(), y->info()), std::max(x->info(), y->info()));
+    void collide(int l, std::uint32_t a, std::uint32_t b) const {
+      if (dirty && !(*dirty)[std::size_t(l)][a] && !(*dirty)[std::size_t(l)][b]) return;
+      if (apart(l, a, b)) return;
+      if (l == leaf) {
+        out.emplace_back(std::min(a, b), std::max(a, b));
+        return;
+      }
+      for (std::uint32_t i = 0; i < 4; ++i)
+        for (std::uint32_t j = 0; j < 4; ++j) collide(l + 1, 4 * a + i, 4 * b + j);
+    }
+    void self(int l, std::uint32_t k) const {
+      if (l == leaf || (dirty && !(*dirty)[std::size_t(l)][k])) return;
+      for (std::uint32_t i = 0; i < 4; ++i) self(l + 1, 4 * k + i);
+      for (std::uint32_t i = 0; i < 4; ++i)
+        for (std::uint32_t j = i + 1; j < 4; ++j) collide(l + 1, 4 * k + i, 4 * k + j);
+    }
+    void run() const {
+      for (std::uint32_t k = 0; k < 20; ++k) self(0, k);
+      for (std::uint32_t a = 0; a < 20; ++a)
+        for (std::uint32_t b = a + 1; b < 20; ++b) collide(0, a, b);
+    }
+  };
+
+  std::vector<Face_pair> crossing_pairs(const std::vector<std::uint32_t>* among) const {
+    const std::size_t F = facets_.size();
+    const std::vector<std::vector<double>> box = hierarchy_boxes(level_, facets_, points_);
+    std::vector<std::vector<char>> dirty;
+    if (among) {
+      dirty.resize(std::size_t(level_) + 1);
+      dirty[std::size_t(level_)].assign(F, 0);
+      for (std::uint32_t f : *among) dirty[std::size_t(level_)][f] = 1;
+      for (int l = level_ - 1; l >= 0; --l) {
+        const auto& c = dirty[std::size_t(l) + 1];
+        auto& d = dirty[std::size_t(l)];
+        d.assign(c.size() / 4, 0);
+        for (std::size_t k = 0; k < d.size(); ++k) d[k] = char(c[4 * k] | c[4 * k + 1] | c[4 * k + 2] | c[4 * k + 3]);
+      }
+    }
+    std::vector<Face_pair> candidates;
+    Broad_phase{box, among ? &dirty : nullptr, level_, candidates}.run();
+    // a degenerate (collinear) face is a crossing of its own and takes part in no pair
+    std::vector<char> degenerate(F, 0), known(F, 0);
+    const auto is_degenerate = [&](std::uint32_t f) {
+      if (!known[f]) {
+        known[f] = 1;
+        degenerate[f] = CGAL::collinear(points_[facets_[f][0]], points_[facets_[f][1]], points_[facets_[f][2]]);
+      }
+      return degenerate[f] != 0;
     };
-    std::vector<const Box*> all;
-    all.reserve(boxes.size());
-    for (const Box& b : boxes) all.push_back(&b);
+    std::vector<Face_pair> r;
     if (among) {
       for (std::uint32_t f : *among)
-        if (degenerate[f]) r.emplace_back(f, f);
-      std::vector<char> in(facets_.size(), 0);
-      for (std::uint32_t f : *among) in[f] = 1;
-      std::vector<const Box*> some;
-      for (const Box* b : all)
-        if (in[b->info()]) some.push_back(b);
-      if (!some.empty()) CGAL::box_intersection_d(some.begin(), some.end(), all.begin(), all.end(), report, std::ptrdiff_t(256));
+        if (is_degenerate(f)) r.emplace_back(f, f);
     } else {
-      for (std::uint32_t f = 0; f < facets_.size(); ++f)
-        if (degenerate[f]) r.emplace_back(f, f);
-      CGAL::box_self_intersection_d(all.begin(), all.end(), report, std::ptrdiff_t(256));
+      for (std::uint32_t f = 0; f < F; ++f)
+        if (is_degenerate(f)) r.emplace_back(f, f);
     }
+    for (const Face_pair& p : candidates) is_degenerate(p.first), is_degenerate(p.second);
+    // narrow phase: exact predicates, independent pairs (in parallel when allowed)
+    std::vector<char> hit(candidates.size(), 0);
+    const auto test = [&](std::size_t i) {
+      const Face_pair& p = candidates[i];
+      hit[i] = !degenerate[p.first] && !degenerate[p.second] && cross(p.first, p.second);
+    };
+#ifdef CGAL_LINKED_WITH_TBB
+    if (parallel_ && candidates.size() >= 4096)
+      tbb::parallel_for(tbb::blocked_range<std::size_t>(0, candidates.size(), 1024),
+                        [&](const tbb::blocked_range<std::size_t>& b) {
+                          for (std::size_t i = b.begin(); i != b.end(); ++i) test(i);
+                        });
+    else
+#endif
+      for (std::size_t i = 0; i < candidates.size(); ++i) test(i);
+    for (std::size_t i = 0; i < candidates.size(); ++i)
+      if (hit[i]) r.push_back(candidates[i]);
     std::sort(r.begin(), r.end());
     r.erase(std::unique(r.begin(), r.end()), r.end());
     return r;
   }
 
   int level_;
+  bool parallel_ = false;
   Vertex_facets vf_;
   std::vector<Icosahedral_hierarchy::Facet> facets_;
   std::vector<double> areas_;

@@ -16,6 +16,7 @@
 
 #include <CGAL/Spherical_wavelet/Icosahedral_hierarchy.h>
 #include <CGAL/Spherical_wavelet/hierarchy_meshes.h>
+#include <CGAL/Spherical_wavelet/internal/hierarchy_boxes.h>
 
 #include <algorithm>
 #include <array>
@@ -90,37 +91,12 @@ inline double closest_point_on_triangle(const Point_3d& p, const Point_3d& a, co
   return e;
 }
 
-/// A bounding-volume hierarchy of a level's closed surface that is the
-/// icosahedral hierarchy itself: the box of facet k of level jj < J bounds the
-/// boxes of its 4 children 4k..4k+3, the 20 facets of level 0 are the roots.
-/// Built bottom-up in O(F_J) from the vertex positions; no sorting, no pointers.
+/// The nearest-surface search on a level's closed surface, over the boxes of
+/// `hierarchy_boxes` (the icosahedral hierarchy as bounding-volume hierarchy).
 class Hierarchy_triangle_tree {
 public:
   Hierarchy_triangle_tree(const Icosahedral_hierarchy& h, int level, const std::vector<Point_3d>& V)
-      : level_(level), F_(h.facets(level)), V_(V), boxes_(std::size_t(level) + 1) {
-    auto& leaf = boxes_[std::size_t(level)];
-    leaf.resize(6 * F_.size());
-    for (std::size_t k = 0; k < F_.size(); ++k)
-      for (int i = 0; i < 3; ++i) {
-        const double x = V[F_[k][0]][i], y = V[F_[k][1]][i], z = V[F_[k][2]][i];
-        leaf[6 * k + std::size_t(i)] = std::min(x, std::min(y, z));
-        leaf[6 * k + 3 + std::size_t(i)] = std::max(x, std::max(y, z));
-      }
-    for (int jj = level - 1; jj >= 0; --jj) {
-      const auto& c = boxes_[std::size_t(jj) + 1];
-      auto& b = boxes_[std::size_t(jj)];
-      b.resize(c.size() / 4);
-      for (std::size_t k = 0; k < b.size() / 6; ++k)
-        for (int i = 0; i < 3; ++i) {
-          double lo = c[24 * k + std::size_t(i)], hi = c[24 * k + 3 + std::size_t(i)];
-          for (std::size_t l = 1; l < 4; ++l) {
-            lo = std::min(lo, c[24 * k + 6 * l + std::size_t(i)]);
-            hi = std::max(hi, c[24 * k + 6 * l + 3 + std::size_t(i)]);
-          }
-          b[6 * k + std::size_t(i)] = lo, b[6 * k + 3 + std::size_t(i)] = hi;
-        }
-    }
-  }
+      : level_(level), F_(h.facets(level)), V_(V), boxes_(hierarchy_boxes(level, F_, V)) {}
 
   /// The facet nearest to x, its barycentric weights (b1, b2) and squared
   /// distance. `hint`, a facet of the level or -1, bounds the search from the
