@@ -108,25 +108,31 @@ public:
     struct Item {
       int level;
       std::uint32_t k;
+      double d; // box distance, computed once
     };
     Item stack[4 * 32 + 20];
     int top = 0;
-    for (std::uint32_t k = 20; k-- > 0;) stack[top++] = {0, k};
+    for (std::uint32_t k = 20; k-- > 0;) stack[top++] = {0, k, box_distance(x, 0, k)};
     while (top > 0) {
       const Item it = stack[--top];
-      if (!(box_distance(x, it.level, it.k) < best)) continue;
-      if (it.level == level_) {
+      if (!(it.d < best)) continue;
+      if (it.level == level_) { // only a root can be a leaf here (level 0)
         try_facet(x, it.k, best, face, b1, b2);
         continue;
       }
-      // children nearest first: pushed in decreasing order of box distance
+      // children by decreasing box distance: o[3] is the nearest
       double d[4];
       int o[4] = {0, 1, 2, 3};
       for (int l = 0; l < 4; ++l) d[l] = box_distance(x, it.level + 1, 4 * it.k + std::uint32_t(l));
       for (int a = 1; a < 4; ++a)
         for (int b = a; b > 0 && d[o[b]] > d[o[b - 1]]; --b) std::swap(o[b], o[b - 1]);
-      for (int l = 0; l < 4; ++l)
-        if (d[o[l]] < best) stack[top++] = {it.level + 1, 4 * it.k + std::uint32_t(o[l])};
+      if (it.level + 1 == level_) {
+        for (int l = 4; l-- > 0;) // nearest first
+          if (d[o[l]] < best) try_facet(x, 4 * it.k + std::uint32_t(o[l]), best, face, b1, b2);
+        continue;
+      }
+      for (int l = 0; l < 4; ++l) // pushed farthest first, popped nearest first
+        if (d[o[l]] < best) stack[top++] = {it.level + 1, 4 * it.k + std::uint32_t(o[l]), d[o[l]]};
     }
     return best;
   }
