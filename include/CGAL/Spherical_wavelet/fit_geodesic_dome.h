@@ -951,13 +951,13 @@ void project_on_local_planes(const Icosahedral_hierarchy& h, int level, const Cl
 
 /// \brief Bytes `fit_geodesic_dome` needs at its peak to fit level `level` to
 /// `points` points: the hierarchy, about 500 bytes a node (positions, matches,
-/// the node search tree, the embedding checks of every level) and 240 a point
-/// (copies of the cloud, its search tree, the outlier test), as measured on
-/// the command-line tool (benchmark/README.md, "Scale"). The fit refuses a
-/// level whose estimate exceeds the memory allowed.
+/// the node search tree, the embedding checks of every level) and 310 a point
+/// (copies of the cloud, its search tree, the outlier test, each point's
+/// nearest place of the surface), as measured (benchmark/README.md, "Scale").
+/// The fit refuses a level whose estimate exceeds the memory allowed.
 inline std::uint64_t fit_memory_needed(int level, std::size_t points) {
   return Icosahedral_hierarchy::memory_needed(level) + 500 * std::uint64_t(number_of_facets(level)) +
-         240 * std::uint64_t(points);
+         310 * std::uint64_t(points);
 }
 
 /// \brief Fits the geodesic dome to a point cloud.
