@@ -20,6 +20,7 @@
 #include <algorithm>
 #include <array>
 #include <cstdint>
+#include <functional>
 #include <iterator>
 #include <utility>
 #include <vector>
@@ -129,6 +130,8 @@ private:
     return false; // the same corners: not a pair of the closed surface
   }
 
+  static constexpr std::size_t chunk = std::size_t(1) << 16;
+
   // Broad phase on the hierarchy itself (internal/hierarchy_boxes.h): the box
   // of facet k of level l < level_ bounds its children 4k..4k+3, so a
   // pair of patches whose boxes are apart has no crossing pair of faces below
@@ -140,6 +143,7 @@ private:
     const std::vector<std::vector<char>>* dirty;
     int leaf;
     std::vector<Face_pair>& out;
+    const std::function<void()>& flush; // empties `out` when it holds `chunk` pairs
 
     bool apart(int l, std::uint32_t a, std::uint32_t b) const {
       const double *p = &box[std::size_t(l)][6 * std::size_t(a)], *q = &box[std::size_t(l)][6 * std::size_t(b)];
@@ -150,6 +154,7 @@ private:
       if (apart(l, a, b)) return;
       if (l == leaf) {
         out.emplace_back(std::min(a, b), std::max(a, b));
+        if (out.size() == chunk) flush();
         return;
       }
       for (std::uint32_t i = 0; i < 4; ++i)
@@ -183,8 +188,6 @@ private:
         for (std::size_t k = 0; k < d.size(); ++k) d[k] = char(c[4 * k] | c[4 * k + 1] | c[4 * k + 2] | c[4 * k + 3]);
       }
     }
-    std::vector<Face_pair> candidates;
-    Broad_phase{box, among ? &dirty : nullptr, level_, candidates}.run();
     // a degenerate (collinear) face is a crossing of its own and takes part in no pair
     std::vector<char> degenerate(F, 0), known(F, 0);
     const auto is_degenerate = [&](std::uint32_t f) {
@@ -202,24 +205,34 @@ private:
       for (std::uint32_t f = 0; f < F; ++f)
         if (is_degenerate(f)) r.emplace_back(f, f);
     }
-    for (const Face_pair& p : candidates) is_degenerate(p.first), is_degenerate(p.second);
-    // narrow phase: exact predicates, independent pairs (in parallel when allowed)
-    std::vector<char> hit(candidates.size(), 0);
-    const auto test = [&](std::size_t i) {
-      const Face_pair& p = candidates[i];
-      hit[i] = !degenerate[p.first] && !degenerate[p.second] && cross(p.first, p.second);
-    };
+    // narrow phase: exact predicates on independent pairs (in parallel when
+    // allowed), a chunk of candidates at a time so that their memory stays bounded
+    std::vector<Face_pair> candidates;
+    std::vector<char> hit;
+    const auto narrow = [&] {
+      for (const Face_pair& p : candidates) is_degenerate(p.first), is_degenerate(p.second);
+      hit.assign(candidates.size(), 0);
+      const auto test = [&](std::size_t i) {
+        const Face_pair& p = candidates[i];
+        hit[i] = !degenerate[p.first] && !degenerate[p.second] && cross(p.first, p.second);
+      };
 #ifdef CGAL_LINKED_WITH_TBB
-    if (parallel_ && candidates.size() >= 4096)
-      tbb::parallel_for(tbb::blocked_range<std::size_t>(0, candidates.size(), 1024),
-                        [&](const tbb::blocked_range<std::size_t>& b) {
-                          for (std::size_t i = b.begin(); i != b.end(); ++i) test(i);
-                        });
-    else
+      if (parallel_ && candidates.size() >= 4096)
+        tbb::parallel_for(tbb::blocked_range<std::size_t>(0, candidates.size(), 1024),
+                          [&](const tbb::blocked_range<std::size_t>& b) {
+                            for (std::size_t i = b.begin(); i != b.end(); ++i) test(i);
+                          });
+      else
 #endif
-      for (std::size_t i = 0; i < candidates.size(); ++i) test(i);
-    for (std::size_t i = 0; i < candidates.size(); ++i)
-      if (hit[i]) r.push_back(candidates[i]);
+        for (std::size_t i = 0; i < candidates.size(); ++i) test(i);
+      for (std::size_t i = 0; i < candidates.size(); ++i)
+        if (hit[i]) r.push_back(candidates[i]);
+      candidates.clear();
+    };
+    candidates.reserve(chunk);
+    const std::function<void()> flush = narrow;
+    Broad_phase{box, among ? &dirty : nullptr, level_, candidates, flush}.run();
+    narrow();
     std::sort(r.begin(), r.end());
     r.erase(std::unique(r.begin(), r.end()), r.end());
     return r;
