@@ -907,14 +907,14 @@ TEST(DomeEmbedding, TakingBackLeavesEveryLevelEmbedded) {
   for (int j = 0; j <= L; ++j) checks.emplace_back(new SW::internal::Level_surface_check(h, j));
   const auto P = random_dome(h, L, 0.0, 0, false);
   std::vector<std::vector<std::array<double, 3>>> coarse;
-  for (const auto& t : SW::internal::tangled_faces(checks, L, P, coarse)) ASSERT_TRUE(t.empty());
+  for (const auto& t : SW::internal::tangled_pairs(checks, L, P, coarse)) ASSERT_TRUE(t.empty());
   std::size_t kept = 0, tangled_before = 0;
   for (unsigned seed = 0; seed < 30; ++seed) {
     auto next = random_dome(h, L, 0.05 + 0.02 * (seed % 6), 200 + seed, false);
-    for (const auto& t : SW::internal::tangled_faces(checks, L, next, coarse)) tangled_before += !t.empty();
+    for (const auto& t : SW::internal::tangled_pairs(checks, L, next, coarse)) tangled_before += !t.empty();
     std::vector<char> reverted(P.size());
     SW::internal::take_back_tangling_moves(checks, L, P, next, reverted);
-    const auto after = SW::internal::tangled_faces(checks, L, next, coarse);
+    const auto after = SW::internal::tangled_pairs(checks, L, next, coarse);
     for (int j = 0; j <= L; ++j) ASSERT_TRUE(after[std::size_t(j)].empty()) << "seed " << seed << " level " << j;
     kept += std::size_t(std::count(reverted.begin(), reverted.end(), char(0)));
   }

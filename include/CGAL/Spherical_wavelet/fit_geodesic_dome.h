@@ -545,15 +545,6 @@ inline std::vector<std::vector<Face_pair>> tangled_pairs(
   return r;
 }
 
-/// The self-intersecting faces of every level 0..`level` of P, sorted.
-inline std::vector<std::vector<std::uint32_t>> tangled_faces(
-    const std::vector<std::unique_ptr<Level_surface_check>>& checks, int level, const std::vector<Fit_point>& P,
-    std::vector<std::vector<Fit_point>>& coarse) {
-  std::vector<std::vector<std::uint32_t>> r;
-  for (const auto& pairs : tangled_pairs(checks, level, P, coarse)) r.push_back(faces_of_pairs(pairs));
-  return r;
-}
-
 /// Takes back (next[k] = P[k]) the moves of the nodes that shape a crossing of
 /// `next` at any level, round after round, until `next` has no crossing beyond
 /// `tolerated` (nullptr: none). Ends because P itself passes. `reverted` marks
@@ -651,6 +642,9 @@ public:
   /// Per level, the crossing pairs, sorted.
   const std::vector<std::vector<Face_pair>>& pairs() const { return pairs_; }
 
+  /// Level jj's nodes as the analysis averages them from the last state given.
+  const std::vector<Fit_point>& level_points(int jj) const { return coarse_[std::size_t(jj)]; }
+
   /// The finest level with a crossing, -1 when every level is embedded.
   int finest_tangled() const {
     for (int jj = level_; jj >= 0; --jj)
@@ -689,7 +683,7 @@ inline std::pair<std::size_t, std::size_t> untangle(const Icosahedral_hierarchy&
   Level_crossings crossings(checks, level, P);
   const auto start = crossings.counts();
   if (start.first == 0) return start;
-  std::vector<Fit_point> R = P, Q, C;
+  std::vector<Fit_point> R = P, Q;
   std::vector<char> mark(P.size()), moved(P.size());
   std::size_t fewest = std::numeric_limits<std::size_t>::max();
   for (int r = 0, since = 0; r < max_rounds && since < 10; ++r, ++since) {
@@ -708,9 +702,7 @@ inline std::pair<std::size_t, std::size_t> untangle(const Icosahedral_hierarchy&
       // their means, so the smoothing is done on level `at`, and every node of
       // `level` below a moved node moves with it (its mean moves as much).
       const auto& Nc = h.neighbours(at);
-      std::vector<std::vector<Fit_point>> coarse;
-      average_levels(R, level, checks, coarse);
-      C.swap(coarse[std::size_t(at)]);
+      const std::vector<Fit_point>& C = crossings.level_points(at);
       const std::size_t span = std::size_t(1) << (2 * (level - at));
       std::vector<char> grown(C.size(), 0);
       for (std::size_t g = 0; g < C.size(); ++g)
