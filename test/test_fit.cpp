@@ -455,6 +455,13 @@ TEST(FitLimbs, Bunny00FromCgalDataIsEmbedded) { expect_cgal_mesh_fit_embedded("b
 // tested early in a round must be tested again after each later take-back).
 TEST(FitLimbs, BullFromCgalDataIsEmbeddedAtLevel5) { expect_cgal_mesh_fit_embedded("bull.off", 5); }
 
+// The armadillo at its automatic level (5): at the start of level 5, smoothing
+// the finest level's crossings leaves a narrow place of level 3 tangled in all
+// three starting candidates; untangling coarsest level first clears it.
+TEST(FitLimbs, ArmadilloFromCgalDataIsEmbeddedAtItsAutomaticLevel) {
+  expect_cgal_mesh_fit_embedded("armadillo.off", SW::automatic_fit_level(26002, SW::Fitting_method::Surface_attraction));
+}
+
 TEST(FitLimbs, SpikesAreMostlyDropped) {
   // 1 % spikes of 2.5-5 % of the diagonal along the normal (add_spikes): isolated
   // ones (86 %) are dropped before the fit; those that land near each other

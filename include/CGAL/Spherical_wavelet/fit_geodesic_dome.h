@@ -652,6 +652,13 @@ public:
     return -1;
   }
 
+  /// The coarsest level with a crossing, -1 when every level is embedded.
+  int coarsest_tangled() const {
+    for (int jj = 0; jj <= level_; ++jj)
+      if (!pairs_[std::size_t(jj)].empty()) return jj;
+    return -1;
+  }
+
   /// The crossing faces on all levels, and on the levels coarser than `level`:
   /// the order in which untangling compares states (fewer in all, then fewer on
   /// the coarser levels, which every finer level inherits).
@@ -675,10 +682,14 @@ private:
 /// better of itself and the last round's state (`Level_crossings::counts`: fewer
 /// crossings in all, then on the coarser levels), whose `Level_crossings::counts` are
 /// returned (first 0: embedded). A crossing of a coarser level is smoothed on
-/// that level, its moves carried down to every node below.
+/// that level, its moves carried down to every node below. Each round smooths
+/// the finest tangled level (its crossings are the most local), or with
+/// `coarsest_first` the coarsest: smoothing a fine level moves the means of the
+/// coarser ones, and in a narrow place that can keep tangling a coarse level
+/// again and again.
 inline std::pair<std::size_t, std::size_t> untangle(const Icosahedral_hierarchy& h, int level,
                             const std::vector<std::unique_ptr<Level_surface_check>>& checks,
-                            std::vector<Fit_point>& P, int max_rounds) {
+                            std::vector<Fit_point>& P, int max_rounds, bool coarsest_first = false) {
   const auto& N = h.neighbours(level);
   Level_crossings crossings(checks, level, P);
   const auto start = crossings.counts();
@@ -687,7 +698,7 @@ inline std::pair<std::size_t, std::size_t> untangle(const Icosahedral_hierarchy&
   std::vector<char> mark(P.size()), moved(P.size());
   std::size_t fewest = std::numeric_limits<std::size_t>::max();
   for (int r = 0, since = 0; r < max_rounds && since < 10; ++r, ++since) {
-    const int at = crossings.finest_tangled();
+    const int at = coarsest_first ? crossings.coarsest_tangled() : crossings.finest_tangled();
     if (at < 0) {
       P.swap(R);
       return {0, 0};
@@ -772,19 +783,26 @@ Fit_level_report fit_level_attraction(const Icosahedral_hierarchy& h, int level,
   // gap (between legs) can push the two sides through each other. Tried in turn
   // until one is embedded, each followed by smoothing: the start as it is; the
   // children with half the offset; the children on their parent's triangle
-  // (`flat`; the coarser levels then follow the children). Else the candidate
-  // with the fewest crossings in all, then on the coarser levels.
+  // (`flat`; the coarser levels then follow the children). If none is, the
+  // three again, untangled coarsest level first. Else the candidate with the
+  // fewest crossings in all, then on the coarser levels.
   bool embedded = checks.empty();
   if (!embedded) {
+    const int candidates = flat ? 3 : 1;
+    const auto candidate = [&](int c) {
+      std::vector<Fit_point> Q = P;
+      if (c > 0)
+        for (std::size_t k = 0; k < n; ++k)
+          for (int i = 0; i < 3; ++i) Q[k][i] = (*flat)[k][i] + (c == 1 ? 0.5 : 0.0) * (P[k][i] - (*flat)[k][i]);
+      return Q;
+    };
     // untangle keeps P when it does not reduce the crossings: the first try's
     // result is P's own score at worst
     std::vector<Fit_point> best = P;
     auto best_score = untangle(h, level, checks, best, s.untangle_rounds);
-    for (int attempt = 1; attempt < (flat ? 3 : 1) && best_score.first > 0; ++attempt) {
-      std::vector<Fit_point> Q(n);
-      for (std::size_t k = 0; k < n; ++k)
-        for (int i = 0; i < 3; ++i) Q[k][i] = (*flat)[k][i] + (attempt == 1 ? 0.5 : 0.0) * (P[k][i] - (*flat)[k][i]);
-      const auto sc = untangle(h, level, checks, Q, s.untangle_rounds);
+    for (int attempt = 1; attempt < 2 * candidates && best_score.first > 0; ++attempt) {
+      std::vector<Fit_point> Q = candidate(attempt % candidates);
+      const auto sc = untangle(h, level, checks, Q, s.untangle_rounds, attempt >= candidates);
       if (sc < best_score) best.swap(Q), best_score = sc;
     }
     P.swap(best);
