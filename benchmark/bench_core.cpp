@@ -36,11 +36,13 @@
 #include <CGAL/Spherical_wavelet/Icosahedral_hierarchy.h>
 #include <CGAL/Spherical_wavelet/Multiresolution_model.h>
 #include <CGAL/Spherical_wavelet/bio_haar_transform.h>
+#include <CGAL/Spherical_wavelet/model_io.h>
 #include <CGAL/Spherical_wavelet/weighting.h>
 
 #include <CGAL/Simple_cartesian.h>
 
 #include <benchmark/benchmark.h>
+#include <boost/crc.hpp>
 
 #include "bench_support.h"
 
@@ -385,6 +387,31 @@ void BM_area_precompute_mpfr(benchmark::State& state) {
   state.counters["double_ms"] = 1e3 * d.wall / double(state.iterations());
 }
 BENCHMARK(BM_area_precompute_mpfr)->ArgName("level")->DenseRange(6, 8)->UseManualTime()->Unit(benchmark::kMillisecond);
+
+// The model file's CRC-32 (slicing by 8) against Boost's byte-wise crc_32_type
+// on the same 64 MiB, both timed in each iteration.
+void BM_crc32(benchmark::State& state) {
+  std::vector<unsigned char> buf(std::size_t(64) << 20);
+  std::mt19937 g(3);
+  for (auto& c : buf) c = (unsigned char)(g() & 0xff);
+  double own = 0, boost_s = 0;
+  for (auto _ : state) {
+    const auto t0 = std::chrono::steady_clock::now();
+    benchmark::DoNotOptimize(SW::internal::model_io::crc32(buf.data(), buf.size()));
+    const auto t1 = std::chrono::steady_clock::now();
+    boost::crc_32_type b;
+    b.process_bytes(buf.data(), buf.size());
+    benchmark::DoNotOptimize(b.checksum());
+    const auto t2 = std::chrono::steady_clock::now();
+    own += std::chrono::duration<double>(t1 - t0).count();
+    boost_s += std::chrono::duration<double>(t2 - t1).count();
+    state.SetIterationTime(std::chrono::duration<double>(t1 - t0).count());
+  }
+  state.counters["own_MBps"] = double(buf.size()) * double(state.iterations()) / own / 1e6;
+  state.counters["boost_MBps"] = double(buf.size()) * double(state.iterations()) / boost_s / 1e6;
+  state.counters["boost_over_own"] = boost_s / own;
+}
+BENCHMARK(BM_crc32)->UseManualTime()->Unit(benchmark::kMillisecond);
 
 } // namespace
 

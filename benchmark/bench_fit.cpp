@@ -37,6 +37,7 @@
 ///   ./bin/bench_fit --benchmark_filter=1M --benchmark_counters_tabular=true
 /// \endcode
 /// A summary table of medians (markdown) is printed at the end.
+#include <CGAL/Spherical_wavelet/internal/platform.h>
 #include <CGAL/Spherical_wavelet/Icosahedral_hierarchy.h>
 #include <CGAL/Spherical_wavelet/fit_geodesic_dome.h>
 #include <CGAL/Spherical_wavelet/hierarchy_meshes.h>
@@ -67,7 +68,6 @@
 #include <chrono>
 #include <cstdio>
 #include <cstdlib>
-#include <unistd.h> // getpid: a private temporary directory
 #include <filesystem>
 #include <functional>
 #include <map>
@@ -142,7 +142,7 @@ std::shared_ptr<Cloud> make_superquadric(std::size_t n) {
 std::shared_ptr<Cloud> make_kitten() {
   const std::string archive = "/usr/share/doc/libcgal-dev/data.tar.gz";
   if (!std::filesystem::exists(archive)) return nullptr;
-  const auto dir = std::filesystem::temp_directory_path() / ("sw_bench_fit_" + std::to_string(::getpid()));
+  const auto dir = std::filesystem::temp_directory_path() / ("sw_bench_fit_" + std::to_string(CGAL::Spherical_wavelet::internal::process_id()));
   std::filesystem::create_directories(dir);
   const std::string cmd = "tar -xzf " + archive + " -C " + dir.string() + " data/points_3/kitten.xyz 2>/dev/null";
   const bool ok = std::system(cmd.c_str()) == 0;

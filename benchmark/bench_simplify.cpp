@@ -36,6 +36,7 @@
 ///   ./bin/bench_simplify                           # everything (~7 min on 2 cores)
 ///   ./bin/bench_simplify --benchmark_filter=box    # one cloud
 /// \endcode
+#include <CGAL/Spherical_wavelet/internal/platform.h>
 #include <CGAL/Spherical_wavelet/fit_geodesic_dome.h>
 #include <CGAL/Spherical_wavelet/fusion_edge_collapse.h>
 #include <CGAL/Spherical_wavelet/hierarchy_meshes.h>
@@ -64,7 +65,6 @@
 #include <map>
 #include <memory>
 #include <string>
-#include <unistd.h>
 #include <vector>
 
 namespace SW = CGAL::Spherical_wavelet;
@@ -94,7 +94,7 @@ std::vector<Point> kitten_points() {
   const std::string archive = "/usr/share/doc/libcgal-dev/data.tar.gz";
   std::vector<Point> pts;
   if (!std::filesystem::exists(archive)) return pts;
-  const auto dir = std::filesystem::temp_directory_path() / ("sw_bench_simplify_" + std::to_string(::getpid()));
+  const auto dir = std::filesystem::temp_directory_path() / ("sw_bench_simplify_" + std::to_string(CGAL::Spherical_wavelet::internal::process_id()));
   std::filesystem::create_directories(dir);
   const std::string cmd = "tar -xzf " + archive + " -C " + dir.string() + " data/points_3/kitten.xyz 2>/dev/null";
   if (std::system(cmd.c_str()) == 0) CGAL::IO::read_points((dir / "data/points_3/kitten.xyz").string(), std::back_inserter(pts));

@@ -39,7 +39,7 @@ int main() {
     std::normal_distribution<double> noise(0, 0.005);
     std::vector<K::Point_3> points;
     for (int i = 0; i < 8000; ++i) {
-      const double z = U(g), a = 2 * M_PI * U(g), r = radius(z);
+      const double z = U(g), a = 2 * CGAL_PI * U(g), r = radius(z);
       points.emplace_back(r * std::cos(a) + noise(g), r * std::sin(a) + noise(g), z + noise(g));
     }
 

@@ -2,6 +2,7 @@
 // Tests of the command-line tool `spherical_wavelet` (built as bin/spherical_wavelet):
 // exit codes, one-line error messages, --help, and the fit / surface / info
 // commands on files the test writes. Runs the real binary.
+#include <CGAL/Spherical_wavelet/internal/platform.h>
 #include <CGAL/Spherical_wavelet/Multiresolution_model.h>
 #include <CGAL/Spherical_wavelet/model_io.h>
 #include <CGAL/Spherical_wavelet/version.h>
@@ -58,7 +59,7 @@ class Cli_test : public ::testing::Test {
 protected:
   void SetUp() override {
     static int n = 0;
-    dir_ = fs::temp_directory_path() / ("sw_test_cli_" + std::to_string(::getpid()) + "_" + std::to_string(n++));
+    dir_ = fs::temp_directory_path() / ("sw_test_cli_" + std::to_string(CGAL::Spherical_wavelet::internal::process_id()) + "_" + std::to_string(n++));
     fs::remove_all(dir_);
     fs::create_directories(dir_);
   }

@@ -6,6 +6,7 @@
 // Gains are asserted at about half of what was measured when the test was
 // written (each case prints its figures), so that they mean something and
 // survive small changes of the fit.
+#include <CGAL/Spherical_wavelet/internal/platform.h>
 #include <CGAL/Spherical_wavelet/denoise.h>
 #include <CGAL/Spherical_wavelet/fit_geodesic_dome.h>
 #include <CGAL/Spherical_wavelet/hierarchy_meshes.h>
@@ -474,10 +475,11 @@ TEST(DenoiseGain, LevelScalingRules) {
   const Case& c = noisy_ellipsoid();
   const Errors raw = filtered(c, "none", [](Model&) {});
   std::map<std::string, double> e;
-  for (auto [name, sc] : {std::pair<const char*, SW::Level_scaling>{"per-level", SW::Level_scaling::Per_level},
-                          {"halving", SW::Level_scaling::Halving},
-                          {"none", SW::Level_scaling::None}})
+  for (auto [name, rule] : {std::pair<const char*, SW::Level_scaling>{"per-level", SW::Level_scaling::Per_level},
+                            {"halving", SW::Level_scaling::Halving},
+                            {"none", SW::Level_scaling::None}})
     for (bool soft : {false, true}) {
+      const SW::Level_scaling sc = rule; // a lambda may not capture a structured binding before C++20
       const std::string what = std::string("auto ") + (soft ? "soft" : "hard") + ", levels 2-4, " + name;
       e[what] = filtered(c, what, [&](Model& m) {
                   SW::denoise(m, SWP::threshold(SW::Universal_threshold())
@@ -567,7 +569,7 @@ Tool_run run_tool(const std::string& args, const std::string& dir) {
 TEST(DenoiseCli, SameAsTheApiAndOneLineErrors) {
   namespace fs = std::filesystem;
   if (!fs::exists(std::string(SW_BINARY_DIR) + "/bin/spherical_wavelet")) GTEST_SKIP() << "tool not built";
-  const fs::path dir = fs::temp_directory_path() / ("sw_test_denoise_" + std::to_string(::getpid()));
+  const fs::path dir = fs::temp_directory_path() / ("sw_test_denoise_" + std::to_string(CGAL::Spherical_wavelet::internal::process_id()));
   fs::create_directories(dir);
   const std::string d = dir.string(), in = d + "/in.swm", out = d + "/out.swm";
   SW::Icosahedral_hierarchy h(4);

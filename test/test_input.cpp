@@ -1,6 +1,7 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 // Copyright (c) 2026 Spherical_wavelet developers.
 // Tests of read_point_cloud.h, validate_point_cloud.h and synthetic_shapes.h.
+#include <CGAL/Spherical_wavelet/internal/platform.h>
 #include <CGAL/Spherical_wavelet/read_point_cloud.h>
 #include <CGAL/Spherical_wavelet/synthetic_shapes.h>
 #include <CGAL/Spherical_wavelet/validate_point_cloud.h>
@@ -20,7 +21,6 @@
 #include <string>
 #include <vector>
 
-#include <unistd.h>
 
 namespace fs = std::filesystem;
 namespace SW = CGAL::Spherical_wavelet;
@@ -52,7 +52,7 @@ std::vector<Point> tetrahedron() { return {Point(0, 0, 0), Point(1, 0, 0), Point
 
 class Temp_dir {
 public:
-  Temp_dir() : m_path(fs::temp_directory_path() / ("sw_test_input_" + std::to_string(::getpid()))) {
+  Temp_dir() : m_path(fs::temp_directory_path() / ("sw_test_input_" + std::to_string(CGAL::Spherical_wavelet::internal::process_id()))) {
     fs::create_directories(m_path);
   }
   ~Temp_dir() {
@@ -442,8 +442,8 @@ TEST(Hostile, MalformedHeadersAndBodies) {
       {"ply\nformat ascii 1.0\nelement vertex 4\nproperty float x\nproperty float y\nend_header\n", "x, y, z"},
       {"ply\nformat ascii 1.0\nbogus\nend_header\n", "keyword"},
   };
-  for (const auto& [text, part] : ply_cases)
-    expect_error<SW::Corrupt_file>([&] { SW::read_point_cloud(tmp().file("bad.ply", text)); }, {"PLY", part});
+  for (const auto& c : ply_cases) // (a lambda may not capture a structured binding before C++20)
+    expect_error<SW::Corrupt_file>([&] { SW::read_point_cloud(tmp().file("bad.ply", c.first)); }, {"PLY", c.second});
   expect_error<SW::Corrupt_file>(
       [&] { SW::read_point_cloud(tmp().file("bad.ply", "ply\nformat ascii 1.0\n" + v + "end_header\n0 0 0\n1 0 0\n0 1 0\n0 0 q\n")); },
       {"PLY", "line 11", "'q'"});
@@ -459,8 +459,8 @@ TEST(Hostile, MalformedHeadersAndBodies) {
       {"OFF BINARY\n\x01", "ends early"},
       {"COFF BINARY\n", "not supported"},
   };
-  for (const auto& [text, part] : off_cases)
-    expect_error<SW::Corrupt_file>([&] { SW::read_point_cloud(tmp().file("bad.off", text)); }, {"OFF", part});
+  for (const auto& c : off_cases) // (a lambda may not capture a structured binding before C++20)
+    expect_error<SW::Corrupt_file>([&] { SW::read_point_cloud(tmp().file("bad.off", c.first)); }, {"OFF", c.second});
   expect_error<SW::Corrupt_file>([&] { SW::read_point_cloud(tmp().file("bad.xyz", "0 0 0 1\n")); },
                                  {"XYZ", "line 1", "found 4"});
   // Bytes that are not text at all.

@@ -54,7 +54,7 @@ struct Solid {
   double perimeter(double rr) const {
     if (rect) return 4 * rr * (1 + q);
     const double a = rr, b = q * rr, h = (a - b) * (a - b) / ((a + b) * (a + b)); // Ramanujan
-    return M_PI * (a + b) * (1 + 3 * h / (10 + std::sqrt(4 - 3 * h)));
+    return CGAL_PI * (a + b) * (1 + 3 * h / (10 + std::sqrt(4 - 3 * h)));
   }
   double diagonal() const { return std::sqrt(H * H + 4 * max_r * max_r * (1 + q * q)); }
 };
@@ -131,14 +131,14 @@ std::vector<Point> sample(const Solid& S, std::size_t n, const Pose& pose, std::
     total += S.perimeter((r0 + r1) / 2) * std::hypot(z1 - z0, r1 - r0);
     cdf.push_back(total);
   }
-  const auto cap_area = [&](double rr) { return S.rect ? 4 * S.q * rr * rr : M_PI * S.q * rr * rr; };
+  const auto cap_area = [&](double rr) { return S.rect ? 4 * S.q * rr * rr : CGAL_PI * S.q * rr * rr; };
   const double cap0 = cap_area(S.r(0)), cap1 = cap_area(S.r(S.H));
   total += cap0, cdf.push_back(total);
   total += cap1, cdf.push_back(total);
   // irregular sampling: acceptance 1/3..1 along a random direction
   const double gd[3] = {N01(g), N01(g), N01(g)};
   const double gn = std::sqrt(gd[0] * gd[0] + gd[1] * gd[1] + gd[2] * gd[2]);
-  const double phase = 2 * M_PI * U(g), freq = 2 * M_PI / S.diagonal() * 1.3;
+  const double phase = 2 * CGAL_PI * U(g), freq = 2 * CGAL_PI / S.diagonal() * 1.3;
   const double sigma = 0.01 * S.diagonal();
 
   std::vector<Point> out;
@@ -157,7 +157,7 @@ std::vector<Point> sample(const Solid& S, std::size_t n, const Pose& pose, std::
         else if ((t -= h) < w) x = rr - t, y = S.q * rr;
         else x = -rr, y = S.q * rr - (t - w);
       } else {
-        const double a = 2 * M_PI * U(g);
+        const double a = 2 * CGAL_PI * U(g);
         x = rr * std::cos(a), y = S.q * rr * std::sin(a);
       }
     } else { // a cap: uniform in the cross-section
@@ -165,7 +165,7 @@ std::vector<Point> sample(const Solid& S, std::size_t n, const Pose& pose, std::
       const double rr = S.r(z);
       if (S.rect) x = rr * (2 * U(g) - 1), y = S.q * rr * (2 * U(g) - 1);
       else {
-        const double a = 2 * M_PI * U(g), rad = rr * std::sqrt(U(g));
+        const double a = 2 * CGAL_PI * U(g), rad = rr * std::sqrt(U(g));
         x = rad * std::cos(a), y = S.q * rad * std::sin(a);
       }
     }
@@ -391,7 +391,7 @@ std::vector<P2> outline(const std::vector<P2>& corners, std::size_t n, double no
 std::vector<P2> regular(int sides, double r, double a, double b = 1, double rot = 0.3) {
   std::vector<P2> c;
   for (int k = 0; k < sides; ++k) {
-    const double t = 2 * M_PI * k / sides;
+    const double t = 2 * CGAL_PI * k / sides;
     const double x = r * a * std::cos(t), y = r * b * std::sin(t);
     c.push_back({x * std::cos(rot) - y * std::sin(rot) + 7, x * std::sin(rot) + y * std::cos(rot) - 3});
   }
@@ -408,7 +408,7 @@ TEST(LabelSection, CircleRingAndFilledDiskHaveTheSameSize) {
   std::vector<P2> disk;
   std::uniform_real_distribution<double> U(0, 1);
   for (int k = 0; k < 600; ++k) {
-    const double t = 2 * M_PI * U(g), r = 2 * std::sqrt(U(g));
+    const double t = 2 * CGAL_PI * U(g), r = 2 * std::sqrt(U(g));
     disk.push_back({r * std::cos(t), r * std::sin(t)});
   }
   const SW::Slice_label filled = tag(disk);

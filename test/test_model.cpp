@@ -2,6 +2,7 @@
 // Tests of the model's outputs: model_io.h (file format round trip and every
 // way a file can be bad), fit_report.h (distances on a known case),
 // write_surfaces.h (formats, colours, atomic writes).
+#include <CGAL/Spherical_wavelet/internal/platform.h>
 #include <CGAL/Spherical_wavelet/Icosahedral_hierarchy.h>
 #include <CGAL/Spherical_wavelet/Multiresolution_model.h>
 #include <CGAL/Spherical_wavelet/fit_geodesic_dome.h>
@@ -15,6 +16,7 @@
 #include <CGAL/boost/graph/IO/polygon_mesh_io.h>
 #include <CGAL/boost/graph/helpers.h>
 
+#include <boost/crc.hpp>
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -49,7 +51,7 @@ public:
     const fs::path base =
         in_memory && fs::is_directory("/dev/shm", ec) && ::access("/dev/shm", W_OK) == 0 ? fs::path("/dev/shm")
                                                                                          : fs::temp_directory_path();
-    path_ = base / ("sw_test_model_" + std::to_string(::getpid()) + "_" + std::to_string(n++));
+    path_ = base / ("sw_test_model_" + std::to_string(CGAL::Spherical_wavelet::internal::process_id()) + "_" + std::to_string(n++));
     fs::remove_all(path_);
     fs::create_directories(path_);
   }
@@ -153,6 +155,26 @@ TEST(ModelIo, Crc32CheckValue) {
     for (std::size_t i = 0; i < n; ++i) a.update(&v[3 + i], 1);
     EXPECT_EQ(a.value(), SW::internal::model_io::crc32(&v[3], n)) << n;
   }
+}
+
+TEST(ModelIo, Crc32MatchesBoost) {
+  // Boost's CRC-32 (byte-wise) as the reference, on lengths and alignments
+  // around the 8-byte slices and on a buffer fed in uneven pieces.
+  std::mt19937 g(5);
+  std::vector<unsigned char> v(5000);
+  for (auto& c : v) c = (unsigned char)(g() & 0xff);
+  for (std::size_t off = 0; off < 8; ++off)
+    for (std::size_t n : {0u, 1u, 7u, 8u, 9u, 63u, 64u, 65u, 1000u, 4991u}) {
+      boost::crc_32_type b;
+      b.process_bytes(&v[off], n);
+      EXPECT_EQ(SW::internal::model_io::crc32(&v[off], n), b.checksum()) << off << " " << n;
+    }
+  SW::internal::model_io::Crc32 a;
+  for (std::size_t i = 0, step = 1; i < v.size(); i += step, step = step % 13 + 1)
+    a.update(&v[i], std::min(step, v.size() - i));
+  boost::crc_32_type b;
+  b.process_bytes(v.data(), v.size());
+  EXPECT_EQ(a.value(), b.checksum());
 }
 
 TEST(ModelIo, RoundTripBitIdenticalEveryWeighting) {

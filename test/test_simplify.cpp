@@ -2,6 +2,7 @@
 // Tests of selective_fusion.h (paper §6.2): rugosity, fusion by threshold and by
 // face budget, balance, the crack-free surface and the adaptive dome, on fitted
 // synthetic shapes with fixed seeds.
+#include <CGAL/Spherical_wavelet/internal/platform.h>
 #include <CGAL/Spherical_wavelet/fit_geodesic_dome.h>
 #include <CGAL/Spherical_wavelet/fusion_edge_collapse.h>
 #include <CGAL/Spherical_wavelet/hierarchy_meshes.h>
@@ -838,7 +839,7 @@ std::pair<long, long> off_counts(const std::string& file) {
 TEST(SimplifyCli, SameAsTheApiAndOneLineErrors) {
   namespace fs = std::filesystem;
   if (!fs::exists(std::string(SW_BINARY_DIR) + "/bin/spherical_wavelet")) GTEST_SKIP() << "tool not built";
-  const fs::path dir = fs::temp_directory_path() / ("sw_test_simplify_" + std::to_string(::getpid()));
+  const fs::path dir = fs::temp_directory_path() / ("sw_test_simplify_" + std::to_string(CGAL::Spherical_wavelet::internal::process_id()));
   fs::create_directories(dir);
   const std::string d = dir.string(), in = d + "/in.swm", out = d + "/out.off";
   const Fitted& f = fitted(SY::Surface_of_revolution<K>::vase());

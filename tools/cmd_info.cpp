@@ -8,10 +8,10 @@
 #include <CGAL/Spherical_wavelet/read_point_cloud.h>
 
 #include <cstdio>
+#include <filesystem>
 #include <iostream>
 #include <optional>
 #include <string>
-#include <sys/stat.h>
 #include <vector>
 
 namespace {
@@ -55,8 +55,9 @@ int run(const std::vector<std::string>& argv) {
     report = SW::compute_fit_report(m, cloud.points);
   }
   if (args.has("--quiet")) return 0;
-  struct stat st;
-  const long long bytes = ::stat(file.c_str(), &st) == 0 ? (long long)st.st_size : -1;
+  std::error_code ec;
+  const std::uintmax_t size = std::filesystem::file_size(file, ec);
+  const long long bytes = ec ? -1 : (long long)size;
 
   std::printf("model         %s (format version %u, %lld bytes)\n", file.c_str(), unsigned(SW::model_format_version),
               bytes);

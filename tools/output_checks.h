@@ -10,16 +10,17 @@
 
 #include "commands.h"
 
+#include <CGAL/Spherical_wavelet/internal/platform.h>
+
 #include <algorithm>
 #include <cctype>
 #include <cerrno>
 #include <cstdlib>
+#include <cstdio>
 #include <cstring>
 #include <filesystem>
 #include <stdexcept>
 #include <string>
-#include <sys/stat.h>
-#include <unistd.h>
 #include <vector>
 
 namespace sw_tool {
@@ -77,35 +78,56 @@ inline void check_not_input(const std::string& option, const std::string& out, c
 /// be created: its permission bits allow writing and a probe file can be made
 /// (and is removed at once). `out` is the output named in the message.
 inline void check_writable_directory(const std::string& dir, const std::string& out) {
-  struct stat st;
-  if (::stat(dir.c_str(), &st) != 0)
+  namespace fs = std::filesystem;
+  std::error_code ec;
+  const fs::file_status st = fs::status(dir, ec);
+  if (!fs::exists(st))
     throw Output_error("cannot write '" + out + "': directory '" + dir + "' " +
-                       (errno == ENOENT ? std::string("does not exist") : std::string(std::strerror(errno))));
-  if (!S_ISDIR(st.st_mode)) throw Output_error("cannot write '" + out + "': '" + dir + "' is not a directory");
+                       (st.type() == fs::file_type::not_found ? std::string("does not exist") : ec.message()));
+  if (!fs::is_directory(st)) throw Output_error("cannot write '" + out + "': '" + dir + "' is not a directory");
   // No write bit at all: read-only even for a user (root) whom the system would let write.
-  if ((st.st_mode & (S_IWUSR | S_IWGRP | S_IWOTH)) == 0)
+  const fs::perms w = fs::perms::owner_write | fs::perms::group_write | fs::perms::others_write;
+  if ((st.permissions() & w) == fs::perms::none)
     throw Output_error("cannot write '" + out + "': directory '" + dir + "' is read-only");
-  std::string probe = dir + "/.spherical_wavelet.tmpcheck_XXXXXX";
-  const int fd = ::mkstemp(probe.data());
-  if (fd < 0)
+  // a probe file created exclusively (another name if one is left there), removed at once
+  static unsigned counter = 0;
+  std::string probe;
+  std::FILE* f = nullptr;
+  for (int attempt = 0; attempt < 100 && !f; ++attempt) {
+    probe = (fs::path(dir) / (".spherical_wavelet.tmpcheck_" +
+                              std::to_string(CGAL::Spherical_wavelet::internal::process_id()) + "_" +
+                              std::to_string(counter++)))
+                .string();
+    errno = 0;
+    f = std::fopen(probe.c_str(), "wbx");
+    if (!f && errno != EEXIST) break;
+  }
+  if (!f)
     throw Output_error("cannot write '" + out + "': cannot create a file in directory '" + dir +
-                       "': " + std::strerror(errno));
-  ::close(fd);
-  ::unlink(probe.c_str());
+                       "': " + (errno ? std::strerror(errno) : "unknown error"));
+  std::fclose(f);
+  std::remove(probe.c_str());
 }
 
 /// Output_error when an existing `out` may not be replaced: a directory, not a
 /// regular file, or read-only (no write bit, or not writable by this user).
 inline void check_replaceable(const std::string& out) {
-  struct stat st;
-  if (::stat(out.c_str(), &st) != 0) {
-    if (errno == ENOENT) return; // a new file
-    throw Output_error("cannot write '" + out + "': " + std::strerror(errno));
+  namespace fs = std::filesystem;
+  std::error_code ec;
+  const fs::file_status st = fs::status(out, ec);
+  if (st.type() == fs::file_type::not_found) return; // a new file
+  if (ec) throw Output_error("cannot write '" + out + "': " + ec.message());
+  if (fs::is_directory(st)) throw Output_error("cannot write '" + out + "': it is a directory");
+  if (!fs::is_regular_file(st)) throw Output_error("cannot write '" + out + "': not a regular file");
+  const fs::perms w = fs::perms::owner_write | fs::perms::group_write | fs::perms::others_write;
+  // opened for appending, which changes nothing, to ask whether this user may write it
+  bool writable = (st.permissions() & w) != fs::perms::none;
+  if (writable) {
+    std::FILE* f = std::fopen(out.c_str(), "ab");
+    writable = f != nullptr;
+    if (f) std::fclose(f);
   }
-  if (S_ISDIR(st.st_mode)) throw Output_error("cannot write '" + out + "': it is a directory");
-  if (!S_ISREG(st.st_mode)) throw Output_error("cannot write '" + out + "': not a regular file");
-  if ((st.st_mode & (S_IWUSR | S_IWGRP | S_IWOTH)) == 0 || ::access(out.c_str(), W_OK) != 0)
-    throw Output_error("cannot write '" + out + "': the file is read-only (left as it is)");
+  if (!writable) throw Output_error("cannot write '" + out + "': the file is read-only (left as it is)");
 }
 
 /// Output file `out`: replaceable if it exists, in a writable directory.
@@ -125,8 +147,8 @@ inline void check_output_directory(const std::string& dir) {
   std::error_code ec;
   while (!p.empty() && !fs::exists(p, ec)) p = p.parent_path();
   const std::string existing = p.empty() ? std::string(".") : p.string();
-  struct stat st;
-  if (::stat(existing.c_str(), &st) == 0 && !S_ISDIR(st.st_mode))
+  const fs::file_status st = fs::status(existing, ec);
+  if (fs::exists(st) && !fs::is_directory(st))
     throw Output_error("cannot write into '" + dir + "': '" + existing + "' is not a directory");
   check_writable_directory(existing, dir);
 }

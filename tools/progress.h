@@ -5,18 +5,19 @@
 #ifndef SW_TOOLS_PROGRESS_H
 #define SW_TOOLS_PROGRESS_H
 
+#include <CGAL/Spherical_wavelet/internal/platform.h>
+
 #include <algorithm>
 #include <chrono>
 #include <cstdio>
 #include <string>
-#include <unistd.h>
 
 namespace sw_tool {
 
 class Progress_bar {
 public:
   /// `enabled`: draw at all (false for --quiet); a non-terminal stderr disables it too.
-  explicit Progress_bar(bool enabled) : on_(enabled && ::isatty(STDERR_FILENO) == 1) {}
+  explicit Progress_bar(bool enabled) : on_(enabled && CGAL::Spherical_wavelet::internal::is_terminal(2)) {}
   ~Progress_bar() { clear(); }
   Progress_bar(const Progress_bar&) = delete;
   Progress_bar& operator=(const Progress_bar&) = delete;

@@ -5,6 +5,7 @@
 #ifndef SW_TEST_FUZZ_SUPPORT_H
 #define SW_TEST_FUZZ_SUPPORT_H
 
+#include <CGAL/Spherical_wavelet/internal/platform.h>
 #include <CGAL/Spherical_wavelet/errors.h>
 
 #include <cstddef>
@@ -41,7 +42,7 @@ inline std::string scratch_path(const std::string& name) {
     if (std::filesystem::is_directory(shm, ec) && ::access(shm.c_str(), W_OK) == 0) return shm;
     return std::filesystem::temp_directory_path();
   }();
-  return (dir / ("sw_fuzz_" + std::to_string(::getpid()) + "_" + name)).string();
+  return (dir / ("sw_fuzz_" + std::to_string(CGAL::Spherical_wavelet::internal::process_id()) + "_" + name)).string();
 }
 
 inline void write_bytes(const std::string& path, const void* data, std::size_t size) {

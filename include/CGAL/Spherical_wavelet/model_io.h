@@ -30,11 +30,11 @@
 #include <cstdint>
 #include <cstdio>
 #include <cstring>
+#include <filesystem>
 #include <fstream>
 #include <optional>
 #include <set>
 #include <string>
-#include <sys/stat.h>
 #include <vector>
 
 namespace CGAL {
@@ -64,7 +64,9 @@ inline bool is_known_weighting(const std::string& w) {
 }
 
 /// CRC-32 (ISO-HDLC: zlib's, PNG's; reflected polynomial 0xEDB88320), slicing
-/// by 8 so that the checksum costs little beside the disk (≈ 1–2 GB/s).
+/// by 8 so that the checksum costs little beside the disk. Boost's
+/// `crc_32_type` gives the same values (test `ModelIo.Crc32MatchesBoost`) a byte
+/// at a time, several times slower (benchmark/README.md, bench_core `BM_crc32`).
 class Crc32 {
 public:
   void update(const unsigned char* p, std::size_t n) {
@@ -436,10 +438,11 @@ Multiresolution_model<K> read_model(const std::string& file, std::optional<Fit_r
   auto corrupt = [&](const std::string& what) -> Corrupt_file {
     return Corrupt_file("model file '" + file + "' is corrupted: " + what);
   };
-  struct stat st;
-  if (::stat(file.c_str(), &st) != 0)
-    throw File_error("cannot open model file '" + file + "': " + std::strerror(errno));
-  if (S_ISDIR(st.st_mode)) throw File_error("cannot read model file '" + file + "': it is a directory");
+  std::error_code ec;
+  const std::filesystem::file_status st = std::filesystem::status(file, ec);
+  if (ec) throw File_error("cannot open model file '" + file + "': " + ec.message());
+  if (std::filesystem::is_directory(st))
+    throw File_error("cannot read model file '" + file + "': it is a directory");
   std::ifstream is(file, std::ios::binary);
   if (!is) throw File_error("cannot open model file '" + file + "': " + std::strerror(errno));
   is.seekg(0, std::ios::end);

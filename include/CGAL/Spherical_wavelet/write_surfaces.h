@@ -41,9 +41,9 @@
 #include <cerrno>
 #include <cmath>
 #include <cstring>
+#include <filesystem>
 #include <fstream>
 #include <string>
-#include <sys/stat.h>
 #include <vector>
 
 namespace CGAL {
@@ -224,17 +224,15 @@ std::vector<std::string> write_all_levels(const std::string& directory, const Mu
   const std::string prefix = options.kind == Level_mesh_kind::dome ? "dome_" : "level_";
   const std::string dir = directory.empty() ? std::string(".") : directory;
   internal::check_mesh_extension(dir + "/" + prefix + "0." + extension);
-  struct stat st;
-  if (::stat(dir.c_str(), &st) == 0) {
-    if (!S_ISDIR(st.st_mode)) throw File_error("cannot write into '" + dir + "': not a directory");
+  namespace fs = std::filesystem;
+  std::error_code ec;
+  const fs::file_status st = fs::status(dir, ec);
+  if (fs::exists(st)) {
+    if (!fs::is_directory(st)) throw File_error("cannot write into '" + dir + "': not a directory");
   } else {
-    // Create each missing component (mkdir -p).
-    for (std::size_t pos = 1; pos <= dir.size(); ++pos) {
-      if (pos != dir.size() && dir[pos] != '/') continue;
-      const std::string part = dir.substr(0, pos);
-      if (::mkdir(part.c_str(), 0777) != 0 && errno != EEXIST)
-        throw File_error("cannot create directory '" + part + "': " + std::strerror(errno));
-    }
+    // every missing component (mkdir -p); a component that is a file fails here
+    fs::create_directories(dir, ec);
+    if (ec) throw File_error("cannot create directory '" + dir + "': " + ec.message());
   }
   const Icosahedral_hierarchy h(model.finest_level());
   std::vector<std::string> written;

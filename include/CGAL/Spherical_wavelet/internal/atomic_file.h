@@ -2,19 +2,21 @@
 // Copyright (c) 2026 Spherical_wavelet developers.
 // Output files are never left half-written: write to a temporary file in the
 // same directory (same extension, so extension-driven writers still work),
-// then rename(2) it over the target, which is atomic on POSIX file systems.
+// then rename it over the target (std::filesystem::rename: rename(2) on POSIX,
+// atomic there; a replacing move on Windows).
 #ifndef CGAL_SPHERICAL_WAVELET_INTERNAL_ATOMIC_FILE_H
 #define CGAL_SPHERICAL_WAVELET_INTERNAL_ATOMIC_FILE_H
 
 #include <CGAL/Spherical_wavelet/errors.h>
+#include <CGAL/Spherical_wavelet/internal/platform.h>
 
 #include <cerrno>
 #include <cstdio>
 #include <cstring>
+#include <filesystem>
 #include <fstream>
 #include <functional>
 #include <string>
-#include <unistd.h>
 
 namespace CGAL {
 namespace Spherical_wavelet {
@@ -31,7 +33,7 @@ public:
                                 ? target.substr(dot)
                                 : std::string();
     const std::string stem = target.substr(0, target.size() - ext.size());
-    tmp_ = stem + ".tmp" + std::to_string(::getpid()) + "_" + std::to_string(counter()++) + ext;
+    tmp_ = stem + ".tmp" + std::to_string(process_id()) + "_" + std::to_string(counter()++) + ext;
   }
   ~Atomic_output() {
     if (!committed_) std::remove(tmp_.c_str());
@@ -42,8 +44,9 @@ public:
   const std::string& path() const { return tmp_; }
 
   void commit() {
-    if (std::rename(tmp_.c_str(), target_.c_str()) != 0)
-      throw File_error("cannot write '" + target_ + "': " + std::strerror(errno));
+    std::error_code ec;
+    std::filesystem::rename(tmp_, target_, ec);
+    if (ec) throw File_error("cannot write '" + target_ + "': " + ec.message());
     committed_ = true;
   }
 

@@ -9,6 +9,7 @@
 
 #include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
 #include <CGAL/convex_hull_2.h>
+#include <CGAL/number_type_config.h>
 
 #include <algorithm>
 #include <array>
@@ -198,7 +199,7 @@ inline Slice_label classify_section(const std::vector<Point_2d>& pts, std::size_
 
   out.area = A;
   out.perimeter = P;
-  out.radius = std::sqrt(A / M_PI);
+  out.radius = std::sqrt(A / CGAL_PI);
   out.axis_ratio = sb / sa;
   centre = {cx + mx, cy + my};
 
@@ -215,7 +216,7 @@ inline Slice_label classify_section(const std::vector<Point_2d>& pts, std::size_
   std::vector<double> rho(K_dirs);
   double mean = 0;
   for (int k = 0; k < K_dirs; ++k) {
-    const double t = 2 * M_PI * k / K_dirs;
+    const double t = 2 * CGAL_PI * k / K_dirs;
     rho[k] = convex_radius(q, std::cos(t), std::sin(t));
     mean += rho[k] / K_dirs;
   }
