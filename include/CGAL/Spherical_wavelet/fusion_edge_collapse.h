@@ -17,9 +17,8 @@
 /// hierarchy's: nearly equilateral, of one size per level, and graded 2:1. At a
 /// face count where edge collapse stretches its triangles along the direction of
 /// least curvature (or along a sharp edge), isotropic triangles cannot match its
-/// mean error: on the smooth test shapes fusion alone stays at 1.65–2.3× edge
-/// collapse's mean distance, 4.4–31× on a box (benchmark/README.md
-/// §Simplification). Edge collapse is the slow part of the job, though: its cost
+/// mean error, least of all on a box (benchmark/README.md §Simplification).
+/// Edge collapse is the slow part of the job, though: its cost
 /// is about one priority-queue update per removed edge, from the full resolution.
 /// Here fusion removes most of the faces first, where it costs nothing in error
 /// (it only fuses where the surface is flattest, the deviation ranking), down to
@@ -27,16 +26,12 @@
 /// level-J facet count), and edge collapse does the rest, M → N, with CGAL's
 /// `LindstromTurk_cost` and `LindstromTurk_placement`.
 ///
-/// **Measured** (`bench_simplify`, benchmark/README.md §Simplification; box,
-/// ellipsoid, vase at level 6, CGAL's kitten at level 5; budgets F/4, F/16, F/64):
-/// within 1.20× of edge collapse's Hausdorff distance and 1.12× of its mean
-/// distance from the full resolution in all 12 rows, 1.4–4.3× faster (thread CPU
-/// time). The prefusion factor k trades the two (the benchmark prints a sweep of
-/// k = 2, 4, 8, 16): k = 8 was within 1.06× on the level-6 shapes (1.12× on the
-/// kitten), but on the level-5 box at F/64 (test
-/// `FusionEdgeCollapse.SharpEdgesNeedTheDefaultFactor`) fusion to 8N had already
-/// rounded the edges: mean 1.67× edge collapse's, 0.94× with 16. One case, but the
-/// kind (sharp features, small budget) that unseen objects will have, hence 16.
+/// **Measured** in `bench_simplify` (benchmark/README.md §Simplification): error
+/// close to edge collapse's from the full resolution, in less time. The prefusion
+/// factor k trades the two (the benchmark sweeps k = 2, 4, 8, 16). It is 16 because
+/// with a smaller k, on sharp features at a small budget (the level-5 box at F/64,
+/// test `FusionEdgeCollapse.SharpEdgesNeedTheDefaultFactor`), fusion has already
+/// rounded the edges before edge collapse starts.
 ///
 /// **Output.** A closed, 2-manifold, genus-0 triangle surface, outward, with at
 /// most N faces when N ≤ F: N or N − 1 (a closed triangle mesh has an even count)

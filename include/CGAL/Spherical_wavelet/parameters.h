@@ -5,10 +5,11 @@
 ///
 /// \code
 ///   namespace SWP = CGAL::Spherical_wavelet::parameters;
-///   fit_geodesic_dome(points, SWP::level(6).damping(0.3).geom_traits(K()));
+///   // points: std::vector<std::pair<Point_3, Vector_3>>
+///   fit_geodesic_dome(points, SWP::level(6).damping(0.3).point_map(CGAL::First_of_pair_property_map<Pair>()));
 /// \endcode
 /// The package's own names chain with each other in any order, and CGAL's own
-/// names (`geom_traits`, `point_map`, ...) may follow them. CGAL's names cannot
+/// names (`point_map`, `geom_traits`, ...) may follow them. CGAL's names cannot
 /// be followed by ours: start the chain with the package's names.
 /// The full list is in `internal/parameters_interface.h`.
 #ifndef CGAL_SPHERICAL_WAVELET_PARAMETERS_H

@@ -44,15 +44,15 @@
 /// `Rugosity_measure::deviation` by default: the largest distance of the level-J
 /// surface inside the parent to the plane of its triangle, over the object's size,
 /// i.e. the geometric error that fusing it makes (not one level's details: those
-/// miss what the finer levels fused before); it lowers the Hausdorff distance at a
-/// given budget by up to 2.9× against the one-level measures (doc/simplification.md).
+/// miss what the finer levels fused before); at a given budget its Hausdorff
+/// distance is the lowest of the measures in most cases (doc/simplification.md).
 /// With a threshold, `deviation` bounds the distance of every fused patch of the
 /// level-J surface to the plane of its corners (before the vertex placement, which
 /// moves those corners by at most a tenth of their region's radius).
 /// `Rugosity_measure::area_error` ranks instead by what a fusion adds to the
 /// area-integrated distance (the fused patch's L1 plane error minus its 4
-/// children's): the greedy choice for the *mean* distance, which it lowers by 2–19 %
-/// at the same budget, for a higher maximum (up to 3.2×; doc/simplification.md).
+/// children's): the greedy choice for the *mean* distance, which it lowers at the
+/// same budget, for a higher maximum (doc/simplification.md).
 ///
 /// **Balance.** Active facets sharing an edge (or part of one) are at most one
 /// level apart. Fusion keeps it: a parent is fused only if no neighbour is more
@@ -90,11 +90,12 @@
 /// in the triangle of directions that contains it). A linear least-squares problem
 /// (conjugate gradients on the normal equations, offsets capped as for `offset`):
 /// its triangles straddle the full-resolution surface as well as a fixed vertex
-/// count allows (mean distance 5–15 % below `offset`'s, doc/simplification.md).
+/// count allows (a lower mean distance than `offset`'s in most cases,
+/// doc/simplification.md).
 /// `coarsest_active_level` puts v at the level-L surface position, L the coarsest
 /// level of an active facet with v as a corner (the wavelet approximation of
-/// level L); it shrinks curved parts (1.8–2.3× the Hausdorff distance of
-/// `finest_level`), kept for comparison.
+/// level L); it shrinks curved parts (a larger Hausdorff distance than
+/// `finest_level`'s), kept for comparison.
 ///
 /// This header needs only BGL-level CGAL (Euler operations): no PMP, no AABB tree.
 #ifndef CGAL_SPHERICAL_WAVELET_SELECTIVE_FUSION_H
@@ -636,7 +637,7 @@ Adaptive_facets selective_fusion(const Icosahedral_hierarchy& h, int J,
 /// paper's scale-free flatness test), and `Rugosity_measure::deviation` with
 /// `target_faces` (then "smoothest" is the largest distance of the level-J patch
 /// to the parent's plane over the object's size: the geometric error of the
-/// fusion, which spends the face budget where it matters; up to 2.9× lower
+/// fusion, which spends the face budget where it matters: in most cases a lower
 /// Hausdorff distance than the one-level `absolute` measure at the same face
 /// count, doc/simplification.md); a threshold given with `target_faces` bounds
 /// that deviation. For another measure, pass `rugosity_levels(model, h, measure)`

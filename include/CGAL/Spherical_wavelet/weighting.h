@@ -125,9 +125,8 @@ struct Spherical_area {
 /// simply transitively on (facet, first vertex) pairs of level 0; since subdivision
 /// is a rule on ordered triples, facet `f·4^j + i` of level j has the same area as
 /// facet `i` of root facet 0. Only F_j/20 facets are evaluated, by a depth-first walk
-/// that computes each node's midpoints once. Level 10 takes 0.88–0.97× the time of
-/// `Spherical_area` in two runs, 0.80–1.04× over levels 6..10 (benchmark/README.md §Core,
-/// `BM_area_precompute`).
+/// that computes each node's midpoints once. A level costs about what
+/// `Spherical_area` costs (benchmark/README.md §Core, `BM_area_precompute`).
 struct Exact_spherical_area {
   static constexpr bool is_uniform = false;            ///< areas, not eq. 13's constant weights
   static constexpr bool is_rotation_symmetric = true; ///< a function of the facet's shape only

@@ -5,8 +5,6 @@
 
 // core
 CGAL_SW_add_named_parameter(memory_limit_t, memory_limit, memory_limit)
-CGAL_SW_add_named_parameter(coarsest_level_t, coarsest_level, coarsest_level)
-CGAL_SW_add_named_parameter(weighting_t, weighting, weighting)
 // fitting
 CGAL_SW_add_named_parameter(level_t, level, level)
 CGAL_SW_add_named_parameter(points_per_node_t, points_per_node, points_per_node)
@@ -25,7 +23,6 @@ CGAL_SW_add_named_parameter(coarse_to_fine_t, coarse_to_fine, coarse_to_fine)
 CGAL_SW_add_named_parameter(coarse_level_t, coarse_level, coarse_level)
 CGAL_SW_add_named_parameter(visitor_t, visitor, visitor)
 CGAL_SW_add_named_parameter(number_of_threads_t, number_of_threads, number_of_threads)
-CGAL_SW_add_named_parameter(color_map_t, color_map, color_map)
 // processing
 CGAL_SW_add_named_parameter(zero_levels_t, zero_levels, zero_levels)
 CGAL_SW_add_named_parameter(threshold_t, threshold, threshold)
