@@ -85,10 +85,13 @@ inline void check_writable_directory(const std::string& dir, const std::string& 
     throw Output_error("cannot write '" + out + "': directory '" + dir + "' " +
                        (st.type() == fs::file_type::not_found ? std::string("does not exist") : ec.message()));
   if (!fs::is_directory(st)) throw Output_error("cannot write '" + out + "': '" + dir + "' is not a directory");
-  // No write bit at all: read-only even for a user (root) whom the system would let write.
+#ifndef _WIN32
+  // No write bit at all: read-only even for a user (root) whom the system would
+  // let write. (Windows' read-only attribute on a folder does not stop writing.)
   const fs::perms w = fs::perms::owner_write | fs::perms::group_write | fs::perms::others_write;
   if ((st.permissions() & w) == fs::perms::none)
     throw Output_error("cannot write '" + out + "': directory '" + dir + "' is read-only");
+#endif
   // a probe file created exclusively (another name if one is left there), removed at once
   static unsigned counter = 0;
   std::string probe;

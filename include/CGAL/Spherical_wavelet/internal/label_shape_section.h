@@ -232,9 +232,9 @@ inline Slice_label classify_section(const std::vector<Point_2d>& pts, std::size_
     // the edge's ends are points, so only an edge longer than 2 x max_gap can qualify
     if (std::hypot(b[0] - a[0], b[1] - a[1]) <= 2 * Section_rules::max_gap) continue;
     const Point_2d mid{(a[0] + b[0]) / 2, (a[1] + b[1]) / 2};
-    double near = HUGE_VAL;
-    for (const Point_2d& p : all) near = std::min(near, std::hypot(p[0] - mid[0], p[1] - mid[1]));
-    gap = std::max(gap, near);
+    double nearest = HUGE_VAL;
+    for (const Point_2d& p : all) nearest = std::min(nearest, std::hypot(p[0] - mid[0], p[1] - mid[1]));
+    gap = std::max(gap, nearest);
   }
   if (gap > Section_rules::max_gap) {
     out.shape = Section_shape::irregular;

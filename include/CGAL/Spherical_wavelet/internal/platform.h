@@ -16,8 +16,14 @@
 #include <string>
 
 #if defined(_WIN32)
+// windows.h without min/max macros and without the rarely used headers (whose
+// `small` and friends clash with ordinary names); it still defines `near` and
+// `far` as empty macros: the package uses neither name.
 #ifndef NOMINMAX
 #define NOMINMAX
+#endif
+#ifndef WIN32_LEAN_AND_MEAN
+#define WIN32_LEAN_AND_MEAN
 #endif
 #include <io.h>
 #include <process.h>
