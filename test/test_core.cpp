@@ -405,6 +405,24 @@ TEST(Weighting, MpfrErrorBoundBetaHolds) {
   mpfr_clear(d);
 }
 
+TEST(Weighting, BuiltInNamesAreOneTable) {
+  // The run-time names: each builds its policy's weights, a user's map is not one of them.
+  const SW::Icosahedral_hierarchy h(2);
+  ASSERT_EQ(SW::built_in_weightings().size(), 4u);
+  for (const std::string& name : SW::built_in_weightings()) {
+    EXPECT_TRUE(SW::is_built_in_weighting(name));
+    EXPECT_EQ(SW::make_transform_weights(h, name).name(), name);
+  }
+  EXPECT_FALSE(SW::is_built_in_weighting("user"));
+  EXPECT_FALSE(SW::is_built_in_weighting(""));
+  try {
+    SW::make_transform_weights(h, "areal");
+    ADD_FAILURE() << "no exception";
+  } catch (const SW::Invalid_input& e) {
+    EXPECT_STREQ(e.what(), "unknown weighting 'areal' (expected uniform, planar, spherical or exact)");
+  }
+}
+
 TEST(Weighting, UserFaceAreaMapIsSummedUpwards) {
   const auto& h = hier6();
   Mesh m;

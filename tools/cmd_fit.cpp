@@ -113,7 +113,7 @@ int run(const std::vector<std::string>& argv) {
   if (args.has("--matching") && method != SW::Fitting_method::Deformable_model)
     throw Usage_error("--matching applies to --method paper only");
   const std::string weighting = args.get("--weighting", "spherical");
-  if (!SW::internal::model_io::is_known_weighting(weighting))
+  if (!SW::is_built_in_weighting(weighting))
     throw Usage_error("--weighting expects uniform, planar, spherical or exact, got '" + weighting + "'");
   const int level_opt = args.get_int("--level", -1);
   if (args.has("--level") && (level_opt < 0 || level_opt > SW::maximum_supported_level))

@@ -39,14 +39,9 @@ namespace Spherical_wavelet {
 using Channel_value = std::array<double, 3>;
 
 namespace internal {
-/// The policies a model can name (and a model file store).
-inline bool is_built_in_weighting(const std::string& name) {
-  return name == "uniform" || name == "planar" || name == "spherical" || name == "exact";
-}
-
 /// The weights of the built-in policy `name` to level J, built from a hierarchy of level J.
 inline std::shared_ptr<const Transform_weights> model_weights(const std::string& name, int J) {
-  if (name == "uniform") return std::make_shared<const Transform_weights>(J);
+  if (name == Uniform().name()) return std::make_shared<const Transform_weights>(J);
   Icosahedral_hierarchy h(J);
   return std::make_shared<const Transform_weights>(make_transform_weights(h, name, J));
 }
@@ -133,7 +128,7 @@ Multiresolution_model<K> make_multiresolution_model(
     const std::vector<typename K::Point_3>& nodes, std::shared_ptr<const Transform_weights> weights,
     const std::map<std::string, std::vector<Channel_value>>& channels = {}) {
   const int J = internal::level_of_size(nodes.size(), "make_multiresolution_model");
-  if (!weights || !internal::is_built_in_weighting(weights->name()) || weights->finest_level() < J)
+  if (!weights || !is_built_in_weighting(weights->name()) || weights->finest_level() < J)
     throw Invalid_input("make_multiresolution_model: " +
                         (weights ? "weights '" + weights->name() + "' to level " +
                                        std::to_string(weights->finest_level())

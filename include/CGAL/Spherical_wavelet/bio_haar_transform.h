@@ -183,16 +183,41 @@ Transform_weights make_transform_weights(const Icosahedral_hierarchy& h, const P
   return Transform_weights(h, policy, finest_level);
 }
 
+/// \brief The names of the built-in weighting policies, the `name()` of
+/// `Uniform`, `Planar_area`, `Spherical_area` and `Exact_spherical_area`: what
+/// `make_transform_weights`, a model's `weighting` and a model file accept.
+inline const std::vector<std::string>& built_in_weightings() {
+  static const std::vector<std::string> names{Uniform().name(), Planar_area().name(), Spherical_area().name(),
+                                              Exact_spherical_area().name()};
+  return names;
+}
+
+/// \brief Whether `name` is one of `built_in_weightings()`.
+inline bool is_built_in_weighting(const std::string& name) {
+  const auto& n = built_in_weightings();
+  return std::find(n.begin(), n.end(), name) != n.end();
+}
+
+namespace internal {
+/// "a, b, c or d" of the built-in weightings, for messages.
+inline std::string built_in_weighting_list() {
+  const auto& n = built_in_weightings();
+  std::string s;
+  for (std::size_t i = 0; i < n.size(); ++i) s += (i == 0 ? "" : i + 1 == n.size() ? " or " : ", ") + n[i];
+  return s;
+}
+} // namespace internal
+
 /// \brief Weights of a built-in policy chosen at run time by its `name()`:
-/// "uniform", "planar", "spherical" or "exact" (exact at 128 bits).
+/// one of `built_in_weightings()` ("exact" at 128 bits).
 /// \throws Invalid_input on any other name.
 inline Transform_weights make_transform_weights(const Icosahedral_hierarchy& h, const std::string& name,
                                                 int finest_level = -1) {
-  if (name == "uniform") return Transform_weights(h, Uniform(), finest_level);
-  if (name == "planar") return Transform_weights(h, Planar_area(), finest_level);
-  if (name == "spherical") return Transform_weights(h, Spherical_area(), finest_level);
-  if (name == "exact") return Transform_weights(h, Exact_spherical_area(), finest_level);
-  throw Invalid_input("unknown weighting '" + name + "' (expected uniform, planar, spherical or exact)");
+  if (name == Uniform().name()) return Transform_weights(h, Uniform(), finest_level);
+  if (name == Planar_area().name()) return Transform_weights(h, Planar_area(), finest_level);
+  if (name == Spherical_area().name()) return Transform_weights(h, Spherical_area(), finest_level);
+  if (name == Exact_spherical_area().name()) return Transform_weights(h, Exact_spherical_area(), finest_level);
+  throw Invalid_input("unknown weighting '" + name + "' (expected " + internal::built_in_weighting_list() + ")");
 }
 
 namespace internal {

@@ -59,10 +59,6 @@ constexpr std::uint32_t fit_report_tag = 0x52544946u; // bytes "FITR"
 constexpr std::uint32_t fit_report_sample_tag = 0x53525246u; // bytes "FRRS"
 constexpr std::size_t fit_report_row_bytes = 4 + 8 + 4 * 8;
 
-inline bool is_known_weighting(const std::string& w) {
-  return w == "uniform" || w == "planar" || w == "spherical" || w == "exact";
-}
-
 /// CRC-32 (ISO-HDLC: zlib's, PNG's; reflected polynomial 0xEDB88320), slicing
 /// by 8 so that the checksum costs little beside the disk. Boost's
 /// `crc_32_type` gives the same values (test `ModelIo.Crc32MatchesBoost`) a byte
@@ -328,7 +324,7 @@ void write_model(const std::string& file, const Multiresolution_model<K>& model,
   const std::size_t n = number_of_facets(J);
   const std::string who = "write_model('" + file + "'): ";
   // Refuse up front what read_model would reject: a file we write always reads back.
-  if (!io::is_known_weighting(model.weighting))
+  if (!is_built_in_weighting(model.weighting))
     throw Invalid_input(who + "unknown weighting '" + model.weighting + "' (expected uniform, planar, spherical or exact)");
   if (model.geometry.size() != n) throw Invalid_input(who + "geometry has the wrong number of coefficients");
   if (model.channels.size() > io::max_channels)
@@ -589,7 +585,7 @@ Multiresolution_model<K> read_model(const std::string& file, std::optional<Fit_r
     throw corrupt(buf);
   }
 
-  if (!io::is_known_weighting(m.weighting)) defer("unknown weighting '" + io::printable(m.weighting) + "'");
+  if (!is_built_in_weighting(m.weighting)) defer("unknown weighting '" + io::printable(m.weighting) + "'");
   for (const std::string& name : names)
     if (!io::valid_channel_name(name)) defer("bad channel name '" + io::printable(name) + "'");
   for (double x : m.centre)
