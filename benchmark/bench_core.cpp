@@ -187,6 +187,20 @@ void time_value_returning(benchmark::State& state, Timing& t, const void* src, s
 }
 
 // args: level, area weights (0/1), parallel (0/1)
+// The transform with TBB or not, chosen at run time (the API takes a ConcurrencyTag).
+template <class... A> auto analyze_p(bool par, const A&... a) {
+  return par ? SW::analyze<CGAL::Parallel_if_available_tag>(a...) : SW::analyze(a...);
+}
+template <class... A> void analyze_into_p(bool par, A&&... a) {
+  par ? SW::analyze_into<CGAL::Parallel_if_available_tag>(a...) : SW::analyze_into(a...);
+}
+template <class... A> auto synthesize_p(bool par, const A&... a) {
+  return par ? SW::synthesize<CGAL::Parallel_if_available_tag>(a...) : SW::synthesize(a...);
+}
+template <class... A> void synthesize_into_p(bool par, A&&... a) {
+  par ? SW::synthesize_into<CGAL::Parallel_if_available_tag>(a...) : SW::synthesize_into(a...);
+}
+
 void BM_analysis(benchmark::State& state) {
   const int level = int(state.range(0));
   const SW::Transform_weights& w = weights(state.range(1) != 0);
@@ -195,11 +209,11 @@ void BM_analysis(benchmark::State& state) {
   const std::size_t bytes = f.size() * sizeof(Point);
   std::vector<Point> dst(f); // touched: no page faults in the timed copies
   SW::Multiresolution_coefficients<Point> m;
-  SW::analyze_into(f, w, m, 0, parallel); // allocates and touches m once
+  analyze_into_p(parallel, f, w, m, 0); // allocates and touches m once
   Timing t;
   for (auto _ : state) {
     const Lap c = timed_memcpy(dst.data(), f.data(), bytes);
-    t.add(state, c, timed([&] { SW::analyze_into(f, w, m, 0, parallel); }));
+    t.add(state, c, timed([&] { analyze_into_p(parallel, f, w, m, 0); }));
   }
   t.report(state, bytes, parallel);
 }
@@ -212,11 +226,11 @@ void BM_synthesis(benchmark::State& state) {
   const std::size_t bytes = m.size() * sizeof(Point);
   std::vector<Point> dst(m.data());
   std::vector<Point> g;
-  SW::synthesize_into(m, level, w, g, parallel);
+  synthesize_into_p(parallel, m, level, w, g);
   Timing t;
   for (auto _ : state) {
     const Lap c = timed_memcpy(dst.data(), m.data().data(), bytes);
-    t.add(state, c, timed([&] { SW::synthesize_into(m, level, w, g, parallel); }));
+    t.add(state, c, timed([&] { synthesize_into_p(parallel, m, level, w, g); }));
   }
   t.report(state, bytes, parallel);
 }
@@ -231,7 +245,7 @@ void BM_analysis_alloc(benchmark::State& state) {
   Timing t;
   for (auto _ : state) {
     SW::Multiresolution_coefficients<Point> m;
-    time_value_returning(state, t, f.data(), bytes, [&] { return timed([&] { m = SW::analyze(f, w, 0, parallel); }); });
+    time_value_returning(state, t, f.data(), bytes, [&] { return timed([&] { m = analyze_p(parallel, f, w, 0); }); });
   }
   t.report(state, bytes, parallel);
 }
@@ -246,7 +260,7 @@ void BM_synthesis_alloc(benchmark::State& state) {
   for (auto _ : state) {
     std::vector<Point> g;
     time_value_returning(state, t, m.data().data(), bytes,
-                         [&] { return timed([&] { g = SW::synthesize(m, w, parallel); }); });
+                         [&] { return timed([&] { g = synthesize_p(parallel, m, w); }); });
   }
   t.report(state, bytes, parallel);
 }

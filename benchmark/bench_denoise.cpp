@@ -66,7 +66,7 @@ namespace {
 using Clock = std::chrono::steady_clock;
 double seconds_since(Clock::time_point t) { return std::chrono::duration<double>(Clock::now() - t).count(); }
 
-constexpr unsigned int kNeighbours = 24; // k of jet and bilateral smoothing (CGAL's examples use 24)
+constexpr unsigned int kNeighbors = 24; // k of jet and bilateral smoothing (CGAL's examples use 24)
 constexpr int kBilateralIterations = 3;  // CGAL's example iterates 3 times
 constexpr double kNoise = 0.005;         // σ, fraction of the bounding-box diagonal
 
@@ -195,15 +195,15 @@ void BM_denoise(benchmark::State& state, const Dataset* d, Method method) {
     const auto nmap = CGAL::Second_of_pair_property_map<Point_with_normal>();
     auto t = Clock::now();
     if (method == Method::jet || method == Method::jet_auto) {
-      CGAL::jet_smooth_point_set<CGAL::Sequential_tag>(pts, kNeighbours, CGAL::parameters::point_map(pmap));
+      CGAL::jet_smooth_point_set<CGAL::Sequential_tag>(pts, kNeighbors, CGAL::parameters::point_map(pmap));
     } else if (method == Method::bilateral) {
       if (d->estimate_normals) {
-        CGAL::jet_estimate_normals<CGAL::Sequential_tag>(pts, kNeighbours,
+        CGAL::jet_estimate_normals<CGAL::Sequential_tag>(pts, kNeighbors,
                                                          CGAL::parameters::point_map(pmap).normal_map(nmap));
-        CGAL::mst_orient_normals(pts, kNeighbours, CGAL::parameters::point_map(pmap).normal_map(nmap));
+        CGAL::mst_orient_normals(pts, kNeighbors, CGAL::parameters::point_map(pmap).normal_map(nmap));
       }
       for (int i = 0; i < kBilateralIterations; ++i)
-        CGAL::bilateral_smooth_point_set<CGAL::Sequential_tag>(pts, kNeighbours,
+        CGAL::bilateral_smooth_point_set<CGAL::Sequential_tag>(pts, kNeighbors,
                                                                CGAL::parameters::point_map(pmap).normal_map(nmap));
     }
     smooth_s = seconds_since(t);

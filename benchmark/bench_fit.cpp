@@ -14,7 +14,7 @@
 ///   - ours: `fit_geodesic_dome<Parallel_if_available_tag>` + `make_multiresolution_model`
 ///     ("spherical") + the closed surface of the finest level as a `Surface_mesh`
 ///     (Poisson's output is a mesh too); again with `Sequential_tag` (`ours_1t_s`);
-///   - `normals_s`: `jet_estimate_normals` (18 neighbours, parallel if available) +
+///   - `normals_s`: `jet_estimate_normals` (18 neighbors, parallel if available) +
 ///     `mst_orient_normals` (18); points it cannot orient are dropped, as in CGAL's examples;
 ///   - `poisson_s`: `poisson_surface_reconstruction_delaunay` with the cloud's own normals
 ///     (true normals for the synthetic clouds, the file's for kitten.xyz);
@@ -202,7 +202,7 @@ std::vector<Pwn> estimate_normals(const Cloud& c, std::size_t* dropped = nullptr
   return p;
 }
 
-/// CGAL's documented use: spacing = average distance to the 6 nearest neighbours,
+/// CGAL's documented use: spacing = average distance to the 6 nearest neighbors,
 /// default angle / radius / distance criteria (20°, 30, 0.375).
 Mesh poisson(const std::vector<Pwn>& p, bool* ok = nullptr) {
   Mesh m;

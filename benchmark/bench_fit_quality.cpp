@@ -155,7 +155,7 @@ Result run(const Case& c, std::size_t n, const Settings& s) {
   std::size_t ne = 0;
   for (std::size_t k = 0; k < dome.nodes.size(); ++k)
     for (int e = 0; e < 3; ++e) {
-      const std::size_t g = h.neighbours(J, k)[std::size_t(e)];
+      const std::size_t g = h.neighbors(J, k)[std::size_t(e)];
       if (g < k) continue;
       const double l = std::sqrt(CGAL::squared_distance(dome.nodes[k], dome.nodes[g]));
       s1 += l, s2 += l * l, ++ne;

@@ -23,7 +23,10 @@
 ///
 /// Errors: 30,000 area-uniform samples on the original mesh, distance to the result
 /// (AABB tree), mean and 99th percentile in % of the original bbox diagonal (how well
-/// the result covers the object). SI: self-intersecting face pairs
+/// the result covers the object); and back, 30,000 samples on the result, distance to
+/// the original mesh (how far the result strays from it: a web spanned between two
+/// parts, or a bulge where the data has a hole, which the first distance does not
+/// see). SI: self-intersecting face pairs
 /// (`PMP::self_intersections`); for ours also the worst over every level 0..J.
 /// cc and χ = V − E + F are counted on the result's vertex indices.
 ///
@@ -163,6 +166,7 @@ std::size_t self_intersecting_pairs(const Mesh& m) {
 struct Input {
   std::string name;
   Mesh mesh;
+  std::shared_ptr<Tree> tree; // of `mesh` once the Input has its place, for the distances back
   double diag = 0;
   std::size_t input_si = 0;
   Topology topo;
@@ -217,7 +221,8 @@ struct Row {
   std::string error;
   double seconds = 0;
   std::size_t faces = 0;
-  double mean = 0, p99 = 0; // % of the diagonal
+  double mean = 0, p99 = 0;           // original → result, % of the diagonal
+  double back_mean = 0, back_p99 = 0; // result → original, % of the diagonal
   std::size_t si = 0;
   long si_all = -1; // ours only: worst over levels 0..J
   Topology topo;
@@ -240,6 +245,12 @@ void measure(const Input& in, const Mesh& m, Row& r) {
   const std::size_t k = std::size_t(0.99 * double(d.size() - 1));
   std::nth_element(d.begin(), d.begin() + std::ptrdiff_t(k), d.end());
   r.p99 = 100.0 * d[k] / in.diag;
+  d.clear();
+  for (const auto& p : sw_bench::sample_mesh(m, 30000)) d.push_back(std::sqrt(in.tree->squared_distance(p)));
+  r.back_mean = 100.0 * std::accumulate(d.begin(), d.end(), 0.0) / double(d.size()) / in.diag;
+  const std::size_t kb = std::size_t(0.99 * double(d.size() - 1));
+  std::nth_element(d.begin(), d.begin() + std::ptrdiff_t(kb), d.end());
+  r.back_p99 = 100.0 * d[kb] / in.diag;
   r.ok = true;
 }
 
@@ -420,11 +431,12 @@ std::string fmt(const char* f, double x) {
 
 void print_row(const Input& in, std::size_t points, const char* variant, const Row& r) {
   if (!r.ok) {
-    std::printf("| %s | %zu | %s | %s | %s | failed: %s | | | | | | | |\n", in.name.c_str(), points, variant,
+    std::printf("| %s | %zu | %s | %s | %s | failed: %s | | | | | | | | | |\n", in.name.c_str(), points, variant,
                 r.method.c_str(), r.param.c_str(), r.error.c_str());
   } else {
-    std::printf("| %s | %zu | %s | %s | %s | %.2f | %zu | %.3f | %.3f | %zu | %s | %zu | %ld |\n", in.name.c_str(),
-                points, variant, r.method.c_str(), r.param.c_str(), r.seconds, r.faces, r.mean, r.p99, r.si,
+    std::printf("| %s | %zu | %s | %s | %s | %.2f | %zu | %.3f | %.3f | %.3f | %.3f | %zu | %s | %zu | %ld |\n",
+                in.name.c_str(), points, variant, r.method.c_str(), r.param.c_str(), r.seconds, r.faces, r.mean, r.p99,
+                r.back_mean, r.back_p99, r.si,
                 r.si_all < 0 ? "-" : std::to_string(r.si_all).c_str(), r.topo.components, r.topo.chi);
   }
   std::fflush(stdout);
@@ -503,7 +515,7 @@ int main(int argc, char** argv) {
   if (threads > 0) cap = std::make_unique<tbb::global_control>(tbb::global_control::max_allowed_parallelism, threads);
 #endif
 
-  std::printf("Data: %s. Distances: original mesh → result, %% of the original bbox diagonal. Time: wall clock, "
+  std::printf("Data: %s. Distances: original mesh → result and back (result → original), %% of the original bbox diagonal. Time: wall clock, "
               "one run%s.\n",
               dir.c_str(), threads > 0 ? (", thread cap " + std::to_string(threads)).c_str() : "");
 #ifdef SW_WITH_OPEN3D
@@ -524,9 +536,14 @@ int main(int argc, char** argv) {
                 why.empty() ? std::to_string(in.input_si).c_str() : "-", why.empty() ? "" : ("skipped: " + why).c_str());
     if (why.empty()) inputs.push_back(std::move(in));
   }
+  for (auto& in : inputs) { // the tree keeps a reference to the mesh: built where it stays
+    in.tree = std::make_shared<Tree>(faces(in.mesh).first, faces(in.mesh).second, in.mesh);
+    in.tree->accelerate_distance_queries();
+  }
 
-  std::printf("\n| shape | points | variant | method | level / depth | time s | faces | mean %% | p99 %% | SI | "
-              "SI (all levels) | cc | χ |\n|---|---:|---|---|---|---:|---:|---:|---:|---:|---:|---:|---:|\n");
+  std::printf("\n| shape | points | variant | method | level / depth | time s | faces | mean %% | p99 %% | back mean %% | "
+              "back p99 %% | SI | SI (all levels) | cc | χ |\n"
+              "|---|---:|---|---|---|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|\n");
   std::fflush(stdout);
 
   struct Summary {
@@ -607,22 +624,27 @@ int main(int argc, char** argv) {
   };
   auto cell = [](double x) { return std::isnan(x) ? std::string("-") : fmt("%.2f", x); };
   std::printf("\nOurs = surface attraction at level 4; ratios < 1 favour ours.\n\n| shape | variant | mean / Open3D | "
-              "mean / CGAL Poisson | p99 / Open3D | time / Open3D | shape run s |\n|---|---|---:|---:|---:|---:|---:|\n");
+              "mean / CGAL Poisson | p99 / Open3D | back mean / Open3D | back mean / CGAL Poisson | back p99 / Open3D | "
+              "time / Open3D | shape run s |\n|---|---|---:|---:|---:|---:|---:|---:|---:|---:|\n");
   for (const auto& s : summaries) {
     double run_s = 0;
     for (const auto& [n, t] : shape_seconds)
       if (n == s.shape) run_s = t;
-    std::printf("| %s | %s | %s | %s | %s | %s | %s |\n", s.shape.c_str(), s.variant.c_str(),
+    std::printf("| %s | %s | %s | %s | %s | %s | %s | %s | %s | %s |\n", s.shape.c_str(), s.variant.c_str(),
                 cell(ratio(s.rows, "ours_sa_l4", "open3d_poisson", &Row::mean)).c_str(),
                 cell(ratio(s.rows, "ours_sa_l4", "cgal_poisson", &Row::mean)).c_str(),
                 cell(ratio(s.rows, "ours_sa_l4", "open3d_poisson", &Row::p99)).c_str(),
+                cell(ratio(s.rows, "ours_sa_l4", "open3d_poisson", &Row::back_mean)).c_str(),
+                cell(ratio(s.rows, "ours_sa_l4", "cgal_poisson", &Row::back_mean)).c_str(),
+                cell(ratio(s.rows, "ours_sa_l4", "open3d_poisson", &Row::back_p99)).c_str(),
                 cell(ratio(s.rows, "ours_sa_l4", "open3d_poisson", &Row::seconds)).c_str(),
                 s.variant == std::string("clean") ? fmt("%.1f", run_s).c_str() : "");
   }
 
   // Geometric means over the suite, for each of our four runs.
   std::printf("\nGeometric mean over the suite (shapes × variants with both rows).\n\n| ours | mean / Open3D | mean / "
-              "CGAL Poisson | p99 / Open3D | time / Open3D |\n|---|---:|---:|---:|---:|\n");
+              "CGAL Poisson | p99 / Open3D | back mean / Open3D | back mean / CGAL Poisson | back p99 / Open3D | time / "
+              "Open3D |\n|---|---:|---:|---:|---:|---:|---:|---:|\n");
   for (const char* tok : {"ours_sa_auto", "ours_sa_l4", "ours_dm_auto", "ours_dm_l4"}) {
     auto gmean = [&](const std::string& other, double Row::*field) {
       double s = 0;
@@ -633,8 +655,11 @@ int main(int argc, char** argv) {
       }
       return n ? std::exp(s / n) : std::nan("");
     };
-    std::printf("| %s | %s | %s | %s | %s |\n", tok, cell(gmean("open3d_poisson", &Row::mean)).c_str(),
+    std::printf("| %s | %s | %s | %s | %s | %s | %s | %s |\n", tok, cell(gmean("open3d_poisson", &Row::mean)).c_str(),
                 cell(gmean("cgal_poisson", &Row::mean)).c_str(), cell(gmean("open3d_poisson", &Row::p99)).c_str(),
+                cell(gmean("open3d_poisson", &Row::back_mean)).c_str(),
+                cell(gmean("cgal_poisson", &Row::back_mean)).c_str(),
+                cell(gmean("open3d_poisson", &Row::back_p99)).c_str(),
                 cell(gmean("open3d_poisson", &Row::seconds)).c_str());
   }
   return 0;

@@ -339,7 +339,7 @@ void print_ablation() {
                                SW::Vertex_placement::finest_level}) {
           if (div != 16 && placement == SW::Vertex_placement::finest_level) continue;
           Mesh m;
-          SW::adaptive_surface(c.model, *c.h, a, m, placement);
+          SW::adaptive_surface(c.model, *c.h, a, m, SW::parameters::vertex_placement(placement));
           const Errors e = errors(c, m);
           std::printf("| %s | F/%zu | %s | %s | %zu | %.2e | %.2e | %.2e |\n", cloud.c_str(), div,
                       measure == SW::Rugosity_measure::deviation    ? "deviation"

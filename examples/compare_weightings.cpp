@@ -78,8 +78,8 @@ int main(int argc, char** argv) try {
   // Reading the table:
   // - spherical and exact weights keep the integral to rounding: λ_j is the true area mean.
   // - Uniform drifts little on smooth data: per parent the drift is about
-  //   (α_corner − α_centre)·(λ_centre − mean of the corners); the linear part of a smooth f
-  //   cancels in the second factor (the centre child's centroid is the corners' mean), and
+  //   (α_corner − α_center)·(λ_center − mean of the corners); the linear part of a smooth f
+  //   cancels in the second factor (the center child's centroid is the corners' mean), and
   //   the children's areas grow more equal as facets flatten. Noise does not cancel.
   // - Dropping details replaces 4 children by their weighted mean; the α-weighted mean is
   //   the best constant in the α-weighted L2 norm, and other weights lose only quadratically

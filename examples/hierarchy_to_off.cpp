@@ -39,7 +39,7 @@ int main(int argc, char** argv) {
     SW::level_to_face_graph(h, j, level);
 
     // The dome: one node per facet (at the facet's direction on the unit sphere),
-    // one cell per primal vertex. Every node has exactly 3 neighbours.
+    // one cell per primal vertex. Every node has exactly 3 neighbors.
     Mesh dome;
     SW::dome_to_face_graph(h, j, dome);
 

@@ -51,8 +51,8 @@ int main() {
   const auto budget = SW::selective_fusion(model, h, SWP::target_faces(2000));
   row("target 2000 faces", budget);
 
-  // 4. The closed, crack-free surface (neighbours at most one level apart, coarse
-  //    facets split at the midpoints of finer neighbours) and the adaptive dome.
+  // 4. The closed, crack-free surface (neighbors at most one level apart, coarse
+  //    facets split at the midpoints of finer neighbors) and the adaptive dome.
   Mesh surface, wire;
   SW::adaptive_surface(model, h, all, surface);
   SW::adaptive_dome(model, h, all, wire);

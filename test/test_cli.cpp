@@ -102,7 +102,7 @@ protected:
     EXPECT_TRUE(r.out.empty()) << joined << "\n" << r.out;
   }
 
-  /// A level-`J` model of a sphere with a colour channel, written to `name`.
+  /// A level-`J` model of a sphere with a color channel, written to `name`.
   std::string write_sphere_model(const std::string& name, int J = 3) const {
     SW::Icosahedral_hierarchy h(J);
     std::vector<K::Point_3> nodes;
@@ -263,7 +263,7 @@ TEST_F(Cli_test, SurfaceOneLevelEveryFormat) {
     EXPECT_NE(r.out.find("wrote s."), std::string::npos);
     EXPECT_TRUE(fs::is_regular_file(file(out)));
   }
-  // OFF with colours: "COFF", V = 10*4^2+2 = 162, F = 320.
+  // OFF with colors: "COFF", V = 10*4^2+2 = 162, F = 320.
   std::istringstream off(slurp(file("s.off")));
   std::string head;
   std::size_t nv = 0, nf = 0;
@@ -323,6 +323,7 @@ TEST_F(Cli_test, FitThenInfoThenSurface) {
   EXPECT_TRUE(r.err.empty()) << r.err; // stderr is not a terminal: no progress bar
   EXPECT_NE(r.out.find("fitted level 3 (1280 nodes) to 4000 points"), std::string::npos) << r.out;
   EXPECT_NE(r.out.find("p99/diag"), std::string::npos) << r.out;
+  EXPECT_NE(r.out.find("distance from level 3's surface back to the nearest input point"), std::string::npos) << r.out;
   // The model reads back, with the stored report.
   std::optional<SW::Fit_report> rep;
   const auto m = SW::read_model<K>(file("c.swm"), &rep);
@@ -456,7 +457,8 @@ TEST_F(Cli_test, OutputCheckedBeforeAnyWork) {
     };
     expect_error(with("nodir/x" + ext), 1, "directory 'nodir' does not exist");
     expect_error(with("ro/x" + ext), 1, "directory 'ro' is read-only");
-    expect_error(with("c.xyz/x" + ext), 1, "c.xyz");
+    expect_error(with("c.xyz/x" + ext), 1, "'c.xyz' is not a directory");
+    expect_error(with("c.xyz/sub/x" + ext), 1, "'c.xyz' is not a directory");
   }
   expect_error({"surface", "absent.swm", "--all-levels", "ro/levels"}, 1, "directory 'ro' is read-only");
   expect_error({"surface", "absent.swm", "--all-levels", "c.xyz/levels"}, 1, "'c.xyz' is not a directory");
@@ -532,7 +534,7 @@ TEST_F(Cli_test, DenoiseThatFiltersNothingSaysSoAndWritesNothing) {
   expect_error({"denoise", "m4.swm", "-o", "d.swm", "--threshold", "auto", "--geometry-only"}, 1,
                "nothing done, no file written: no detail level looks like noise (the finest, 3, already carries shape");
   EXPECT_FALSE(fs::exists(file("d.swm")));
-  // Its colour channel is thresholded: written, with a note on the geometry.
+  // Its color channel is thresholded: written, with a note on the geometry.
   Result c = run({"denoise", "m4.swm", "-o", "c.swm", "--threshold", "auto"});
   EXPECT_EQ(c.code, 0) << c.err;
   EXPECT_NE(c.err.find("note: the geometry was not thresholded: no detail level looks like noise"), std::string::npos)

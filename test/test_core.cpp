@@ -93,7 +93,7 @@ TEST(Hierarchy, OutwardOrientationAndChildrenRule) {
       const auto& p = h.facet(j, k);
       for (int i = 0; i < 3; ++i) EXPECT_EQ(h.facet(j + 1, 4 * k + 1 + i)[0], p[i]); // corner child at v_i
       const auto& c0 = h.facet(j + 1, 4 * k);
-      // centre child's vertices are the midpoints, shared with the corner children
+      // center child's vertices are the midpoints, shared with the corner children
       EXPECT_EQ(h.facet(j + 1, 4 * k + 1)[1], c0[0]);
       EXPECT_EQ(h.facet(j + 1, 4 * k + 2)[1], c0[1]);
       EXPECT_EQ(h.facet(j + 1, 4 * k + 3)[1], c0[2]);
@@ -101,15 +101,15 @@ TEST(Hierarchy, OutwardOrientationAndChildrenRule) {
     }
 }
 
-TEST(Hierarchy, NeighboursShareTheirEdgeReversed) {
+TEST(Hierarchy, NeighborsShareTheirEdgeReversed) {
   const auto& h = hier6();
   for (int j = 0; j <= 6; ++j)
     for (std::size_t k = 0; k < h.facets(j).size(); ++k)
       for (int e = 0; e < 3; ++e) {
-        const std::size_t g = h.neighbours(j, k)[e];
+        const std::size_t g = h.neighbors(j, k)[e];
         ASSERT_NE(g, k);
         const int e2 = h.edge_towards(j, g, k);
-        ASSERT_GE(e2, 0) << "neighbour relation not symmetric at level " << j;
+        ASSERT_GE(e2, 0) << "neighbor relation not symmetric at level " << j;
         EXPECT_EQ(h.facet(j, k)[e], h.facet(j, g)[(e2 + 1) % 3]);
         EXPECT_EQ(h.facet(j, k)[(e + 1) % 3], h.facet(j, g)[e2]);
       }
@@ -127,7 +127,7 @@ TEST(Hierarchy, VertexFacetsCounterClockwise) {
         const std::uint32_t f = vf.begin(v)[i], g = vf.begin(v)[(i + 1) % n];
         ++count[f];
         EXPECT_GE(SW::Icosahedral_hierarchy::corner_of(h.facet(j, f), std::uint32_t(v)), 0);
-        EXPECT_GE(h.edge_towards(j, f, g), 0); // consecutive facets are edge-neighbours
+        EXPECT_GE(h.edge_towards(j, f, g), 0); // consecutive facets are edge-neighbors
         // counter-clockwise: (centroid_f − v) × (centroid_g − v) points outwards
         auto cf = h.facet_direction(j, f), cg = h.facet_direction(j, g);
         const auto& p = h.vertex(v);
@@ -157,7 +157,7 @@ TEST(Hierarchy, MemoryGuardFailsUpFront) {
 namespace {
 /// Level j exported into the empty graph `m` and its dome into the empty `dome`,
 /// any MutableFaceGraph: the counts, closed, triangles; the dome's 12 pentagons
-/// among hexagons, each of its vertices (nodes) with exactly 3 neighbours (paper §3.2).
+/// among hexagons, each of its vertices (nodes) with exactly 3 neighbors (paper §3.2).
 template <class Graph>
 void check_level_and_dome_export(const SW::Icosahedral_hierarchy& h, int j, Graph& m, Graph& dome) {
   SW::level_to_face_graph(h, j, m);
@@ -567,7 +567,7 @@ TEST(Transform, AreaWeightedIntegralIsPreservedOnlyWithAreaWeights) {
   const auto& h = hier6();
   const int J = 6;
   // A rough function: for a smooth one the uniform drift nearly cancels
-  // ((3/4)(α_corner − α_centre)(λ_c0 − mean of corners) per parent, second order).
+  // ((3/4)(α_corner − α_center)(λ_c0 − mean of corners) per parent, second order).
   std::mt19937_64 rng(11);
   std::vector<double> f(number_of_facets(J));
   for (std::size_t k = 0; k < f.size(); ++k) {
@@ -784,12 +784,12 @@ void check_hand_computed_two_levels(const SW::Transform_weights& w, const std::v
     const auto ch = children(s1[p], &c.detail(1, p, 1), weights(alpha2, p));
     std::copy(ch.begin(), ch.end(), s2.begin() + std::ptrdiff_t(4 * p));
   }
-  const char* eq_centre = uniform ? "eq. 17" : "eq. 16";
+  const char* eq_center = uniform ? "eq. 17" : "eq. 16";
   const auto g1 = SW::synthesize(c, 1, w), g2 = SW::synthesize(c, 2, w);
   for (std::size_t k = 0; k < s1.size(); ++k)
-    expect_close(g1[k], s1[k], k % 4 == 0 ? eq_centre : "eq. 15", 1, k / 4, int(k % 4));
+    expect_close(g1[k], s1[k], k % 4 == 0 ? eq_center : "eq. 15", 1, k / 4, int(k % 4));
   for (std::size_t k = 0; k < s2.size(); ++k)
-    expect_close(g2[k], s2[k], k % 4 == 0 ? eq_centre : "eq. 15", 2, k / 4, int(k % 4));
+    expect_close(g2[k], s2[k], k % 4 == 0 ? eq_center : "eq. 15", 2, k / 4, int(k % 4));
 }
 } // namespace
 
@@ -843,9 +843,9 @@ TEST(Transform, ParallelEqualsSequential) {
   std::mt19937_64 rng(9);
   std::vector<Point> f(number_of_facets(6));
   for (auto& x : f) x = random_value<Point>(rng);
-  auto a = SW::analyze(f, w, 0, false), b = SW::analyze(f, w, 0, true);
+  auto a = SW::analyze(f, w, 0), b = SW::analyze<CGAL::Parallel_if_available_tag>(f, w, 0);
   EXPECT_TRUE(a.data() == b.data());
-  EXPECT_TRUE(SW::synthesize(a, w, false) == SW::synthesize(a, w, true));
+  EXPECT_TRUE(SW::synthesize(a, w) == SW::synthesize<CGAL::Parallel_if_available_tag>(a, w));
 }
 
 TEST(Transform, WeightsByName) {
@@ -900,6 +900,20 @@ std::vector<T> stepwise_synthesis(const SW::Multiresolution_coefficients<T>& m, 
   return cur;
 }
 
+// The transform with TBB or not, chosen at run time (the API takes a ConcurrencyTag).
+template <class... A> auto analyze_p(bool par, const A&... a) {
+  return par ? SW::analyze<CGAL::Parallel_if_available_tag>(a...) : SW::analyze(a...);
+}
+template <class... A> void analyze_into_p(bool par, A&&... a) {
+  par ? SW::analyze_into<CGAL::Parallel_if_available_tag>(a...) : SW::analyze_into(a...);
+}
+template <class... A> auto synthesize_p(bool par, const A&... a) {
+  return par ? SW::synthesize<CGAL::Parallel_if_available_tag>(a...) : SW::synthesize(a...);
+}
+template <class... A> void synthesize_into_p(bool par, A&&... a) {
+  par ? SW::synthesize_into<CGAL::Parallel_if_available_tag>(a...) : SW::synthesize_into(a...);
+}
+
 template <class T>
 void check_fused_equals_stepwise(const SW::Transform_weights& w, int J) {
   std::mt19937_64 rng(100 + J);
@@ -909,11 +923,11 @@ void check_fused_equals_stepwise(const SW::Transform_weights& w, int J) {
     if (c < 0) continue;
     const std::vector<T> ref = stepwise_analysis(f, w, c);
     for (bool par : {false, true}) {
-      auto m = SW::analyze(f, w, c, par);
+      auto m = analyze_p(par, f, w, c);
       ASSERT_TRUE(same_bits(m.data().data(), ref.data(), ref.size())) << w.name() << " J " << J << " c " << c;
       for (int L = c; L <= J; ++L) {
         const std::vector<T> g = stepwise_synthesis(m, L, w);
-        ASSERT_TRUE(same_bits(SW::synthesize(m, L, w, par).data(), g.data(), g.size()))
+        ASSERT_TRUE(same_bits(synthesize_p(par, m, L, w).data(), g.data(), g.size()))
             << w.name() << " J " << J << " c " << c << " L " << L;
       }
     }
@@ -1010,7 +1024,7 @@ TEST(FastPaths, IntoVariantsReuseStorageAndAgree) {
   std::vector<Point> g;
   SW::synthesize_into(m, 6, w, g);
   const Point* gs = g.data();
-  SW::synthesize_into(m, 6, w, g, true);
+  SW::synthesize_into<CGAL::Parallel_if_available_tag>(m, 6, w, g);
   EXPECT_EQ(g.data(), gs);
   EXPECT_TRUE(g == SW::synthesize(m, w));
   SW::analyze_into(f, w, m, 2); // other levels: reshaped
@@ -1043,16 +1057,16 @@ void check_value_returning_equals_into(const SW::Transform_weights& w, int J) {
   for (int c : {0, J / 2, J - 1, J}) { // c = J: the values themselves, no details
     if (c < 0) continue;
     for (const bool par : {false, true}) {
-      const SW::Multiresolution_coefficients<T> m = SW::analyze(f, w, c, par);
+      const SW::Multiresolution_coefficients<T> m = analyze_p(par, f, w, c);
       ASSERT_EQ(m.coarsest_level(), c);
       ASSERT_EQ(m.finest_level(), J);
       ASSERT_EQ(m.size(), f.size());
       SW::Multiresolution_coefficients<T> fresh, reshaped = SW::analyze(other, w, c == 0 ? J : 0),
                                                  reused = SW::analyze(other, w, c);
-      SW::analyze_into(f, w, fresh, c, par);
-      SW::analyze_into(f, w, reshaped, c, par);
+      analyze_into_p(par, f, w, fresh, c);
+      analyze_into_p(par, f, w, reshaped, c);
       const T* storage = reused.data().data();
-      SW::analyze_into(f.begin(), f.end(), w, reused, c, par);
+      analyze_into_p(par, f.begin(), f.end(), w, reused, c);
       ASSERT_EQ(reused.data().data(), storage);
       for (const auto* into : {&fresh, &reshaped, &reused}) {
         ASSERT_EQ(into->coarsest_level(), c);
@@ -1060,20 +1074,20 @@ void check_value_returning_equals_into(const SW::Transform_weights& w, int J) {
         ASSERT_TRUE(same_bits(into->data().data(), m.data().data(), m.size())) << w.name() << " J " << J << " c " << c;
       }
       for (int L : {c, (c + J) / 2, J}) {
-        const std::vector<T> g = SW::synthesize(m, L, w, par);
+        const std::vector<T> g = synthesize_p(par, m, L, w);
         ASSERT_EQ(g.size(), number_of_facets(L));
         std::vector<T> empty, full(other), small;
         small.reserve(other.size());
         small.assign(other.begin(), other.begin() + 5);
         for (std::vector<T>* out : {&empty, &full, &small}) {
-          SW::synthesize_into(m, L, w, *out, par);
+          synthesize_into_p(par, m, L, w, *out);
           ASSERT_EQ(out->size(), g.size());
           ASSERT_TRUE(same_bits(out->data(), g.data(), g.size()))
               << w.name() << " J " << J << " c " << c << " L " << L;
         }
       }
-      const std::vector<T> finest = SW::synthesize(m, w, par);
-      ASSERT_TRUE(same_bits(finest.data(), SW::synthesize(m, J, w, par).data(), finest.size()));
+      const std::vector<T> finest = synthesize_p(par, m, w);
+      ASSERT_TRUE(same_bits(finest.data(), synthesize_p(par, m, J, w).data(), finest.size()));
     }
   }
 }

@@ -43,7 +43,7 @@ using Coefficients = SW::Multiresolution_coefficients<Point>;
 
 namespace {
 
-constexpr int J = 5; // 20480 nodes for 50,000 points: the automatic level's neighbourhood
+constexpr int J = 5; // 20480 nodes for 50,000 points: the automatic level's neighborhood
 
 /// A fitted noisy cloud with its truth.
 struct Case {
@@ -51,7 +51,7 @@ struct Case {
   std::function<double(const Point&)> distance; // to the true surface
   double R = 1;                                  // bounding radius, for relative errors
   Model model;                                   // of the noisy fit
-  std::vector<Point> truth_points;               // colour case: the true node positions' colours
+  std::vector<Point> truth_points;               // color case: the true node positions' colors
 };
 
 struct Errors {
@@ -231,7 +231,7 @@ TEST(DenoiseExact, ZeroLevelsBroadcastsTheAncestorUnderEveryPolicy) {
 
 // Thresholding keeps λ_0..λ_j0 bitwise (j0 the lowest filtered level) and is an
 // ordinary change of coefficients: analysing the filtered λ_J again with the
-// model's own policy returns the filtered coefficients to rounding. The centre
+// model's own policy returns the filtered coefficients to rounding. The center
 // child absorbs −Σ w_l Δγ_l / w_0 (eq. 16), so the filtered surface depends on
 // the policy, unlike the zero-level filter's.
 TEST(DenoiseExact, ThresholdingKeepsCoarseLevelsAndReanalyses) {
@@ -418,9 +418,9 @@ TEST(DenoiseGain, StopAtACoarserLevel) {
   EXPECT_LT(z4.max, 10 * raw4.max); // coarser, not broken
 }
 
-TEST(DenoiseGain, ColourChannel) {
-  // A smooth colour field on the ellipsoid, per-point colour noise σ = 0.05;
-  // each node takes its nearest point's colour (white noise on the nodes).
+TEST(DenoiseGain, ColorChannel) {
+  // A smooth color field on the ellipsoid, per-point color noise σ = 0.05;
+  // each node takes its nearest point's color (white noise on the nodes).
   SY::Ellipsoid<K> e(1.0, 0.6, 0.3);
   auto cloud = e.sample(50000, 11);
   auto truth = [](const Point& p) {
@@ -428,14 +428,14 @@ TEST(DenoiseGain, ColourChannel) {
   };
   std::mt19937_64 rng(12);
   std::normal_distribution<double> g(0, 0.05);
-  std::vector<SW::Channel_value> colours(cloud.size());
+  std::vector<SW::Channel_value> colors(cloud.size());
   for (std::size_t i = 0; i < cloud.size(); ++i) {
-    colours[i] = truth(cloud.points[i]);
-    for (double& x : colours[i]) x += g(rng);
+    colors[i] = truth(cloud.points[i]);
+    for (double& x : colors[i]) x += g(rng);
   }
   auto dome = SW::fit_geodesic_dome(cloud.points, SWP::level(J));
-  Model m = SW::make_multiresolution_model(dome, "spherical", {{"color", SW::node_attributes(dome, colours)}});
-  auto colour_error = [&](const Model& mm) {
+  Model m = SW::make_multiresolution_model(dome, "spherical", {{"color", SW::node_attributes(dome, colors)}});
+  auto color_error = [&](const Model& mm) {
     const auto c = mm.level_channel("color", J);
     const auto p = mm.level_points(J);
     double s = 0;
@@ -446,25 +446,25 @@ TEST(DenoiseGain, ColourChannel) {
     }
     return s / double(c.size());
   };
-  const double raw = colour_error(m);
+  const double raw = color_error(m);
   Model hard = m, soft = m, zero = m;
   auto rep = SW::denoise(hard, SWP::threshold(SW::Universal_threshold()));
   SW::denoise(soft, SWP::threshold(SW::Universal_threshold()).soft_threshold(true));
   SW::zero_detail_levels(zero, {J - 2, J - 1});
-  const double eh = colour_error(hard), es = colour_error(soft), ez = colour_error(zero);
+  const double eh = color_error(hard), es = color_error(soft), ez = color_error(zero);
   ASSERT_EQ(rep.size(), 2u);
   EXPECT_EQ(rep[1].channel, "color");
-  std::printf("  colour noise 0.05: mean colour error none %.4f, auto hard %.4f, auto soft %.4f, zero %d,%d %.4f "
+  std::printf("  color noise 0.05: mean color error none %.4f, auto hard %.4f, auto soft %.4f, zero %d,%d %.4f "
               "(sigma_%d estimate %.4f)\n",
               raw, eh, es, J - 2, J - 1, ez, J - 1, rep[1].levels.back().sigma);
-  // σ of the finest colour details of white noise 0.05: √(3/4)·0.05 ≈ 0.043 (uniform weights)
+  // σ of the finest color details of white noise 0.05: √(3/4)·0.05 ≈ 0.043 (uniform weights)
   EXPECT_NEAR(rep[1].levels.back().sigma, 0.043, 0.01);
-  std::printf("  colour levels thresholded:");
+  std::printf("  color levels thresholded:");
   for (const auto& l : rep[1].levels) std::printf(" %d (sigma %.4f)", l.level, l.sigma);
   std::printf("\n");
   EXPECT_LT(eh, 0.75 * raw);
   EXPECT_LT(es, 0.75 * raw);
-  // with filter_channels(false) the colour is left alone
+  // with filter_channels(false) the color is left alone
   Model only_geometry = m;
   SW::denoise(only_geometry, SWP::threshold(SW::Universal_threshold()).filter_channels(false));
   EXPECT_EQ(only_geometry.channels.at("color").data(), m.channels.at("color").data());

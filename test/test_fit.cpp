@@ -168,7 +168,7 @@ TEST(FitMatching, DirectionalSpreadsNodesOnTheArrowTipBetterThanEuclidean) {
     std::size_t ne = 0;
     for (std::size_t k = 0; k < dome.nodes.size(); ++k)
       for (int e = 0; e < 3; ++e) {
-        const std::size_t g = h.neighbours(4, k)[e];
+        const std::size_t g = h.neighbors(4, k)[e];
         if (g < k) continue;
         const double l = std::sqrt(CGAL::squared_distance(dome.nodes[k], dome.nodes[g]));
         s1 += l;
@@ -317,10 +317,10 @@ TEST(FitLevel, AutomaticLevelFollowsPointsPerNode) {
 TEST(FitModel, ModelOfADomeReconstructsItsNodes) {
   using EK = CGAL::Exact_predicates_inexact_constructions_kernel;
   auto c = SY::Ellipsoid<EK>(1.0, 0.8, 0.6).sample(5000, 4);
-  std::vector<SW::Channel_value> colour(c.size());
-  for (std::size_t i = 0; i < c.size(); ++i) colour[i] = {c.points[i].x() > 0 ? 1.0 : 0.0, 0.5, 0.25};
+  std::vector<SW::Channel_value> color(c.size());
+  for (std::size_t i = 0; i < c.size(); ++i) color[i] = {c.points[i].x() > 0 ? 1.0 : 0.0, 0.5, 0.25};
   auto dome = SW::fit_geodesic_dome(c.points, SWP::level(3));
-  auto model = SW::make_multiresolution_model(dome, "spherical", {{"color", SW::node_attributes(dome, colour)}});
+  auto model = SW::make_multiresolution_model(dome, "spherical", {{"color", SW::node_attributes(dome, color)}});
   EXPECT_EQ(model.finest_level(), 3);
   EXPECT_EQ(model.input_points, c.size());
   auto back = model.level_points(3);

@@ -262,14 +262,14 @@ TEST(Read, XyzWithAndWithoutNormals) {
   EXPECT_EQ(c.size(), 4u);
 }
 
-TEST(Read, AsciiPlyWithNormalsAndColours) {
+TEST(Read, AsciiPlyWithNormalsAndColors) {
   const std::string ply =
       "ply\nformat ascii 1.0\nelement vertex 4\nproperty float x\nproperty float y\nproperty float z\n"
       "property float nx\nproperty float ny\nproperty float nz\n"
       "property uchar red\nproperty uchar green\nproperty uchar blue\nproperty int label\n"
       "element face 1\nproperty list uchar int vertex_indices\nend_header\n"
       "0 0 0 0 0 -1 255 0 0 7\n1 0 0 1 0 0 0 255 0 7\n0 1 0 0 1 0 0 0 255 7\n0 0 1 0 0 1 51 102 153 7\n3 0 1 2\n";
-  const auto c = SW::read_point_cloud(tmp().file("colours.ply", ply));
+  const auto c = SW::read_point_cloud(tmp().file("colors.ply", ply));
   ASSERT_EQ(c.size(), 4u);
   ASSERT_EQ(c.normals.size(), 4u);
   ASSERT_EQ(c.colors.size(), 4u);
@@ -282,7 +282,7 @@ TEST(Read, AsciiPlyWithNormalsAndColours) {
   EXPECT_DOUBLE_EQ(c.colors[3][2], 0.6);
 }
 
-TEST(Read, BinaryPlyAndFloatColours) {
+TEST(Read, BinaryPlyAndFloatColors) {
   auto c = SW::read_point_cloud(tmp().file("binary.ply", binary_ply({{0, 0, 0}, {1, 0, 0}, {0, 1, 0}, {0, 0, 1}, {0.25, 0.5, 0.125}})));
   ASSERT_EQ(c.size(), 5u);
   EXPECT_EQ(c.points[4], Point(0.25, 0.5, 0.125)); // doubles kept exactly
@@ -291,11 +291,11 @@ TEST(Read, BinaryPlyAndFloatColours) {
   ASSERT_EQ(c.colors.size(), 5u);
   EXPECT_DOUBLE_EQ(c.colors[3][0], 30 / 255.0);
   EXPECT_DOUBLE_EQ(c.colors[3][1], 1.0);
-  // Float colour channels named r g b are taken as [0,1].
+  // Float color channels named r g b are taken as [0,1].
   const std::string ply = "ply\nformat ascii 1.0\nelement vertex 4\nproperty double x\nproperty double y\n"
                           "property double z\nproperty float r\nproperty float g\nproperty float b\nend_header\n"
                           "0 0 0 0.5 0.25 1\n1 0 0 0 0 0\n0 1 0 1 1 1\n0 0 1 0.1 0.2 0.3\n";
-  c = SW::read_point_cloud(tmp().file("float_colours.ply", ply));
+  c = SW::read_point_cloud(tmp().file("float_colors.ply", ply));
   ASSERT_EQ(c.colors.size(), 4u);
   EXPECT_FLOAT_EQ(float(c.colors[0][0]), 0.5f);
   EXPECT_FLOAT_EQ(float(c.colors[0][1]), 0.25f);
@@ -316,8 +316,8 @@ TEST(Read, OffVariants) {
   c = SW::read_point_cloud(tmp().file("normals.off", "NOFF\n4 0 0\n0 0 0 -1 0 0\n1 0 0 1 0 0\n0 1 0 0 1 0\n0 0 1 0 0 1\n"));
   ASSERT_EQ(c.normals.size(), 4u);
   EXPECT_EQ(c.normals[0], Vector(-1, 0, 0));
-  // COFF: colours (integers 0..255).
-  c = SW::read_point_cloud(tmp().file("colours.off", "COFF\n4 1 0\n0 0 0 255 0 0 255\n1 0 0 0 255 0 255\n"
+  // COFF: colors (integers 0..255).
+  c = SW::read_point_cloud(tmp().file("colors.off", "COFF\n4 1 0\n0 0 0 255 0 0 255\n1 0 0 0 255 0 255\n"
                                                      "0 1 0 0 0 255 255\n0 0 1 51 51 51 255\n3 0 1 2\n"));
   ASSERT_EQ(c.colors.size(), 4u);
   EXPECT_DOUBLE_EQ(c.colors[0][0], 1.0);
@@ -380,9 +380,9 @@ TEST(Hostile, CoffShortVertexLine) {
                                  {"OFF", "ends after 1 of its 2 vertices"});
 }
 
-TEST(Hostile, CoffColourIndexAndOutOfRangeColours) {
+TEST(Hostile, CoffColorIndexAndOutOfRangeColors) {
   expect_error<SW::Corrupt_file>([&] { SW::read_point_cloud(tmp().file("index.off", "COFF\n1 0 0\n0 0 0 1e16\n")); },
-                                 {"OFF", "colour-map"});
+                                 {"OFF", "color-map"});
   // Out of range: clamped to [0,1] (decimals when one channel is a decimal).
   const auto c = SW::read_point_cloud(tmp().file("range.off", "COFF\n4 0 0\n0 0 0 300 -1 0.5\n1 0 0 300 -1 128\n"
                                                               "0 1 0 1e300 nan 1\n0 0 1 0 0 0 0\n"));
@@ -487,7 +487,7 @@ TEST(Read, OtherOffHeadersAndBinaryOff) {
   ASSERT_EQ(c.size(), 4u);
   EXPECT_EQ(c.points[1], Point(1, 0, 0));
   EXPECT_EQ(c.points[3], Point(0, 0, 1));
-  // NCOFF and STOFF: normals, colours (decimals) and texture coordinates.
+  // NCOFF and STOFF: normals, colors (decimals) and texture coordinates.
   c = SW::read_point_cloud(tmp().file("nc.off", "STNCOFF\n4 0 0\n0 0 0 0 0 1 0.5 0.5 0.5 1 0 0\n1 0 0 0 0 1 1 1 1 1 0 0\n"
                                                  "0 1 0 0 0 1 0 0 0 1 0 0\n0 0 1 0 0 1 0.25 0.5 1 0 0\n"));
   ASSERT_EQ(c.normals.size(), 4u);
@@ -557,7 +557,7 @@ TEST_F(Cgal_data, PointFiles) {
   expect_error<SW::Invalid_input>([&] { SW::read_point_cloud(dir() + "points_3/point_set_2.xyz"); }, {"coplanar"});
 }
 
-TEST_F(Cgal_data, MeshesAndColours) {
+TEST_F(Cgal_data, MeshesAndColors) {
   auto c = SW::read_point_cloud(dir() + "meshes/elephant.off");
   EXPECT_EQ(c.size(), 2775u);
   c = SW::read_point_cloud(dir() + "meshes/sphere.ply"); // a PLY mesh: its 162 vertices
@@ -568,7 +568,7 @@ TEST_F(Cgal_data, MeshesAndColours) {
   EXPECT_DOUBLE_EQ(c.colors[0][0], 1.0);
   EXPECT_DOUBLE_EQ(c.colors[0][2], 0.0);
   EXPECT_DOUBLE_EQ(c.colors[2][0], 128 / 255.0);
-  c = SW::read_point_cloud(dir() + "points_3/b9_training.ply"); // binary, float, uchar colours
+  c = SW::read_point_cloud(dir() + "points_3/b9_training.ply"); // binary, float, uchar colors
   EXPECT_EQ(c.size(), 22300u);
   ASSERT_EQ(c.colors.size(), 22300u);
   double sum = 0;
@@ -841,7 +841,7 @@ TEST(Modifiers, Hole) {
   const double expected = (1 - std::cos(radius)) / 2 * 50000; // cap area / sphere area
   EXPECT_NEAR(double(removed), expected, 5 * std::sqrt(expected));
   const Vector u = Vector(1, 1, 0) / std::sqrt(2.0);
-  for (const Point& p : c.points) EXPECT_LT((p - CGAL::ORIGIN) * u, std::cos(radius) + 1e-3); // bbox centre ≈ 0
+  for (const Point& p : c.points) EXPECT_LT((p - CGAL::ORIGIN) * u, std::cos(radius) + 1e-3); // bbox center ≈ 0
   EXPECT_EQ(c.normals.size(), c.size());
 }
 

@@ -78,7 +78,7 @@ Solid sphere() { return {[](double z) { return std::sqrt(std::max(0.0, 1 - (z - 
 Solid ellipsoid() {
   return {[](double z) { return std::sqrt(std::max(0.0, 1 - (z - 2) * (z - 2) / 4)); }, 4, 0.6, false, 1};
 }
-// Waist half the ends: a deeper waist is seen from the centre only at grazing
+// Waist half the ends: a deeper waist is seen from the center only at grazing
 // angles, and a dome fitted from there samples its flanks too thinly (DESIGN §8).
 Solid hourglass() {
   return {[](double z) { return 0.5 + 0.5 * (z - 2) * (z - 2) / 4; }, 4, 1, false, 1};

@@ -19,7 +19,7 @@ TEST(Level10, BuildsAnalysesAndSynthesises) {
   ASSERT_EQ(h.vertices().size(), 10485762u);
   // spot checks of the structure at the deepest level
   for (std::size_t k = 0; k < h.facets(J).size(); k += 99991)
-    for (int e = 0; e < 3; ++e) ASSERT_GE(h.edge_towards(J, h.neighbours(J, k)[e], k), 0);
+    for (int e = 0; e < 3; ++e) ASSERT_GE(h.edge_towards(J, h.neighbors(J, k)[e], k), 0);
   SW::Transform_weights w(h, SW::Spherical_area());
   std::vector<double> f(SW::number_of_facets(J));
   for (std::size_t k = 0; k < f.size(); ++k) {

@@ -1,7 +1,7 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 // Tests of the model's outputs: model_io.h (file format round trip and every
 // way a file can be bad), fit_report.h (distances on a known case),
-// write_surfaces.h (formats, colours, atomic writes).
+// write_surfaces.h (formats, colors, atomic writes).
 #include <CGAL/Spherical_wavelet/internal/platform.h>
 #include <CGAL/Spherical_wavelet/Icosahedral_hierarchy.h>
 #include <CGAL/Spherical_wavelet/Multiresolution_model.h>
@@ -80,7 +80,7 @@ void write_bytes(const std::string& f, const std::vector<unsigned char>& b) {
   os.write(reinterpret_cast<const char*>(b.data()), std::streamsize(b.size()));
 }
 
-/// A model of random data at level J with a colour and a normal channel.
+/// A model of random data at level J with a color and a normal channel.
 Model random_model(int J, const std::string& weighting, unsigned seed = 7, bool channels = true) {
   std::mt19937 rng(seed);
   std::uniform_real_distribution<double> u(-2, 2), c01(0, 1);
@@ -93,7 +93,7 @@ Model random_model(int J, const std::string& weighting, unsigned seed = 7, bool 
     for (std::size_t i = 0; i < n; ++i) ch["normal"].push_back({u(rng), u(rng), u(rng)});
   }
   Model m = SW::make_multiresolution_model<K>(nodes, weighting, ch);
-  m.centre = {0.125, -0.5, 1.0 / 3.0};
+  m.center = {0.125, -0.5, 1.0 / 3.0};
   m.radius = 3.75;
   m.bbox = {-2, -2, -2, 2, 2, 2};
   m.input_points = 12345;
@@ -105,7 +105,7 @@ void expect_bit_identical(const Model& a, const Model& b) {
   ASSERT_EQ(a.finest_level(), b.finest_level());
   EXPECT_EQ(a.weighting, b.weighting);
   EXPECT_EQ(a.input_points, b.input_points);
-  EXPECT_EQ(0, std::memcmp(a.centre.data(), b.centre.data(), sizeof a.centre));
+  EXPECT_EQ(0, std::memcmp(a.center.data(), b.center.data(), sizeof a.center));
   EXPECT_EQ(0, std::memcmp(&a.radius, &b.radius, sizeof a.radius));
   EXPECT_EQ(0, std::memcmp(a.bbox.data(), b.bbox.data(), sizeof a.bbox));
   ASSERT_EQ(a.geometry.size(), b.geometry.size());
@@ -257,7 +257,7 @@ TEST(Model, PrecomputedWeightsGiveTheSameModelAndFileBitwise) {
         SW::Fitted_dome<K> dome;
         dome.level = J;
         dome.nodes = nodes;
-        dome.centre = Point(0.5, 0.25, -1);
+        dome.center = Point(0.5, 0.25, -1);
         dome.radius = 2;
         dome.bbox = {-1, -2, -3, 1, 2, 3};
         dome.input_points = 99;
@@ -476,7 +476,7 @@ TEST(ModelIo, WriteRefusesBadModelsAndLeavesTargetUntouched) {
 // ---------------------------------------------------------------- fit_report
 
 namespace {
-/// The model of an exact sphere of radius R centred at c: the nodes of level J
+/// The model of an exact sphere of radius R centerd at c: the nodes of level J
 /// at the facet directions, scaled.
 Model sphere_model(int J, double R, const Point& c, const std::string& weighting = "spherical") {
   SW::Icosahedral_hierarchy h(J);
@@ -588,6 +588,52 @@ TEST(FitReport, PointsOnTheSurfaceHaveZeroDistance) {
   EXPECT_NE(t.find("p99/diag"), std::string::npos);
 }
 
+TEST(FitReport, SurfaceToCloudSeesASurfaceWithoutPoints) {
+  // A sphere model against points on the whole sphere: near everywhere. Against
+  // the upper half only (a region without samples, as a web is): the lower half
+  // is far, up to the south pole, √2·R from the equator's points.
+  const double R = 1.0;
+  const Point c(0, 0, 0);
+  const Model m = sphere_model(5, R, c);
+  const auto all = sphere_points(20000, R, c);
+  std::vector<Point> upper;
+  for (const auto& p : all)
+    if (p.z() >= 0) upper.push_back(p);
+  const SW::Surface_to_cloud_distance whole = SW::compute_surface_to_cloud_distance(m, all);
+  EXPECT_EQ(whole.level, 5);
+  EXPECT_EQ(whole.faces, SW::number_of_facets(5));
+  EXPECT_LT(whole.relative_max, 0.02); // random points: the widest gap is a few spacings
+  EXPECT_EQ(whole.far_area_fraction, 0.0);
+  EXPECT_LE(whole.mean, whole.p99);
+  EXPECT_LE(whole.p99, whole.max);
+  const SW::Surface_to_cloud_distance half = SW::compute_surface_to_cloud_distance(m, upper);
+  EXPECT_NEAR(half.max, std::sqrt(2.0) * R, 0.03 * R);
+  // the bbox of the upper half is 2R × 2R × R: diagonal 3R; far = beyond 0.06 R of the equator
+  EXPECT_NEAR(half.far_distance, 0.06 * R, 0.002 * R);
+  EXPECT_GT(half.far_area_fraction, 0.44);
+  EXPECT_LT(half.far_area_fraction, 0.5);
+  // the mean: half the area at 0, the lower half at 2R·sin(φ/2) from the equator
+  // (φ below it, area ∝ cos φ): (1/2)·∫ 2 sin(φ/2) cos φ dφ over [0, π/2] = 0.276 R
+  EXPECT_NEAR(half.mean, 0.276 * R, 0.015 * R);
+  // an evenly sparse cloud is not "far": the threshold grows to 3 point spacings
+  const auto sparse_pts = sphere_points(200, R, c);
+  const auto sparse = SW::compute_surface_to_cloud_distance(m, sparse_pts);
+  EXPECT_GT(sparse.relative_far_distance, 0.02);
+  EXPECT_LT(sparse.far_area_fraction, 0.01);
+  // one thread, a coarser level, the printed line
+  const auto one = SW::compute_surface_to_cloud_distance(m, upper, SW::parameters::number_of_threads(1));
+  EXPECT_EQ(one.mean, half.mean);
+  EXPECT_EQ(one.p99, half.p99);
+  EXPECT_EQ(SW::compute_surface_to_cloud_distance(m, upper, SW::parameters::level(2)).faces, SW::number_of_facets(2));
+  std::ostringstream os;
+  SW::print_surface_to_cloud_distance(os, half);
+  EXPECT_NE(os.str().find("webs across gaps"), std::string::npos) << os.str();
+  EXPECT_THROW(SW::compute_surface_to_cloud_distance(m, std::vector<Point>{}), SW::Invalid_input);
+  EXPECT_THROW(SW::compute_surface_to_cloud_distance(m, std::vector<Point>{Point(0, std::nan(""), 0)}),
+               SW::Invalid_input);
+  EXPECT_THROW(SW::compute_surface_to_cloud_distance(m, all, SW::parameters::level(6)), SW::Invalid_input);
+}
+
 TEST(FitReport, BadInput) {
   const Model m = sphere_model(1, 1, Point(0, 0, 0));
   EXPECT_THROW(SW::compute_fit_report(m, std::vector<Point>{}), SW::Invalid_input);
@@ -625,10 +671,10 @@ TEST(WriteSurfaces, EveryFormatSurfaceAndDome) {
   EXPECT_EQ(d.entries().size(), 8u) << "leftover temporary files"; // 4 extensions x (surface, dome)
 }
 
-TEST(WriteSurfaces, ColoursInOffAndPly) {
+TEST(WriteSurfaces, ColorsInOffAndPly) {
   Temp_dir d;
   Model m = random_model(1, "uniform");
-  // A constant colour gives the same colour at every vertex, whatever the averaging.
+  // A constant color gives the same color at every vertex, whatever the averaging.
   std::vector<SW::Channel_value> red(SW::number_of_facets(1), SW::Channel_value{1.0, 0.0, 0.5});
   m.channels["color"] = SW::analyze(red, m.weights());
   for (const char* ext : {"off", "ply"}) {
@@ -646,7 +692,7 @@ TEST(WriteSurfaces, ColoursInOffAndPly) {
       EXPECT_EQ(int(cmap[v].blue()), 128);
     }
   }
-  // Without colours when asked.
+  // Without colors when asked.
   SW::Level_mesh_options o;
   o.colors = false;
   SW::write_level_mesh(d.file("n.off"), m, 1, o);

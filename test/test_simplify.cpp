@@ -99,7 +99,7 @@ int max_level_jump(const SW::Icosahedral_hierarchy& h, const SW::Adaptive_facets
   const auto owner = owner_levels(a);
   int worst = 0;
   for (std::size_t t = 0; t < owner.size(); ++t)
-    for (std::uint32_t u : h.neighbours(a.finest_level, t)) worst = std::max(worst, std::abs(owner[t] - owner[u]));
+    for (std::uint32_t u : h.neighbors(a.finest_level, t)) worst = std::max(worst, std::abs(owner[t] - owner[u]));
   return worst;
 }
 
@@ -107,7 +107,7 @@ int max_level_jump(const SW::Icosahedral_hierarchy& h, const SW::Adaptive_facets
 void check_surface(const Fitted& f, const SW::Adaptive_facets& a, const std::string& what,
                    SW::Vertex_placement placement = SW::Vertex_placement::least_squares) {
   Mesh m;
-  const std::size_t n = SW::adaptive_surface(f.model, *f.h, a, m, placement);
+  const std::size_t n = SW::adaptive_surface(f.model, *f.h, a, m, SWP::vertex_placement(placement));
   const long V = long(m.number_of_vertices()), E = long(m.number_of_edges()), F = long(m.number_of_faces());
   std::size_t isolated = 0, degenerate = 0;
   for (auto v : m.vertices()) isolated += m.is_isolated(v);
@@ -207,9 +207,9 @@ std::array<Named_fit, 3> ellipsoid_vase_box() {
 TEST(Rugosity, ZeroOnFlatPartsAndInvariantUnderSimilarities) {
   const Fitted& f = fitted(box);
   const auto r = SW::rugosity_levels(f.model, *f.h);
-  // a parent whose nodes and neighbours all lie on one face of the box is flat
+  // a parent whose nodes and neighbors all lie on one face of the box is flat
   const auto lam = f.model.level_points(kLevel - 1);
-  const auto& N = f.h->neighbours(kLevel - 1);
+  const auto& N = f.h->neighbors(kLevel - 1);
   const double e[3] = {1.0, 0.6, 0.4};
   std::size_t flat = 0;
   double worst = 0;
@@ -385,7 +385,7 @@ TEST(SelectiveFusion, DeviationRankingBoundsTheErrorBest) {
         const auto r = SW::rugosity_levels(f.model, *f.h, M[m]);
         Mesh mesh;
         SW::adaptive_surface(f.model, *f.h, SW::selective_fusion(*f.h, kLevel, r, SWP::target_faces(N)), mesh,
-                             SW::Vertex_placement::finest_level);
+                             SWP::vertex_placement(SW::Vertex_placement::finest_level));
         worst[m] = vertex_distances(f, mesh).first;
       }
       std::printf("%s target %zu: max vertex distance deviation %.3e absolute %.3e relative %.3e\n", shape.name, N,
@@ -519,7 +519,7 @@ TEST(SelectiveFusion, LeastSquaresPlacementFitsTheFullSurfaceBest) {
                                          SW::Vertex_placement::least_squares};
       for (int i = 0; i < 3; ++i) {
         Mesh m;
-        SW::adaptive_surface(f->model, *f->h, a, m, P[i]);
+        SW::adaptive_surface(f->model, *f->h, a, m, SWP::vertex_placement(P[i]));
         rms[i] = vertex_distances(*f, m).second;
       }
       std::printf("target %zu: rms vertex distance finest %.3e offset %.3e least_squares %.3e\n", N, rms[0], rms[1],
@@ -538,7 +538,7 @@ TEST(SelectiveFusion, NothingFusedIsTheLevelJSurface) {
        {SW::Vertex_placement::finest_level, SW::Vertex_placement::offset, SW::Vertex_placement::least_squares}) {
     Mesh m;
     std::vector<std::uint32_t> ids;
-    SW::adaptive_surface(f.model, *f.h, a, m, placement, &ids);
+    SW::adaptive_surface(f.model, *f.h, a, m, SWP::vertex_placement(placement).vertex_ids(&ids));
     ASSERT_EQ(ids.size(), m.number_of_vertices());
     double worst = 0;
     std::size_t i = 0;
@@ -559,7 +559,7 @@ TEST(SelectiveFusion, FusedFlatAreasStayFlat) {
   for (auto placement : {SW::Vertex_placement::offset, SW::Vertex_placement::least_squares}) {
   Mesh m;
   std::vector<std::uint32_t> ids;
-  SW::adaptive_surface(f.model, *f.h, a, m, placement, &ids);
+  SW::adaptive_surface(f.model, *f.h, a, m, SWP::vertex_placement(placement).vertex_ids(&ids));
   const auto full = SW::surface_vertices_from_facet_values(*f.h, kLevel, f.model.level_points(kLevel));
   auto inside = [](double x, double y, double z) { return x > 0.9 && std::abs(y) < 0.45 && std::abs(z) < 0.25; };
   double full_worst = 0;

@@ -53,7 +53,7 @@ const char* const usage =
     "                          coarser level) or none (the finest's everywhere)\n"
     "  --vector                threshold the norm of the geometry's whole detail\n"
     "                          vector instead of its normal component\n"
-    "  --channel-threshold auto|V  threshold of the attribute channels (colour in\n"
+    "  --channel-threshold auto|V  threshold of the attribute channels (color in\n"
     "                          [0,1]); default: auto when --threshold is auto, none\n"
     "                          when it is a length\n"
     "  --geometry-only         leave the attribute channels unchanged\n"

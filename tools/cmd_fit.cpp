@@ -38,10 +38,13 @@ const char* const usage =
     "usage: spherical_wavelet fit CLOUD -o MODEL [options]\n"
     "\n"
     "Fits the geodesic dome to a point cloud (.xyz, .pwn, .ply, .off; normals and\n"
-    "colours kept when present), analyses the node positions (and the colour and\n"
+    "colors kept when present), analyses the node positions (and the color and\n"
     "normal of each node's nearest point, as extra channels) with the bio-Haar\n"
     "transform, writes the model file atomically, and prints the fit report: per\n"
-    "level, the distance from the points to that level's closed surface.\n"
+    "level, the distance from the points to that level's closed surface; then the\n"
+    "distance from the finest surface back to the points, which a web spanned\n"
+    "across a gap between two parts, or a surface over a region without samples,\n"
+    "makes large.\n"
     "\n"
     "options:\n"
     "  -o, --output MODEL      model file to write, ending in .swm (e.g. kitten.swm); not\n"
@@ -181,6 +184,12 @@ int run(const std::vector<std::string>& argv) {
     bar.update(0.93, "measuring the distance from the points to every level", true);
     report = SW::compute_fit_report(model, cloud.points);
   }
+  // the other direction, which sees a web across a gap: printed, not stored
+  std::optional<SW::Surface_to_cloud_distance> back;
+  if (with_report && !quiet) {
+    bar.update(0.95, "measuring the distance from the finest surface back to the points", true);
+    back = SW::compute_surface_to_cloud_distance(model, cloud.points);
+  }
   // a genus-0 dome spans every handle: said in one line (not with --quiet)
   SW::Genus_estimate genus;
   if (!quiet) {
@@ -234,6 +243,11 @@ int run(const std::vector<std::string>& argv) {
   if (report) {
     std::fflush(stdout);
     SW::print_fit_report(std::cout, *report);
+    std::cout.flush();
+  }
+  if (back) {
+    std::fflush(stdout);
+    SW::print_surface_to_cloud_distance(std::cout, *back);
     std::cout.flush();
   }
   return 0;

@@ -73,7 +73,7 @@ int run(const std::vector<std::string>& argv) {
   std::printf("input points  %zu\n", m.input_points);
   std::printf("bounding box  [%.9g, %.9g] x [%.9g, %.9g] x [%.9g, %.9g] (diagonal %.9g)\n", m.bbox[0], m.bbox[3],
               m.bbox[1], m.bbox[4], m.bbox[2], m.bbox[5], m.bbox_diagonal());
-  std::printf("initial dome  centre (%.9g, %.9g, %.9g), radius %.9g\n", m.centre[0], m.centre[1], m.centre[2],
+  std::printf("initial dome  center (%.9g, %.9g, %.9g), radius %.9g\n", m.center[0], m.center[1], m.center[2],
               m.radius);
   if (args.has("--no-report")) return 0;
 

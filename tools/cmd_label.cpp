@@ -161,10 +161,10 @@ void print_json(const SW::Shape_label& r, const Label_input& in) {
   for (std::size_t k = 0; k < r.slices.size(); ++k) {
     const SW::Slice_label& s = r.slices[k];
     std::printf("%s\n    {\"position\": %s, \"points\": %zu, \"shape\": \"%s\", \"radius\": %s, \"perimeter\": %s, "
-                "\"area\": %s, \"axis_ratio\": %s, \"sides\": %d, \"fit_error\": %s, \"centre\": %s}",
+                "\"area\": %s, \"axis_ratio\": %s, \"sides\": %d, \"fit_error\": %s, \"center\": %s}",
                 k ? "," : "", num(s.position).c_str(), s.number_of_points, SW::to_string(s.shape),
                 num(s.radius).c_str(), num(s.perimeter).c_str(), num(s.area).c_str(), num(s.axis_ratio).c_str(),
-                s.sides, num(s.fit_error).c_str(), triple(s.centre).c_str());
+                s.sides, num(s.fit_error).c_str(), triple(s.center).c_str());
   }
   std::printf("\n  ]\n}\n");
 }

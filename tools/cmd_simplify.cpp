@@ -36,18 +36,18 @@ const char* const usage =
     "doc/simplification.md). With --target-faces, the parents whose fusion moves the\n"
     "surface least are fused first until the surface has at most N triangles.\n"
     "\n"
-    "The output is closed and crack-free: neighbouring facets are at most one level\n"
+    "The output is closed and crack-free: neighboring facets are at most one level\n"
     "apart and a coarse facet next to finer ones is split at their edge midpoints.\n"
     "With --wireframe it is the adaptive dome instead (one vertex per active facet,\n"
     "at its node). The format follows OUT's extension; text formats keep 17 digits,\n"
-    "PLY is binary; a model with colours gives coloured vertices (OFF, PLY).\n"
+    "PLY is binary; a model with colors gives colored vertices (OFF, PLY).\n"
     "The file is written atomically.\n"
     "\n"
     "With --collapse (beyond the paper), fusion stops at min(P*N, (N+F)/2) triangles\n"
     "(F: the finest level's facets, P = 16) and CGAL's Lindstrom-Turk edge collapse\n"
     "takes the surface down to N: anisotropic triangles, about edge collapse's error\n"
     "at a fraction of its time (doc/simplification.md). The output is closed but no\n"
-    "longer made of hierarchy facets: no colours, no --wireframe, --measure or\n"
+    "longer made of hierarchy facets: no colors, no --wireframe, --measure or\n"
     "--placement.\n"
     "\n"
     "options:\n"
@@ -72,7 +72,7 @@ const char* const usage =
     "                       (needs --target-faces)\n"
     "  --prefusion P        with --collapse: fusion stops at P*N triangles\n"
     "                       (number >= 1, default 16)\n"
-    "  --no-color           do not write vertex colours\n"
+    "  --no-color           do not write vertex colors\n"
     "  --ascii              ASCII PLY instead of binary\n"
     "  --quiet              print nothing on success (no note either)\n"
     "  -h, --help           this help\n"
@@ -156,7 +156,7 @@ int run(const std::vector<std::string>& argv) {
   const bool colors = !args.has("--no-color") && color != model.channels.end();
   if (wireframe) {
     SW::adaptive_dome(model, h, facets, mesh);
-    if (colors) { // a node takes its facet's colour at the facet's level (vertex i = facet i)
+    if (colors) { // a node takes its facet's color at the facet's level (vertex i = facet i)
       auto cmap = mesh.add_property_map<SW::Level_surface_mesh::Vertex_index, CGAL::IO::Color>("v:color").first;
       std::vector<SW::Channel_value> col;
       int level = -1;
@@ -168,8 +168,8 @@ int run(const std::vector<std::string>& argv) {
     }
   } else {
     std::vector<std::uint32_t> ids;
-    SW::adaptive_surface(model, h, facets, mesh, placement, &ids);
-    if (colors) { // the level-J surface's colours: vertex = mean of its facets' colours
+    SW::adaptive_surface(model, h, facets, mesh, SW::parameters::vertex_placement(placement).vertex_ids(&ids));
+    if (colors) { // the level-J surface's colors: vertex = mean of its facets' colors
       const auto vcol = SW::surface_vertices_from_facet_values(h, J, model.level_channel("color", J));
       auto cmap = mesh.add_property_map<SW::Level_surface_mesh::Vertex_index, CGAL::IO::Color>("v:color").first;
       std::size_t i = 0;

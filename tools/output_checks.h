@@ -81,9 +81,16 @@ inline void check_writable_directory(const std::string& dir, const std::string& 
   namespace fs = std::filesystem;
   std::error_code ec;
   const fs::file_status st = fs::status(dir, ec);
-  if (!fs::exists(st))
+  if (!fs::exists(st)) {
+    // a path through a file ('notes.txt/x.swm'): name the file, not a missing directory
+    std::error_code e;
+    fs::path up = fs::path(dir).parent_path();
+    while (!up.empty() && !fs::exists(up, e)) up = up.parent_path();
+    if (!up.empty() && !fs::is_directory(up, e))
+      throw Output_error("cannot write '" + out + "': '" + up.string() + "' is not a directory");
     throw Output_error("cannot write '" + out + "': directory '" + dir + "' " +
                        (st.type() == fs::file_type::not_found ? std::string("does not exist") : ec.message()));
+  }
   if (!fs::is_directory(st)) throw Output_error("cannot write '" + out + "': '" + dir + "' is not a directory");
 #ifndef _WIN32
   // No write bit at all: read-only even for a user (root) whom the system would

@@ -10,7 +10,7 @@
 // - the stream overload and the file overload give the same cloud, or the same
 //   error with the same message;
 // - an accepted cloud has at least 4 points, all finite, one normal and one
-//   colour per point or none, colours in [0,1], and no colours from XYZ;
+//   color per point or none, colors in [0,1], and no colors from XYZ;
 // - a text input (one without "binary" in any case) that ends with a line
 //   break is read the same without it: accepted with the same cloud, or
 //   rejected (the messages may differ, e.g. in byte counts).
@@ -63,10 +63,10 @@ void check_cloud(const Cloud& c, const std::string& format) {
   for (const auto& p : c.points)
     SW_FUZZ_CHECK(std::isfinite(p.x()) && std::isfinite(p.y()) && std::isfinite(p.z()), "non-finite point accepted");
   SW_FUZZ_CHECK(c.normals.empty() || c.normals.size() == n, "normals do not match the points");
-  SW_FUZZ_CHECK(c.colors.empty() || c.colors.size() == n, "colours do not match the points");
+  SW_FUZZ_CHECK(c.colors.empty() || c.colors.size() == n, "colors do not match the points");
   for (const auto& rgb : c.colors)
-    for (double v : rgb) SW_FUZZ_CHECK(v >= 0 && v <= 1, "colour component outside [0,1]");
-  if (format == "xyz" || format == "pwn") SW_FUZZ_CHECK(c.colors.empty(), "colours from an XYZ file");
+    for (double v : rgb) SW_FUZZ_CHECK(v >= 0 && v <= 1, "color component outside [0,1]");
+  if (format == "xyz" || format == "pwn") SW_FUZZ_CHECK(c.colors.empty(), "colors from an XYZ file");
 }
 
 void check_same(const Outcome& a, const Outcome& b, const std::string& what, bool same_message = true) {
@@ -87,7 +87,7 @@ void check_same(const Outcome& a, const Outcome& b, const std::string& what, boo
     for (int k = 0; k < 3; ++k) SW_FUZZ_CHECK(same_bits(x.normals[i][k], y.normals[i][k]), what + ": different normals");
   for (std::size_t i = 0; i < x.colors.size(); ++i)
     for (std::size_t k = 0; k < 3; ++k)
-      SW_FUZZ_CHECK(same_bits(x.colors[i][k], y.colors[i][k]), what + ": different colours");
+      SW_FUZZ_CHECK(same_bits(x.colors[i][k], y.colors[i][k]), what + ": different colors");
 }
 
 } // namespace

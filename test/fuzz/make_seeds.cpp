@@ -1,6 +1,6 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 // Writes the seed corpora of the fuzz harnesses, corpus/<harness>/: a few small
-// valid inputs per format, each exercising other features (normals, colours,
+// valid inputs per format, each exercising other features (normals, colors,
 // binary byte orders, skipped elements, OFF prefixes; model channels, levels,
 // fit report, sampled fit report, unknown section). Run by hand after a
 // format change:
@@ -53,7 +53,7 @@ void point_clouds() {
       "0.25 0.25 0.25 0 0 0\n");
   put("xyz", "bom_crlf_exponents.xyz", "\xEF\xBB\xBF-1.5e-3\t0\t+0\r\n1E0 0 0\r\n0 .5 0\r\n0 0 2.\r\n");
 
-  put("ply", "ascii_normals_colours_faces.ply",
+  put("ply", "ascii_normals_colors_faces.ply",
       "ply\nformat ascii 1.0\ncomment four points\nelement vertex 4\nproperty float x\nproperty float y\n"
       "property float z\nproperty float nx\nproperty float ny\nproperty float nz\nproperty uchar red\n"
       "property uchar green\nproperty uchar blue\nelement face 1\nproperty list uchar int vertex_indices\n"
@@ -82,10 +82,10 @@ void point_clouds() {
   }
 
   put("off", "tetra.off", "OFF\n4 4 6\n0 0 0\n1 0 0\n0 1 0\n0 0 1\n3 0 1 2\n3 0 1 3\n3 0 2 3\n3 1 2 3\n");
-  put("off", "coff_integer_colours.off",
-      "COFF\n# colours with alpha\n4 1 0\n0 0 0 255 0 0 255\n1 0 0 0 255 0 255\n0 1 0 0 0 255 255\n"
+  put("off", "coff_integer_colors.off",
+      "COFF\n# colors with alpha\n4 1 0\n0 0 0 255 0 0 255\n1 0 0 0 255 0 255\n0 1 0 0 0 255 255\n"
       "0 0 1 51 51 51 255\n3 0 1 2\n");
-  put("off", "stncoff_decimal_colours.off",
+  put("off", "stncoff_decimal_colors.off",
       "STNCOFF\n4 0 0\n0 0 0 0 0 1 0.5 0.5 0.5 1 0 0\n1 0 0 0 0 1 1 1 1 1 0 0\n"
       "0 1 0 0 0 1 0 0 0 1 0 0\n0 0 1 0 0 1 0.25 0.5 1 0 0\n");
   put("off", "homogeneous_counts_on_header.off",
@@ -109,7 +109,7 @@ Model model(int J, const std::string& weighting, bool color) {
     if (color) ch["color"].push_back({t, 1 - t, 0.5});
   }
   Model m = SW::make_multiresolution_model<K>(nodes, weighting, ch);
-  m.centre = {0, 0, 0};
+  m.center = {0, 0, 0};
   m.radius = 1.5;
   m.bbox = {-1, -1, -1, 1, 1, 1};
   m.input_points = 42;
@@ -145,7 +145,7 @@ std::string model_bytes(const Model& m, const SW::Fit_report* r) {
 void models() {
   put("model", "level0_uniform.swm", model_bytes(model(0, "uniform", false), nullptr));
   const SW::Fit_report r0 = report(0), r1 = report(1);
-  put("model", "level0_spherical_colour_report.swm", model_bytes(model(0, "spherical", true), &r0));
+  put("model", "level0_spherical_color_report.swm", model_bytes(model(0, "spherical", true), &r0));
   // A report measured on a sample of the cloud: the extra FRRS section.
   SW::Fit_report sampled = r0;
   sampled.number_of_input_points = 1000;

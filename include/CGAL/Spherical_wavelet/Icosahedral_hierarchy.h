@@ -7,12 +7,12 @@
 /// Indexing (the one every other part of the package relies on):
 /// - level j has F_j = 20·4^j facets, V_j = 10·4^j + 2 vertices, E_j = 30·4^j edges;
 /// - facet k of level j has the children 4k+0 … 4k+3 at level j+1; child 0 is the
-///   centre child (m_ab, m_bc, m_ca); child 1+i is the corner child at vertex i:
+///   center child (m_ab, m_bc, m_ca); child 1+i is the corner child at vertex i:
 ///   (a, m_ab, m_ca), (b, m_bc, m_ab), (c, m_ca, m_bc) — every child counter-clockwise
 ///   seen from outside, corner first, so the rule is the same for every corner;
 /// - the vertices of level j are a prefix of those of level j+1; each edge midpoint
 ///   is created once, projected on the unit sphere (m_ab = (a+b)/|a+b|);
-/// - edge e of facet (v0, v1, v2) is (v_e, v_{e+1 mod 3}); `neighbours(j,k)[e]` is
+/// - edge e of facet (v0, v1, v2) is (v_e, v_{e+1 mod 3}); `neighbors(j,k)[e]` is
 ///   the facet across it.
 #ifndef CGAL_SPHERICAL_WAVELET_ICOSAHEDRAL_HIERARCHY_H
 #define CGAL_SPHERICAL_WAVELET_ICOSAHEDRAL_HIERARCHY_H
@@ -83,7 +83,7 @@ class Icosahedral_hierarchy {
 public:
   using Vertex = std::array<double, 3>;        ///< a point of the unit sphere
   using Facet = std::array<std::uint32_t, 3>;  ///< 3 vertex indices, counter-clockwise seen from outside
-  using Neighbours = std::array<std::uint32_t, 3>; ///< facet across edge e = (v_e, v_{e+1 mod 3})
+  using Neighbors = std::array<std::uint32_t, 3>; ///< facet across edge e = (v_e, v_{e+1 mod 3})
 
   /// Builds levels 0..`max_level`.
   /// \param max_level J, in [0, `maximum_supported_level`]
@@ -109,8 +109,8 @@ public:
   static std::uint64_t memory_needed(int max_level) {
     std::uint64_t f = 0;
     for (int j = 0; j <= max_level; ++j) f += number_of_facets(j);
-    // facets + neighbours per facet, vertices, a transient midpoint table of the last step
-    return f * (sizeof(Facet) + sizeof(Neighbours)) + number_of_vertices(max_level) * sizeof(Vertex) +
+    // facets + neighbors per facet, vertices, a transient midpoint table of the last step
+    return f * (sizeof(Facet) + sizeof(Neighbors)) + number_of_vertices(max_level) * sizeof(Vertex) +
            (max_level > 0 ? number_of_facets(max_level - 1) * 3 * sizeof(std::uint32_t) : 0);
   }
 
@@ -126,14 +126,14 @@ public:
   const std::vector<Facet>& facets(int level) const { return facets_[level]; }
   /// Facet k of `level`.
   const Facet& facet(int level, std::size_t k) const { return facets_[level][k]; }
-  /// Edge-neighbours of every facet of `level`.
-  const std::vector<Neighbours>& neighbours(int level) const { return neighbours_[level]; }
-  /// Edge-neighbours of facet k of `level`: `[e]` is across edge (v_e, v_{e+1 mod 3}).
-  const Neighbours& neighbours(int level, std::size_t k) const { return neighbours_[level][k]; }
+  /// Edge-neighbors of every facet of `level`.
+  const std::vector<Neighbors>& neighbors(int level) const { return neighbors_[level]; }
+  /// Edge-neighbors of facet k of `level`: `[e]` is across edge (v_e, v_{e+1 mod 3}).
+  const Neighbors& neighbors(int level, std::size_t k) const { return neighbors_[level][k]; }
 
   /// Parent (level j−1) of facet k of level j: k / 4.
   static std::size_t parent(std::size_t k) { return k >> 2; }
-  /// Child l (0 = centre, 1 + i = corner at vertex i) of facet k: 4k + l.
+  /// Child l (0 = center, 1 + i = corner at vertex i) of facet k: 4k + l.
   static std::size_t child(std::size_t k, int l) { return 4 * k + std::size_t(l); }
 
   /// (p + q)/|p + q| in doubles, exactly as the hierarchy computes each vertex of
@@ -167,7 +167,7 @@ public:
     // one incident facet and the corner index per vertex, then walk counter-clockwise
     std::vector<std::uint32_t> first(nv, UINT32_MAX);
     const std::vector<Facet>& F = facets_[level];
-    const std::vector<Neighbours>& N = neighbours_[level];
+    const std::vector<Neighbors>& N = neighbors_[level];
     for (std::size_t k = 0; k < nf; ++k)
       for (int i = 0; i < 3; ++i)
         if (first[F[k][i]] == UINT32_MAX) first[F[k][i]] = std::uint32_t(k);
@@ -189,9 +189,9 @@ public:
     return f[0] == v ? 0 : f[1] == v ? 1 : f[2] == v ? 2 : -1;
   }
 
-  /// Edge index (0..2) of facet f (at `level`) whose neighbour is g.
+  /// Edge index (0..2) of facet f (at `level`) whose neighbor is g.
   int edge_towards(int level, std::size_t f, std::size_t g) const {
-    const Neighbours& n = neighbours_[level][f];
+    const Neighbors& n = neighbors_[level][f];
     return n[0] == g ? 0 : n[1] == g ? 1 : n[2] == g ? 2 : -1;
   }
 
@@ -224,14 +224,14 @@ private:
       if (orientation(f) < 0) std::swap(f[1], f[2]);
       facets_[0][k] = f;
     }
-    neighbours_.assign(1, std::vector<Neighbours>(20));
+    neighbors_.assign(1, std::vector<Neighbors>(20));
     for (int k = 0; k < 20; ++k)
       for (int e = 0; e < 3; ++e) {
         const std::uint32_t a = facets_[0][k][e], b = facets_[0][k][(e + 1) % 3];
         for (int g = 0; g < 20; ++g) {
           const Facet& h = facets_[0][g];
           for (int e2 = 0; e2 < 3; ++e2)
-            if (h[e2] == b && h[(e2 + 1) % 3] == a) neighbours_[0][k][e] = std::uint32_t(g);
+            if (h[e2] == b && h[(e2 + 1) % 3] == a) neighbors_[0][k][e] = std::uint32_t(g);
         }
       }
   }
@@ -252,7 +252,7 @@ private:
   void subdivide(int j) {
     const std::size_t nf = number_of_facets(j);
     const std::vector<Facet>& F = facets_[j];
-    const std::vector<Neighbours>& N = neighbours_[j];
+    const std::vector<Neighbors>& N = neighbors_[j];
     vertices_.reserve(number_of_vertices(j + 1));
     // mid[3k+e]: the midpoint of edge e of facet k, created by the lower-index facet
     std::vector<std::uint32_t> mid(3 * nf);
@@ -263,7 +263,7 @@ private:
         else mid[3 * k + e] = mid[3 * g + edge_towards(j, g, k)];
       }
     std::vector<Facet> CF(4 * nf);
-    std::vector<Neighbours> CN(4 * nf);
+    std::vector<Neighbors> CN(4 * nf);
     for (std::size_t k = 0; k < nf; ++k) {
       const Facet& f = F[k];
       const std::uint32_t m[3] = {mid[3 * k], mid[3 * k + 1], mid[3 * k + 2]}; // m_ab, m_bc, m_ca
@@ -271,7 +271,7 @@ private:
       CF[c0] = {m[0], m[1], m[2]};
       // corner child at vertex i: (v_i, m_{i,i+1}, m_{i-1,i})
       for (int i = 0; i < 3; ++i) CF[c0 + 1 + i] = {f[i], m[i], m[(i + 2) % 3]};
-      // centre child: edge i = (m_i, m_{i+1}) is edge 1 of the corner child at vertex i+1
+      // center child: edge i = (m_i, m_{i+1}) is edge 1 of the corner child at vertex i+1
       for (int i = 0; i < 3; ++i) CN[c0][i] = c0 + 1 + std::uint32_t((i + 1) % 3);
       for (int i = 0; i < 3; ++i) CN[c0 + 1 + i][1] = c0;
       // outer edges: corner child at v_i has its edge 0 on parent edge i, edge 2 on parent edge i-1.
@@ -285,12 +285,12 @@ private:
       }
     }
     facets_.push_back(std::move(CF));
-    neighbours_.push_back(std::move(CN));
+    neighbors_.push_back(std::move(CN));
   }
 
   std::vector<Vertex> vertices_;
   std::vector<std::vector<Facet>> facets_;
-  std::vector<std::vector<Neighbours>> neighbours_;
+  std::vector<std::vector<Neighbors>> neighbors_;
 };
 
 } // namespace Spherical_wavelet

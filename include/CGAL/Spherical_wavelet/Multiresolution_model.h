@@ -3,7 +3,7 @@
 /// \file Multiresolution_model.h
 /// \brief The multiresolution model of an object: the bio-Haar coefficients of
 /// the fitted node positions (and of optional per-node attribute channels such
-/// as colour or normal), the weighting used, and the bounding information of the
+/// as color or normal), the weighting used, and the bounding information of the
 /// input (DESIGN §1: cloud → fitted dome → coefficients → surfaces / filters / labels).
 ///
 /// \code
@@ -35,7 +35,7 @@
 namespace CGAL {
 namespace Spherical_wavelet {
 
-/// Per-node attribute values (colour in [0,1]³, unit normal, ...).
+/// Per-node attribute values (color in [0,1]³, unit normal, ...).
 using Channel_value = std::array<double, 3>;
 
 namespace internal {
@@ -60,8 +60,8 @@ struct Multiresolution_model {
   std::string weighting = "spherical";
   /// Extra channels analysed with the same transform, by name ("color", "normal").
   std::map<std::string, Multiresolution_coefficients<Channel_value>> channels;
-  /// Centre and radius of the initial enclosing sphere of the fit.
-  std::array<double, 3> centre{{0, 0, 0}};
+  /// Center and radius of the initial enclosing sphere of the fit.
+  std::array<double, 3> center{{0, 0, 0}};
   double radius = 1;
   /// Bounding box of the input cloud (xmin, ymin, zmin, xmax, ymax, zmax).
   std::array<double, 6> bbox{{0, 0, 0, 0, 0, 0}};

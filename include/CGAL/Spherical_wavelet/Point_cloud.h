@@ -17,7 +17,7 @@
 namespace CGAL {
 namespace Spherical_wavelet {
 
-/// \brief Points with optional per-point normals and colours.
+/// \brief Points with optional per-point normals and colors.
 ///
 /// `normals` and `colors` are either empty (the attribute is absent) or have
 /// exactly `points.size()` entries, index for index.
@@ -35,7 +35,7 @@ struct Point_cloud {
   std::size_t size() const { return points.size(); }
   /// Whether every point has a normal (`normals.size() == size()`).
   bool has_normals() const { return !normals.empty(); }
-  /// Whether every point has a colour (`colors.size() == size()`).
+  /// Whether every point has a color (`colors.size() == size()`).
   bool has_colors() const { return !colors.empty(); }
 
   /// Keeps the points i with `keep[i]` true, with their attributes.

@@ -34,6 +34,7 @@
 #include <CGAL/Spherical_wavelet/Value_traits.h>
 #include <CGAL/Spherical_wavelet/errors.h>
 #include <CGAL/Spherical_wavelet/weighting.h>
+#include <CGAL/Spherical_wavelet/internal/concurrency.h>
 #include <CGAL/Spherical_wavelet/internal/packed_point3.h>
 
 #include <CGAL/Point_3.h>
@@ -100,10 +101,10 @@ public:
     if constexpr (internal::is_rotation_symmetric<Policy>::value) keep_one_subtree();
     // v_l = w_l / w_0 (l = 1, 2, 3) of every parent, once: eq. 16 divides by w_0 in
     // every synthesis; with v it is 3 products and no division or scaling
-    centre_ratios_.resize(child_.size());
+    center_ratios_.resize(child_.size());
     for (int j = 1; j <= finest_; ++j) {
       const std::vector<double>& c = child_[j];
-      std::vector<double>& v = centre_ratios_[j];
+      std::vector<double>& v = center_ratios_[j];
       v.resize(c.size() / 4 * 3);
       for (std::size_t k = 0; 4 * k < c.size(); ++k)
         for (int l = 1; l < 4; ++l) v[3 * k + std::size_t(l) - 1] = c[4 * k + std::size_t(l)] / c[4 * k];
@@ -127,10 +128,10 @@ public:
   /// w_1/w_0, w_2/w_0, w_3/w_0 of parent k of level j−1 (3 values per parent) and
   /// the following ones, in the order of `child_weights` (nullptr when uniform):
   /// eq. 16 as λ_c0 = λ − Σ_{l≥1} (w_l/w_0) γ_l, computed once.
-  const double* centre_ratios(int child_level, std::size_t parent) const {
+  const double* center_ratios(int child_level, std::size_t parent) const {
     if (child_.empty()) return nullptr;
     if (periodic_) parent &= (number_of_facets(child_level - 1) / 20) - 1;
-    return centre_ratios_[child_level].data() + 3 * parent;
+    return center_ratios_[child_level].data() + 3 * parent;
   }
 
   /// True when the weights are the same on the 20 subtrees of the icosahedron's
@@ -174,7 +175,7 @@ private:
   int finest_ = 0;
   std::string name_ = "uniform";
   std::vector<std::vector<double>> child_;
-  std::vector<std::vector<double>> centre_ratios_;
+  std::vector<std::vector<double>> center_ratios_;
 };
 
 /// Convenience: `Transform_weights(h, policy)`.
@@ -364,7 +365,7 @@ void synthesis_run(const T* coarse, const T* details, std::size_t p0, std::size_
                    int fine_level, T* fine) {
 #ifdef __SSE2__
   if constexpr (use_packed_point3<T, VT, const T*>()) {
-    Packed_point3::synthesis(coordinates(coarse), coordinates(details), n, w.centre_ratios(fine_level, p0),
+    Packed_point3::synthesis(coordinates(coarse), coordinates(details), n, w.center_ratios(fine_level, p0),
                              coordinates(fine));
     return;
   }
@@ -381,7 +382,7 @@ void synthesis_run(const T* coarse, const T* details, std::size_t p0, std::size_
       c[0] = VT::sub(l, VT::add(VT::add(d[0], d[1]), d[2]));
     }
   } else {
-    const double* V = w.centre_ratios(fine_level, p0);
+    const double* V = w.center_ratios(fine_level, p0);
     for (std::size_t k = 0; k < n; ++k) {
       const T& l = coarse[k];
       const T* d = details + 3 * k;
@@ -688,81 +689,82 @@ void with_random_access(InputIterator first, InputIterator last, const F& f) {
 } // namespace internal
 
 /// \brief Analysis from level J down to level `coarsest` (default 0).
+/// \tparam ConcurrencyTag `CGAL::Sequential_tag` (default), `CGAL::Parallel_tag` or
+///         `CGAL::Parallel_if_available_tag`: TBB, with the same result bitwise
 /// \param first,last the F_J scaling coefficients λ_J (J is inferred from the size)
 /// \param w child weights covering level J
 /// \param coarsest the coarsest level c of the result (0 ≤ c ≤ J)
-/// \param parallel use TBB when the package was built with it (same result bitwise)
 /// \throws Invalid_input on a size that is not 20·4^J or weights not covering J
 ///
 /// Cost: one pass over the data (levels are fused in cache-sized subtrees).
 /// `analyze_into` reuses the caller's storage instead of allocating the result.
-template <class InputIterator, class T = typename std::iterator_traits<InputIterator>::value_type,
-          class VT = Value_traits<T>>
+template <class ConcurrencyTag = CGAL::Sequential_tag, class InputIterator,
+          class T = typename std::iterator_traits<InputIterator>::value_type, class VT = Value_traits<T>>
 Multiresolution_coefficients<T> analyze(InputIterator first, InputIterator last, const Transform_weights& w,
-                                        int coarsest = 0, bool parallel = false) {
+                                        int coarsest = 0) {
   Multiresolution_coefficients<T> m;
   internal::with_random_access<T, VT>(first, last, [&](auto it, std::size_t n) {
     const int J = internal::level_of_size(n, "analyze");
     internal::check_analysis(J, coarsest, w);
     m = internal::Coefficients_access::for_overwrite<T>(coarsest, J); // no zero fill: the analysis writes all
-    internal::analyze_checked<T, VT>(it, J, coarsest, w, m, parallel);
+    internal::analyze_checked<T, VT>(it, J, coarsest, w, m, internal::is_parallel<ConcurrencyTag>());
   });
   return m;
 }
 
 /// Analysis of a container of F_J values.
-template <class Range>
-auto analyze(const Range& values, const Transform_weights& w, int coarsest = 0, bool parallel = false) {
-  return analyze(std::begin(values), std::end(values), w, coarsest, parallel);
+template <class ConcurrencyTag = CGAL::Sequential_tag, class Range>
+auto analyze(const Range& values, const Transform_weights& w, int coarsest = 0) {
+  return analyze<ConcurrencyTag>(std::begin(values), std::end(values), w, coarsest);
 }
 
 /// \brief `analyze` into existing coefficients `m`, whose storage is reused when
 /// it already has levels `coarsest`..J (no allocation, no page faults: the fast
 /// path for repeated transforms). The input must not overlap `m`.
-template <class InputIterator, class T, class VT = Value_traits<T>>
+template <class ConcurrencyTag = CGAL::Sequential_tag, class InputIterator, class T, class VT = Value_traits<T>>
 void analyze_into(InputIterator first, InputIterator last, const Transform_weights& w,
-                  Multiresolution_coefficients<T>& m, int coarsest = 0, bool parallel = false) {
+                  Multiresolution_coefficients<T>& m, int coarsest = 0) {
   internal::with_random_access<T, VT>(first, last, [&](auto it, std::size_t n) {
     const int J = internal::level_of_size(n, "analyze");
     internal::check_analysis(J, coarsest, w);
     if (m.coarsest_level() != coarsest || m.finest_level() != J || m.size() != n)
       m = internal::Coefficients_access::for_overwrite<T>(coarsest, J);
-    internal::analyze_checked<T, VT>(it, J, coarsest, w, m, parallel);
+    internal::analyze_checked<T, VT>(it, J, coarsest, w, m, internal::is_parallel<ConcurrencyTag>());
   });
 }
 
 /// `analyze_into` for a container of F_J values.
-template <class Range, class T>
+template <class ConcurrencyTag = CGAL::Sequential_tag, class Range, class T>
 void analyze_into(const Range& values, const Transform_weights& w, Multiresolution_coefficients<T>& m,
-                  int coarsest = 0, bool parallel = false) {
-  analyze_into(std::begin(values), std::end(values), w, m, coarsest, parallel);
+                  int coarsest = 0) {
+  analyze_into<ConcurrencyTag>(std::begin(values), std::end(values), w, m, coarsest);
 }
 
 /// \brief Synthesis into `out` (resized to F_level; its storage is reused when it
 /// already has that size): the scaling coefficients λ_j of level `level`.
-template <class T, class VT = Value_traits<T>>
+template <class ConcurrencyTag = CGAL::Sequential_tag, class T, class VT = Value_traits<T>>
 void synthesize_into(const Multiresolution_coefficients<T>& m, int level, const Transform_weights& w,
-                     std::vector<T>& out, bool parallel = false) {
+                     std::vector<T>& out) {
   internal::check_synthesis(m, level, w);
   internal::resize_for_overwrite(out, number_of_facets(level)); // the synthesis writes every value
-  internal::fused_synthesis<T, VT>(m.data().data(), m.coarsest_level(), level, w, out.data(), parallel);
+  internal::fused_synthesis<T, VT>(m.data().data(), m.coarsest_level(), level, w, out.data(),
+                                   internal::is_parallel<ConcurrencyTag>());
 }
 
 /// \brief Synthesis: the scaling coefficients λ_j of level `level` (coarsest ≤ j ≤ J)
 /// from the coefficients (partial reconstruction for j < J). One pass over the
-/// data; `synthesize_into` reuses the caller's storage.
-template <class T, class VT = Value_traits<T>>
-std::vector<T> synthesize(const Multiresolution_coefficients<T>& m, int level, const Transform_weights& w,
-                          bool parallel = false) {
+/// data; `synthesize_into` reuses the caller's storage. `ConcurrencyTag` as in `analyze`.
+template <class ConcurrencyTag = CGAL::Sequential_tag, class T, class VT = Value_traits<T>>
+std::vector<T> synthesize(const Multiresolution_coefficients<T>& m, int level, const Transform_weights& w) {
   std::vector<T> out;
-  synthesize_into<T, VT>(m, level, w, out, parallel);
+  synthesize_into<ConcurrencyTag, T, VT>(m, level, w, out);
   return out;
 }
 
 /// The finest level λ_J of a set of coefficients.
-template <class T>
-std::vector<T> synthesize(const Multiresolution_coefficients<T>& m, const Transform_weights& w, bool parallel = false) {
-  return synthesize(m, m.finest_level(), w, parallel);
+template <class ConcurrencyTag = CGAL::Sequential_tag, class T>
+std::vector<T> synthesize(const Multiresolution_coefficients<T>& m, const Transform_weights& w) {
+  return synthesize<ConcurrencyTag>(m, m.finest_level(), w);
 }
 
 } // namespace Spherical_wavelet

@@ -22,11 +22,11 @@
 /// - **Thresholding** keeps a detail whose magnitude exceeds t (hard) or shrinks
 ///   it by t (soft). For the geometry, by default only the component of γ along
 ///   the parent's surface normal (the normal of the plane through its 3
-///   neighbours at level j) is thresholded and the tangential part is kept: the
+///   neighbors at level j) is thresholded and the tangential part is kept: the
 ///   tangential part is the parametrisation (where on the surface each child
 ///   sits, |γ| ≈ the child spacing, larger than the noise), not noise, and
 ///   thresholding the vector norm collapses children like zeroing does.
-///   Attribute channels (colour, normal) are thresholded on the vector norm.
+///   Attribute channels (color, normal) are thresholded on the vector norm.
 /// - **Automatic threshold**: the universal threshold t_j = f·σ_j·√(2 ln n_j),
 ///   n_j = 3·F_j details at level j, σ_j from the median absolute value of the
 ///   details (MAD / 0.6745 for the scalar normal components; for d-vectors,
@@ -259,10 +259,10 @@ inline double level_sigma(const Threshold_settings& s, int j, int ref, double ow
 }
 
 /// Unit normal of parent k of level j: the plane through λ_j of its 3
-/// edge-neighbours; the direction from the level's centroid when that plane is
+/// edge-neighbors; the direction from the level's centroid when that plane is
 /// degenerate; zero when both are.
 template <class P>
-std::array<double, 3> parent_normal(const std::vector<P>& lambda, const Icosahedral_hierarchy::Neighbours& N, std::size_t k,
+std::array<double, 3> parent_normal(const std::vector<P>& lambda, const Icosahedral_hierarchy::Neighbors& N, std::size_t k,
                                     const std::array<double, 3>& centroid) {
   auto xyz = [&](std::size_t i) {
     const P& p = lambda[i];
@@ -333,7 +333,7 @@ void normal_components(const P* details, const std::vector<std::array<double, 3>
 
 template <class P>
 std::vector<std::array<double, 3>> level_normals(const std::vector<P>& lambda, const Icosahedral_hierarchy& h, int j) {
-  const auto& N = h.neighbours(j);
+  const auto& N = h.neighbors(j);
   const auto c = centroid_of(lambda);
   std::vector<std::array<double, 3>> n(lambda.size());
   for (std::size_t k = 0; k < n.size(); ++k) n[k] = parent_normal(lambda, N[k], k, c);
@@ -595,7 +595,7 @@ void zero_detail_levels(Multiresolution_coefficients<T>& m, const std::vector<in
 }
 
 /// \brief `zero_detail_levels` on every channel of a model: the geometry and
-/// each attribute channel (colour, normal, ...). All levels are checked against
+/// each attribute channel (color, normal, ...). All levels are checked against
 /// every channel before anything changes.
 template <class K>
 void zero_detail_levels(Multiresolution_model<K>& model, const std::vector<int>& levels) {
@@ -659,9 +659,9 @@ std::vector<Level_filter_report> threshold_details(Multiresolution_coefficients<
 ///  - `soft_threshold`, `threshold_levels`, `level_scaling`, `geometry_details`,
 ///    `memory_limit`: as for `threshold_details()`
 ///  - `channel_threshold(t | Universal_threshold(f))`: for the attribute channels,
-///    in their own units (colour in [0,1]); default: the geometry's choice when it
+///    in their own units (color in [0,1]); default: the geometry's choice when it
 ///    is universal; when the geometry's is a fixed value the channels are not
-///    thresholded unless this is given (a length means nothing for a colour)
+///    thresholded unless this is given (a length means nothing for a color)
 ///  - `filter_channels(bool)`: filter the attribute channels too (default true)
 /// \returns what was done, per channel ("geometry" first) and level
 /// \throws Invalid_input on a bad level or threshold, before anything changes
@@ -697,7 +697,7 @@ Denoise_report denoise(Multiresolution_model<K>& model, const NamedParameters& n
     if constexpr (!std::is_same<std::decay_t<decltype(ct)>, CGAL::internal_np::Param_not_found>::value)
       cs.choice = D::make_choice(ct, "denoise: channel_threshold");
     else
-      threshold_channels = gs.choice.universal; // a length means nothing for a colour
+      threshold_channels = gs.choice.universal; // a length means nothing for a color
   }
 
   Denoise_report report;

@@ -83,12 +83,12 @@ struct Voxel_grid {
 };
 
 /// Labels the connected components of the cells s with `member(s)`: `label[s]` =
-/// 1 + component (0 for the others), neighbours given by
-/// `for_each_neighbour(s, f)`; returns each component's size. Iterative (an
+/// 1 + component (0 for the others), neighbors given by
+/// `for_each_neighbor(s, f)`; returns each component's size. Iterative (an
 /// explicit stack): no recursion depth grows with the grid.
-template <class Member, class Neighbours>
+template <class Member, class Neighbors>
 std::vector<std::size_t> label_components(std::size_t cells, std::vector<std::uint32_t>& label, Member member,
-                                          Neighbours for_each_neighbour) {
+                                          Neighbors for_each_neighbor) {
   label.assign(cells, 0);
   std::vector<std::size_t> stack, size;
   for (std::size_t s = 0; s < cells; ++s) {
@@ -101,7 +101,7 @@ std::vector<std::size_t> label_components(std::size_t cells, std::vector<std::ui
       const std::size_t v = stack.back();
       stack.pop_back();
       ++n;
-      for_each_neighbour(v, [&](std::size_t w) {
+      for_each_neighbor(v, [&](std::size_t w) {
         if (member(w) && !label[w]) {
           label[w] = c;
           stack.push_back(w);
@@ -120,7 +120,7 @@ inline long long keep_largest_component(Voxel_grid& g, std::vector<std::uint32_t
   const std::vector<std::size_t> size = label_components(
       g.cell.size(), label, [&](std::size_t s) { return g.cell[s] != 0; },
       [&](std::size_t v, const auto& f) {
-        // the empty layer around the grid keeps every occupied cell's neighbours inside
+        // the empty layer around the grid keeps every occupied cell's neighbors inside
         for (int dz = -1; dz <= 1; ++dz)
           for (int dy = -1; dy <= 1; ++dy)
             for (int dx = -1; dx <= 1; ++dx) f(std::size_t((long long)v + dx + dy * sy + dz * sz));

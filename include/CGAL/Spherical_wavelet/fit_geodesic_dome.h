@@ -19,17 +19,17 @@
 /// and doc/fitting.md §0.
 ///
 /// `Fitting_method::Deformable_model`, the paper's §4. The dome of level J has one
-/// node per facet (F_J = 20·4^J), each with exactly 3 neighbours. Nodes start on a
-/// sphere around the centre of mass that encloses the cloud (node k at centre +
+/// node per facet (F_J = 20·4^J), each with exactly 3 neighbors. Nodes start on a
+/// sphere around the center of mass that encloses the cloud (node k at center +
 /// R·direction of facet k), then move by
 /// \code
 ///   P_t+1 = P_t + F_a + F_c + d·(P_t − P_t−1)
 ///   F_a = a·(q − P_t)                 q: the point matched to the node
-///   F_c = c·(mean of the 3 neighbours − P_t)
+///   F_c = c·(mean of the 3 neighbors − P_t)
 /// \endcode
 /// Matching is `Matching::Directional` (eq. 11: d_φ = |n × l| + w·|l| for
-/// |l| < |P − centre|, with n the normal of the plane through the node's
-/// neighbours, l = q − P), found exactly by a kd-tree search whose pruning uses a
+/// |l| < |P − center|, with n the normal of the plane through the node's
+/// neighbors, l = q − P), found exactly by a kd-tree search whose pruning uses a
 /// lower bound of d_φ over each box; or `Matching::Euclidean` (the nearest point,
 /// paper Fig. 4b), for comparison. All nodes move at once (Jacobi), so the result
 /// does not depend on the number of threads.
@@ -51,6 +51,8 @@
 #include <CGAL/Spherical_wavelet/Multiresolution_model.h>
 #include <CGAL/Spherical_wavelet/errors.h>
 #include <CGAL/Spherical_wavelet/hierarchy_meshes.h>
+#include <CGAL/Spherical_wavelet/internal/cloud_searcher.h>
+#include <CGAL/Spherical_wavelet/internal/concurrency.h>
 #include <CGAL/Spherical_wavelet/internal/directional_distance.h>
 #include <CGAL/Spherical_wavelet/internal/dome_embedding.h>
 #include <CGAL/Spherical_wavelet/internal/nearest_surface_pull.h>
@@ -167,7 +169,7 @@ struct Fitted_dome {
   std::vector<Point_3> nodes;        ///< F_J node positions, hierarchical order
   std::vector<std::size_t> matches;  ///< matched point per node (npos: none in range)
   std::vector<std::size_t> nearest;  ///< nearest input point per node (attributes)
-  Point_3 centre;                    ///< centre of mass of the cloud
+  Point_3 center;                    ///< center of mass of the cloud
   double radius = 0;                 ///< radius of the initial enclosing sphere
   std::array<double, 6> bbox{{0, 0, 0, 0, 0, 0}};
   std::size_t input_points = 0;      ///< points given, repeats included
@@ -216,7 +218,6 @@ inline int automatic_fit_level(std::size_t n, Fitting_method method, double poin
 
 namespace internal {
 
-using Fit_point = std::array<double, 3>;
 
 template <bool parallel, class F>
 void fit_for(std::size_t n, const F& f) {
@@ -231,105 +232,6 @@ void fit_for(std::size_t n, const F& f) {
   for (std::size_t i = 0; i < n; ++i) f(i);
 }
 
-/// Kd-tree over the cloud's points (or a subset of them), index-based
-/// (DESIGN §6, CGAL_NOTES). Query results are local indices; `point(i)` and
-/// `original(i)` map them back.
-///
-/// A repeated position is indexed once (its first occurrence): CGAL's
-/// Kd_tree cannot split a cell of identical points, so its recursion would
-/// go as deep as they are many (a stack overflow for a scanner's tens of
-/// thousands of `0 0 0` returns), and a repeat adds nothing to a
-/// nearest-point query.
-class Cloud_searcher {
-  using SK = CGAL::Simple_cartesian<double>;
-  using Base_traits = CGAL::Search_traits_3<SK>;
-  using PMap = CGAL::Pointer_property_map<SK::Point_3>::const_type; // read-only view of sk_
-  using Traits = CGAL::Search_traits_adapter<std::size_t, PMap, Base_traits>;
-  using Euclid = CGAL::Orthogonal_k_neighbor_search<Traits>;
-  using Euclid_distance = typename Euclid::Distance;
-  using Tree = typename Euclid::Tree;
-  using Dir_distance = Directional_distance<std::vector<Fit_point>>;
-  using Dir_search = CGAL::K_neighbor_search<Traits, Dir_distance, typename Euclid::Splitter, Tree>;
-
-public:
-  /// \param subset indices into `all` to index (empty: all points)
-  template <bool parallel = false>
-  static Cloud_searcher make(const std::vector<Fit_point>& all, const std::vector<std::size_t>& subset = {}) {
-    Cloud_searcher c;
-    std::vector<std::size_t> ids = subset;
-    if (ids.empty()) {
-      ids.resize(all.size());
-      for (std::size_t i = 0; i < ids.size(); ++i) ids[i] = i;
-    }
-    const std::vector<char> repeat = repeats(all, ids);
-    std::size_t kept = 0;
-    for (std::size_t i = 0; i < ids.size(); ++i)
-      if (!repeat[i]) ids[kept++] = ids[i];
-    ids.resize(kept);
-    if (!subset.empty() || kept != all.size()) c.ids_ = ids;
-    c.pts_.reserve(ids.size());
-    for (std::size_t i : ids) c.pts_.push_back(all[i]);
-    c.sk_.reserve(c.pts_.size());
-    for (const auto& p : c.pts_) c.sk_.emplace_back(p[0], p[1], p[2]);
-    std::vector<std::size_t> idx(c.pts_.size());
-    for (std::size_t i = 0; i < idx.size(); ++i) idx[i] = i;
-    c.tree_.reset(new Tree(idx.begin(), idx.end(), typename Tree::Splitter(),
-                           Traits(CGAL::make_property_map(std::as_const(c.sk_)))));
-    // build before any concurrent query (CGAL_NOTES)
-#ifdef CGAL_LINKED_WITH_TBB
-    if (parallel) c.tree_->template build<CGAL::Parallel_tag>();
-    else
-#endif
-      c.tree_->build();
-    return c;
-  }
-
-  /// Marks the entries of `ids` whose position an earlier entry has.
-  static std::vector<char> repeats(const std::vector<Fit_point>& all, const std::vector<std::size_t>& ids) {
-    std::vector<std::uint32_t> order(ids.size());
-    for (std::size_t i = 0; i < order.size(); ++i) order[i] = std::uint32_t(i);
-    std::sort(order.begin(), order.end(), [&](std::uint32_t a, std::uint32_t b) {
-      const Fit_point &p = all[ids[a]], &q = all[ids[b]];
-      return p != q ? p < q : a < b;
-    });
-    std::vector<char> repeat(ids.size(), 0);
-    for (std::size_t i = 1; i < order.size(); ++i)
-      if (all[ids[order[i]]] == all[ids[order[i - 1]]]) repeat[order[i]] = 1;
-    return repeat;
-  }
-
-  std::size_t size() const { return pts_.size(); }
-  const Fit_point& point(std::size_t i) const { return pts_[i]; }
-  std::size_t original(std::size_t i) const { return ids_.empty() ? i : ids_[i]; }
-
-  std::size_t nearest(const Fit_point& p) const {
-    Euclid s(*tree_, SK::Point_3(p[0], p[1], p[2]), 1, 0, true,
-             Euclid_distance(CGAL::make_property_map(sk_)));
-    return s.begin()->first;
-  }
-
-  /// The k nearest points (local indices), nearest first.
-  void k_nearest(const Fit_point& p, unsigned k, std::vector<std::size_t>& out) const {
-    Euclid s(*tree_, SK::Point_3(p[0], p[1], p[2]), k, 0, true, Euclid_distance(CGAL::make_property_map(sk_)));
-    out.clear();
-    for (auto it = s.begin(); it != s.end(); ++it) out.push_back(it->first);
-  }
-
-  /// Exact minimiser of eq. 11 (SIZE_MAX when no point is in range).
-  std::size_t directional(const Directional_query& q) const {
-    Dir_search s(*tree_, q, 1, 0, true, Dir_distance(&pts_));
-    auto it = s.begin();
-    if (it == s.end() || !(it->second < Dir_distance::infinity())) return std::size_t(-1);
-    return it->first;
-  }
-
-private:
-  std::vector<Fit_point> pts_;
-  std::vector<std::size_t> ids_;
-  std::vector<SK::Point_3> sk_;
-  std::unique_ptr<Tree> tree_;
-};
-
 inline double dist(const Fit_point& a, const Fit_point& b) {
   const double x = a[0] - b[0], y = a[1] - b[1], z = a[2] - b[2];
   return std::sqrt(x * x + y * y + z * z);
@@ -337,13 +239,13 @@ inline double dist(const Fit_point& a, const Fit_point& b) {
 
 inline Fit_point dome_normal(const Fit_point& a, const Fit_point& b, const Fit_point& c, const Fit_point& fallback);
 
-/// Unit normal of the plane through a node's 3 neighbours (counter-clockwise
-/// around it), oriented away from the centre (the paper's model works with
-/// star-shaped domes); the radial direction when the neighbours are degenerate
+/// Unit normal of the plane through a node's 3 neighbors (counter-clockwise
+/// around it), oriented away from the center (the paper's model works with
+/// star-shaped domes); the radial direction when the neighbors are degenerate
 /// (e.g. just after subdivision).
 inline void node_normal(const Fit_point& p, const Fit_point& a, const Fit_point& b, const Fit_point& c,
-                        const Fit_point& centre, double* n) {
-  const Fit_point R = {p[0] - centre[0], p[1] - centre[1], p[2] - centre[2]};
+                        const Fit_point& center, double* n) {
+  const Fit_point R = {p[0] - center[0], p[1] - center[1], p[2] - center[2]};
   const double len = std::sqrt(R[0] * R[0] + R[1] * R[1] + R[2] * R[2]);
   const Fit_point fb = len > 0 ? Fit_point{R[0] / len, R[1] / len, R[2] / len} : Fit_point{0, 0, 1};
   Fit_point d = dome_normal(a, b, c, fb);
@@ -360,7 +262,7 @@ struct Fit_settings {
   double step_limit = 0.5;        // surface attraction: largest step / mean edge length at the node
   double move_tolerance = 2e-4;   // surface attraction: mean step / diagonal that ends a level
   bool keep_embedded = true;      // surface attraction: take back moves that make the level's surface self-intersect
-  int projection_neighbours = 8;  // surface attraction, Nearest_node: points of the plane each node ends on (0: none)
+  int projection_neighbors = 8;  // surface attraction, Nearest_node: points of the plane each node ends on (0: none)
   double outlier_ratio = 3.0;     // surface attraction: isolation of a point that counts as an outlier (0: keep all)
   int untangle_rounds = 50;       // surface attraction: smoothing rounds allowed to untangle a level
   double normal_smoothing = 0.3;   // fraction of F_c's normal component kept (1: the paper)
@@ -377,11 +279,11 @@ struct Fit_settings {
 
 /// Iterates the dome of `level` until a stopping rule holds.
 template <bool parallel, class Visitor>
-Fit_level_report fit_level(const Icosahedral_hierarchy& h, int level, const Cloud_searcher& search, const Fit_point& centre, double diag,
+Fit_level_report fit_level(const Icosahedral_hierarchy& h, int level, const Cloud_searcher& search, const Fit_point& center, double diag,
                            const Fit_settings& s, std::vector<Fit_point>& P, std::vector<std::size_t>& match,
                            Visitor& visitor) {
   const std::size_t n = P.size();
-  const auto& N = h.neighbours(level);
+  const auto& N = h.neighbors(level);
   std::vector<Fit_point> prev = P, next(n);
   std::vector<double> err(n);
   match.assign(n, std::size_t(-1));
@@ -402,10 +304,10 @@ Fit_level_report fit_level(const Icosahedral_hierarchy& h, int level, const Clou
         Directional_query q;
         q.p = p;
         q.w = s.directional_weight;
-        const Fit_point R = {p[0] - centre[0], p[1] - centre[1], p[2] - centre[2]};
+        const Fit_point R = {p[0] - center[0], p[1] - center[1], p[2] - center[2]};
         q.range = std::sqrt(R[0] * R[0] + R[1] * R[1] + R[2] * R[2]);
         double nn[3];
-        node_normal(p, a, b, c, centre, nn);
+        node_normal(p, a, b, c, center, nn);
         q.n = {nn[0], nn[1], nn[2]};
         m = (q.range > 0) ? search.directional(q) : std::size_t(-1);
       }
@@ -418,10 +320,10 @@ Fit_level_report fit_level(const Icosahedral_hierarchy& h, int level, const Clou
       } else {
         err[k] = -1;
       }
-      // F_c: towards the neighbours' mean; its component along the node's normal is
+      // F_c: towards the neighbors' mean; its component along the node's normal is
       // scaled by normal_smoothing (1 = the paper's Laplacian, which also shrinks tips)
       double lap[3], nrm[3];
-      node_normal(p, a, b, c, centre, nrm);
+      node_normal(p, a, b, c, center, nrm);
       for (int i = 0; i < 3; ++i) lap[i] = (a[i] + b[i] + c[i]) / 3.0 - p[i];
       const double ln = lap[0] * nrm[0] + lap[1] * nrm[1] + lap[2] * nrm[2];
       for (int i = 0; i < 3; ++i) {
@@ -459,11 +361,11 @@ Fit_level_report fit_level(const Icosahedral_hierarchy& h, int level, const Clou
 }
 
 /// Indices of the points that are not isolated outliers, increasing. A point is
-/// an outlier when the mean distance to its k = 8 nearest neighbours exceeds
-/// `ratio` times the median of the same measure over those neighbours: a
-/// comparison with its own neighbourhood, so that a sparsely sampled region
+/// an outlier when the mean distance to its k = 8 nearest neighbors exceeds
+/// `ratio` times the median of the same measure over those neighbors: a
+/// comparison with its own neighborhood, so that a sparsely sampled region
 /// (irregular density) is kept while a spike off the surface is not. Repeated
-/// points are kept (their neighbours are the nearest other positions). Returns all points when fewer than 10 remain otherwise.
+/// points are kept (their neighbors are the nearest other positions). Returns all points when fewer than 10 remain otherwise.
 template <bool parallel>
 std::vector<std::size_t> inliers(const std::vector<Fit_point>& cloud, double ratio) {
   std::vector<std::size_t> all(cloud.size());
@@ -481,7 +383,7 @@ std::vector<std::size_t> inliers(const std::vector<Fit_point>& cloud, double rat
     for (std::size_t l : q) {
       const std::size_t j = search.original(l);
       const double d = dist(cloud[i], cloud[j]);
-      if (d > 0 && c < k) t += d, ++c, nb[i].push_back(std::uint32_t(j)); // i's own position is not a neighbour
+      if (d > 0 && c < k) t += d, ++c, nb[i].push_back(std::uint32_t(j)); // i's own position is not a neighbor
     }
     spread[i] = c ? t / double(c) : 0.0;
   });
@@ -498,7 +400,7 @@ std::vector<std::size_t> inliers(const std::vector<Fit_point>& cloud, double rat
   return keep.size() >= 10 ? keep : all;
 }
 
-/// Outward unit normal of a node from its 3 neighbours, counter-clockwise
+/// Outward unit normal of a node from its 3 neighbors, counter-clockwise
 /// seen from outside (the dome's own orientation, valid for shapes that are
 /// not star-shaped); `fallback` when they are degenerate.
 inline Fit_point dome_normal(const Fit_point& a, const Fit_point& b, const Fit_point& c, const Fit_point& fallback) {
@@ -530,6 +432,19 @@ inline bool mark_nodes_of_pairs(const Level_surface_check& chk, int jj, int leve
         for (std::size_t k = g * span; k < (g + 1) * span; ++k) mark[k] = 1;
       });
   return !bad.empty();
+}
+
+/// Marks in `dirty` (one flag per face of level jj) the faces that moving the
+/// level-`level` nodes with `moved[k]` changes, as the analysis averages level jj:
+/// the faces around each coarser node whose descendants moved.
+inline void mark_changed_faces(const Level_surface_check& chk, int jj, int level, const std::vector<char>& moved,
+                               std::vector<char>& dirty) {
+  const std::size_t span = std::size_t(1) << (2 * (level - jj)); // descendants of a level-jj node
+  for (std::uint32_t g = 0; std::size_t(g) * span < moved.size(); ++g) {
+    const auto first = moved.begin() + std::ptrdiff_t(std::size_t(g) * span);
+    if (std::any_of(first, first + std::ptrdiff_t(span), [](char c) { return c != 0; }))
+      chk.for_each_node_of_face(g, [&](std::uint32_t f) { dirty[f] = 1; });
+  }
 }
 
 /// The self-intersecting pairs of every level 0..`level` of P, sorted.
@@ -586,21 +501,13 @@ inline void take_back_tangling_moves(const std::vector<std::unique_ptr<Level_sur
     }
     if (!found) return;
     // the nodes taken back in this round, and the faces they change on every level
-    std::vector<std::vector<char>> moved(std::size_t(level) + 1);
-    for (int jj = 0; jj <= level; ++jj) moved[std::size_t(jj)].assign(number_of_facets(jj), 0);
+    std::vector<char> moved(P.size(), 0);
     bool changed_any = false;
     for (std::size_t k = 0; k < P.size(); ++k)
-      if (taken[k] && !reverted[k]) {
-        next[k] = P[k], reverted[k] = 1, changed_any = true;
-        for (int jj = 0; jj <= level; ++jj) moved[std::size_t(jj)][k >> (2 * (level - jj))] = 1;
-      }
+      if (taken[k] && !reverted[k]) next[k] = P[k], reverted[k] = 1, moved[k] = 1, changed_any = true;
     if (!changed_any) return; // cannot happen: P itself passes
-    for (int jj = 0; jj <= level; ++jj) {
-      const Level_surface_check& chk = *checks[std::size_t(jj)];
-      std::vector<char>& d = dirty[std::size_t(jj)];
-      for (std::uint32_t g = 0; g < d.size(); ++g)
-        if (moved[std::size_t(jj)][g]) chk.for_each_node_of_face(g, [&](std::uint32_t f) { d[f] = 1; });
-    }
+    for (int jj = 0; jj <= level; ++jj)
+      mark_changed_faces(*checks[std::size_t(jj)], jj, level, moved, dirty[std::size_t(jj)]);
   }
 }
 
@@ -618,12 +525,8 @@ public:
     average_levels(P, level_, checks_, coarse_);
     for (int jj = level_; jj >= 0; --jj) {
       Level_surface_check& chk = *checks_[std::size_t(jj)];
-      const int shift = 2 * (level_ - jj);
-      std::vector<char> node(number_of_facets(jj), 0), dirty(number_of_facets(jj), 0);
-      for (std::size_t k = 0; k < moved.size(); ++k)
-        if (moved[k]) node[k >> shift] = 1;
-      for (std::uint32_t g = 0; g < node.size(); ++g)
-        if (node[g]) chk.for_each_node_of_face(g, [&](std::uint32_t f) { dirty[f] = 1; });
+      std::vector<char> dirty(number_of_facets(jj), 0);
+      mark_changed_faces(chk, jj, level_, moved, dirty);
       std::vector<std::uint32_t> among;
       for (std::uint32_t f = 0; f < dirty.size(); ++f)
         if (dirty[f]) among.push_back(f);
@@ -677,7 +580,7 @@ private:
 
 /// Untangles a dome whose surfaces self-intersect: the nodes of the crossing
 /// triangles (and one ring around them) move half-way to the mean of their 3
-/// neighbours, round after round, until every level is embedded, `max_rounds`
+/// neighbors, round after round, until every level is embedded, `max_rounds`
 /// have passed, or 10 rounds have not reduced the nodes to move. P becomes the
 /// better of itself and the last round's state (`Level_crossings::counts`: fewer
 /// crossings in all, then on the coarser levels), whose `Level_crossings::counts` are
@@ -690,7 +593,7 @@ private:
 inline std::pair<std::size_t, std::size_t> untangle(const Icosahedral_hierarchy& h, int level,
                             const std::vector<std::unique_ptr<Level_surface_check>>& checks,
                             std::vector<Fit_point>& P, int max_rounds, bool coarsest_first = false) {
-  const auto& N = h.neighbours(level);
+  const auto& N = h.neighbors(level);
   Level_crossings crossings(checks, level, P);
   const auto start = crossings.counts();
   if (start.first == 0) return start;
@@ -712,7 +615,7 @@ inline std::pair<std::size_t, std::size_t> untangle(const Icosahedral_hierarchy&
       // A crossing of a coarser level: smoothing the finest nodes hardly moves
       // their means, so the smoothing is done on level `at`, and every node of
       // `level` below a moved node moves with it (its mean moves as much).
-      const auto& Nc = h.neighbours(at);
+      const auto& Nc = h.neighbors(at);
       const std::vector<Fit_point>& C = crossings.level_points(at);
       const std::size_t span = std::size_t(1) << (2 * (level - at));
       std::vector<char> grown(C.size(), 0);
@@ -756,16 +659,16 @@ inline std::pair<std::size_t, std::size_t> untangle(const Icosahedral_hierarchy&
 /// - model → data: q_k, the point nearest to node k;
 /// - the node moves by a·(T_k − P_k) with T_k = w·C_k + (1 − w)·q_k (q_k alone if no
 ///   point pulls it), plus s·L_t + s_n·L_n, the tangential and normal parts of
-///   L = mean of its 3 neighbours − P_k;
+///   L = mean of its 3 neighbors − P_k;
 /// - the step is capped at `step_limit` × the node's mean edge length, so that
-///   no node jumps over its neighbours (the cause of folds).
+///   no node jumps over its neighbors (the cause of folds).
 template <bool parallel, class Visitor>
 Fit_level_report fit_level_attraction(const Icosahedral_hierarchy& h, int level, const Cloud_searcher& search,
-                                      const Fit_point& centre, double diag, const Fit_settings& s,
+                                      const Fit_point& center, double diag, const Fit_settings& s,
                                       std::vector<Fit_point>& P, std::vector<std::size_t>& match, Visitor& visitor,
                                       const std::vector<Fit_point>* flat = nullptr) {
   const std::size_t n = P.size(), m = search.size();
-  const auto& N = h.neighbours(level);
+  const auto& N = h.neighbors(level);
   std::vector<Fit_point> next(n), sum(n);
   std::vector<double> weight(n);
   std::vector<Surface_hit> hits;
@@ -849,7 +752,7 @@ Fit_level_report fit_level_attraction(const Icosahedral_hierarchy& h, int level,
         for (int i = 0; i < 3; ++i)
           T[i] = s.data_weight * (to_surface ? p[i] + sum[k][i] * inv : sum[k][i] * inv) + (1 - s.data_weight) * q[i];
       }
-      const Fit_point radial = {p[0] - centre[0], p[1] - centre[1], p[2] - centre[2]};
+      const Fit_point radial = {p[0] - center[0], p[1] - center[1], p[2] - center[2]};
       const double rl = std::sqrt(radial[0] * radial[0] + radial[1] * radial[1] + radial[2] * radial[2]);
       const Fit_point fb = rl > 0 ? Fit_point{radial[0] / rl, radial[1] / rl, radial[2] / rl} : Fit_point{0, 0, 1};
       const Fit_point nrm = dome_normal(a, b, c, fb);
@@ -1012,13 +915,7 @@ auto fit_geodesic_dome(const PointRange& points, const NamedParameters& np = par
   using Point = typename boost::property_traits<PointMap>::value_type;
   using K = typename CGAL::Kernel_traits<Point>::Kernel;
 
-#ifdef CGAL_LINKED_WITH_TBB
-  constexpr bool parallel = !std::is_same<ConcurrencyTag, CGAL::Sequential_tag>::value;
-#else
-  static_assert(!std::is_same<ConcurrencyTag, CGAL::Parallel_tag>::value,
-                "Parallel_tag requires TBB; use Parallel_if_available_tag");
-  constexpr bool parallel = false;
-#endif
+  constexpr bool parallel = internal::is_parallel<ConcurrencyTag>();
 
   std::vector<internal::Fit_point> cloud;
   {
@@ -1034,7 +931,7 @@ auto fit_geodesic_dome(const PointRange& points, const NamedParameters& np = par
   }
   // A repeated position (a scanner's `0 0 0` for missed returns, overlapping
   // scans) is fitted once: counted as often as it was recorded it would pull
-  // the centre and the dome towards it, and the automatic level follows the
+  // the center and the dome towards it, and the automatic level follows the
   // distinct points. `to_input` maps the distinct points back to the caller's.
   const std::size_t input_count = cloud.size();
   std::vector<std::size_t> to_input;
@@ -1142,7 +1039,7 @@ auto fit_geodesic_dome(const PointRange& points, const NamedParameters& np = par
     coarse.reset(new internal::Cloud_searcher(internal::Cloud_searcher::make<parallel>(cloud, sub)));
     return *coarse;
   };
-  // initial dome: node k at centre + R·direction of facet k
+  // initial dome: node k at center + R·direction of facet k
   std::vector<internal::Fit_point> P(number_of_facets(J0));
   for (std::size_t k = 0; k < P.size(); ++k) {
     const auto d = h.facet_direction(J0, k);
@@ -1158,7 +1055,7 @@ auto fit_geodesic_dome(const PointRange& points, const NamedParameters& np = par
       if (s.method == Fitting_method::Surface_attraction) {
         flat.resize(Q.size());
         // children on the flat triangle of their parent in level j-1's surface:
-        // the centroids of its 4 midpoint sub-triangles (centre child 0, corner
+        // the centroids of its 4 midpoint sub-triangles (center child 0, corner
         // child 1 + i at corner i), so that the new level starts embedded
         const auto V = surface_vertices_from_facet_values(h, j - 1, P);
         for (std::size_t k = 0; k < P.size(); ++k) {
@@ -1184,7 +1081,7 @@ auto fit_geodesic_dome(const PointRange& points, const NamedParameters& np = par
         }
       } else
       for (std::size_t k = 0; k < Q.size(); ++k) Q[k] = P[k / 4];
-      const auto& N = h.neighbours(j);
+      const auto& N = h.neighbors(j);
       std::vector<internal::Fit_point> T(Q.size());
       for (int it = 0; it < (s.method == Fitting_method::Surface_attraction ? 0 : s.smoothing_after_subdivision); ++it) {
         internal::fit_for<parallel>(Q.size(), [&](std::size_t k) {
@@ -1205,8 +1102,8 @@ auto fit_geodesic_dome(const PointRange& points, const NamedParameters& np = par
     // planes. The surface pull puts the surface, not the nodes, on curved data (a
     // node on the data would put the surface inside): only its nodes over flat data
     // end on their plane, which the iterations reach only to their tolerance.
-    if (j == J && s.method == Fitting_method::Surface_attraction && s.projection_neighbours > 0)
-      internal::project_on_local_planes<parallel>(h, j, search, unsigned(s.projection_neighbours), P, s.keep_embedded,
+    if (j == J && s.method == Fitting_method::Surface_attraction && s.projection_neighbors > 0)
+      internal::project_on_local_planes<parallel>(h, j, search, unsigned(s.projection_neighbors), P, s.keep_embedded,
                                                   s.data_attraction == Data_attraction::Nearest_surface_point);
     if (j == J) {
       out.nearest.resize(P.size());
@@ -1214,7 +1111,7 @@ auto fit_geodesic_dome(const PointRange& points, const NamedParameters& np = par
     }
   }
 
-  out.centre = typename K::Point_3(c[0], c[1], c[2]);
+  out.center = typename K::Point_3(c[0], c[1], c[2]);
   out.radius = R;
   out.nodes.reserve(P.size());
   for (const auto& p : P) out.nodes.emplace_back(p[0], p[1], p[2]);
@@ -1226,7 +1123,7 @@ auto fit_geodesic_dome(const PointRange& points, const NamedParameters& np = par
   return out;
 }
 
-/// \brief Per-node attribute from per-point values (colour, normal): the value
+/// \brief Per-node attribute from per-point values (color, normal): the value
 /// of each node's nearest input point.
 template <class K, class T>
 std::vector<T> node_attributes(const Fitted_dome<K>& dome, const std::vector<T>& per_point) {
@@ -1248,7 +1145,7 @@ Multiresolution_model<K> make_multiresolution_model(
     const Fitted_dome<K>& dome, const Weighting& weighting,
     const std::map<std::string, std::vector<Channel_value>>& channels = {}) {
   Multiresolution_model<K> m = make_multiresolution_model<K>(dome.nodes, weighting, channels);
-  m.centre = {CGAL::to_double(dome.centre.x()), CGAL::to_double(dome.centre.y()), CGAL::to_double(dome.centre.z())};
+  m.center = {CGAL::to_double(dome.center.x()), CGAL::to_double(dome.center.y()), CGAL::to_double(dome.center.z())};
   m.radius = dome.radius;
   m.bbox = dome.bbox;
   m.input_points = dome.input_points;

@@ -34,6 +34,8 @@
 #include <CGAL/Spherical_wavelet/errors.h>
 #include <CGAL/Spherical_wavelet/fit_report_table.h>
 #include <CGAL/Spherical_wavelet/hierarchy_meshes.h>
+#include <CGAL/Spherical_wavelet/internal/cloud_searcher.h>
+#include <CGAL/Spherical_wavelet/internal/concurrency.h>
 #include <CGAL/Spherical_wavelet/parameters.h>
 
 #include <CGAL/AABB_face_graph_triangle_primitive.h>
@@ -211,6 +213,135 @@ Fit_report compute_fit_report(const Multiresolution_model<K>& model, const Point
     report.levels.push_back(e);
   }
   return report;
+}
+
+/// \brief The distance from the level-j surface of `model` back to `points`:
+/// 4 samples per triangle (the centroids of its midpoint sub-triangles, each with
+/// a quarter of its area), each at the distance of its nearest input point.
+///
+/// \param model  the model
+/// \param points the input cloud (as in `compute_fit_report`)
+/// \param np     optional: `point_map` (CGAL's), `level(j)` (default the finest),
+///               `number_of_threads(1)` to stay on one thread
+/// \returns area-weighted mean, 99th percentile and max, relative to the points'
+///          bounding-box diagonal too, and the share of the area farther than
+///          `far_distance` from every point: 2 % of that diagonal, or 3 point
+///          spacings (median nearest-point distance) in a sparser cloud. The result
+///          does not depend on the thread count.
+/// \throws Invalid_input when `points` is empty or holds a non-finite coordinate,
+///         or the level is not the model's
+template <class K, class PointRange, class NamedParameters = parameters::Default_named_parameters>
+Surface_to_cloud_distance compute_surface_to_cloud_distance(const Multiresolution_model<K>& model,
+                                                            const PointRange& points,
+                                                            const NamedParameters& np = parameters::default_values()) {
+  using parameters::choose_parameter;
+  using parameters::get_parameter;
+  using Range_value = typename std::iterator_traits<decltype(std::begin(points))>::value_type;
+  const auto pmap = choose_parameter(get_parameter(np, CGAL::internal_np::point_map),
+                                     CGAL::Identity_property_map<Range_value>());
+  const int j = choose_parameter(get_parameter(np, internal_np::level), model.finest_level());
+  const int threads = choose_parameter(get_parameter(np, internal_np::number_of_threads), -1);
+  if (j < model.coarsest_level() || j > model.finest_level())
+    throw Invalid_input("compute_surface_to_cloud_distance: level " + std::to_string(j) + " not in [" +
+                        std::to_string(model.coarsest_level()) + ", " + std::to_string(model.finest_level()) + "]");
+  std::vector<internal::Fit_point> pts;
+  double lo[3] = {std::numeric_limits<double>::infinity(), std::numeric_limits<double>::infinity(),
+                  std::numeric_limits<double>::infinity()};
+  double hi[3] = {-lo[0], -lo[1], -lo[2]};
+  for (const auto& item : points) {
+    const auto& p = get(pmap, item);
+    const internal::Fit_point q = {CGAL::to_double(p.x()), CGAL::to_double(p.y()), CGAL::to_double(p.z())};
+    for (int c = 0; c < 3; ++c) {
+      if (!std::isfinite(q[c]))
+        throw Invalid_input("compute_surface_to_cloud_distance: point " + std::to_string(pts.size()) +
+                            " is not finite");
+      lo[c] = std::min(lo[c], q[c]);
+      hi[c] = std::max(hi[c], q[c]);
+    }
+    pts.push_back(q);
+  }
+  if (pts.empty()) throw Invalid_input("compute_surface_to_cloud_distance: no points");
+  const double diag = std::sqrt((hi[0] - lo[0]) * (hi[0] - lo[0]) + (hi[1] - lo[1]) * (hi[1] - lo[1]) +
+                                (hi[2] - lo[2]) * (hi[2] - lo[2]));
+  const bool parallel = threads != 1;
+  const internal::Cloud_searcher search = parallel ? internal::Cloud_searcher::make<internal::is_parallel<CGAL::Parallel_if_available_tag>()>(pts)
+                                                   : internal::Cloud_searcher::make<false>(pts);
+
+  const Icosahedral_hierarchy h(j);
+  const auto V = surface_vertices_from_facet_values(h, j, model.level_points(j));
+  const auto& F = h.facets(j);
+  // per sample: distance and area weight, in facet order
+  std::vector<std::pair<double, double>> s(4 * F.size());
+  auto run = [&](std::size_t b, std::size_t e) {
+    for (std::size_t f = b; f < e; ++f) {
+      const auto &a = V[F[f][0]], &bb = V[F[f][1]], &c = V[F[f][2]];
+      double u[3], v[3];
+      for (int i = 0; i < 3; ++i) u[i] = bb[i] - a[i], v[i] = c[i] - a[i];
+      const double n[3] = {u[1] * v[2] - u[2] * v[1], u[2] * v[0] - u[0] * v[2], u[0] * v[1] - u[1] * v[0]};
+      const double area = 0.5 * std::sqrt(n[0] * n[0] + n[1] * n[1] + n[2] * n[2]);
+      const double w[4][3] = {{1. / 3, 1. / 3, 1. / 3}, {4. / 6, 1. / 6, 1. / 6}, {1. / 6, 4. / 6, 1. / 6},
+                              {1. / 6, 1. / 6, 4. / 6}};
+      for (int k = 0; k < 4; ++k) {
+        internal::Fit_point x;
+        for (int i = 0; i < 3; ++i) x[i] = w[k][0] * a[i] + w[k][1] * bb[i] + w[k][2] * c[i];
+        const internal::Fit_point& q = search.point(search.nearest(x));
+        const double d = std::sqrt((x[0] - q[0]) * (x[0] - q[0]) + (x[1] - q[1]) * (x[1] - q[1]) +
+                                   (x[2] - q[2]) * (x[2] - q[2]));
+        s[4 * f + std::size_t(k)] = {d, 0.25 * area};
+      }
+    }
+  };
+#ifdef CGAL_LINKED_WITH_TBB
+  if (parallel && F.size() >= 1024) {
+    tbb::parallel_for(tbb::blocked_range<std::size_t>(0, F.size(), 256),
+                      [&](const tbb::blocked_range<std::size_t>& r) { run(r.begin(), r.end()); });
+  } else
+#endif
+    run(0, F.size());
+
+  Surface_to_cloud_distance r;
+  r.level = j;
+  r.faces = F.size();
+  // far: beyond 2 % of the diagonal, and beyond 3 spacings of a sparse cloud (the
+  // median distance between nearest points, on at most 10,000 of them), so that a
+  // surface between the points of an evenly sparse cloud does not count as far
+  double spacing = 0;
+  if (search.size() > 1) {
+    const std::size_t m = std::min<std::size_t>(search.size(), 10000);
+    std::vector<double> nn(m);
+    std::vector<std::size_t> two;
+    for (std::size_t i = 0; i < m; ++i) {
+      const internal::Fit_point& x = search.point(i * search.size() / m);
+      search.k_nearest(x, 2, two);
+      const internal::Fit_point& q = search.point(two.back());
+      nn[i] = std::sqrt((x[0] - q[0]) * (x[0] - q[0]) + (x[1] - q[1]) * (x[1] - q[1]) + (x[2] - q[2]) * (x[2] - q[2]));
+    }
+    std::nth_element(nn.begin(), nn.begin() + std::ptrdiff_t(m / 2), nn.end());
+    spacing = nn[m / 2];
+  }
+  r.far_distance = std::max(0.02 * diag, 3 * spacing);
+  double total = 0, sum = 0, far = 0;
+  for (const auto& [d, a] : s) { // in facet order: the same sums whatever the thread count
+    total += a, sum += a * d, r.max = std::max(r.max, d);
+    if (d > r.far_distance) far += a;
+  }
+  if (total > 0) {
+    r.mean = sum / total;
+    r.far_area_fraction = far / total;
+    // area-weighted 99th percentile: the smallest distance below which 99 % of the area lies
+    std::sort(s.begin(), s.end());
+    double acc = 0;
+    r.p99 = s.back().first;
+    for (const auto& [d, a] : s)
+      if ((acc += a) >= 0.99 * total) {
+        r.p99 = d;
+        break;
+      }
+  }
+  const double inv = diag > 0 ? 1.0 / diag : 0.0;
+  r.relative_mean = r.mean * inv, r.relative_p99 = r.p99 * inv, r.relative_max = r.max * inv;
+  r.relative_far_distance = r.far_distance * inv;
+  return r;
 }
 
 } // namespace Spherical_wavelet

@@ -49,6 +49,38 @@ struct Fit_report {
   std::vector<Level_fit_error> levels; ///< one row per level, coarsest first
 };
 
+/// \brief Distance from one level's closed surface back to the cloud
+/// (`compute_surface_to_cloud_distance`): what the point → surface report cannot
+/// see, a surface that strays from the object. A web spanned across the gap
+/// between two parts, or a patch over a region without samples, is far from every
+/// point. Area-weighted over the surface; distances to the nearest input point
+/// (not to a surface through the points), so about half a point spacing even on a
+/// perfect fit.
+struct Surface_to_cloud_distance {
+  int level = 0;                ///< j
+  std::size_t faces = 0;        ///< triangles of the level-j surface
+  double mean = 0;              ///< area-weighted mean distance to the nearest input point
+  double p99 = 0;               ///< area-weighted 99th percentile
+  double max = 0;               ///< largest distance (one-sided Hausdorff, surface → cloud, on the samples)
+  double relative_mean = 0, relative_p99 = 0, relative_max = 0; ///< the same / bbox diagonal
+  double far_distance = 0;      ///< the threshold of `far_area_fraction`: 2 % of the bbox diagonal, or 3 point spacings if more
+  double relative_far_distance = 0; ///< `far_distance` / bbox diagonal
+  double far_area_fraction = 0; ///< share of the surface's area farther than `far_distance` from every point
+};
+
+/// \brief Prints `d` in one line (relative distances and the far share, with
+/// what a large share usually means).
+inline void print_surface_to_cloud_distance(std::ostream& os, const Surface_to_cloud_distance& d) {
+  char line[320];
+  std::snprintf(line, sizeof line,
+                "distance from level %d's surface back to the nearest input point: mean %.3e, p99 %.3e, max %.3e of "
+                "the diagonal; %.1f %% of its area is farther than %.3g (%.3g of the diagonal) from every point%s\n",
+                d.level, d.relative_mean, d.relative_p99, d.relative_max, 100.0 * d.far_area_fraction, d.far_distance,
+                d.relative_far_distance,
+                d.far_area_fraction >= 0.01 ? " (webs across gaps between parts, or parts without samples)" : "");
+  os << line;
+}
+
 /// \brief Prints `report` as a fixed-width table, one row per level, with a
 /// one-line heading naming the point count and the diagonal.
 /// \param os output stream (not modified beyond the text written)

@@ -191,7 +191,7 @@ inline void slice_and_tag(const std::vector<std::array<double, 3>>& p, const std
     Slice_label& s = out.slices[k];
     s = classify_section(bins[k], min_points, c2);
     s.position = tmin + (double(k) + 0.5) * h;
-    for (int j = 0; j < 3; ++j) s.centre[j] = origin[j] + s.position * d[j] + c2[0] * e1[j] + c2[1] * e2[j];
+    for (int j = 0; j < 3; ++j) s.center[j] = origin[j] + s.position * d[j] + c2[0] * e1[j] + c2[1] * e2[j];
   }
   // A slice much emptier than the typical one (the noisy fringe beyond a flat
   // end, a hole in the sampling) has a hull too small to be trusted.
@@ -264,11 +264,11 @@ inline Shape_label label_points(const std::vector<std::array<double, 3>>& p, std
     return v;
   };
   // The points' principal axis leans towards densely sampled parts; the line
-  // through the slice centres does not, so it is the MEA used (one refinement).
+  // through the slice centers does not, so it is the MEA used (one refinement).
   slice_and_tag(p, pa.mean, oriented_axis(pa, reference), N, min_points, out);
-  std::vector<std::array<double, 3>> centres;
-  for (std::size_t k : tagged()) centres.push_back(out.slices[k].centre);
-  const Principal_axes ca = principal_axes(centres);
+  std::vector<std::array<double, 3>> centers;
+  for (std::size_t k : tagged()) centers.push_back(out.slices[k].center);
+  const Principal_axes ca = principal_axes(centers);
   slice_and_tag(p, ca.mean, oriented_axis(ca, reference), N, min_points, out);
   const std::vector<std::size_t> valid = tagged();
 

@@ -347,8 +347,8 @@ void write_model(const std::string& file, const Multiresolution_model<K>& model,
     for (std::size_t i = 0; i < n; ++i)
       for (double x : ch.data()[i])
         if (!finite(x)) throw Invalid_input(who + "channel '" + name + "' coefficient " + std::to_string(i) + " is not finite");
-  for (double x : model.centre)
-    if (!finite(x)) throw Invalid_input(who + "centre is not finite");
+  for (double x : model.center)
+    if (!finite(x)) throw Invalid_input(who + "center is not finite");
   if (!finite(model.radius) || model.radius < 0) throw Invalid_input(who + "radius is negative or not finite");
   for (int i = 0; i < 3; ++i)
     if (!finite(model.bbox[i]) || !finite(model.bbox[i + 3]) || model.bbox[i] > model.bbox[i + 3])
@@ -369,7 +369,7 @@ void write_model(const std::string& file, const Multiresolution_model<K>& model,
     w.i32(J);
     w.u64(n);
     w.u64(model.input_points);
-    for (double x : model.centre) w.f64(x);
+    for (double x : model.center) w.f64(x);
     w.f64(model.radius);
     for (double x : model.bbox) w.f64(x);
     w.str(model.weighting);
@@ -481,7 +481,7 @@ Multiresolution_model<K> read_model(const std::string& file, std::optional<Fit_r
 
   Multiresolution_model<K> m;
   m.input_points = std::size_t(r.u64("input point count"));
-  for (double& x : m.centre) x = r.f64("centre");
+  for (double& x : m.center) x = r.f64("center");
   m.radius = r.f64("radius");
   for (double& x : m.bbox) x = r.f64("bounding box");
   m.weighting = r.str("weighting name", io::max_name_length);
@@ -588,8 +588,8 @@ Multiresolution_model<K> read_model(const std::string& file, std::optional<Fit_r
   if (!is_built_in_weighting(m.weighting)) defer("unknown weighting '" + io::printable(m.weighting) + "'");
   for (const std::string& name : names)
     if (!io::valid_channel_name(name)) defer("bad channel name '" + io::printable(name) + "'");
-  for (double x : m.centre)
-    if (!std::isfinite(x)) defer("centre is not finite");
+  for (double x : m.center)
+    if (!std::isfinite(x)) defer("center is not finite");
   if (!std::isfinite(m.radius) || m.radius < 0) defer("radius is negative or not finite");
   for (int i = 0; i < 3; ++i)
     if (!std::isfinite(m.bbox[i]) || !std::isfinite(m.bbox[i + 3]) || m.bbox[i] > m.bbox[i + 3])

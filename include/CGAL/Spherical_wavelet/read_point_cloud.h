@@ -2,7 +2,7 @@
 // Copyright (c) 2026 Spherical_wavelet developers.
 /// \file read_point_cloud.h
 /// \brief Reads a point cloud (`.xyz`, `.pwn`, `.ply`, `.off`), keeping normals
-/// and colours when the file has them, and validates it.
+/// and colors when the file has them, and validates it.
 ///
 /// The package parses these formats itself (internal/point_cloud_formats.h)
 /// rather than through CGAL's IO: the files come from scanners and other
@@ -79,13 +79,13 @@ Point_cloud<K> parse_point_cloud(const char* begin, const char* end, const std::
 ///   point count) is ignored; normals are kept if at least one line has a
 ///   non-zero normal (lines without one then get a zero normal);
 /// - `.ply` (ASCII, binary little- or big-endian): the `vertex` element, with
-///   coordinates of any PLY scalar type; normals from `nx ny nz`; colours from
+///   coordinates of any PLY scalar type; normals from `nx ny nz`; colors from
 ///   `red green blue` (or `r g b`, `diffuse_red …`): 8-bit and 32-bit integer
 ///   channels are divided by 255, 16-bit ones by 65535, float channels are
 ///   taken as [0,1]; all are clamped to [0,1]. Other elements are skipped;
 /// - `.off` (`OFF` with the optional prefixes `ST`, `C`, `N`, `4`; ASCII, or
-///   binary `OFF BINARY` without colours): the vertices, with their normals and
-///   colours (3 or 4 numbers, integers 0..255 or decimals 0..1, clamped) when
+///   binary `OFF BINARY` without colors): the vertices, with their normals and
+///   colors (3 or 4 numbers, integers 0..255 or decimals 0..1, clamped) when
 ///   present; faces are not read.
 ///
 /// Malformed input of any kind (bad header, counts larger than the file can

@@ -19,8 +19,8 @@
 ///
 /// **Rugosity** (`Rugosity_measure::relative`, the default). For parent k of level j
 /// with children c_l = 4k + l, the details are γ_l = λ_j+1,c_l − λ_j,k (eq. 14; the
-/// centre child's γ_0 is the one eq. 16 leaves implicit). With n the unit normal of
-/// the plane through the parent's 3 level-j neighbours (the normal of the fitting,
+/// center child's γ_0 is the one eq. 16 leaves implicit). With n the unit normal of
+/// the plane through the parent's 3 level-j neighbors (the normal of the fitting,
 /// DESIGN §6) and s the parent's size, the mean length of its 3 dome edges
 /// |λ_j,k − λ_j,N_i|:
 /// \code
@@ -55,13 +55,13 @@
 /// same budget, for a higher maximum (doc/simplification.md).
 ///
 /// **Balance.** Active facets sharing an edge (or part of one) are at most one
-/// level apart. Fusion keeps it: a parent is fused only if no neighbour is more
+/// level apart. Fusion keeps it: a parent is fused only if no neighbor is more
 /// than one level finer along its edges — the same result as fusing and then
 /// refining what violates the rule, since the violation depends only on finer
 /// levels. `balance_active_facets()` enforces the rule on any set by refinement.
 ///
 /// **Crack-free surface.** With balance, an edge of an active facet has at most
-/// one extra vertex, the midpoint created by the finer neighbour. Each active
+/// one extra vertex, the midpoint created by the finer neighbor. Each active
 /// facet is triangulated with the midpoints of its split edges (red-green):
 /// 0 → 1 triangle, 1 → 2 (midpoint to the opposite corner), 2 → 3 (corner
 /// triangle + quad cut along its better diagonal), 3 → 4 (the 4 children). The
@@ -70,7 +70,7 @@
 ///
 /// **Vertex positions** (`Vertex_placement`). Every vertex starts where the
 /// level-J surface puts it (DESIGN §5: the mean of λ_J over the facets around v),
-/// whatever the level of its facets, so neighbouring facets of different levels
+/// whatever the level of its facets, so neighboring facets of different levels
 /// share their vertices exactly. With `finest_level` it stays there: the output
 /// is a sub-triangulation of the full-resolution surface, whose coarse triangles
 /// are chords, inside convex parts. `offset` moves v along its
@@ -213,7 +213,7 @@ enum State : unsigned char {
 };
 
 /// The adaptive set as one state byte per facet of every level 0..J
-/// (≈ 1.33·F_J bytes): constant-time neighbour-level queries.
+/// (≈ 1.33·F_J bytes): constant-time neighbor-level queries.
 class Active_state {
 public:
   Active_state(const Icosahedral_hierarchy& h, int J) : h_(h), J_(J), s_(std::size_t(J) + 1) {
@@ -267,7 +267,7 @@ public:
   }
 
   /// Is edge e of facet (j, k) split, i.e. is the facet across it refined?
-  bool split(int j, std::size_t k, int e) const { return s_[j][h_.neighbours(j, k)[e]] == refined; }
+  bool split(int j, std::size_t k, int e) const { return s_[j][h_.neighbors(j, k)[e]] == refined; }
 
   /// Triangles of active facet (j, k) in the crack-free surface.
   int triangles(int j, std::size_t k) const {
@@ -282,7 +282,7 @@ public:
   }
 
   /// Would facet (j, k), made a leaf, meet an active facet ≥ 2 levels finer?
-  /// (Same test as `violates_balance`: it reads only the neighbours' states.)
+  /// (Same test as `violates_balance`: it reads only the neighbors' states.)
   bool can_fuse(int j, std::size_t k) const { return !violates_balance(j, k); }
 
   /// Makes the refined parent (j, k) with 4 active children a leaf.
@@ -299,9 +299,9 @@ public:
 
   /// Change of the surface's triangle count if the refined parent (j, k), whose
   /// children are active, were fused (counted locally: only the parent, its
-  /// children and its same-level active neighbours change).
+  /// children and its same-level active neighbors change).
   long fusion_delta(int j, std::size_t k) {
-    const auto& N = h_.neighbours(j, k);
+    const auto& N = h_.neighbors(j, k);
     long before = 0, after = 0;
     for (int l = 0; l < 4; ++l) before += triangles(j + 1, 4 * k + l);
     for (int e = 0; e < 3; ++e)
@@ -345,7 +345,7 @@ public:
 
 private:
   bool too_fine_across(int j, std::size_t k, int e) const {
-    const std::size_t n = h_.neighbours(j, k)[e];
+    const std::size_t n = h_.neighbors(j, k)[e];
     if (s_[j][n] != refined) return false;
     const int e2 = h_.edge_towards(j, n, k);
     // the children of n along its edge e2: the corner children at its vertices e2 and e2+1
@@ -363,7 +363,7 @@ private:
   std::vector<std::vector<unsigned char>> s_;
 };
 
-/// Refines until balanced (worklist; each split may force coarser neighbours to split).
+/// Refines until balanced (worklist; each split may force coarser neighbors to split).
 inline void balance(Active_state& st) {
   const Icosahedral_hierarchy& h = st.hierarchy();
   std::vector<std::pair<int, std::size_t>> work;
@@ -376,9 +376,9 @@ inline void balance(Active_state& st) {
     if (j >= st.finest_level() || st.state(j, k) != active || !st.violates_balance(j, k)) continue;
     st.split_leaf(j, k);
     for (int l = 0; l < 4; ++l) work.push_back({j + 1, 4 * k + std::size_t(l)});
-    // a coarser neighbour may now face a facet two levels finer
+    // a coarser neighbor may now face a facet two levels finer
     for (int e = 0; e < 3; ++e) {
-      const std::size_t n = h.neighbours(j, k)[e];
+      const std::size_t n = h.neighbors(j, k)[e];
       if (st.state(j, n) == covered) work.push_back(st.active_ancestor(j, n));
     }
   }
@@ -421,7 +421,7 @@ std::vector<double> rugosity(const Icosahedral_hierarchy& h, int level, const Po
   std::vector<double> r(number_of_facets(level));
   for (std::size_t k = 0; k < r.size(); ++k) {
     const V3 p = xyz(parents[k]);
-    const auto& N = h.neighbours(level, k);
+    const auto& N = h.neighbors(level, k);
     const V3 q0 = xyz(parents[N[0]]), q1 = xyz(parents[N[1]]), q2 = xyz(parents[N[2]]);
     const double s = (norm(sub(p, q0)) + norm(sub(p, q1)) + norm(sub(p, q2))) / 3.0;
     V3 g[4];
@@ -432,7 +432,7 @@ std::vector<double> rugosity(const Icosahedral_hierarchy& h, int level, const Po
     } else {
       V3 n = cross(sub(q1, q0), sub(q2, q0));
       double nn = norm(n);
-      if (!(nn > 1e-12 * s * s)) { // neighbours (nearly) collinear: use the corner children's plane
+      if (!(nn > 1e-12 * s * s)) { // neighbors (nearly) collinear: use the corner children's plane
         n = cross(sub(g[2], g[1]), sub(g[3], g[1]));
         nn = norm(n);
       }
@@ -551,7 +551,7 @@ std::vector<std::vector<double>> rugosity_levels(const Multiresolution_model<K>&
 /// 4 children are active, whose rugosity is below T and whose fusion keeps the
 /// balance (paper §6.2: "one step", "two steps"). With it, a priority queue holds
 /// the parents whose children are active, smoothest first; a candidate that would
-/// break the balance waits until the finer neighbour that blocks it is fused.
+/// break the balance waits until the finer neighbor that blocks it is fused.
 /// \returns the active set, balanced, with its surface's triangle count
 /// \throws Invalid_input if neither threshold nor target is given, or on bad values
 template <class NamedParameters = parameters::Default_named_parameters>
@@ -615,8 +615,8 @@ Adaptive_facets selective_fusion(const Icosahedral_hierarchy& h, int J,
       if (j - 1 >= lowest) {
         const std::size_t p = Icosahedral_hierarchy::parent(k);
         if (st.children_active(j - 1, p)) pq.emplace(rugosities[j - 1][p], j - 1, std::uint32_t(p));
-        // k was an edge child of p: the level-(j−1) neighbours of p it blocked may go on
-        for (std::uint32_t m : h.neighbours(j - 1, p))
+        // k was an edge child of p: the level-(j−1) neighbors of p it blocked may go on
+        for (std::uint32_t m : h.neighbors(j - 1, p))
           if (blocked[j - 1][m]) {
             blocked[j - 1][m] = 0;
             pq.emplace(rugosities[j - 1][m], j - 1, m);
@@ -753,7 +753,7 @@ std::vector<std::array<std::uint32_t, 3>> triangulate(const Active_state& st, co
 /// whose triangle (v_0, v_1, v_2) contains p in the hierarchy's parametrisation,
 /// b its barycentric coordinates there (the central projection of p's direction on
 /// the sphere onto the plane of the triangle's directions: exact on the shared
-/// edges, so neighbouring triangles agree), n_p and w_p the level-J normal and
+/// edges, so neighboring triangles agree), n_p and w_p the level-J normal and
 /// area at p. Linear least squares (normal equations by Jacobi-preconditioned
 /// conjugate gradients); each t_v is then clamped to ±cap[v]. `tris` is the
 /// output of `triangulate` (per active facet, in order, `st.triangles` each).
@@ -1073,17 +1073,25 @@ std::vector<std::array<double, 3>> adaptive_surface_vertices(const Multiresoluti
 /// \param facets    a balanced active set of the model's finest level (call
 ///                  `balance_active_facets` first on a set of your own)
 /// \param g         output, any `MutableFaceGraph` with a point property
-/// \param placement where the vertices go (see the file comment)
-/// \param vertex_ids if not null, receives the hierarchy vertex of each vertex added to `g`,
-///        in the order they were added (e.g. to attach per-vertex attributes)
+/// \param np        optional named parameters:
+///   - `vertex_placement(Vertex_placement)`: where the vertices go (see the file
+///     comment); default `Vertex_placement::least_squares`
+///   - `vertex_ids(std::vector<std::uint32_t>*)`: receives the hierarchy vertex of
+///     each vertex added to `g`, in the order they were added (e.g. to attach
+///     per-vertex attributes); default none
 /// \returns the number of triangles written
 /// \throws Invalid_input if `facets` is not a balanced partition of the sphere
-template <class K, class FaceGraph>
+template <class K, class FaceGraph, class NamedParameters = parameters::Default_named_parameters>
 std::size_t adaptive_surface(const Multiresolution_model<K>& model, const Icosahedral_hierarchy& h,
                              const Adaptive_facets& facets, FaceGraph& g,
-                             Vertex_placement placement = Vertex_placement::least_squares,
-                             std::vector<std::uint32_t>* vertex_ids = nullptr) {
+                             const NamedParameters& np = parameters::default_values()) {
   using namespace internal::fusion;
+  using parameters::choose_parameter;
+  using parameters::get_parameter;
+  const Vertex_placement placement =
+      choose_parameter(get_parameter(np, internal_np::vertex_placement), Vertex_placement::least_squares);
+  std::vector<std::uint32_t>* vertex_ids = choose_parameter(get_parameter(np, internal_np::vertex_ids),
+                                                            static_cast<std::vector<std::uint32_t>*>(nullptr));
   Active_state st(h, facets);
   for (const Active_facet& f : facets.facets)
     if (st.violates_balance(f.level, f.index))
@@ -1189,15 +1197,15 @@ void adaptive_dome(const Multiresolution_model<K>& model, const Icosahedral_hier
 }
 
 /// \brief One call: hierarchy, selective fusion of `model` with `np` (as
-/// `selective_fusion`), and its crack-free surface into `g`.
+/// `selective_fusion`), and its crack-free surface into `g` (`vertex_placement`
+/// and `vertex_ids` as in `adaptive_surface`).
 /// \returns the active set
 template <class K, class FaceGraph, class NamedParameters = parameters::Default_named_parameters>
 Adaptive_facets simplify_model(const Multiresolution_model<K>& model, FaceGraph& g,
-                               const NamedParameters& np = parameters::default_values(),
-                               Vertex_placement placement = Vertex_placement::least_squares) {
+                               const NamedParameters& np = parameters::default_values()) {
   const Icosahedral_hierarchy h(model.finest_level());
   Adaptive_facets a = selective_fusion(model, h, np);
-  adaptive_surface(model, h, a, g, placement);
+  adaptive_surface(model, h, a, g, np);
   return a;
 }
 

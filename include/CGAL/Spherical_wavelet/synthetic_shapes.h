@@ -3,7 +3,7 @@
 /// \file synthetic_shapes.h
 /// \brief Synthetic point clouds with known truth, for tests and benchmarks.
 ///
-/// Shapes (all centred at the origin; move them with `apply_random_similarity()`):
+/// Shapes (all centerd at the origin; move them with `apply_random_similarity()`):
 /// `Sphere`, `Ellipsoid`, `Superquadric`, `Surface_of_revolution` (`vase()`,
 /// `amphora()`), `Torus` (genus 1), `Arrow_tip` (cone with a sharp tip closed by
 /// a disk, paper Fig. 4), `Box`, `Capsule_union` (bent limbs, a U, a long neck:
@@ -12,7 +12,7 @@
 ///   the surface with the true unit outward normals;
 /// - `double distance(const Point_3& p) const`: unsigned distance from p to the
 ///   surface (exact or bounded as each class states);
-/// - `double bounding_radius() const`: radius of a ball centred at the origin
+/// - `double bounding_radius() const`: radius of a ball centerd at the origin
 ///   enclosing the surface; `std::string name() const`.
 ///
 /// Modifiers, in place on a `Point_cloud`: `add_gaussian_noise()`, `add_spikes()`,
@@ -230,7 +230,7 @@ template <class PointRange> double bounding_box_diagonal(const PointRange& point
   const auto box = bounding_box(points);
   return norm(sub(box.second, box.first));
 }
-template <class PointRange> V3 bounding_box_centre(const PointRange& points) {
+template <class PointRange> V3 bounding_box_center(const PointRange& points) {
   if (points.empty()) return {0, 0, 0};
   const auto box = bounding_box(points);
   return mul(0.5, add(box.first, box.second));
@@ -904,7 +904,7 @@ std::vector<std::size_t> add_spikes(Point_cloud<K>& cloud, double fraction,
 }
 
 /// \brief Irregular sampling (paper Fig. 7): of the points on the positive side of
-/// the plane through the bounding-box centre normal to `direction`, only every
+/// the plane through the bounding-box center normal to `direction`, only every
 /// `factor`-th (in cloud order, which is random for sampled shapes) is kept.
 /// \return the number of points removed.
 /// \throws Invalid_input if `factor` is 0 or `direction` is zero.
@@ -914,7 +914,7 @@ std::size_t subsample_half(Point_cloud<K>& cloud, std::size_t factor = 10,
   internal::require(factor > 0, "subsampling factor must be positive");
   const internal::V3 d = internal::to_v3(direction);
   internal::require(internal::norm(d) > 0, "subsampling direction must be non-zero");
-  const internal::V3 c = internal::bounding_box_centre(cloud.points);
+  const internal::V3 c = internal::bounding_box_center(cloud.points);
   std::vector<bool> keep(cloud.size(), true);
   std::size_t seen = 0, removed = 0;
   for (std::size_t i = 0; i < cloud.size(); ++i)
@@ -926,7 +926,7 @@ std::size_t subsample_half(Point_cloud<K>& cloud, std::size_t factor = 10,
   return removed;
 }
 
-/// \brief A hole: removes the points whose direction from the bounding-box centre
+/// \brief A hole: removes the points whose direction from the bounding-box center
 /// is within `angular_radius` (radians) of `direction` — a spherical cap.
 /// \return the number of points removed.
 /// \throws Invalid_input if `direction` is zero or `angular_radius` is outside [0, π].
@@ -937,7 +937,7 @@ std::size_t cut_hole(Point_cloud<K>& cloud, const typename K::Vector_3& directio
   internal::require(internal::norm(d) > 0, "hole direction must be non-zero");
   internal::require(angular_radius >= 0 && angular_radius <= internal::pi,
                     "hole angular radius must be in [0, pi]");
-  const internal::V3 u = internal::normalized(d), c = internal::bounding_box_centre(cloud.points);
+  const internal::V3 u = internal::normalized(d), c = internal::bounding_box_center(cloud.points);
   const double cos_radius = std::cos(angular_radius);
   std::vector<bool> keep(cloud.size(), true);
   std::size_t removed = 0;

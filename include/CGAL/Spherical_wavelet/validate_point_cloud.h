@@ -130,13 +130,13 @@ void validate_point_cloud(const PointRange& points,
                         internal::format_number(diagonal) + " is above " +
                         internal::format_number(maximum_point_cloud_scale) + " (rescale the cloud)");
 
-  // PCA of the points relative to the box centre, divided by the diagonal:
+  // PCA of the points relative to the box center, divided by the diagonal:
   // scale-free, no under/overflow, and no cancellation far from the origin.
-  const std::array<double, 3> centre = {0.5 * (lo[0] + hi[0]), 0.5 * (lo[1] + hi[1]),
+  const std::array<double, 3> center = {0.5 * (lo[0] + hi[0]), 0.5 * (lo[1] + hi[1]),
                                         0.5 * (lo[2] + hi[2])};
   auto scaled = [&](const std::array<double, 3>& q) {
-    return std::array<double, 3>{(q[0] - centre[0]) / diagonal, (q[1] - centre[1]) / diagonal,
-                                 (q[2] - centre[2]) / diagonal};
+    return std::array<double, 3>{(q[0] - center[0]) / diagonal, (q[1] - center[1]) / diagonal,
+                                 (q[2] - center[2]) / diagonal};
   };
   std::array<double, 3> mean = {0, 0, 0};
   for (const auto& q : xyz) {

@@ -13,7 +13,7 @@
 ///
 /// Text formats are written with 17 significant digits (round-trip exact
 /// doubles), PLY in binary. When the model has a "color" channel (RGB in
-/// [0, 1]) and the format can hold it (OFF, PLY), vertices carry colours.
+/// [0, 1]) and the format can hold it (OFF, PLY), vertices carry colors.
 /// Every file is written atomically: a temporary sibling with the same
 /// extension, renamed over the target once complete.
 ///
@@ -58,7 +58,7 @@ enum class Level_mesh_kind {
 /// Options of `write_level_mesh` / `write_all_levels`.
 struct Level_mesh_options {
   Level_mesh_kind kind = Level_mesh_kind::surface;
-  bool colors = true;      ///< write the "color" channel as vertex colours when present and the format allows
+  bool colors = true;      ///< write the "color" channel as vertex colors when present and the format allows
   bool binary_ply = true;  ///< PLY in binary (false: ASCII PLY)
 };
 
@@ -106,7 +106,7 @@ inline CGAL::IO::Color to_color(const Channel_value& c) {
 /// \param model model whose geometry (and "color" channel when `options.colors`) is used
 /// \param level j, coarsest ≤ j ≤ finest level of the model
 /// \param h     a hierarchy with `h.max_level() ≥ level` (reuse one for many levels)
-/// \param mesh  output; with colours, a vertex property "v:color" (`CGAL::IO::Color`)
+/// \param mesh  output; with colors, a vertex property "v:color" (`CGAL::IO::Color`)
 ///              that CGAL's OFF and PLY writers pick up
 /// \throws Invalid_input when `level` is out of range
 /// \throws Memory_limit_exceeded when the mesh would not fit in the memory available
@@ -116,7 +116,7 @@ void make_level_mesh(const Multiresolution_model<K>& model, int level, const Ico
   if (level < model.coarsest_level() || level > model.finest_level())
     throw Invalid_input("level " + std::to_string(level) + " is not in the model's levels " +
                         std::to_string(model.coarsest_level()) + ".." + std::to_string(model.finest_level()));
-  // a Surface_mesh with its colours, the node positions and their vertex means:
+  // a Surface_mesh with its colors, the node positions and their vertex means:
   // about 240 bytes a face at the peak of `surface` (benchmark/README.md, "Scale")
   internal::check_memory(240 * std::uint64_t(number_of_facets(level)), 0,
                          "the level-" + std::to_string(level) + " surface");
@@ -129,7 +129,7 @@ void make_level_mesh(const Multiresolution_model<K>& model, int level, const Ico
   if (!options.colors || it == model.channels.end()) return;
   const std::vector<Channel_value> col = model.level_channel("color", level);
   // The same rule as the geometry: a surface vertex takes the mean of its facets'
-  // colours, a dome vertex is a node and takes the node's.
+  // colors, a dome vertex is a node and takes the node's.
   std::vector<std::array<double, 3>> vcol;
   if (options.kind == Level_mesh_kind::surface) vcol = surface_vertices_from_facet_values(h, level, col);
   else vcol.assign(col.begin(), col.end());
@@ -153,7 +153,7 @@ void write_mesh_atomically(const std::string& file, const Mesh& mesh, bool binar
     // Stream writers, called directly: for a Surface_mesh they are CGAL's
     // Surface_mesh overloads, which write the "v:color" property (the
     // file-name entry point `write_polygon_mesh` reaches only the generic BGL
-    // writers here, without colours), and failures come back to us instead of
+    // writers here, without colors), and failures come back to us instead of
     // being printed by CGAL on std::cerr.
     std::ofstream os(out.path(), std::ios::binary | std::ios::trunc);
     if (!os) throw File_error("cannot create '" + file + "': " + std::strerror(errno));
@@ -184,7 +184,7 @@ void write_mesh_atomically(const std::string& file, const Mesh& mesh, bool binar
 /// \param model   the model
 /// \param level   j in the model's levels
 /// \param h       a hierarchy with `h.max_level() ≥ level`
-/// \param options surface or dome, colours, PLY mode
+/// \param options surface or dome, colors, PLY mode
 /// \throws File_error for an unknown extension (the message lists the accepted
 ///         ones; nothing is created), or when writing fails (the target is left
 ///         untouched and no temporary file remains)
@@ -212,7 +212,7 @@ void write_level_mesh(const std::string& file, const Multiresolution_model<K>& m
 /// \param directory  output directory
 /// \param model      the model
 /// \param extension  "off", "ply" or "obj"
-/// \param options    surface or dome, colours, PLY mode
+/// \param options    surface or dome, colors, PLY mode
 /// \returns the paths written, coarsest level first
 /// \throws File_error for an unknown extension, a directory that cannot be
 ///         created, or a file that cannot be written (the files already

@@ -19,7 +19,7 @@ namespace Spherical_wavelet {
 namespace internal {
 
 /// A node's query: its position p, its unit normal n (the deformation
-/// direction), the weight w of the |l| term, and the range |N| = |p − centre|.
+/// direction), the weight w of the |l| term, and the range |N| = |p − center|.
 struct Directional_query {
   std::array<double, 3> p;
   std::array<double, 3> n;

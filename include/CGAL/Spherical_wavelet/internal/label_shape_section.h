@@ -45,7 +45,7 @@ struct Section_rules {
 
 /// What the 2-D step says of one slice. Lengths are in the units of the input.
 struct Slice_label {
-  double position = 0;            ///< centre of the slice along the axis, from `Shape_label::axis_point`
+  double position = 0;            ///< center of the slice along the axis, from `Shape_label::axis_point`
   std::size_t number_of_points = 0;
   Section_shape shape = Section_shape::sparse;
   double area = 0;                ///< area of the convex hull of the projected points
@@ -54,7 +54,7 @@ struct Slice_label {
   double axis_ratio = 0;          ///< minor / major axis of the hull's inertia ellipse, in (0, 1]
   int sides = 0;                  ///< corners of the polygon (polygon only, else 0)
   double fit_error = 0;           ///< RMS deviation from the fitted primitive, relative to its size
-  std::array<double, 3> centre{}; ///< centroid of the hull (on the slice's plane)
+  std::array<double, 3> center{}; ///< centroid of the hull (on the slice's plane)
 };
 
 namespace internal {
@@ -105,12 +105,12 @@ void douglas_peucker(std::size_t a, std::size_t b, double tol, const Deviation& 
   }
 }
 
-/// Corners of a closed polygon (centred on the origin): Douglas–Peucker from two
-/// far-apart vertices, then corners closer than `tol` to the chord of their neighbours are
+/// Corners of a closed polygon (centerd on the origin): Douglas–Peucker from two
+/// far-apart vertices, then corners closer than `tol` to the chord of their neighbors are
 /// dropped (the start vertex of the recursion need not be a corner).
 inline std::vector<Point_2d> polygon_corners(const std::vector<Point_2d>& hull, double tol) {
   const std::size_t m = hull.size();
-  // far-apart start vertices in O(m): farthest from the centre, then farthest from it
+  // far-apart start vertices in O(m): farthest from the center, then farthest from it
   const auto farthest = [&](const Point_2d& from) {
     std::size_t best = 0;
     for (std::size_t i = 1; i < m; ++i)
@@ -149,9 +149,9 @@ inline std::vector<Point_2d> polygon_corners(const std::vector<Point_2d>& hull, 
 }
 
 /// Classifies one slice from its projected points (coordinates in the slice plane).
-/// Fills every field of `Slice_label` except `position` and `centre`; the hull
-/// centroid goes to `centre` in plane coordinates.
-inline Slice_label classify_section(const std::vector<Point_2d>& pts, std::size_t min_points, Point_2d& centre) {
+/// Fills every field of `Slice_label` except `position` and `center`; the hull
+/// centroid goes to `center` in plane coordinates.
+inline Slice_label classify_section(const std::vector<Point_2d>& pts, std::size_t min_points, Point_2d& center) {
   using K = CGAL::Exact_predicates_inexact_constructions_kernel;
   Slice_label out;
   out.number_of_points = pts.size();
@@ -201,7 +201,7 @@ inline Slice_label classify_section(const std::vector<Point_2d>& pts, std::size_
   out.perimeter = P;
   out.radius = std::sqrt(A / CGAL_PI);
   out.axis_ratio = sb / sa;
-  centre = {cx + mx, cy + my};
+  center = {cx + mx, cy + my};
 
   // Points and hull mapped so that the hull's inertia ellipse is the unit circle:
   // any ellipse becomes a circle and any polygon stays a polygon with as many corners.

@@ -115,7 +115,7 @@ inline std::vector<Shape_run> primitive_runs(const std::vector<std::size_t>& sli
   return runs;
 }
 
-inline void merge_equal_neighbours(std::vector<Shape_run>& runs) {
+inline void merge_equal_neighbors(std::vector<Shape_run>& runs) {
   std::vector<Shape_run> out;
   for (const Shape_run& r : runs) {
     if (!out.empty() && out.back().trend == r.trend) out.back().last_slice = r.last_slice;
@@ -125,9 +125,9 @@ inline void merge_equal_neighbours(std::vector<Shape_run>& runs) {
 }
 
 /// Absorbs runs shorter than `min_length` slices, shortest first: into both
-/// neighbours when they share a trend, else into the longer neighbour.
+/// neighbors when they share a trend, else into the longer neighbor.
 inline void absorb_short_runs(std::vector<Shape_run>& runs, std::size_t min_length) {
-  merge_equal_neighbours(runs);
+  merge_equal_neighbors(runs);
   while (runs.size() > 1) {
     std::size_t s = 0;
     for (std::size_t i = 1; i < runs.size(); ++i)
@@ -138,7 +138,7 @@ inline void absorb_short_runs(std::vector<Shape_run>& runs, std::size_t min_leng
     else if (s + 1 == runs.size()) into = s - 1;
     else into = runs[s + 1].length() > runs[s - 1].length() ? s + 1 : s - 1;
     runs[s].trend = runs[into].trend;
-    merge_equal_neighbours(runs);
+    merge_equal_neighbors(runs);
   }
 }
 

@@ -31,7 +31,7 @@ public:
   explicit Format_error(const std::string& what) : std::runtime_error(what) {}
 };
 
-/// What a parser extracts: coordinates, and normals / RGB colours in [0,1]
+/// What a parser extracts: coordinates, and normals / RGB colors in [0,1]
 /// when the file has them (empty otherwise, else one per point).
 struct Raw_cloud {
   std::vector<std::array<double, 3>> points, normals, colors;
@@ -192,7 +192,7 @@ inline std::size_t ply_size(Ply_type t) {
   }
 }
 
-/// Colour scale of an integer channel: its type's maximum (8-bit 255, 16-bit
+/// Color scale of an integer channel: its type's maximum (8-bit 255, 16-bit
 /// 65535; 32-bit integers are taken as 0..255, the common use); 1 for floats.
 inline double ply_color_scale(Ply_type t) {
   switch (t) {
@@ -465,9 +465,9 @@ inline Raw_cloud parse_ply(const char* begin, const char* end) {
 // ------------------------------------------------------------------ OFF
 
 /// `[ST][C][N][4]OFF` (prefixes in any order), ASCII, or binary (`OFF BINARY`,
-/// big-endian, without colours or texture coordinates). Comments (`#`) and
+/// big-endian, without colors or texture coordinates). Comments (`#`) and
 /// blank lines are skipped; the faces are not read. A vertex line is
-/// `x y z [w] [nx ny nz] [colour] [s t]`; a colour is 3 or 4 numbers, integers
+/// `x y z [w] [nx ny nz] [color] [s t]`; a color is 3 or 4 numbers, integers
 /// in 0..255 or decimals in 0..1 (clamped).
 inline Raw_cloud parse_off(const char* begin, const char* end) {
   Line_reader in(begin, end);
@@ -495,7 +495,7 @@ inline Raw_cloud parse_off(const char* begin, const char* end) {
   const bool binary = tok.size() > 1 && tok[1] == "BINARY";
   if (binary) {
     if (tok.size() != 2) throw Format_error(in.at() + "unexpected text after 'BINARY'");
-    if (color || st) throw Format_error("binary OFF with colours or texture coordinates is not supported");
+    if (color || st) throw Format_error("binary OFF with colors or texture coordinates is not supported");
     Ply_binary_reader r(in.position(), end, true);
     const double nv = r.read(Ply_type::int32);
     r.read(Ply_type::int32);
@@ -539,8 +539,8 @@ inline Raw_cloud parse_off(const char* begin, const char* end) {
     const std::size_t ncolor = tok.size() >= base + tail ? tok.size() - base - tail : 0;
     const bool ok = tok.size() >= base + tail && (color ? (ncolor == 3 || ncolor == 4) : ncolor == 0);
     if (!ok) {
-      if (color && ncolor == 1) throw Format_error(in.at() + "colour-map indices are not supported");
-      throw Format_error(in.at() + "expected " + std::to_string(base + tail) + (color ? " numbers and a colour" : " numbers") +
+      if (color && ncolor == 1) throw Format_error(in.at() + "color-map indices are not supported");
+      throw Format_error(in.at() + "expected " + std::to_string(base + tail) + (color ? " numbers and a color" : " numbers") +
                          " for vertex " + std::to_string(i) + ", found " +
                          (tok.size() > 16 ? std::string("more than 16") : std::to_string(tok.size())));
     }

@@ -447,7 +447,7 @@ inline bool dd_certified_round(const Dd_area& a, double beta, double& out) {
   const double y = a.value.hi;
   if (!(a.bound < HUGE_VAL) || !(y > 0) || !std::isfinite(y)) return false;
   const double r = (a.bound + beta * y) * (1 + 0x1p-40);
-  // half-distances to the neighbours (exact: differences of adjacent doubles)
+  // half-distances to the neighbors (exact: differences of adjacent doubles)
   const double gu = 0.5 * (std::nextafter(y, HUGE_VAL) - y), gd = 0.5 * (y - std::nextafter(y, 0.0));
   const double lo = a.value.lo;
   constexpr double margin = 1 - 0x1p-30; // covers the rounding of lo ± r
