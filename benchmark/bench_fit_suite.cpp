@@ -11,6 +11,8 @@
 ///   at the automatic level and at level 4; the surface is level J of the
 ///   multiresolution model ("spherical" weights) through `surface_from_facet_values`;
 ///   time = fit + transform + surface;
+/// - ours, `Surface_attraction` started at level min(J, 4) from the cloud's alpha
+///   wrap (`compute_wrap_start`, wrap_start.h), at both levels; time includes the wrap;
 /// - CGAL's Poisson (the steps of `poisson_surface_reconstruction_delaunay`, default
 ///   parameters, with a soup export: see `run_cgal_poisson`), given the mesh's
 ///   area-weighted vertex normals (an advantage: true normals even on the noisy cloud);
@@ -38,6 +40,7 @@
 #include <CGAL/Spherical_wavelet/Multiresolution_model.h>
 #include <CGAL/Spherical_wavelet/fit_geodesic_dome.h>
 #include <CGAL/Spherical_wavelet/hierarchy_meshes.h>
+#include <CGAL/Spherical_wavelet/wrap_start.h>
 
 #include <CGAL/AABB_face_graph_triangle_primitive.h>
 #include <CGAL/AABB_traits.h>
@@ -264,21 +267,31 @@ void write_result(const std::string& dir, const std::string& stem, const Mesh& m
 /// Ours: fit, multiresolution model, level-J surface; then every level's SI.
 /// `nearest_node`: surface attraction with the Lloyd pull (`Data_attraction::Nearest_node`),
 /// coarse to fine from level 3 and nodes ended on local planes, for comparison.
+/// `wrap`: surface attraction started at level min(J, 4) from the cloud's alpha wrap
+/// (wrap_start.h); its time includes the wrap.
 Row run_ours(const Input& in, const std::vector<Point>& cloud, SW::Fitting_method method, int level, Mesh& m,
-             bool nearest_node = false) {
+             bool nearest_node = false, bool wrap = false) {
   Row r;
   const bool sa = method == SW::Fitting_method::Surface_attraction;
-  r.method = std::string("ours ") + (sa ? (nearest_node ? "nearest-node pull" : "surface attraction") : "deformable model") +
+  r.method = std::string("ours ") +
+             (sa ? (nearest_node ? "nearest-node pull" : wrap ? "wrap start" : "surface attraction") : "deformable model") +
              (level < 0 ? "" : " L4");
-  r.token = std::string("ours_") + (sa ? (nearest_node ? "nn" : "sa") : "dm") +
+  r.token = std::string("ours_") + (sa ? (nearest_node ? "nn" : wrap ? "wr" : "sa") : "dm") +
             (level < 0 ? "_auto" : "_l" + std::to_string(level));
   try {
     const auto t0 = Clock::now();
     const auto np = SWP::fitting_method(method).data_attraction(nearest_node ? SW::Data_attraction::Nearest_node
                                                                              : SW::Data_attraction::Nearest_surface_point);
-    auto dome = level < 0 ? SW::fit_geodesic_dome<CGAL::Parallel_if_available_tag>(cloud, np)
-              : nearest_node ? SW::fit_geodesic_dome<CGAL::Parallel_if_available_tag>(cloud, np.level(level).coarse_level(3))
-                             : SW::fit_geodesic_dome<CGAL::Parallel_if_available_tag>(cloud, np.level(level));
+    SW::Fitted_dome<K> dome;
+    if (wrap) {
+      const int J = level < 0 ? SW::automatic_fit_level(cloud.size(), method) : level;
+      const auto start = SW::compute_wrap_start(cloud, std::min(J, 4));
+      dome = SW::fit_geodesic_dome<CGAL::Parallel_if_available_tag>(
+          cloud, np.level(J).coarse_level(start.level).initial_nodes(start.nodes));
+    } else
+      dome = level < 0 ? SW::fit_geodesic_dome<CGAL::Parallel_if_available_tag>(cloud, np)
+             : nearest_node ? SW::fit_geodesic_dome<CGAL::Parallel_if_available_tag>(cloud, np.level(level).coarse_level(3))
+                            : SW::fit_geodesic_dome<CGAL::Parallel_if_available_tag>(cloud, np.level(level));
     const auto model = SW::make_multiresolution_model(dome, "spherical");
     const int J = dome.level;
     SW::Icosahedral_hierarchy h(J);
@@ -588,6 +601,10 @@ int main(int argc, char** argv) {
         Mesh m;
         keep(run_ours(in, cloud, SW::Fitting_method::Surface_attraction, 4, m, true), &m);
       }
+      for (int level : {-1, 4}) {
+        Mesh m;
+        keep(run_ours(in, cloud, SW::Fitting_method::Surface_attraction, level, m, false, true), &m);
+      }
       {
         Mesh m;
         std::string note;
@@ -645,7 +662,7 @@ int main(int argc, char** argv) {
   std::printf("\nGeometric mean over the suite (shapes × variants with both rows).\n\n| ours | mean / Open3D | mean / "
               "CGAL Poisson | p99 / Open3D | back mean / Open3D | back mean / CGAL Poisson | back p99 / Open3D | time / "
               "Open3D |\n|---|---:|---:|---:|---:|---:|---:|---:|\n");
-  for (const char* tok : {"ours_sa_auto", "ours_sa_l4", "ours_dm_auto", "ours_dm_l4"}) {
+  for (const char* tok : {"ours_sa_auto", "ours_sa_l4", "ours_wr_auto", "ours_wr_l4", "ours_dm_auto", "ours_dm_l4"}) {
     auto gmean = [&](const std::string& other, double Row::*field) {
       double s = 0;
       int n = 0;

@@ -352,6 +352,15 @@ TEST_F(Cli_test, FitThenInfoThenSurface) {
   r = run({"surface", "c.swm", "--level", "3", "-o", "c3.ply"});
   ASSERT_EQ(r.code, 0) << r.err;
 
+  // From the alpha wrap: said in one line, and a model as good
+  r = run({"fit", "c.xyz", "-o", "w.swm", "--level", "3", "--start", "wrap"});
+  ASSERT_EQ(r.code, 0) << r.err;
+  EXPECT_NE(r.err.find("start at level 3 from the alpha wrap"), std::string::npos) << r.err;
+  std::optional<SW::Fit_report> wrep;
+  EXPECT_EQ(SW::read_model<K>(file("w.swm"), &wrep).finest_level(), 3);
+  ASSERT_TRUE(wrep.has_value());
+  EXPECT_LT(wrep->levels[3].relative_mean, 0.02);
+
   // label reads a model: the nodes of one level (default min(4, J) = 3 here)
   r = run({"label", "c.swm", "--json"});
   ASSERT_EQ(r.code, 0) << r.err;
@@ -369,6 +378,9 @@ TEST_F(Cli_test, FitErrors) {
   expect_error({"fit", "c.xyz", "-o", "m.swm", "--matching", "closest"}, 2,
                "--matching expects directional or euclidean, got 'closest'");
   expect_error({"fit", "c.xyz", "-o", "m.swm", "--weighting", "cubic"}, 2, "--weighting expects");
+  expect_error({"fit", "c.xyz", "-o", "m.swm", "--start", "cube"}, 2, "--start expects sphere or wrap, got 'cube'");
+  expect_error({"fit", "c.xyz", "-o", "m.swm", "--start", "wrap", "--method", "paper"}, 2,
+               "--start wrap applies to --method attraction only");
   expect_error({"fit", "c.xyz", "-o", "m.swm", "--level", "99"}, 2, "--level expects 0..13");
   expect_error({"fit", "c.xyz", "-o", "m.swm", "--level", "2.5"}, 2, "expects an integer");
   expect_error({"fit", "c.xyz", "-o", "m.swm", "--threads", "0"}, 2, "--threads");

@@ -10,6 +10,7 @@
 #include <CGAL/Spherical_wavelet/fit_report.h>
 #include <CGAL/Spherical_wavelet/model_io.h>
 #include <CGAL/Spherical_wavelet/read_point_cloud.h>
+#include <CGAL/Spherical_wavelet/wrap_start.h>
 
 #include <CGAL/tags.h>
 
@@ -56,6 +57,10 @@ const char* const usage =
     "                          level kept free of self-intersections) or paper (the\n"
     "                          paper's deformable model, section 4)\n"
     "  --matching M            with --method paper: directional (default; eq. 11) or euclidean\n"
+    "  --start S               with --method attraction: sphere (default: coarse to fine\n"
+    "                          from the icosahedron) or wrap (from the cloud's alpha\n"
+    "                          wrap mapped onto the sphere, at level min(J, 4): no web\n"
+    "                          across the gaps between parts; slower)\n"
     "  --weighting W           uniform, planar, spherical (default) or exact\n"
     "  --threads N             at most N threads (default: all cores; the result\n"
     "                          does not depend on N)\n"
@@ -104,7 +109,8 @@ int run(const std::vector<std::string>& argv) {
   std::vector<std::string> a = argv;
   for (auto& s : a)
     if (s == "-o") s = "--output";
-  const Args args(a, {"--output", "--level", "--method", "--matching", "--weighting", "--threads"}, {"--quiet", "--no-report"});
+  const Args args(a, {"--output", "--level", "--method", "--matching", "--start", "--weighting", "--threads"},
+                  {"--quiet", "--no-report"});
   // Every option is checked before the (possibly long) reading and fitting.
   if (args.positional.empty()) throw Usage_error("missing CLOUD (see --help)");
   if (args.positional.size() > 1) throw Usage_error("unexpected argument '" + args.positional[1] + "'");
@@ -115,6 +121,10 @@ int run(const std::vector<std::string>& argv) {
   const SW::Matching matching = parse_matching(args.get("--matching", "directional"));
   if (args.has("--matching") && method != SW::Fitting_method::Deformable_model)
     throw Usage_error("--matching applies to --method paper only");
+  const std::string start = args.get("--start", "sphere");
+  if (start != "sphere" && start != "wrap") throw Usage_error("--start expects sphere or wrap, got '" + start + "'");
+  if (start == "wrap" && method != SW::Fitting_method::Surface_attraction)
+    throw Usage_error("--start wrap applies to --method attraction only");
   const std::string weighting = args.get("--weighting", "spherical");
   if (!SW::is_built_in_weighting(weighting))
     throw Usage_error("--weighting expects uniform, planar, spherical or exact, got '" + weighting + "'");
@@ -158,10 +168,26 @@ int run(const std::vector<std::string>& argv) {
                  J, SW::number_of_facets(J), distinct, double(SW::number_of_facets(J)) / double(distinct), automatic);
   }
   constexpr int max_iterations = 150; // fit_geodesic_dome's default, for the bar only
-  Progress_visitor visitor(&bar, std::min(J, 3), J, max_iterations);
   namespace SWP = SW::parameters;
-  const SW::Fitted_dome<K> dome = SW::fit_geodesic_dome<CGAL::Parallel_if_available_tag>(
-      cloud.points, SWP::level(J).fitting_method(method).matching(matching).visitor(std::ref(visitor)));
+  SW::Fitted_dome<K> dome;
+  if (start == "wrap") {
+    const int j0 = std::min(J, 4);
+    bar.update(0.02, "wrapping the cloud and mapping the wrap onto the sphere", true);
+    const SW::Wrap_start<K> wrap = SW::compute_wrap_start(cloud.points, j0);
+    if (!quiet) {
+      bar.clear();
+      std::fprintf(stderr, "spherical_wavelet fit: start at level %d from the alpha wrap (alpha %.4g of the diagonal, "
+                           "%zu vertices)\n", j0, wrap.relative_alpha, wrap.wrap_vertices);
+    }
+    Progress_visitor visitor(&bar, j0, J, max_iterations);
+    dome = SW::fit_geodesic_dome<CGAL::Parallel_if_available_tag>(
+        cloud.points,
+        SWP::level(J).fitting_method(method).coarse_level(j0).initial_nodes(wrap.nodes).visitor(std::ref(visitor)));
+  } else {
+    Progress_visitor visitor(&bar, std::min(J, 3), J, max_iterations);
+    dome = SW::fit_geodesic_dome<CGAL::Parallel_if_available_tag>(
+        cloud.points, SWP::level(J).fitting_method(method).matching(matching).visitor(std::ref(visitor)));
+  }
 
   bar.update(0.9, "analysing (" + weighting + " weighting)", true);
   std::map<std::string, std::vector<SW::Channel_value>> channels;

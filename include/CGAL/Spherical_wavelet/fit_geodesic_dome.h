@@ -897,6 +897,9 @@ inline std::uint64_t fit_memory_needed(int level, std::size_t points) {
 ///    relative to the bounding-box diagonal)
 ///  - `coarse_to_fine(bool)` (default true), `coarse_level(j)`: where coarse to fine
 ///    starts (default 0 with surface attraction, min(J, 3) with the paper's model)
+///  - `initial_nodes(range)`: the F_j0 node positions (points of any kernel) of
+///    level j0 = `coarse_level` to start from instead of the enclosing sphere, e.g.
+///    `compute_wrap_start(points, j0).nodes` (wrap_start.h)
 ///  - `visitor(v)`: a `Fit_visitor_base`-like object (by reference: wrap in std::ref)
 ///  - `memory_limit(bytes)`: for the whole fit, `fit_memory_needed` (default: what the machine has)
 ///  - CGAL's `point_map(pm)`
@@ -917,18 +920,7 @@ auto fit_geodesic_dome(const PointRange& points, const NamedParameters& np = par
 
   constexpr bool parallel = internal::is_parallel<ConcurrencyTag>();
 
-  std::vector<internal::Fit_point> cloud;
-  {
-    std::vector<CGAL::Simple_cartesian<double>::Point_3> xyz;
-    xyz.reserve(points.size());
-    for (const auto& it : points) {
-      const Point& p = get(pmap, it);
-      xyz.emplace_back(CGAL::to_double(p.x()), CGAL::to_double(p.y()), CGAL::to_double(p.z()));
-    }
-    validate_point_cloud(xyz);
-    cloud.reserve(xyz.size());
-    for (const auto& p : xyz) cloud.push_back({p.x(), p.y(), p.z()});
-  }
+  std::vector<internal::Fit_point> cloud = internal::validated_points(points, pmap);
   // A repeated position (a scanner's `0 0 0` for missed returns, overlapping
   // scans) is fitted once: counted as often as it was recorded it would pull
   // the center and the dome towards it, and the automatic level follows the
@@ -1039,11 +1031,25 @@ auto fit_geodesic_dome(const PointRange& points, const NamedParameters& np = par
     coarse.reset(new internal::Cloud_searcher(internal::Cloud_searcher::make<parallel>(cloud, sub)));
     return *coarse;
   };
-  // initial dome: node k at center + R·direction of facet k
+  // initial dome: node k at center + R·direction of facet k, or the caller's
   std::vector<internal::Fit_point> P(number_of_facets(J0));
   for (std::size_t k = 0; k < P.size(); ++k) {
     const auto d = h.facet_direction(J0, k);
     P[k] = {c[0] + R * d[0], c[1] + R * d[1], c[2] + R * d[2]};
+  }
+  if constexpr (!parameters::is_default_parameter<NamedParameters, internal_np::initial_nodes_t>::value) {
+    const auto& start = get_parameter(np, internal_np::initial_nodes);
+    std::size_t k = 0;
+    for (const auto& p : start) {
+      if (k == P.size()) break;
+      P[k++] = {CGAL::to_double(p.x()), CGAL::to_double(p.y()), CGAL::to_double(p.z())};
+    }
+    if (k != P.size() || std::size_t(std::distance(std::begin(start), std::end(start))) != P.size())
+      throw Invalid_input("fit_geodesic_dome: initial_nodes must have the " + std::to_string(P.size()) +
+                          " nodes of level " + std::to_string(J0) + " (coarse_level)");
+    for (const auto& p : P)
+      if (!std::isfinite(p[0]) || !std::isfinite(p[1]) || !std::isfinite(p[2]))
+        throw Invalid_input("fit_geodesic_dome: initial_nodes has a coordinate that is not finite");
   }
   std::vector<std::size_t> match;
   std::vector<internal::Fit_point> flat; // children on their parent's triangle, before the shift

@@ -9,6 +9,7 @@
 
 #include <CGAL/Spherical_wavelet/errors.h>
 
+#include <CGAL/Simple_cartesian.h>
 #include <CGAL/number_utils.h>
 
 #include <Eigen/Eigenvalues>
@@ -168,6 +169,25 @@ void validate_point_cloud(const PointRange& points,
     throw Invalid_input("point cloud is coplanar: its smallest principal extent is " +
                         internal::format_number(s0 / s2) + tail);
 }
+
+namespace internal {
+/// The coordinates of `points` read through `pmap`, as doubles, after
+/// `validate_point_cloud` accepted them (it throws otherwise).
+template <class PointRange, class PointMap>
+std::vector<std::array<double, 3>> validated_points(const PointRange& points, const PointMap& pmap) {
+  std::vector<CGAL::Simple_cartesian<double>::Point_3> xyz;
+  xyz.reserve(std::size(points));
+  for (const auto& it : points) {
+    const auto& p = get(pmap, it);
+    xyz.emplace_back(CGAL::to_double(p.x()), CGAL::to_double(p.y()), CGAL::to_double(p.z()));
+  }
+  validate_point_cloud(xyz);
+  std::vector<std::array<double, 3>> out;
+  out.reserve(xyz.size());
+  for (const auto& p : xyz) out.push_back({p.x(), p.y(), p.z()});
+  return out;
+}
+} // namespace internal
 
 } // namespace Spherical_wavelet
 } // namespace CGAL

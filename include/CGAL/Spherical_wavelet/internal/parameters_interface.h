@@ -21,6 +21,7 @@ CGAL_SW_add_named_parameter(maximum_grid_cells_t, maximum_grid_cells, maximum_gr
 CGAL_SW_add_named_parameter(tolerance_t, tolerance, tolerance)
 CGAL_SW_add_named_parameter(coarse_to_fine_t, coarse_to_fine, coarse_to_fine)
 CGAL_SW_add_named_parameter(coarse_level_t, coarse_level, coarse_level)
+CGAL_SW_add_named_parameter(initial_nodes_t, initial_nodes, initial_nodes)
 CGAL_SW_add_named_parameter(visitor_t, visitor, visitor)
 CGAL_SW_add_named_parameter(number_of_threads_t, number_of_threads, number_of_threads)
 // processing

@@ -1,0 +1,278 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+// Copyright (c) 2026 Spherical_wavelet developers.
+/// \file internal/spherical_parameterization.h
+/// \brief A fold-free map of a closed genus-0 triangle mesh onto the unit sphere
+/// that spreads the mesh's area evenly, and the resampling of the mesh at the
+/// facet directions of the icosahedral hierarchy (wrap_start.h).
+///
+/// The map: a Tutte embedding in the plane with one face as the outer triangle
+/// (fold-free for a 3-connected planar graph), lifted to the sphere by the
+/// inverse stereographic projection; a Möbius transform of the sphere puts the
+/// center of mass of the mesh's area at the origin; then Gauss–Seidel descent on
+/// the area distortion E = Σ_f t_f² / s_f (t_f, s_f: the face's share of the
+/// mesh's and of the sphere's area) with a small pull towards the neighbors'
+/// mean, where a move that would turn a face over is halved until it does not. A protrusion that Tutte squeezes into a tiny cap
+/// (a limb, an ear) grows back to its share of the sphere, so that nodes of the
+/// hierarchy land on it.
+#ifndef CGAL_SPHERICAL_WAVELET_INTERNAL_SPHERICAL_PARAMETERIZATION_H
+#define CGAL_SPHERICAL_WAVELET_INTERNAL_SPHERICAL_PARAMETERIZATION_H
+
+#include <CGAL/Spherical_wavelet/Icosahedral_hierarchy.h>
+#include <CGAL/Spherical_wavelet/errors.h>
+#include <CGAL/Spherical_wavelet/internal/cloud_searcher.h>
+#include <CGAL/number_type_config.h>
+
+#include <Eigen/Sparse>
+
+#include <algorithm>
+#include <array>
+#include <cmath>
+#include <cstddef>
+#include <map>
+#include <string>
+#include <utility>
+#include <vector>
+
+namespace CGAL {
+namespace Spherical_wavelet {
+namespace internal {
+
+/// A closed, consistently oriented triangle mesh as plain arrays.
+struct Closed_mesh {
+  std::vector<std::array<double, 3>> points;
+  std::vector<std::array<std::size_t, 3>> faces;
+};
+
+namespace sphere_map {
+using V3 = std::array<double, 3>;
+inline V3 sub(const V3& a, const V3& b) { return {a[0] - b[0], a[1] - b[1], a[2] - b[2]}; }
+inline V3 cross(const V3& a, const V3& b) {
+  return {a[1] * b[2] - a[2] * b[1], a[2] * b[0] - a[0] * b[2], a[0] * b[1] - a[1] * b[0]};
+}
+inline double dot(const V3& a, const V3& b) { return a[0] * b[0] + a[1] * b[1] + a[2] * b[2]; }
+inline V3 unit(const V3& a) {
+  const double n = std::sqrt(dot(a, a));
+  return {a[0] / n, a[1] / n, a[2] / n};
+}
+inline double det(const V3& a, const V3& b, const V3& c) { return dot(a, cross(b, c)); }
+inline double area(const V3& a, const V3& b, const V3& c) {
+  const V3 n = cross(sub(b, a), sub(c, a));
+  return 0.5 * std::sqrt(dot(n, n));
+}
+inline V3 centroid_direction(const V3& a, const V3& b, const V3& c) {
+  return unit({a[0] + b[0] + c[0], a[1] + b[1] + c[1], a[2] + b[2] + c[2]});
+}
+} // namespace sphere_map
+
+/// Face adjacency of a closed mesh: `across[f][i]` is the face across edge
+/// (i, i+1) of face f. Throws Invalid_input unless every edge has exactly one
+/// opposite half-edge (closed, manifold, consistently oriented) and χ = 2.
+inline std::vector<std::array<std::size_t, 3>> closed_genus0_adjacency(const Closed_mesh& m) {
+  const std::size_t nv = m.points.size(), nf = m.faces.size();
+  std::map<std::pair<std::size_t, std::size_t>, std::size_t> half;
+  for (std::size_t f = 0; f < nf; ++f)
+    for (int i = 0; i < 3; ++i) {
+      const std::size_t a = m.faces[f][std::size_t(i)], b = m.faces[f][std::size_t((i + 1) % 3)];
+      if (a >= nv || b >= nv || a == b || !half.emplace(std::make_pair(a, b), f).second)
+        throw Invalid_input("spherical parameterization: the mesh is not a manifold triangle mesh");
+    }
+  std::vector<std::array<std::size_t, 3>> across(nf);
+  for (std::size_t f = 0; f < nf; ++f)
+    for (int i = 0; i < 3; ++i) {
+      const auto it = half.find({m.faces[f][std::size_t((i + 1) % 3)], m.faces[f][std::size_t(i)]});
+      if (it == half.end()) throw Invalid_input("spherical parameterization: the mesh is not closed");
+      across[f][std::size_t(i)] = it->second;
+    }
+  const long chi = long(nv) - long(half.size() / 2) + long(nf);
+  if (chi != 2 || nf < 4)
+    throw Invalid_input("spherical parameterization: the mesh is not of genus 0 (Euler characteristic " +
+                        std::to_string(chi) + ")");
+  return across;
+}
+
+/// True when the mesh is one connected component.
+inline bool connected(const Closed_mesh& m) {
+  std::vector<std::size_t> parent(m.points.size());
+  for (std::size_t i = 0; i < parent.size(); ++i) parent[i] = i;
+  const auto root = [&](std::size_t x) {
+    while (parent[x] != x) x = parent[x] = parent[parent[x]];
+    return x;
+  };
+  for (const auto& f : m.faces)
+    for (int i = 1; i < 3; ++i) parent[root(f[std::size_t(i)])] = root(f[0]);
+  std::size_t roots = 0;
+  for (std::size_t i = 0; i < parent.size(); ++i) roots += root(i) == i;
+  return roots == 1;
+}
+
+/// Unit-sphere positions of the mesh's vertices (see the file's comment);
+/// `descent_iterations` sweeps of area-distortion descent.
+inline std::vector<std::array<double, 3>> parameterize_on_sphere(const Closed_mesh& m, int descent_iterations = 1500) {
+  using sphere_map::V3; using sphere_map::sub; using sphere_map::cross; using sphere_map::dot; using sphere_map::unit;
+  using sphere_map::det; using sphere_map::area; using sphere_map::centroid_direction;
+  closed_genus0_adjacency(m);
+  const std::size_t nv = m.points.size(), nf = m.faces.size();
+  const auto& F = m.faces;
+  std::vector<std::vector<std::size_t>> vf(nv), nb(nv);
+  for (std::size_t f = 0; f < nf; ++f)
+    for (std::size_t i = 0; i < 3; ++i) {
+      vf[F[f][i]].push_back(f);
+      nb[F[f][i]].push_back(F[f][(i + 1) % 3]);
+    }
+  std::vector<double> t(nf);
+  double total = 0;
+  for (std::size_t f = 0; f < nf; ++f) total += t[f] = area(m.points[F[f][0]], m.points[F[f][1]], m.points[F[f][2]]);
+  if (!(total > 0)) throw Invalid_input("spherical parameterization: the mesh has no area");
+  for (auto& x : t) x /= total;
+
+  // Tutte embedding, face 0 outside: uniform weights, a sparse SPD system
+  std::vector<std::ptrdiff_t> idx(nv, -1);
+  std::ptrdiff_t ni = 0;
+  const auto corner = [&](std::size_t v) { return v == F[0][0] ? 0 : v == F[0][1] ? 1 : v == F[0][2] ? 2 : -1; };
+  for (std::size_t v = 0; v < nv; ++v)
+    if (corner(v) < 0) idx[v] = ni++;
+  double bu[3], bv[3];
+  for (int i = 0; i < 3; ++i) bu[i] = std::cos(2 * CGAL_PI * i / 3), bv[i] = -std::sin(2 * CGAL_PI * i / 3);
+  std::vector<Eigen::Triplet<double>> T;
+  Eigen::VectorXd ru = Eigen::VectorXd::Zero(ni), rv = Eigen::VectorXd::Zero(ni);
+  for (std::size_t v = 0; v < nv; ++v) {
+    if (idx[v] < 0) continue;
+    T.emplace_back(idx[v], idx[v], double(nb[v].size()));
+    for (std::size_t u : nb[v]) {
+      if (idx[u] >= 0)
+        T.emplace_back(idx[v], idx[u], -1.0);
+      else
+        ru[idx[v]] += bu[corner(u)], rv[idx[v]] += bv[corner(u)];
+    }
+  }
+  Eigen::SparseMatrix<double> L(ni, ni);
+  L.setFromTriplets(T.begin(), T.end());
+  Eigen::SimplicialLDLT<Eigen::SparseMatrix<double>> solver(L);
+  if (solver.info() != Eigen::Success) throw Invalid_input("spherical parameterization: Tutte system not solvable");
+  const Eigen::VectorXd U = solver.solve(ru), W = solver.solve(rv);
+  std::vector<V3> S(nv);
+  for (std::size_t v = 0; v < nv; ++v) {
+    const double u = idx[v] >= 0 ? U[idx[v]] : bu[corner(v)], w = idx[v] >= 0 ? W[idx[v]] : bv[corner(v)];
+    const double r2 = u * u + w * w; // inverse stereographic projection
+    S[v] = {2 * u / (r2 + 1), 2 * w / (r2 + 1), (r2 - 1) / (r2 + 1)};
+  }
+  std::size_t negative = 0;
+  for (std::size_t f = 0; f < nf; ++f) negative += det(S[F[f][0]], S[F[f][1]], S[F[f][2]]) < 0;
+  if (2 * negative > nf)
+    for (auto& s : S) s[2] = -s[2]; // the mesh's orientation, outward on the sphere
+
+  // Möbius transform x ↦ ((1−|a|²)(x−a) − |x−a|² a) / |x−a|², which sends a to the
+  // origin, repeated until the mesh's area has its center of mass there
+  for (int it = 0; it < 200; ++it) {
+    V3 a{0, 0, 0};
+    for (std::size_t f = 0; f < nf; ++f) {
+      const V3 c = centroid_direction(S[F[f][0]], S[F[f][1]], S[F[f][2]]);
+      for (int i = 0; i < 3; ++i) a[std::size_t(i)] += t[f] * c[std::size_t(i)];
+    }
+    const double a2 = dot(a, a);
+    if (a2 < 1e-12) break;
+    for (auto& x : S) {
+      const V3 d = sub(x, a);
+      const double d2 = dot(d, d);
+      if (!(d2 > 0)) continue;
+      x = unit({((1 - a2) * d[0] - d2 * a[0]) / d2, ((1 - a2) * d[1] - d2 * a[1]) / d2,
+                ((1 - a2) * d[2] - d2 * a[2]) / d2});
+    }
+  }
+
+  // descent on E = Σ t_f² / s_f: each vertex moves along the area gradients of
+  // its faces weighted by (t_f / s_f)², i.e. it grows its squeezed faces
+  std::vector<double> q(nf);
+  const double area_step = 0.3, shape_step = 0.1;
+  for (int it = 0; it < descent_iterations; ++it) {
+    double sphere_total = 0;
+    for (std::size_t f = 0; f < nf; ++f) sphere_total += q[f] = area(S[F[f][0]], S[F[f][1]], S[F[f][2]]);
+    for (std::size_t f = 0; f < nf; ++f) {
+      const double r = t[f] / (q[f] / sphere_total);
+      q[f] = std::min(1e8, r * r);
+    }
+    for (std::size_t v = 0; v < nv; ++v) {
+      V3 g{0, 0, 0};
+      double ws = 0;
+      for (std::size_t f : vf[v]) {
+        const std::size_t i = F[f][0] == v ? 0 : F[f][1] == v ? 1 : 2;
+        const V3 &b = S[F[f][(i + 1) % 3]], &c = S[F[f][(i + 2) % 3]];
+        const V3 n = cross(sub(b, S[v]), sub(c, S[v]));
+        const double nn = std::sqrt(dot(n, n));
+        if (!(nn > 0)) continue;
+        const V3 gr = cross({n[0] / nn, n[1] / nn, n[2] / nn}, sub(c, b)); // 2 × ∇_v area, away from bc
+        for (int k = 0; k < 3; ++k) g[std::size_t(k)] += q[f] * 0.5 * gr[std::size_t(k)];
+        ws += q[f];
+      }
+      if (!(ws > 0)) continue;
+      // plus a pull towards the mean of the neighbors, which keeps the triangles'
+      // shapes (area alone lets them grow long and thin, and a resampling across
+      // them jumps between distant places of the mesh)
+      V3 lap{0, 0, 0};
+      for (std::size_t u : nb[v])
+        for (int k = 0; k < 3; ++k) lap[std::size_t(k)] += S[u][std::size_t(k)] / double(nb[v].size());
+      for (int k = 0; k < 3; ++k)
+        g[std::size_t(k)] = area_step * g[std::size_t(k)] / ws + shape_step * (lap[std::size_t(k)] - S[v][std::size_t(k)]);
+      const double gn = dot(g, S[v]);
+      for (int k = 0; k < 3; ++k) g[std::size_t(k)] -= gn * S[v][std::size_t(k)];
+      const V3 old = S[v];
+      for (int tries = 0; tries < 5; ++tries) {
+        S[v] = unit({old[0] + g[0], old[1] + g[1], old[2] + g[2]});
+        bool ok = true;
+        for (std::size_t f : vf[v])
+          if (!(det(S[F[f][0]], S[F[f][1]], S[F[f][2]]) > 0)) {
+            ok = false;
+            break;
+          }
+        if (ok) break;
+        S[v] = old;
+        for (auto& x : g) x *= 0.5;
+      }
+    }
+  }
+  return S;
+}
+
+/// The mesh's point at each facet direction of `level` (hierarchical order): the
+/// face of the spherical map containing the direction is found by walking from
+/// the face whose center is nearest, and the point interpolated in it.
+inline std::vector<Fit_point> resample_on_hierarchy(const Closed_mesh& m, const std::vector<std::array<double, 3>>& S,
+                                                    const Icosahedral_hierarchy& h, int level) {
+  using sphere_map::V3; using sphere_map::sub; using sphere_map::cross; using sphere_map::dot; using sphere_map::unit;
+  using sphere_map::det; using sphere_map::area; using sphere_map::centroid_direction;
+  const auto across = closed_genus0_adjacency(m);
+  const auto& F = m.faces;
+  std::vector<Fit_point> centers(F.size());
+  for (std::size_t f = 0; f < F.size(); ++f) centers[f] = centroid_direction(S[F[f][0]], S[F[f][1]], S[F[f][2]]);
+  const Cloud_searcher search = Cloud_searcher::make<false>(centers);
+  std::vector<Fit_point> out(number_of_facets(level));
+  for (std::size_t k = 0; k < out.size(); ++k) {
+    const auto dd = h.facet_direction(level, k);
+    const V3 d{dd[0], dd[1], dd[2]};
+    std::size_t f = search.original(search.nearest(d));
+    double l[3] = {1, 1, 1};
+    // the walk ends on a containing face of a fold-free map; the step bound only
+    // guards against a map that rounding has folded
+    for (std::size_t s = 0; s < F.size(); ++s) {
+      const V3 &a = S[F[f][0]], &b = S[F[f][1]], &c = S[F[f][2]];
+      l[0] = det(d, b, c), l[1] = det(a, d, c), l[2] = det(a, b, d);
+      const int worst = l[0] <= l[1] && l[0] <= l[2] ? 0 : l[1] <= l[2] ? 1 : 2;
+      if (l[worst] >= 0) break;
+      f = across[f][std::size_t((worst + 1) % 3)]; // beyond the edge opposite corner `worst`
+    }
+    for (auto& x : l) x = std::max(0.0, x);
+    const double sum = l[0] + l[1] + l[2];
+    Fit_point p{0, 0, 0};
+    for (std::size_t i = 0; i < 3; ++i)
+      for (std::size_t c = 0; c < 3; ++c)
+        p[c] += (sum > 0 ? l[i] / sum : 1.0 / 3) * m.points[F[f][i]][c];
+    out[k] = p;
+  }
+  return out;
+}
+
+} // namespace internal
+} // namespace Spherical_wavelet
+} // namespace CGAL
+
+#endif

@@ -1,0 +1,241 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+// Tests of wrap_start.h and internal/spherical_parameterization.h: the map onto
+// the sphere on meshes with known shape, and fits started from the wrap on
+// shapes whose gaps a dome shrunk from a sphere closes over.
+#include <CGAL/Spherical_wavelet/fit_geodesic_dome.h>
+#include <CGAL/Spherical_wavelet/fit_report.h>
+#include <CGAL/Spherical_wavelet/hierarchy_meshes.h>
+#include <CGAL/Spherical_wavelet/synthetic_shapes.h>
+#include <CGAL/Spherical_wavelet/wrap_start.h>
+
+#include <CGAL/AABB_face_graph_triangle_primitive.h>
+#include <CGAL/AABB_traits.h>
+#include <CGAL/AABB_tree.h>
+#include <CGAL/Polygon_mesh_processing/self_intersections.h>
+#include <CGAL/Simple_cartesian.h>
+#include <CGAL/Surface_mesh.h>
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <cstdio>
+#include <cstdlib>
+#include <fstream>
+#include <string>
+
+namespace SW = CGAL::Spherical_wavelet;
+namespace SY = CGAL::Spherical_wavelet::synthetic;
+namespace SWP = CGAL::Spherical_wavelet::parameters;
+using K = CGAL::Simple_cartesian<double>;
+using Point = K::Point_3;
+using Mesh = CGAL::Surface_mesh<Point>;
+
+namespace {
+
+// The level-j surface of the hierarchy with every vertex moved by `warp`: a
+// closed genus-0 mesh of known shape.
+template <class Warp>
+SW::internal::Closed_mesh warped_sphere(int j, const Warp& warp) {
+  SW::Icosahedral_hierarchy h(j);
+  std::vector<std::array<double, 3>> dirs;
+  for (std::size_t k = 0; k < SW::number_of_facets(j); ++k) dirs.push_back(h.facet_direction(j, k));
+  Mesh m;
+  SW::surface_from_facet_values(h, j, dirs, m);
+  SW::internal::Closed_mesh c;
+  for (auto v : m.vertices()) {
+    const Point& p = m.point(v);
+    const double l = std::sqrt(p.x() * p.x() + p.y() * p.y() + p.z() * p.z());
+    c.points.push_back(warp(std::array<double, 3>{p.x() / l, p.y() / l, p.z() / l}));
+  }
+  for (auto f : m.faces()) {
+    std::array<std::size_t, 3> t{};
+    std::size_t i = 0;
+    for (auto v : CGAL::vertices_around_face(m.halfedge(f), m)) t[i++] = std::size_t(v);
+    c.faces.push_back(t);
+  }
+  return c;
+}
+
+// share of the mesh's area whose share of the sphere is below a quarter of it
+double squeezed_area(const SW::internal::Closed_mesh& m, const std::vector<std::array<double, 3>>& S) {
+  namespace SM = SW::internal::sphere_map;
+  double t = 0, s = 0;
+  std::vector<double> a(m.faces.size()), b(m.faces.size());
+  for (std::size_t f = 0; f < m.faces.size(); ++f) {
+    const auto& F = m.faces[f];
+    t += a[f] = SM::area(m.points[F[0]], m.points[F[1]], m.points[F[2]]);
+    s += b[f] = SM::area(S[F[0]], S[F[1]], S[F[2]]);
+  }
+  double squeezed = 0;
+  for (std::size_t f = 0; f < a.size(); ++f)
+    if (b[f] / s < 0.25 * a[f] / t) squeezed += a[f];
+  return squeezed / t;
+}
+
+std::size_t folded_faces(const SW::internal::Closed_mesh& m, const std::vector<std::array<double, 3>>& S) {
+  std::size_t n = 0;
+  for (const auto& F : m.faces) n += !(SW::internal::sphere_map::det(S[F[0]], S[F[1]], S[F[2]]) > 0);
+  return n;
+}
+
+std::size_t self_intersections_at(const SW::Icosahedral_hierarchy& h, const SW::Multiresolution_model<K>& model, int j) {
+  Mesh m;
+  SW::surface_from_facet_values(h, j, model.level_points(j), m);
+  std::vector<std::pair<Mesh::Face_index, Mesh::Face_index>> pairs;
+  CGAL::Polygon_mesh_processing::self_intersections(m, std::back_inserter(pairs));
+  return pairs.size();
+}
+
+struct Fit_result {
+  std::size_t self_intersections = 0; // all levels
+  double far = 0;                     // share of the finest surface far from every point
+  double max_reach = 0;               // truth → finest surface nodes' surface, / bounding radius
+};
+
+template <class Shape>
+Fit_result fit(const Shape* shape, const std::vector<Point>& pts, int level, bool from_wrap) {
+  SW::Fitted_dome<K> dome;
+  if (from_wrap) {
+    const auto start = SW::compute_wrap_start(pts, level);
+    EXPECT_EQ(start.nodes.size(), SW::number_of_facets(level));
+    dome = SW::fit_geodesic_dome(pts, SWP::level(level).coarse_level(level).initial_nodes(start.nodes));
+  } else
+    dome = SW::fit_geodesic_dome(pts, SWP::level(level));
+  const auto model = SW::make_multiresolution_model(dome, "spherical");
+  SW::Icosahedral_hierarchy h(level);
+  Fit_result r;
+  for (int j = 0; j <= level; ++j) r.self_intersections += self_intersections_at(h, model, j);
+  r.far = SW::compute_surface_to_cloud_distance(model, pts).far_area_fraction;
+  if (shape) {
+    Mesh m;
+    SW::surface_from_facet_values(h, level, model.level_points(level), m);
+    using Tree = CGAL::AABB_tree<CGAL::AABB_traits<K, CGAL::AABB_face_graph_triangle_primitive<Mesh>>>;
+    Tree tree(faces(m).first, faces(m).second, m);
+    for (const auto& p : shape->sample(20000, 99).points)
+      r.max_reach = std::max(r.max_reach, std::sqrt(tree.squared_distance(p)) / shape->bounding_radius());
+  }
+  std::printf("%s start, L%d: far area %.4f, truth -> surface max %.3f R, self-intersections (all levels) %zu\n",
+              from_wrap ? "wrap" : "sphere", level, r.far, r.max_reach, r.self_intersections);
+  return r;
+}
+
+} // namespace
+
+// Bounds: about twice (or, for shares near 0, a little above) the values the
+// tests printed when written.
+TEST(SphericalParameterization, FoldFreeAndAreaSpreadOnACigarAndALimb) {
+  // a 1:6 cigar, and a sphere with a long thin limb: Tutte squeezes both ends
+  const auto cigar = warped_sphere(4, [](std::array<double, 3> p) { return std::array<double, 3>{6 * p[0], p[1], p[2]}; });
+  // five fingers, 6 long, along ±x, ±y and +z: caps of 2.5 % of the vertices each
+  // that hold most of the area (one finger a Möbius transform alone would grow)
+  const auto limb = warped_sphere(4, [](std::array<double, 3> p) {
+    for (int i = 0; i < 3; ++i)
+      if (std::abs(p[std::size_t(i)]) > 0.95 && (i < 2 || p[2] > 0)) {
+        const double grow = 1 + 100 * (std::abs(p[std::size_t(i)]) - 0.95);
+        p[std::size_t(i)] *= grow;
+      }
+    return p;
+  });
+  for (const auto* m : {&cigar, &limb}) {
+    const auto S = SW::internal::parameterize_on_sphere(*m);
+    ASSERT_EQ(S.size(), m->points.size());
+    for (const auto& s : S) EXPECT_NEAR(std::sqrt(s[0] * s[0] + s[1] * s[1] + s[2] * s[2]), 1.0, 1e-12);
+    EXPECT_EQ(folded_faces(*m, S), 0u);
+    const double squeezed = squeezed_area(*m, S), tutte = squeezed_area(*m, SW::internal::parameterize_on_sphere(*m, 0));
+    std::printf("area below a quarter of its share of the sphere: %.4f (Tutte alone: %.4f)\n", squeezed, tutte);
+    EXPECT_LT(squeezed, 0.02);
+    if (m == &limb) {
+      EXPECT_GT(tutte, 0.1);
+    }
+    // resampled points lie on the mesh: on the cigar, on the ellipsoid x²/36 + y² + z² ≈ 1
+    SW::Icosahedral_hierarchy h(3);
+    const auto R = SW::internal::resample_on_hierarchy(*m, S, h, 3);
+    ASSERT_EQ(R.size(), SW::number_of_facets(3));
+    if (m == &cigar) {
+      for (const auto& p : R) EXPECT_NEAR(p[0] * p[0] / 36 + p[1] * p[1] + p[2] * p[2], 1.0, 0.05);
+    }
+  }
+}
+
+TEST(SphericalParameterization, RefusesOpenNonManifoldAndHigherGenusMeshes) {
+  auto m = warped_sphere(2, [](std::array<double, 3> p) { return p; });
+  auto open = m;
+  open.faces.pop_back();
+  EXPECT_THROW(SW::internal::parameterize_on_sphere(open), SW::Invalid_input);
+  auto twice = m;
+  twice.faces.push_back(m.faces[0]);
+  EXPECT_THROW(SW::internal::parameterize_on_sphere(twice), SW::Invalid_input);
+  // two spheres: closed, but χ = 4
+  auto two = m;
+  const std::size_t n = m.points.size();
+  for (const auto& p : m.points) two.points.push_back({p[0] + 3, p[1], p[2]});
+  for (const auto& f : m.faces) two.faces.push_back({f[0] + n, f[1] + n, f[2] + n});
+  EXPECT_THROW(SW::internal::parameterize_on_sphere(two), SW::Invalid_input);
+  EXPECT_TRUE(SW::internal::connected(m));
+  EXPECT_FALSE(SW::internal::connected(two));
+}
+
+// The U's two arms: a dome shrunk from a sphere spans the gap between them.
+TEST(WrapStart, UShapeIsReachedWithoutAWebAndEmbedded) {
+  const auto u = SY::Capsule_union<K>::u_shape();
+  const auto cloud = u.sample(20000, 5);
+  for (int level = 3; level <= 4; ++level) {
+    const Fit_result sphere = fit(&u, cloud.points, level, false);
+    const Fit_result wrap = fit(&u, cloud.points, level, true);
+    EXPECT_EQ(wrap.self_intersections, 0u) << "level " << level;
+    EXPECT_LT(wrap.far, 0.5 * sphere.far + 1e-3) << "level " << level;
+    EXPECT_LT(wrap.max_reach, level == 3 ? 0.2 : 0.06) << "level " << level;
+  }
+}
+
+TEST(WrapStart, NoisyNeckIsEmbedded) {
+  const auto neck = SY::Capsule_union<K>::long_neck();
+  auto cloud = neck.sample(20000, 6);
+  SY::add_gaussian_noise(cloud, 0.005, 7);
+  const Fit_result r = fit(&neck, cloud.points, 4, true);
+  EXPECT_EQ(r.self_intersections, 0u);
+  EXPECT_LT(r.max_reach, 0.18);
+}
+
+TEST(WrapStart, RefusesBadInput) {
+  const auto cloud = SY::Sphere<K>(1.0).sample(500, 3);
+  EXPECT_THROW(SW::compute_wrap_start(cloud.points, -1), SW::Invalid_input);
+  EXPECT_THROW(SW::compute_wrap_start(cloud.points, SW::maximum_supported_level + 1), SW::Invalid_input);
+  EXPECT_THROW(SW::compute_wrap_start(std::vector<Point>{}, 2), SW::Invalid_input);
+  std::vector<Point> flat;
+  for (int i = 0; i < 50; ++i) flat.emplace_back(i % 7, i / 7, 0);
+  EXPECT_THROW(SW::compute_wrap_start(flat, 2), SW::Invalid_input);
+  // a start of the wrong level, or with a non-finite node
+  const auto start = SW::compute_wrap_start(cloud.points, 2);
+  EXPECT_EQ(start.level, 2);
+  EXPECT_GE(start.attempts, 1);
+  EXPECT_THROW(SW::fit_geodesic_dome(cloud.points, SWP::level(3).coarse_level(3).initial_nodes(start.nodes)),
+               SW::Invalid_input);
+  auto bad = start.nodes;
+  bad[5] = Point(std::nan(""), 0, 0);
+  EXPECT_THROW(SW::fit_geodesic_dome(cloud.points, SWP::level(2).coarse_level(2).initial_nodes(bad)), SW::Invalid_input);
+  const auto dome = SW::fit_geodesic_dome(cloud.points, SWP::level(2).coarse_level(2).initial_nodes(start.nodes));
+  for (const auto& p : dome.nodes) EXPECT_NEAR(std::sqrt(p.x() * p.x() + p.y() * p.y() + p.z() * p.z()), 1.0, 0.05);
+}
+
+// The armadillo's raised arms beside its head, from CGAL's data set when it is installed.
+TEST(WrapStart, ArmadilloFromCgalDataHasNoWebAndIsEmbedded) {
+  const char* env = std::getenv("SW_DATA_DIR");
+  const std::string file = std::string(env ? env : SW_BINARY_DIR "/data/data") + "/meshes/armadillo.off";
+  std::ifstream in(file);
+  if (!in) GTEST_SKIP() << "no " << file << " (install libcgal-demo and unpack its data.tar.gz there, or set SW_DATA_DIR)";
+  std::string tok;
+  std::size_t nv = 0, nf = 0, ne = 0;
+  in >> tok >> nv >> nf >> ne;
+  std::vector<Point> pts(nv);
+  for (auto& p : pts) {
+    double x, y, z;
+    in >> x >> y >> z;
+    p = Point(x, y, z);
+  }
+  ASSERT_TRUE(in.good());
+  const Fit_result sphere = fit<SY::Sphere<K>>(nullptr, pts, 4, false);
+  const Fit_result wrap = fit<SY::Sphere<K>>(nullptr, pts, 4, true);
+  EXPECT_EQ(wrap.self_intersections, 0u);
+  EXPECT_LT(wrap.far, 0.5 * sphere.far);
+}
