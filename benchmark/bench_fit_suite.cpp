@@ -12,7 +12,8 @@
 ///   multiresolution model ("spherical" weights) through `surface_from_facet_values`;
 ///   time = fit + transform + surface;
 /// - ours, `Surface_attraction` started at level min(J, 4) from the cloud's alpha
-///   wrap (`compute_wrap_start`, wrap_start.h), at both levels; time includes the wrap;
+///   wrap (`fit_geodesic_dome_from_wrap`, wrap_start.h), at both levels; time includes
+///   the wrap; "(sphere)" after the level where it started from the sphere instead;
 /// - CGAL's Poisson (the steps of `poisson_surface_reconstruction_delaunay`, default
 ///   parameters, with a soup export: see `run_cgal_poisson`), given the mesh's
 ///   area-weighted vertex normals (an advantage: true normals even on the noisy cloud);
@@ -267,8 +268,7 @@ void write_result(const std::string& dir, const std::string& stem, const Mesh& m
 /// Ours: fit, multiresolution model, level-J surface; then every level's SI.
 /// `nearest_node`: surface attraction with the Lloyd pull (`Data_attraction::Nearest_node`),
 /// coarse to fine from level 3 and nodes ended on local planes, for comparison.
-/// `wrap`: surface attraction started at level min(J, 4) from the cloud's alpha wrap
-/// (wrap_start.h); its time includes the wrap.
+/// `wrap`: `fit_geodesic_dome_from_wrap` (wrap_start.h); its time includes the wrap.
 Row run_ours(const Input& in, const std::vector<Point>& cloud, SW::Fitting_method method, int level, Mesh& m,
              bool nearest_node = false, bool wrap = false) {
   Row r;
@@ -283,11 +283,12 @@ Row run_ours(const Input& in, const std::vector<Point>& cloud, SW::Fitting_metho
     const auto np = SWP::fitting_method(method).data_attraction(nearest_node ? SW::Data_attraction::Nearest_node
                                                                              : SW::Data_attraction::Nearest_surface_point);
     SW::Fitted_dome<K> dome;
+    std::string from;
     if (wrap) {
-      const int J = level < 0 ? SW::automatic_fit_level(cloud.size(), method) : level;
-      const auto start = SW::compute_wrap_start(cloud, std::min(J, 4));
-      dome = SW::fit_geodesic_dome<CGAL::Parallel_if_available_tag>(
-          cloud, np.level(J).coarse_level(start.level).initial_nodes(start.nodes));
+      auto fit = level < 0 ? SW::fit_geodesic_dome_from_wrap<CGAL::Parallel_if_available_tag>(cloud, np)
+                           : SW::fit_geodesic_dome_from_wrap<CGAL::Parallel_if_available_tag>(cloud, np.level(level));
+      if (fit.start == SW::Fit_start::Sphere) from = " (sphere)";
+      dome = std::move(fit.dome);
     } else
       dome = level < 0 ? SW::fit_geodesic_dome<CGAL::Parallel_if_available_tag>(cloud, np)
              : nearest_node ? SW::fit_geodesic_dome<CGAL::Parallel_if_available_tag>(cloud, np.level(level).coarse_level(3))
@@ -297,7 +298,7 @@ Row run_ours(const Input& in, const std::vector<Point>& cloud, SW::Fitting_metho
     SW::Icosahedral_hierarchy h(J);
     SW::surface_from_facet_values(h, J, model.level_points(J), m);
     r.seconds = seconds_since(t0);
-    r.param = (level < 0 ? "auto " : "") + std::to_string(J);
+    r.param = (level < 0 ? "auto " : "") + std::to_string(J) + from;
     measure(in, m, r);
     r.si_all = long(r.si);
     for (int j = 0; j < J; ++j) {

@@ -322,6 +322,7 @@ TEST_F(Cli_test, FitThenInfoThenSurface) {
   ASSERT_EQ(r.code, 0) << r.err;
   EXPECT_TRUE(r.err.empty()) << r.err; // stderr is not a terminal: no progress bar
   EXPECT_NE(r.out.find("fitted level 3 (1280 nodes) to 4000 points"), std::string::npos) << r.out;
+  EXPECT_NE(r.out.find("started at level 3 from the alpha wrap"), std::string::npos) << r.out; // the default
   EXPECT_NE(r.out.find("p99/diag"), std::string::npos) << r.out;
   EXPECT_NE(r.out.find("distance from level 3's surface back to the nearest input point"), std::string::npos) << r.out;
   // The model reads back, with the stored report.
@@ -352,10 +353,11 @@ TEST_F(Cli_test, FitThenInfoThenSurface) {
   r = run({"surface", "c.swm", "--level", "3", "-o", "c3.ply"});
   ASSERT_EQ(r.code, 0) << r.err;
 
-  // From the alpha wrap: said in one line, and a model as good
-  r = run({"fit", "c.xyz", "-o", "w.swm", "--level", "3", "--start", "wrap"});
+  // From the sphere: no start line, and a model as good
+  r = run({"fit", "c.xyz", "-o", "w.swm", "--level", "3", "--start", "sphere"});
   ASSERT_EQ(r.code, 0) << r.err;
-  EXPECT_NE(r.err.find("start at level 3 from the alpha wrap"), std::string::npos) << r.err;
+  EXPECT_EQ(r.out.find("started"), std::string::npos) << r.out;
+  EXPECT_NE(slurp(file("c.swm")), slurp(file("w.swm")));
   std::optional<SW::Fit_report> wrep;
   EXPECT_EQ(SW::read_model<K>(file("w.swm"), &wrep).finest_level(), 3);
   ASSERT_TRUE(wrep.has_value());
@@ -425,6 +427,9 @@ TEST_F(Cli_test, FitSaysWhenTheCloudHasAHandle) {
   const Result t = run({"fit", "torus.xyz", "-o", "t.swm", "--no-report"});
   ASSERT_EQ(t.code, 0) << t.err;
   EXPECT_NE(t.out.find("the cloud has 1 handle at a scale of"), std::string::npos) << t.out;
+  // no wrap of the torus has genus 0: the fit says it started from the sphere
+  EXPECT_NE(t.out.find("started from the sphere, not the alpha wrap: no alpha wrap of genus 0"), std::string::npos)
+      << t.out;
   EXPECT_NE(t.out.find("the fitted surface has genus 0 and spans it"), std::string::npos) << t.out;
   const Result q = run({"fit", "torus.xyz", "-o", "q.swm", "--quiet"});
   ASSERT_EQ(q.code, 0) << q.err;

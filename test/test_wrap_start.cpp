@@ -218,6 +218,70 @@ TEST(WrapStart, RefusesBadInput) {
   for (const auto& p : dome.nodes) EXPECT_NEAR(std::sqrt(p.x() * p.x() + p.y() * p.y() + p.z() * p.z()), 1.0, 0.05);
 }
 
+// The wrap start with its fallback: the U from the wrap, embedded on every level
+// (the report says so); a torus whose hole no wrap closes from the sphere, said.
+TEST(FitFromWrap, StartsFromTheWrapOrSaysWhyNot) {
+  const auto u = SY::Capsule_union<K>::u_shape();
+  const auto cloud = u.sample(20000, 5);
+  const auto fit = SW::fit_geodesic_dome_from_wrap(cloud.points, SWP::level(4));
+  EXPECT_EQ(fit.start, SW::Fit_start::Wrap);
+  EXPECT_TRUE(fit.sphere_reason.empty());
+  EXPECT_EQ(fit.wrap.level, SW::wrap_start_level(4));
+  EXPECT_EQ(fit.wrap.nodes.size(), SW::number_of_facets(4));
+  ASSERT_EQ(fit.dome.level, 4);
+  ASSERT_FALSE(fit.dome.history.empty());
+  EXPECT_EQ(fit.dome.history.front().level, 4); // the fit starts at the wrap's level
+  EXPECT_EQ(fit.dome.history.back().crossing_faces, 0);
+  // the same as the two steps by hand
+  const auto start = SW::compute_wrap_start(cloud.points, 4);
+  const auto dome = SW::fit_geodesic_dome(cloud.points, SWP::level(4).coarse_level(4).initial_nodes(start.nodes));
+  EXPECT_EQ(dome.nodes, fit.dome.nodes);
+  EXPECT_EQ(SW::wrap_start_level(2), 2);
+  EXPECT_EQ(SW::wrap_start_level(7), 4);
+
+  // R = 1, r = 0.2: a hole of radius 0.8, wider than the largest alpha tried
+  const auto torus = SY::Torus<K>(1.0, 0.2).sample(6000, 8);
+  const auto t = SW::fit_geodesic_dome_from_wrap(torus.points, SWP::level(3));
+  EXPECT_EQ(t.start, SW::Fit_start::Sphere);
+  EXPECT_TRUE(t.wrap.nodes.empty());
+  EXPECT_NE(t.sphere_reason.find("no alpha wrap of genus 0"), std::string::npos) << t.sphere_reason;
+  EXPECT_EQ(t.dome.level, 3);
+  EXPECT_EQ(t.dome.history.front().level, 0); // coarse to fine from the icosahedron
+  EXPECT_EQ(t.dome.history.back().crossing_faces, 0);
+  EXPECT_EQ(t.dome.nodes, SW::fit_geodesic_dome(torus.points, SWP::level(3)).nodes);
+}
+
+// A scanner's `0 0 0` for missed returns, 40,000 times: the wrap sees each
+// position once (alpha_wrap_3 given them all overflows its stack).
+TEST(WrapStart, RepeatedPointsAreWrappedOnce) {
+  auto cloud = SY::Sphere<K>(1.0).sample(3000, 11).points;
+  cloud.insert(cloud.end(), 40000, Point(0, 0, 0));
+  const auto start = SW::compute_wrap_start(cloud, 3);
+  EXPECT_EQ(start.nodes.size(), SW::number_of_facets(3));
+  EXPECT_GT(start.relative_spacing, 0);
+  const auto fit = SW::fit_geodesic_dome_from_wrap(cloud, SWP::level(3));
+  EXPECT_EQ(fit.start, SW::Fit_start::Wrap);
+  EXPECT_EQ(fit.dome.repeated_points, 39999u);
+}
+
+TEST(FitFromWrap, RefusesBadInputBeforeAnyWrap) {
+  const auto cloud = SY::Sphere<K>(1.0).sample(500, 3);
+  EXPECT_THROW(SW::fit_geodesic_dome_from_wrap(std::vector<Point>{}), SW::Invalid_input);
+  EXPECT_THROW(SW::fit_geodesic_dome_from_wrap(cloud.points, SWP::level(-1)), SW::Invalid_input);
+  EXPECT_THROW(SW::fit_geodesic_dome_from_wrap(cloud.points, SWP::fitting_method(SW::Fitting_method::Deformable_model)),
+               SW::Invalid_input);
+  EXPECT_THROW(SW::fit_geodesic_dome_from_wrap(cloud.points, SWP::level(9).memory_limit(std::uint64_t(1) << 20)),
+               SW::Memory_limit_exceeded);
+}
+
+// The paper's model does not check its surfaces: its reports say so (-1).
+TEST(FitFromWrap, CrossingFacesAreReportedForSurfaceAttractionOnly) {
+  const auto cloud = SY::Sphere<K>(1.0).sample(2000, 4);
+  for (const auto& r : SW::fit_geodesic_dome(cloud.points, SWP::level(3)).history) EXPECT_EQ(r.crossing_faces, 0);
+  const auto paper = SW::fit_geodesic_dome(cloud.points, SWP::level(3).fitting_method(SW::Fitting_method::Deformable_model));
+  for (const auto& r : paper.history) EXPECT_EQ(r.crossing_faces, -1);
+}
+
 // The armadillo's raised arms beside its head, from CGAL's data set when it is installed.
 TEST(WrapStart, ArmadilloFromCgalDataHasNoWebAndIsEmbedded) {
   const char* env = std::getenv("SW_DATA_DIR");

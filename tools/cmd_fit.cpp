@@ -57,10 +57,12 @@ const char* const usage =
     "                          level kept free of self-intersections) or paper (the\n"
     "                          paper's deformable model, section 4)\n"
     "  --matching M            with --method paper: directional (default; eq. 11) or euclidean\n"
-    "  --start S               with --method attraction: sphere (default: coarse to fine\n"
-    "                          from the icosahedron) or wrap (from the cloud's alpha\n"
-    "                          wrap mapped onto the sphere, at level min(J, 4): no web\n"
-    "                          across the gaps between parts; slower)\n"
+    "  --start S               with --method attraction: wrap (default: from the cloud's\n"
+    "                          alpha wrap mapped onto the sphere, at level min(J, 4): no\n"
+    "                          web across the gaps between parts; from the sphere instead\n"
+    "                          when no wrap has genus 0 or the fit from it self-intersects,\n"
+    "                          said in one line) or sphere (coarse to fine from the\n"
+    "                          icosahedron; faster)\n"
     "  --weighting W           uniform, planar, spherical (default) or exact\n"
     "  --threads N             at most N threads (default: all cores; the result\n"
     "                          does not depend on N)\n"
@@ -121,7 +123,8 @@ int run(const std::vector<std::string>& argv) {
   const SW::Matching matching = parse_matching(args.get("--matching", "directional"));
   if (args.has("--matching") && method != SW::Fitting_method::Deformable_model)
     throw Usage_error("--matching applies to --method paper only");
-  const std::string start = args.get("--start", "sphere");
+  const std::string start =
+      args.get("--start", method == SW::Fitting_method::Surface_attraction ? "wrap" : "sphere");
   if (start != "sphere" && start != "wrap") throw Usage_error("--start expects sphere or wrap, got '" + start + "'");
   if (start == "wrap" && method != SW::Fitting_method::Surface_attraction)
     throw Usage_error("--start wrap applies to --method attraction only");
@@ -170,19 +173,21 @@ int run(const std::vector<std::string>& argv) {
   constexpr int max_iterations = 150; // fit_geodesic_dome's default, for the bar only
   namespace SWP = SW::parameters;
   SW::Fitted_dome<K> dome;
+  std::string start_line; // where the fit started, printed with the report
   if (start == "wrap") {
-    const int j0 = std::min(J, 4);
+    const int j0 = SW::wrap_start_level(J);
     bar.update(0.02, "wrapping the cloud and mapping the wrap onto the sphere", true);
-    const SW::Wrap_start<K> wrap = SW::compute_wrap_start(cloud.points, j0);
-    if (!quiet) {
-      bar.clear();
-      std::fprintf(stderr, "spherical_wavelet fit: start at level %d from the alpha wrap (alpha %.4g of the diagonal, "
-                           "%zu vertices)\n", j0, wrap.relative_alpha, wrap.wrap_vertices);
-    }
     Progress_visitor visitor(&bar, j0, J, max_iterations);
-    dome = SW::fit_geodesic_dome<CGAL::Parallel_if_available_tag>(
-        cloud.points,
-        SWP::level(J).fitting_method(method).coarse_level(j0).initial_nodes(wrap.nodes).visitor(std::ref(visitor)));
+    SW::Wrap_fit<K> fit =
+        SW::fit_geodesic_dome_from_wrap<CGAL::Parallel_if_available_tag>(cloud.points, SWP::level(J).visitor(std::ref(visitor)));
+    char line[400];
+    if (fit.start == SW::Fit_start::Wrap)
+      std::snprintf(line, sizeof line, "started at level %d from the alpha wrap (alpha %.4g of the diagonal, %zu vertices)",
+                    j0, fit.wrap.relative_alpha, fit.wrap.wrap_vertices);
+    else
+      std::snprintf(line, sizeof line, "started from the sphere, not the alpha wrap: %s", fit.sphere_reason.c_str());
+    start_line = line;
+    dome = std::move(fit.dome);
   } else {
     Progress_visitor visitor(&bar, std::min(J, 3), J, max_iterations);
     dome = SW::fit_geodesic_dome<CGAL::Parallel_if_available_tag>(
@@ -236,6 +241,7 @@ int run(const std::vector<std::string>& argv) {
                 dome.nodes.size(), cloud.size(), matching == SW::Matching::Directional ? "directional" : "euclidean",
                 fit_seconds);
   std::printf(" (reading included; %.2f s in all)\n", seconds);
+  if (!start_line.empty()) std::printf("%s\n", start_line.c_str());
   if (dome.repeated_points > 0)
     std::printf("%zu points repeat the position of an earlier one: each position is fitted once (%zu distinct)\n",
                 dome.repeated_points, cloud.size() - dome.repeated_points);
@@ -256,9 +262,12 @@ int run(const std::vector<std::string>& argv) {
                   J, distinct, dome.nodes.size(), double(distinct) / double(dome.nodes.size()),
                   SW::default_points_per_node);
   }
-  for (const auto& h : dome.history)
-    std::printf("  level %2d: %8zu nodes, %3d iterations, %-14s mean node-to-point error %.3e of the diagonal\n",
+  for (const auto& h : dome.history) {
+    std::printf("  level %2d: %8zu nodes, %3d iterations, %-14s mean node-to-point error %.3e of the diagonal",
                 h.level, h.nodes, h.iterations, SW::to_string(h.reason), h.mean_error);
+    if (h.crossing_faces > 0) std::printf(", %ld faces crossing others", h.crossing_faces);
+    std::printf("\n");
+  }
   std::string ch;
   for (const auto& [name, v] : channels) {
     (void)v;

@@ -146,6 +146,11 @@ struct Fit_level_report {
   double mean_error = 0;  ///< mean node-to-match distance / bbox diagonal, last iteration
   std::size_t unmatched = 0; ///< nodes without a point in range (directional matching)
   Stop_reason reason = Stop_reason::Max_iterations;
+  /// Faces of this level's surface and of the coarser ones (as the analysis
+  /// averages them) that cross another face of their level when the level
+  /// stopped: 0 when every level up to this one is embedded; -1 when not checked
+  /// (the paper's model). A start that could not be untangled leaves some.
+  long crossing_faces = -1;
 };
 
 /// \brief Progress and cancellation, in the style of
@@ -809,6 +814,7 @@ Fit_level_report fit_level_attraction(const Icosahedral_hierarchy& h, int level,
       break;
     }
   }
+  if (!checks.empty()) rep.crossing_faces = embedded ? 0 : long(Level_crossings(checks, level, P).counts().first);
   visitor.on_level_finished(rep);
   return rep;
 }
@@ -899,7 +905,8 @@ inline std::uint64_t fit_memory_needed(int level, std::size_t points) {
 ///    starts (default 0 with surface attraction, min(J, 3) with the paper's model)
 ///  - `initial_nodes(range)`: the F_j0 node positions (points of any kernel) of
 ///    level j0 = `coarse_level` to start from instead of the enclosing sphere, e.g.
-///    `compute_wrap_start(points, j0).nodes` (wrap_start.h)
+///    `compute_wrap_start(points, j0).nodes` (wrap_start.h, whose
+///    `fit_geodesic_dome_from_wrap` does both steps)
 ///  - `visitor(v)`: a `Fit_visitor_base`-like object (by reference: wrap in std::ref)
 ///  - `memory_limit(bytes)`: for the whole fit, `fit_memory_needed` (default: what the machine has)
 ///  - CGAL's `point_map(pm)`
@@ -1033,23 +1040,23 @@ auto fit_geodesic_dome(const PointRange& points, const NamedParameters& np = par
   };
   // initial dome: node k at center + R·direction of facet k, or the caller's
   std::vector<internal::Fit_point> P(number_of_facets(J0));
-  for (std::size_t k = 0; k < P.size(); ++k) {
-    const auto d = h.facet_direction(J0, k);
-    P[k] = {c[0] + R * d[0], c[1] + R * d[1], c[2] + R * d[2]};
-  }
-  if constexpr (!parameters::is_default_parameter<NamedParameters, internal_np::initial_nodes_t>::value) {
-    const auto& start = get_parameter(np, internal_np::initial_nodes);
-    std::size_t k = 0;
-    for (const auto& p : start) {
-      if (k == P.size()) break;
-      P[k++] = {CGAL::to_double(p.x()), CGAL::to_double(p.y()), CGAL::to_double(p.z())};
+  if constexpr (parameters::is_default_parameter<NamedParameters, internal_np::initial_nodes_t>::value) {
+    for (std::size_t k = 0; k < P.size(); ++k) {
+      const auto d = h.facet_direction(J0, k);
+      P[k] = {c[0] + R * d[0], c[1] + R * d[1], c[2] + R * d[2]};
     }
-    if (k != P.size() || std::size_t(std::distance(std::begin(start), std::end(start))) != P.size())
+  } else {
+    const auto& start = get_parameter(np, internal_np::initial_nodes);
+    if (std::size_t(std::distance(std::begin(start), std::end(start))) != P.size())
       throw Invalid_input("fit_geodesic_dome: initial_nodes must have the " + std::to_string(P.size()) +
                           " nodes of level " + std::to_string(J0) + " (coarse_level)");
-    for (const auto& p : P)
-      if (!std::isfinite(p[0]) || !std::isfinite(p[1]) || !std::isfinite(p[2]))
+    std::size_t k = 0;
+    for (const auto& p : start) {
+      P[k] = {CGAL::to_double(p.x()), CGAL::to_double(p.y()), CGAL::to_double(p.z())};
+      if (!std::isfinite(P[k][0]) || !std::isfinite(P[k][1]) || !std::isfinite(P[k][2]))
         throw Invalid_input("fit_geodesic_dome: initial_nodes has a coordinate that is not finite");
+      ++k;
+    }
   }
   std::vector<std::size_t> match;
   std::vector<internal::Fit_point> flat; // children on their parent's triangle, before the shift

@@ -8,7 +8,10 @@
 /// \code
 ///   namespace SW = CGAL::Spherical_wavelet;
 ///   namespace SWP = SW::parameters;
-///   const int start = std::min(J, 4);
+///   // the wrap start, and the sphere's when the wrap has no genus 0 or ends tangled
+///   const auto fit = SW::fit_geodesic_dome_from_wrap(points, SWP::level(J));
+///   // or the two steps by hand
+///   const int start = SW::wrap_start_level(J);
 ///   const auto wrap = SW::compute_wrap_start(points, start);
 ///   auto dome = SW::fit_geodesic_dome(points, SWP::level(J).coarse_level(start).initial_nodes(wrap.nodes));
 /// \endcode
@@ -19,9 +22,11 @@
 /// enters every gap wider than its alpha; it is parameterized on the sphere
 /// without folds and with its area spread evenly (internal/spherical_parameterization.h),
 /// so that a limb gets its share of the nodes. The fit then pulls these nodes
-/// onto the points. The wrap's alpha starts at 1/50 of the bounding-box diagonal
-/// and grows by 1.5 until the wrap is one closed genus-0 surface: a smaller alpha
-/// slips between the points of a sparse cloud and opens handles into it.
+/// onto the points. The wrap's alpha is taken from the ladder 1/50 × 1.5^i of the
+/// bounding-box diagonal (i = 0..5), from the largest value not above 2/3 of the
+/// cloud's spacing (`Wrap_start::relative_spacing`) upwards, until the wrap is one closed
+/// genus-0 surface: a smaller alpha slips between the points of a sparse cloud and
+/// opens handles into it, and costs the most to compute.
 ///
 /// The wrap (one to six of them) and the descent (sequential) take longer than the
 /// fit itself; results and where the start loses: doc/fitting.md §0.
@@ -30,6 +35,8 @@
 
 #include <CGAL/Spherical_wavelet/Icosahedral_hierarchy.h>
 #include <CGAL/Spherical_wavelet/errors.h>
+#include <CGAL/Spherical_wavelet/fit_geodesic_dome.h>
+#include <CGAL/Spherical_wavelet/internal/cloud_searcher.h>
 #include <CGAL/Spherical_wavelet/internal/spherical_parameterization.h>
 #include <CGAL/Spherical_wavelet/parameters.h>
 #include <CGAL/Spherical_wavelet/validate_point_cloud.h>
@@ -42,8 +49,12 @@
 #include <CGAL/boost/graph/helpers.h>
 #include <CGAL/boost/graph/named_params_helper.h>
 
+#include <algorithm>
+#include <array>
 #include <cmath>
+#include <cstdint>
 #include <string>
+#include <type_traits>
 #include <vector>
 
 namespace CGAL {
@@ -58,6 +69,7 @@ struct Wrap_start {
   double relative_alpha = 0;              ///< alpha / bounding-box diagonal
   std::size_t wrap_vertices = 0;          ///< vertices of the genus-0 wrap
   int attempts = 0;                       ///< wraps computed until one had genus 0
+  double relative_spacing = 0;            ///< 99th percentile of the distance to the 6th nearest point / diagonal
 };
 
 /// \brief Computes a start for `fit_geodesic_dome` at `level` from the cloud's
@@ -85,22 +97,63 @@ auto compute_wrap_start(const PointRange& points, int level,
   if (level < 0 || level > maximum_supported_level)
     throw Invalid_input("compute_wrap_start: level " + std::to_string(level) + " not in [0, " +
                         std::to_string(maximum_supported_level) + "]");
+  // the distinct points only: alpha_wrap_3 overflows its stack on tens of
+  // thousands of repeats of one position (a scanner's `0 0 0`)
+  const internal::Cloud_searcher search = internal::Cloud_searcher::make(internal::validated_points(points, pmap));
+  double lo[3], hi[3];
+  for (int c = 0; c < 3; ++c) lo[c] = hi[c] = search.point(0)[c];
+  for (std::size_t i = 0; i < search.size(); ++i)
+    for (int c = 0; c < 3; ++c) lo[c] = std::min(lo[c], search.point(i)[c]), hi[c] = std::max(hi[c], search.point(i)[c]);
+  const double diag = std::sqrt((hi[0] - lo[0]) * (hi[0] - lo[0]) + (hi[1] - lo[1]) * (hi[1] - lo[1]) +
+                                (hi[2] - lo[2]) * (hi[2] - lo[2]));
+  // One point per cell of a grid of diag / 200, a quarter of the smallest alpha
+  // tried: the wrap cannot see finer, and its cost and memory stay bounded on a
+  // cloud of millions of points.
   std::vector<EK::Point_3> cloud;
-  for (const auto& p : internal::validated_points(points, pmap)) cloud.emplace_back(p[0], p[1], p[2]);
-  const CGAL::Bbox_3 b = CGAL::bbox_3(cloud.begin(), cloud.end());
-  const double diag = std::sqrt((b.xmax() - b.xmin()) * (b.xmax() - b.xmin()) + (b.ymax() - b.ymin()) * (b.ymax() - b.ymin()) +
-                                (b.zmax() - b.zmin()) * (b.zmax() - b.zmin()));
+  {
+    const double cell = diag / 200;
+    std::vector<std::pair<std::array<std::int64_t, 3>, std::size_t>> keyed(search.size());
+    for (std::size_t i = 0; i < search.size(); ++i) {
+      for (int c = 0; c < 3; ++c) keyed[i].first[std::size_t(c)] = std::int64_t((search.point(i)[c] - lo[c]) / cell);
+      keyed[i].second = i;
+    }
+    std::sort(keyed.begin(), keyed.end());
+    for (std::size_t i = 0; i < keyed.size(); ++i)
+      if (i == 0 || keyed[i].first != keyed[i - 1].first) {
+        const auto& p = search.point(keyed[i].second);
+        cloud.emplace_back(p[0], p[1], p[2]);
+      }
+  }
 
   Wrap_start<K> out;
   out.level = level;
+  // The spacing: the 99th percentile of the distance from a point to its 6th
+  // nearest (over at most 20,000 points spread through the cloud). An alpha
+  // well below it slips between the samples and opens handles: the alpha tried
+  // first is the largest of the ladder 1/50 × 1.5^i of the diagonal not above
+  // 2/3 of it (at the spacing itself, a sparse fist's thumb merges with its palm).
+  {
+    const std::size_t stride = std::max<std::size_t>(1, search.size() / 20000);
+    std::vector<double> d;
+    std::vector<std::size_t> nb;
+    for (std::size_t i = 0; i < search.size(); i += stride) {
+      search.k_nearest(search.point(i), 7, nb); // the point itself, then 6 others
+      d.push_back(internal::dist(search.point(i), search.point(nb.back())));
+    }
+    const std::size_t q = std::min(d.size() - 1, std::size_t(0.99 * double(d.size())));
+    std::nth_element(d.begin(), d.begin() + std::ptrdiff_t(q), d.end());
+    out.relative_spacing = d[q] / diag;
+  }
   internal::Closed_mesh wrap;
   double relative = 1.0 / 50;
-  for (int attempt = 1; attempt <= 6; ++attempt, relative *= 1.5) {
+  int first = 1;
+  while (first < 6 && relative * 1.5 <= out.relative_spacing / 1.5) relative *= 1.5, ++first;
+  for (int attempt = first; attempt <= 6; ++attempt, relative *= 1.5) {
     CGAL::Surface_mesh<EK::Point_3> w;
     const double alpha = relative * diag;
     // the offset CGAL's manual suggests (alpha / 30): close to the points
     CGAL::alpha_wrap_3(cloud, alpha, alpha / 30, w);
-    out.attempts = attempt;
+    out.attempts = attempt - first + 1;
     const long chi = long(w.number_of_vertices()) - long(w.number_of_edges()) + long(w.number_of_faces());
     if (chi != 2 || w.is_empty() || !CGAL::is_closed(w) || !CGAL::is_triangle_mesh(w)) continue;
     // one component: χ = 2 of the whole could also be two spheres and a torus
@@ -129,6 +182,108 @@ auto compute_wrap_start(const PointRange& points, int level,
   const auto S = internal::parameterize_on_sphere(wrap);
   const Icosahedral_hierarchy h(level);
   for (const auto& p : internal::resample_on_hierarchy(wrap, S, h, level)) out.nodes.emplace_back(p[0], p[1], p[2]);
+  return out;
+}
+
+/// \brief The level of the wrap start for a fit of finest level `finest_level`:
+/// min(J, 4). Level 4 (5,120 nodes) gives every part of the fitting suite's
+/// shapes its nodes; a finer start costs more descent on the wrap than the fit
+/// from level 4 does.
+inline int wrap_start_level(int finest_level) { return std::max(0, std::min(finest_level, 4)); }
+
+/// Where a fitted dome started from.
+enum class Fit_start {
+  Sphere, ///< the enclosing sphere, coarse to fine from the icosahedron
+  Wrap    ///< the cloud's alpha wrap (`compute_wrap_start`)
+};
+
+/// \brief The result of `fit_geodesic_dome_from_wrap`.
+template <class K>
+struct Wrap_fit {
+  Fitted_dome<K> dome;              ///< the fitted dome
+  Fit_start start = Fit_start::Wrap; ///< where `dome` started from
+  Wrap_start<K> wrap;               ///< the wrap start; `nodes` empty when no wrap had genus 0
+  std::string sphere_reason;        ///< why `dome` started from the sphere; empty when from the wrap
+};
+
+/// \brief Fits the geodesic dome from the cloud's alpha wrap (`compute_wrap_start`
+/// at `wrap_start_level(J)`), or from the sphere when that start cannot serve:
+/// no alpha gives a genus-0 wrap (a cloud with a handle, kitten), or the fit from
+/// it leaves crossing faces (`Fit_level_report::crossing_faces` of the finest
+/// level: a start resampled too coarsely across a narrow gap, such as between a
+/// fist's fingers, which untangling did not undo). In that last case the fit from
+/// the sphere is run too, and the one with fewer crossing faces kept (the wrap's
+/// on a tie).
+///
+/// \tparam ConcurrencyTag as for `fit_geodesic_dome` (the wrap start itself is sequential)
+/// \param points the cloud, read through `point_map`
+/// \param np the named parameters of `fit_geodesic_dome`, but for `initial_nodes`;
+///   `fitting_method` must be `Surface_attraction` (the default); `coarse_level(j)`
+///   sets the wrap start's level (default `wrap_start_level(J)`); the visitor sees
+///   the levels of both fits when the second is run
+/// \returns the dome, its start, the wrap start and, for the sphere, why
+/// \throws what `fit_geodesic_dome` throws (Invalid_input on a bad cloud or bad
+///   parameters, also for `Deformable_model`; Memory_limit_exceeded before any
+///   wrap is computed; Cancelled)
+template <class ConcurrencyTag = CGAL::Sequential_tag, class PointRange,
+          class NamedParameters = parameters::Default_named_parameters>
+auto fit_geodesic_dome_from_wrap(const PointRange& points, const NamedParameters& np = parameters::default_values()) {
+  using parameters::choose_parameter;
+  using parameters::get_parameter;
+  using PointMap = typename CGAL::GetPointMap<PointRange, NamedParameters>::const_type;
+  using Point = typename boost::property_traits<PointMap>::value_type;
+  using K = typename CGAL::Kernel_traits<Point>::Kernel;
+  static_assert(parameters::is_default_parameter<NamedParameters, internal_np::initial_nodes_t>::value,
+                "fit_geodesic_dome_from_wrap computes the initial nodes: do not pass initial_nodes");
+  const PointMap pmap = choose_parameter<PointMap>(get_parameter(np, CGAL::internal_np::point_map));
+  if (choose_parameter(get_parameter(np, internal_np::fitting_method), Fitting_method::Surface_attraction) !=
+      Fitting_method::Surface_attraction)
+    throw Invalid_input("fit_geodesic_dome_from_wrap: the wrap start needs the surface attraction method");
+
+  // the level the fit will choose, from the distinct points, so that the start's
+  // level follows it; the memory is checked before any wrap
+  std::vector<std::array<double, 3>> xyz = internal::validated_points(points, pmap);
+  std::sort(xyz.begin(), xyz.end());
+  const std::size_t distinct = std::size_t(std::unique(xyz.begin(), xyz.end()) - xyz.begin());
+  const double ppn = choose_parameter(get_parameter(np, internal_np::points_per_node), 0.0);
+  const int J = choose_parameter(get_parameter(np, internal_np::level),
+                                 automatic_fit_level(distinct, Fitting_method::Surface_attraction, ppn));
+  if (J < 0 || J > maximum_supported_level)
+    throw Invalid_input("fit_geodesic_dome_from_wrap: level " + std::to_string(J) + " not in [0, " +
+                        std::to_string(maximum_supported_level) + "]");
+  internal::check_memory(fit_memory_needed(J, distinct),
+                         choose_parameter(get_parameter(np, internal_np::memory_limit), std::uint64_t(0)),
+                         "fitting level " + std::to_string(J) + " (" + std::to_string(number_of_facets(J)) +
+                             " nodes) to " + std::to_string(distinct) + " points");
+  const int j0 = std::max(0, std::min(J, choose_parameter(get_parameter(np, internal_np::coarse_level),
+                                                          wrap_start_level(J))));
+
+  Wrap_fit<K> out;
+  const auto at_level = Named_parameters<int, internal_np::level_t, NamedParameters>(J, np);
+  const auto from_sphere = [&] { return fit_geodesic_dome<ConcurrencyTag>(points, at_level); };
+  const auto faces_left = [](const Fitted_dome<K>& d) {
+    return d.history.empty() ? 0L : std::max(0L, d.history.back().crossing_faces);
+  };
+  try {
+    out.wrap = compute_wrap_start(points, j0, np);
+  } catch (const Invalid_input& e) {
+    out.start = Fit_start::Sphere;
+    out.sphere_reason = e.what();
+    const std::string prefix = "compute_wrap_start: ";
+    if (out.sphere_reason.compare(0, prefix.size(), prefix) == 0) out.sphere_reason.erase(0, prefix.size());
+    out.dome = from_sphere();
+    return out;
+  }
+  out.dome = fit_geodesic_dome<ConcurrencyTag>(points, at_level.coarse_level(j0).initial_nodes(out.wrap.nodes));
+  const long left = faces_left(out.dome);
+  if (left > 0) {
+    Fitted_dome<K> sphere = from_sphere();
+    if (faces_left(sphere) < left) {
+      out.dome = std::move(sphere);
+      out.start = Fit_start::Sphere;
+      out.sphere_reason = "the fit from the wrap start left " + std::to_string(left) + " crossing faces";
+    }
+  }
   return out;
 }
 
