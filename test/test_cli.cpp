@@ -354,7 +354,7 @@ TEST_F(Cli_test, FitThenInfoThenSurface) {
   ASSERT_EQ(r.code, 0) << r.err;
 
   // From the sphere: no start line, and a model as good
-  r = run({"fit", "c.xyz", "-o", "w.swm", "--level", "3", "--start", "sphere"});
+  r = run({"fit", "c.xyz", "-o", "w.swm", "--level", "3", "--weighting", "uniform", "--start", "sphere"});
   ASSERT_EQ(r.code, 0) << r.err;
   EXPECT_EQ(r.out.find("started"), std::string::npos) << r.out;
   EXPECT_NE(slurp(file("c.swm")), slurp(file("w.swm")));

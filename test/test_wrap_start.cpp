@@ -264,12 +264,31 @@ TEST(WrapStart, RepeatedPointsAreWrappedOnce) {
   EXPECT_EQ(fit.dome.repeated_points, 39999u);
 }
 
-TEST(FitFromWrap, RefusesBadInputBeforeAnyWrap) {
+// coarse_level sets the wrap's level only; coarse_to_fine(false) wraps at J itself.
+TEST(FitFromWrap, CoarseLevelAndCoarseToFineApplyToTheWrap) {
+  const auto u = SY::Capsule_union<K>::u_shape();
+  const auto cloud = u.sample(20000, 5);
+  const auto at3 = SW::fit_geodesic_dome_from_wrap(cloud.points, SWP::level(4).coarse_level(3));
+  EXPECT_EQ(at3.wrap.level, 3);
+  EXPECT_EQ(at3.dome.history.front().level, 3);
+  const auto flat = SW::fit_geodesic_dome_from_wrap(cloud.points, SWP::level(5).coarse_to_fine(false));
+  EXPECT_EQ(flat.wrap.level, 5);
+  ASSERT_EQ(flat.dome.history.size(), 1u);
+  EXPECT_EQ(flat.dome.history.front().level, 5);
+  // the torus's sphere start is coarse to fine from level 0 despite coarse_level(3)
+  const auto torus = SY::Torus<K>(1.0, 0.2).sample(6000, 8);
+  const auto t = SW::fit_geodesic_dome_from_wrap(torus.points, SWP::level(3).coarse_level(3));
+  EXPECT_EQ(t.start, SW::Fit_start::Sphere);
+  EXPECT_EQ(t.dome.history.front().level, 0);
+}
+
+TEST(FitFromWrap, RefusesBadInput) {
   const auto cloud = SY::Sphere<K>(1.0).sample(500, 3);
   EXPECT_THROW(SW::fit_geodesic_dome_from_wrap(std::vector<Point>{}), SW::Invalid_input);
   EXPECT_THROW(SW::fit_geodesic_dome_from_wrap(cloud.points, SWP::level(-1)), SW::Invalid_input);
   EXPECT_THROW(SW::fit_geodesic_dome_from_wrap(cloud.points, SWP::fitting_method(SW::Fitting_method::Deformable_model)),
                SW::Invalid_input);
+  EXPECT_THROW(SW::fit_geodesic_dome_from_wrap(cloud.points, SWP::points_per_node(0.0)), SW::Invalid_input);
   EXPECT_THROW(SW::fit_geodesic_dome_from_wrap(cloud.points, SWP::level(9).memory_limit(std::uint64_t(1) << 20)),
                SW::Memory_limit_exceeded);
 }

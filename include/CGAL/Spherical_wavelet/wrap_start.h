@@ -81,8 +81,8 @@ struct Wrap_start {
 /// \param np `point_map`
 /// \returns the start's nodes (pass them as `initial_nodes`) and its wrap
 /// \throws Invalid_input for a cloud `validate_point_cloud` refuses, a level out
-///   of range, or when no alpha up to 1/50 × 1.5⁵ of the diagonal gives a
-///   genus-0 wrap
+///   of range, when no alpha up to 1/50 × 1.5⁵ of the diagonal gives a genus-0
+///   wrap, or when the wrap cannot be mapped onto the sphere (its area is zero)
 template <class PointRange, class NamedParameters = parameters::Default_named_parameters>
 auto compute_wrap_start(const PointRange& points, int level,
                         const NamedParameters& np = parameters::default_values()) {
@@ -107,8 +107,8 @@ auto compute_wrap_start(const PointRange& points, int level,
   const double diag = std::sqrt((hi[0] - lo[0]) * (hi[0] - lo[0]) + (hi[1] - lo[1]) * (hi[1] - lo[1]) +
                                 (hi[2] - lo[2]) * (hi[2] - lo[2]));
   // One point per cell of a grid of diag / 200, a quarter of the smallest alpha
-  // tried: the wrap cannot see finer, and its cost and memory stay bounded on a
-  // cloud of millions of points.
+  // tried: the wrap moves by less than a cell, the fit then pulls it onto every
+  // point, and the wrap's cost and memory stay bounded on millions of points.
   std::vector<EK::Point_3> cloud;
   {
     const double cell = diag / 200;
@@ -133,7 +133,7 @@ auto compute_wrap_start(const PointRange& points, int level,
   // first is the largest of the ladder 1/50 × 1.5^i of the diagonal not above
   // 2/3 of it (at the spacing itself, a sparse fist's thumb merges with its palm).
   {
-    const std::size_t stride = std::max<std::size_t>(1, search.size() / 20000);
+    const std::size_t stride = (search.size() + 19999) / 20000;
     std::vector<double> d;
     std::vector<std::size_t> nb;
     for (std::size_t i = 0; i < search.size(); i += stride) {
@@ -202,7 +202,7 @@ template <class K>
 struct Wrap_fit {
   Fitted_dome<K> dome;              ///< the fitted dome
   Fit_start start = Fit_start::Wrap; ///< where `dome` started from
-  Wrap_start<K> wrap;               ///< the wrap start; `nodes` empty when no wrap had genus 0
+  Wrap_start<K> wrap;               ///< the wrap start; `nodes` empty when `compute_wrap_start` failed
   std::string sphere_reason;        ///< why `dome` started from the sphere; empty when from the wrap
 };
 
@@ -219,8 +219,9 @@ struct Wrap_fit {
 /// \param points the cloud, read through `point_map`
 /// \param np the named parameters of `fit_geodesic_dome`, but for `initial_nodes`;
 ///   `fitting_method` must be `Surface_attraction` (the default); `coarse_level(j)`
-///   sets the wrap start's level (default `wrap_start_level(J)`); the visitor sees
-///   the levels of both fits when the second is run
+///   sets the wrap start's level (default `wrap_start_level(J)`; J itself with
+///   `coarse_to_fine(false)`), not the sphere's, which starts at level 0; the
+///   visitor sees the levels of both fits when the second is run
 /// \returns the dome, its start, the wrap start and, for the sphere, why
 /// \throws what `fit_geodesic_dome` throws (Invalid_input on a bad cloud or bad
 ///   parameters, also for `Deformable_model`; Memory_limit_exceeded before any
@@ -246,6 +247,8 @@ auto fit_geodesic_dome_from_wrap(const PointRange& points, const NamedParameters
   std::sort(xyz.begin(), xyz.end());
   const std::size_t distinct = std::size_t(std::unique(xyz.begin(), xyz.end()) - xyz.begin());
   const double ppn = choose_parameter(get_parameter(np, internal_np::points_per_node), 0.0);
+  if (!parameters::is_default_parameter<NamedParameters, internal_np::points_per_node_t>::value && !(ppn > 0))
+    throw Invalid_input("fit_geodesic_dome_from_wrap: points_per_node must be positive");
   const int J = choose_parameter(get_parameter(np, internal_np::level),
                                  automatic_fit_level(distinct, Fitting_method::Surface_attraction, ppn));
   if (J < 0 || J > maximum_supported_level)
@@ -255,12 +258,15 @@ auto fit_geodesic_dome_from_wrap(const PointRange& points, const NamedParameters
                          choose_parameter(get_parameter(np, internal_np::memory_limit), std::uint64_t(0)),
                          "fitting level " + std::to_string(J) + " (" + std::to_string(number_of_facets(J)) +
                              " nodes) to " + std::to_string(distinct) + " points");
-  const int j0 = std::max(0, std::min(J, choose_parameter(get_parameter(np, internal_np::coarse_level),
-                                                          wrap_start_level(J))));
+  const int j0 = !choose_parameter(get_parameter(np, internal_np::coarse_to_fine), true)
+                     ? J
+                     : std::max(0, std::min(J, choose_parameter(get_parameter(np, internal_np::coarse_level),
+                                                                wrap_start_level(J))));
 
   Wrap_fit<K> out;
   const auto at_level = Named_parameters<int, internal_np::level_t, NamedParameters>(J, np);
-  const auto from_sphere = [&] { return fit_geodesic_dome<ConcurrencyTag>(points, at_level); };
+  // the sphere's start is coarse to fine from level 0, whatever the wrap's level
+  const auto from_sphere = [&] { return fit_geodesic_dome<ConcurrencyTag>(points, at_level.coarse_level(0)); };
   const auto faces_left = [](const Fitted_dome<K>& d) {
     return d.history.empty() ? 0L : std::max(0L, d.history.back().crossing_faces);
   };
