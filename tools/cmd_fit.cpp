@@ -184,7 +184,7 @@ int run(const std::vector<std::string>& argv) {
     char line[400];
     if (fit.start == SW::Fit_start::Wrap)
       std::snprintf(line, sizeof line, "started at level %d from the alpha wrap (alpha %.4g of the diagonal, %zu vertices)",
-                    j0, fit.wrap.relative_alpha, fit.wrap.wrap_vertices);
+                    fit.wrap.level, fit.wrap.relative_alpha, fit.wrap.wrap_vertices);
     else
       std::snprintf(line, sizeof line, "started from the sphere, not the alpha wrap: %s", fit.sphere_reason.c_str());
     start_line = line;

@@ -54,7 +54,6 @@
 #include <cmath>
 #include <cstdint>
 #include <string>
-#include <type_traits>
 #include <vector>
 
 namespace CGAL {
@@ -72,34 +71,14 @@ struct Wrap_start {
   double relative_spacing = 0;            ///< 99th percentile of the distance to the 6th nearest point / diagonal
 };
 
-/// \brief Computes a start for `fit_geodesic_dome` at `level` from the cloud's
-/// alpha wrap (see the file's comment).
-///
-/// \param points the cloud (any range; `point_map` names its points)
-/// \param level the level of the start, 0..`maximum_supported_level`; pass it to
-///   the fit as `coarse_level`
-/// \param np `point_map`
-/// \returns the start's nodes (pass them as `initial_nodes`) and its wrap
-/// \throws Invalid_input for a cloud `validate_point_cloud` refuses, a level out
-///   of range, when no alpha up to 1/50 × 1.5⁵ of the diagonal gives a genus-0
-///   wrap, or when the wrap cannot be mapped onto the sphere (its area is zero)
-template <class PointRange, class NamedParameters = parameters::Default_named_parameters>
-auto compute_wrap_start(const PointRange& points, int level,
-                        const NamedParameters& np = parameters::default_values()) {
-  using parameters::choose_parameter;
-  using parameters::get_parameter;
-  using PointMap = typename CGAL::GetPointMap<PointRange, NamedParameters>::const_type;
-  PointMap pmap = choose_parameter<PointMap>(get_parameter(np, CGAL::internal_np::point_map));
-  using Point = typename boost::property_traits<PointMap>::value_type;
-  using K = typename CGAL::Kernel_traits<Point>::Kernel;
+namespace internal {
+/// `compute_wrap_start` on points `validate_point_cloud` accepted, in the caller's order.
+template <class K>
+Wrap_start<K> wrap_start_of_validated(const std::vector<Fit_point>& validated, int level) {
   using EK = CGAL::Exact_predicates_inexact_constructions_kernel;
-
-  if (level < 0 || level > maximum_supported_level)
-    throw Invalid_input("compute_wrap_start: level " + std::to_string(level) + " not in [0, " +
-                        std::to_string(maximum_supported_level) + "]");
   // the distinct points only: alpha_wrap_3 overflows its stack on tens of
   // thousands of repeats of one position (a scanner's `0 0 0`)
-  const internal::Cloud_searcher search = internal::Cloud_searcher::make(internal::validated_points(points, pmap));
+  const Cloud_searcher search = Cloud_searcher::make(validated);
   double lo[3], hi[3];
   for (int c = 0; c < 3; ++c) lo[c] = hi[c] = search.point(0)[c];
   for (std::size_t i = 0; i < search.size(); ++i)
@@ -138,13 +117,13 @@ auto compute_wrap_start(const PointRange& points, int level,
     std::vector<std::size_t> nb;
     for (std::size_t i = 0; i < search.size(); i += stride) {
       search.k_nearest(search.point(i), 7, nb); // the point itself, then 6 others
-      d.push_back(internal::dist(search.point(i), search.point(nb.back())));
+      d.push_back(dist(search.point(i), search.point(nb.back())));
     }
     const std::size_t q = std::min(d.size() - 1, std::size_t(0.99 * double(d.size())));
     std::nth_element(d.begin(), d.begin() + std::ptrdiff_t(q), d.end());
     out.relative_spacing = d[q] / diag;
   }
-  internal::Closed_mesh wrap;
+  Closed_mesh wrap;
   double relative = 1.0 / 50;
   int first = 1;
   while (first < 6 && relative * 1.5 <= out.relative_spacing / 1.5) relative *= 1.5, ++first;
@@ -157,7 +136,7 @@ auto compute_wrap_start(const PointRange& points, int level,
     const long chi = long(w.number_of_vertices()) - long(w.number_of_edges()) + long(w.number_of_faces());
     if (chi != 2 || w.is_empty() || !CGAL::is_closed(w) || !CGAL::is_triangle_mesh(w)) continue;
     // one component: χ = 2 of the whole could also be two spheres and a torus
-    wrap = internal::Closed_mesh();
+    wrap = Closed_mesh();
     std::vector<std::size_t> index(w.number_of_vertices() + w.number_of_removed_vertices());
     for (auto v : w.vertices()) {
       index[v] = wrap.points.size();
@@ -170,7 +149,7 @@ auto compute_wrap_start(const PointRange& points, int level,
       for (auto v : CGAL::vertices_around_face(w.halfedge(f), w)) t[i++] = index[v];
       wrap.faces.push_back(t);
     }
-    if (!internal::connected(wrap)) continue;
+    if (!connected(wrap)) continue;
     out.alpha = alpha;
     out.relative_alpha = relative;
     out.wrap_vertices = wrap.points.size();
@@ -179,10 +158,38 @@ auto compute_wrap_start(const PointRange& points, int level,
   if (out.wrap_vertices == 0)
     throw Invalid_input("compute_wrap_start: no alpha wrap of genus 0 (alpha up to " + std::to_string(relative / 1.5) +
                         " of the diagonal): the cloud has a handle or is too sparse");
-  const auto S = internal::parameterize_on_sphere(wrap);
+  const auto S = parameterize_on_sphere(wrap);
   const Icosahedral_hierarchy h(level);
-  for (const auto& p : internal::resample_on_hierarchy(wrap, S, h, level)) out.nodes.emplace_back(p[0], p[1], p[2]);
+  for (const auto& p : resample_on_hierarchy(wrap, S, h, level)) out.nodes.emplace_back(p[0], p[1], p[2]);
   return out;
+}
+} // namespace internal
+
+/// \brief Computes a start for `fit_geodesic_dome` at `level` from the cloud's
+/// alpha wrap (see the file's comment).
+///
+/// \param points the cloud (any range; `point_map` names its points)
+/// \param level the level of the start, 0..`maximum_supported_level`; pass it to
+///   the fit as `coarse_level`
+/// \param np `point_map`
+/// \returns the start's nodes (pass them as `initial_nodes`) and its wrap
+/// \throws Invalid_input for a cloud `validate_point_cloud` refuses, a level out
+///   of range, when no alpha up to 1/50 × 1.5⁵ of the diagonal gives a genus-0
+///   wrap, or when the wrap cannot be mapped onto the sphere (its area is zero)
+template <class PointRange, class NamedParameters = parameters::Default_named_parameters>
+auto compute_wrap_start(const PointRange& points, int level,
+                        const NamedParameters& np = parameters::default_values()) {
+  using parameters::choose_parameter;
+  using parameters::get_parameter;
+  using PointMap = typename CGAL::GetPointMap<PointRange, NamedParameters>::const_type;
+  PointMap pmap = choose_parameter<PointMap>(get_parameter(np, CGAL::internal_np::point_map));
+  using Point = typename boost::property_traits<PointMap>::value_type;
+  using K = typename CGAL::Kernel_traits<Point>::Kernel;
+
+  if (level < 0 || level > maximum_supported_level)
+    throw Invalid_input("compute_wrap_start: level " + std::to_string(level) + " not in [0, " +
+                        std::to_string(maximum_supported_level) + "]");
+  return internal::wrap_start_of_validated<K>(internal::validated_points(points, pmap), level);
 }
 
 /// \brief The level of the wrap start for a fit of finest level `finest_level`:
@@ -243,9 +250,13 @@ auto fit_geodesic_dome_from_wrap(const PointRange& points, const NamedParameters
 
   // the level the fit will choose, from the distinct points, so that the start's
   // level follows it; the memory is checked before any wrap
-  std::vector<std::array<double, 3>> xyz = internal::validated_points(points, pmap);
-  std::sort(xyz.begin(), xyz.end());
-  const std::size_t distinct = std::size_t(std::unique(xyz.begin(), xyz.end()) - xyz.begin());
+  const std::vector<internal::Fit_point> validated = internal::validated_points(points, pmap);
+  std::size_t distinct = 0;
+  {
+    std::vector<internal::Fit_point> sorted = validated;
+    std::sort(sorted.begin(), sorted.end());
+    distinct = std::size_t(std::unique(sorted.begin(), sorted.end()) - sorted.begin());
+  }
   const double ppn = choose_parameter(get_parameter(np, internal_np::points_per_node), 0.0);
   if (!parameters::is_default_parameter<NamedParameters, internal_np::points_per_node_t>::value && !(ppn > 0))
     throw Invalid_input("fit_geodesic_dome_from_wrap: points_per_node must be positive");
@@ -271,7 +282,7 @@ auto fit_geodesic_dome_from_wrap(const PointRange& points, const NamedParameters
     return d.history.empty() ? 0L : std::max(0L, d.history.back().crossing_faces);
   };
   try {
-    out.wrap = compute_wrap_start(points, j0, np);
+    out.wrap = internal::wrap_start_of_validated<K>(validated, j0);
   } catch (const Invalid_input& e) {
     out.start = Fit_start::Sphere;
     out.sphere_reason = e.what();
