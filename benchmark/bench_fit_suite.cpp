@@ -475,7 +475,9 @@ std::string meshes_dir(const std::string& root, const std::string& probe) {
 }
 
 void usage() {
-  std::printf("usage: bench_fit_suite [--data DIR] [--shapes a,b,c] [--threads N] [--write-dir DIR]\n");
+  std::printf("usage: bench_fit_suite [--data DIR] [--shapes a,b,c] [--rows t1,t2] [--threads N] [--write-dir DIR]\n"
+              "  --rows: only the rows of these tokens (ours_sa_auto, ours_sa_l4, ours_dm_auto, ours_dm_l4,\n"
+              "          ours_nn_l4, ours_wr_auto, ours_wr_l4, cgal_poisson, open3d_poisson); default all\n");
 }
 
 } // namespace
@@ -483,6 +485,7 @@ void usage() {
 int main(int argc, char** argv) {
   std::string data, write_dir;
   std::vector<std::string> shapes(std::begin(default_shapes), std::end(default_shapes));
+  std::vector<std::string> only; // row tokens; empty: all
   int threads = 0;
   for (int i = 1; i < argc; ++i) {
     const std::string a = argv[i];
@@ -495,6 +498,7 @@ int main(int argc, char** argv) {
     };
     if (a == "--data") data = value();
     else if (a == "--shapes") shapes = split(value());
+    else if (a == "--rows") only = split(value());
     else if (a == "--threads") threads = std::atoi(value().c_str());
     else if (a == "--write-dir") write_dir = value();
     else if (a == "-h" || a == "--help") return usage(), 0;
@@ -505,6 +509,9 @@ int main(int argc, char** argv) {
     }
   }
   if (shapes.empty()) return usage(), 2;
+  const auto wanted = [&](const std::string& token) {
+    return only.empty() || std::find(only.begin(), only.end(), token) != only.end();
+  };
 
   std::vector<std::string> roots;
   if (!data.empty()) roots.push_back(data);
@@ -592,21 +599,26 @@ int main(int argc, char** argv) {
                           std::to_string(r.border_edges) + " border edges");
         s.rows[r.token] = std::move(r);
       };
+      const auto level_token = [](int level) { return level < 0 ? std::string("_auto") : "_l" + std::to_string(level); };
       for (SW::Fitting_method fm : {SW::Fitting_method::Surface_attraction, SW::Fitting_method::Deformable_model})
         for (int level : {-1, 4}) {
+          if (!wanted(std::string(fm == SW::Fitting_method::Surface_attraction ? "ours_sa" : "ours_dm") +
+                      level_token(level)))
+            continue;
           Mesh m;
           Row r = run_ours(in, cloud, fm, level, m);
           keep(std::move(r), &m);
         }
-      {
+      if (wanted("ours_nn_l4")) {
         Mesh m;
         keep(run_ours(in, cloud, SW::Fitting_method::Surface_attraction, 4, m, true), &m);
       }
       for (int level : {-1, 4}) {
+        if (!wanted("ours_wr" + level_token(level))) continue;
         Mesh m;
         keep(run_ours(in, cloud, SW::Fitting_method::Surface_attraction, level, m, false, true), &m);
       }
-      {
+      if (wanted("cgal_poisson")) {
         Mesh m;
         std::string note;
         Row r = run_cgal_poisson(in, cloud, m, note);
@@ -614,7 +626,7 @@ int main(int argc, char** argv) {
         keep(std::move(r), &m);
       }
 #ifdef SW_WITH_OPEN3D
-      {
+      if (wanted("open3d_poisson")) {
         Mesh m;
         std::string note;
         Row r = run_open3d(in, cloud, SW::number_of_facets(4), threads, m, note);

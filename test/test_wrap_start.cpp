@@ -301,24 +301,56 @@ TEST(FitFromWrap, CrossingFacesAreReportedForSurfaceAttractionOnly) {
   for (const auto& r : paper.history) EXPECT_EQ(r.crossing_faces, -1);
 }
 
-// The armadillo's raised arms beside its head, from CGAL's data set when it is installed.
-TEST(WrapStart, ArmadilloFromCgalDataHasNoWebAndIsEmbedded) {
+namespace {
+// The vertices of a mesh of CGAL's data set; empty when it is not installed.
+std::vector<Point> cgal_mesh_vertices(const std::string& name, std::string& file) {
   const char* env = std::getenv("SW_DATA_DIR");
-  const std::string file = std::string(env ? env : SW_BINARY_DIR "/data/data") + "/meshes/armadillo.off";
+  file = std::string(env ? env : SW_BINARY_DIR "/data/data") + "/meshes/" + name;
   std::ifstream in(file);
-  if (!in) GTEST_SKIP() << "no " << file << " (install libcgal-demo and unpack its data.tar.gz there, or set SW_DATA_DIR)";
+  std::vector<Point> pts;
   std::string tok;
   std::size_t nv = 0, nf = 0, ne = 0;
-  in >> tok >> nv >> nf >> ne;
-  std::vector<Point> pts(nv);
+  if (!(in >> tok >> nv >> nf >> ne)) return pts;
+  pts.resize(nv);
   for (auto& p : pts) {
     double x, y, z;
     in >> x >> y >> z;
     p = Point(x, y, z);
   }
-  ASSERT_TRUE(in.good());
+  if (!in.good()) pts.clear();
+  return pts;
+}
+} // namespace
+
+// The armadillo's raised arms beside its head, from CGAL's data set when it is installed.
+TEST(WrapStart, ArmadilloFromCgalDataHasNoWebAndIsEmbedded) {
+  std::string file;
+  const std::vector<Point> pts = cgal_mesh_vertices("armadillo.off", file);
+  if (pts.empty()) GTEST_SKIP() << "no " << file << " (install libcgal-demo and unpack its data.tar.gz there, or set SW_DATA_DIR)";
   const Fit_result sphere = fit<SY::Sphere<K>>(nullptr, pts, 4, false);
   const Fit_result wrap = fit<SY::Sphere<K>>(nullptr, pts, 4, true);
   EXPECT_EQ(wrap.self_intersections, 0u);
   EXPECT_LT(wrap.far, 0.5 * sphere.far);
 }
+
+#ifdef CGAL_LINKED_WITH_TBB
+// Two alphas of the ladder at a time give the sequential ladder's start: on the
+// U (its first alpha has genus 0) and on CGAL's bull, whose sparse vertices give
+// the first alphas handles, when the data set is installed.
+TEST(WrapStart, TwoAlphasAtATimeGiveTheSequentialStart) {
+  const auto same = [](const std::vector<Point>& pts, int level) {
+    const auto seq = SW::compute_wrap_start<CGAL::Sequential_tag>(pts, level);
+    const auto par = SW::compute_wrap_start<CGAL::Parallel_tag>(pts, level);
+    EXPECT_EQ(seq.attempts, par.attempts);
+    EXPECT_EQ(seq.alpha, par.alpha);
+    EXPECT_EQ(seq.wrap_vertices, par.wrap_vertices);
+    EXPECT_EQ(seq.nodes, par.nodes);
+    return seq.attempts;
+  };
+  EXPECT_EQ(same(SY::Capsule_union<K>::u_shape().sample(20000, 5).points, 3), 1);
+  std::string file;
+  const std::vector<Point> bull = cgal_mesh_vertices("bull.off", file);
+  if (bull.empty()) GTEST_SKIP() << "no " << file << ": the bull's case not run";
+  EXPECT_GE(same(bull, 4), 2);
+}
+#endif

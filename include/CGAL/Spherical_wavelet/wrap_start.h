@@ -28,7 +28,8 @@
 /// genus-0 surface: a smaller alpha slips between the points of a sparse cloud and
 /// opens handles into it, and costs the most to compute.
 ///
-/// The wrap (one to six of them) and the descent (sequential) take longer than the
+/// The wraps (one to six of them; two at a time with `CGAL::Parallel_tag`) and the
+/// descent (sequential) take longer than the
 /// fit itself; results and where the start loses: doc/fitting.md §0.
 #ifndef CGAL_SPHERICAL_WAVELET_WRAP_START_H
 #define CGAL_SPHERICAL_WAVELET_WRAP_START_H
@@ -37,6 +38,7 @@
 #include <CGAL/Spherical_wavelet/errors.h>
 #include <CGAL/Spherical_wavelet/fit_geodesic_dome.h>
 #include <CGAL/Spherical_wavelet/internal/cloud_searcher.h>
+#include <CGAL/Spherical_wavelet/internal/concurrency.h>
 #include <CGAL/Spherical_wavelet/internal/spherical_parameterization.h>
 #include <CGAL/Spherical_wavelet/parameters.h>
 #include <CGAL/Spherical_wavelet/validate_point_cloud.h>
@@ -49,11 +51,16 @@
 #include <CGAL/boost/graph/helpers.h>
 #include <CGAL/boost/graph/named_params_helper.h>
 
+#ifdef CGAL_LINKED_WITH_TBB
+#include <tbb/parallel_invoke.h>
+#endif
+
 #include <algorithm>
 #include <array>
 #include <cmath>
 #include <cstdint>
 #include <string>
+#include <utility>
 #include <vector>
 
 namespace CGAL {
@@ -67,13 +74,17 @@ struct Wrap_start {
   double alpha = 0;                       ///< the wrap's alpha, absolute
   double relative_alpha = 0;              ///< alpha / bounding-box diagonal
   std::size_t wrap_vertices = 0;          ///< vertices of the genus-0 wrap
-  int attempts = 0;                       ///< wraps computed until one had genus 0
+  int attempts = 0;                       ///< steps of the alpha ladder tried until one had genus 0
   double relative_spacing = 0;            ///< 99th percentile of the distance to the 6th nearest point / diagonal
 };
 
 namespace internal {
+/// The wrap's alpha, relative to the bounding-box diagonal, at step i = 0..5 of the ladder.
+inline double ladder_alpha(int i) { return std::pow(1.5, i) / 50; }
+
 /// `compute_wrap_start` on points `validate_point_cloud` accepted, in the caller's order.
-template <class K>
+/// With `parallel`, two alphas of the ladder are wrapped at a time.
+template <bool parallel, class K>
 Wrap_start<K> wrap_start_of_validated(const std::vector<Fit_point>& validated, int level) {
   using EK = CGAL::Exact_predicates_inexact_constructions_kernel;
   // the distinct points only: alpha_wrap_3 overflows its stack on tens of
@@ -123,20 +134,14 @@ Wrap_start<K> wrap_start_of_validated(const std::vector<Fit_point>& validated, i
     std::nth_element(d.begin(), d.begin() + std::ptrdiff_t(q), d.end());
     out.relative_spacing = d[q] / diag;
   }
-  Closed_mesh wrap;
-  double relative = 1.0 / 50;
-  int first = 1;
-  while (first < 6 && relative * 1.5 <= out.relative_spacing / 1.5) relative *= 1.5, ++first;
-  for (int attempt = first; attempt <= 6; ++attempt, relative *= 1.5) {
+  // The wrap at a relative alpha, kept when it is one closed genus-0 surface.
+  const auto genus0_wrap = [&](double relative, Closed_mesh& wrap) {
     CGAL::Surface_mesh<EK::Point_3> w;
-    const double alpha = relative * diag;
-    // the offset CGAL's manual suggests (alpha / 30): close to the points
-    CGAL::alpha_wrap_3(cloud, alpha, alpha / 30, w);
-    out.attempts = attempt - first + 1;
+    // offset alpha / 15, twice the manual's alpha / 30: fewer refinement steps, and
+    // the fit pulls the nodes onto the points anyway
+    CGAL::alpha_wrap_3(cloud, relative * diag, relative * diag / 15, w);
     const long chi = long(w.number_of_vertices()) - long(w.number_of_edges()) + long(w.number_of_faces());
-    if (chi != 2 || w.is_empty() || !CGAL::is_closed(w) || !CGAL::is_triangle_mesh(w)) continue;
-    // one component: χ = 2 of the whole could also be two spheres and a torus
-    wrap = Closed_mesh();
+    if (chi != 2 || w.is_empty() || !CGAL::is_closed(w) || !CGAL::is_triangle_mesh(w)) return false;
     std::vector<std::size_t> index(w.number_of_vertices() + w.number_of_removed_vertices());
     for (auto v : w.vertices()) {
       index[v] = wrap.points.size();
@@ -149,14 +154,37 @@ Wrap_start<K> wrap_start_of_validated(const std::vector<Fit_point>& validated, i
       for (auto v : CGAL::vertices_around_face(w.halfedge(f), w)) t[i++] = index[v];
       wrap.faces.push_back(t);
     }
-    if (!connected(wrap)) continue;
-    out.alpha = alpha;
-    out.relative_alpha = relative;
-    out.wrap_vertices = wrap.points.size();
-    break;
+    // one component: χ = 2 of the whole could also be two spheres and a torus
+    return connected(wrap);
+  };
+  int first = 0;
+  while (first < 5 && ladder_alpha(first + 1) <= out.relative_spacing / 1.5) ++first;
+  Closed_mesh wrap;
+  for (int i = first; i <= 5 && out.wrap_vertices == 0;) {
+    Closed_mesh next;
+    bool found = false, found_next = false;
+    if (parallel && i < 5) {
+      // the next alpha's wrap alongside: it costs less than this one, and is the
+      // answer when this one has a handle (the ladder's outcome is unchanged)
+#ifdef CGAL_LINKED_WITH_TBB
+      tbb::parallel_invoke([&] { found = genus0_wrap(ladder_alpha(i), wrap); },
+                           [&] { found_next = genus0_wrap(ladder_alpha(i + 1), next); });
+#endif
+    } else
+      found = genus0_wrap(ladder_alpha(i), wrap);
+    if (!found && found_next) wrap = std::move(next), ++i;
+    if (found || found_next) {
+      out.attempts = i - first + 1;
+      out.relative_alpha = ladder_alpha(i);
+      out.alpha = out.relative_alpha * diag;
+      out.wrap_vertices = wrap.points.size();
+    } else {
+      wrap = Closed_mesh();
+      i += parallel && i < 5 ? 2 : 1;
+    }
   }
   if (out.wrap_vertices == 0)
-    throw Invalid_input("compute_wrap_start: no alpha wrap of genus 0 (alpha up to " + std::to_string(relative / 1.5) +
+    throw Invalid_input("compute_wrap_start: no alpha wrap of genus 0 (alpha up to " + std::to_string(ladder_alpha(5)) +
                         " of the diagonal): the cloud has a handle or is too sparse");
   const auto S = parameterize_on_sphere(wrap);
   const Icosahedral_hierarchy h(level);
@@ -168,6 +196,8 @@ Wrap_start<K> wrap_start_of_validated(const std::vector<Fit_point>& validated, i
 /// \brief Computes a start for `fit_geodesic_dome` at `level` from the cloud's
 /// alpha wrap (see the file's comment).
 ///
+/// \tparam ConcurrencyTag `CGAL::Parallel_tag` wraps two alphas of the ladder at a
+///   time (the result is the same as with `CGAL::Sequential_tag`)
 /// \param points the cloud (any range; `point_map` names its points)
 /// \param level the level of the start, 0..`maximum_supported_level`; pass it to
 ///   the fit as `coarse_level`
@@ -176,7 +206,8 @@ Wrap_start<K> wrap_start_of_validated(const std::vector<Fit_point>& validated, i
 /// \throws Invalid_input for a cloud `validate_point_cloud` refuses, a level out
 ///   of range, when no alpha up to 1/50 × 1.5⁵ of the diagonal gives a genus-0
 ///   wrap, or when the wrap cannot be mapped onto the sphere (its area is zero)
-template <class PointRange, class NamedParameters = parameters::Default_named_parameters>
+template <class ConcurrencyTag = CGAL::Sequential_tag, class PointRange,
+          class NamedParameters = parameters::Default_named_parameters>
 auto compute_wrap_start(const PointRange& points, int level,
                         const NamedParameters& np = parameters::default_values()) {
   using parameters::choose_parameter;
@@ -189,7 +220,8 @@ auto compute_wrap_start(const PointRange& points, int level,
   if (level < 0 || level > maximum_supported_level)
     throw Invalid_input("compute_wrap_start: level " + std::to_string(level) + " not in [0, " +
                         std::to_string(maximum_supported_level) + "]");
-  return internal::wrap_start_of_validated<K>(internal::validated_points(points, pmap), level);
+  return internal::wrap_start_of_validated<internal::is_parallel<ConcurrencyTag>(), K>(
+      internal::validated_points(points, pmap), level);
 }
 
 /// \brief The level of the wrap start for a fit of finest level `finest_level`:
@@ -222,7 +254,7 @@ struct Wrap_fit {
 /// the sphere is run too, and the one with fewer crossing faces kept (the wrap's
 /// on a tie).
 ///
-/// \tparam ConcurrencyTag as for `fit_geodesic_dome` (the wrap start itself is sequential)
+/// \tparam ConcurrencyTag as for `fit_geodesic_dome`, and for `compute_wrap_start`
 /// \param points the cloud, read through `point_map`
 /// \param np the named parameters of `fit_geodesic_dome`, but for `initial_nodes`;
 ///   `fitting_method` must be `Surface_attraction` (the default); `coarse_level(j)`
@@ -282,7 +314,7 @@ auto fit_geodesic_dome_from_wrap(const PointRange& points, const NamedParameters
     return d.history.empty() ? 0L : std::max(0L, d.history.back().crossing_faces);
   };
   try {
-    out.wrap = internal::wrap_start_of_validated<K>(validated, j0);
+    out.wrap = internal::wrap_start_of_validated<internal::is_parallel<ConcurrencyTag>(), K>(validated, j0);
   } catch (const Invalid_input& e) {
     out.start = Fit_start::Sphere;
     out.sphere_reason = e.what();

@@ -107,7 +107,7 @@ inline bool connected(const Closed_mesh& m) {
 
 /// Unit-sphere positions of the mesh's vertices (see the file's comment);
 /// `descent_iterations` sweeps of area-distortion descent.
-inline std::vector<std::array<double, 3>> parameterize_on_sphere(const Closed_mesh& m, int descent_iterations = 1500) {
+inline std::vector<std::array<double, 3>> parameterize_on_sphere(const Closed_mesh& m, int descent_iterations = 600) {
   using sphere_map::V3; using sphere_map::sub; using sphere_map::cross; using sphere_map::dot; using sphere_map::unit;
   using sphere_map::det; using sphere_map::area; using sphere_map::centroid_direction;
   closed_genus0_adjacency(m);
@@ -183,7 +183,10 @@ inline std::vector<std::array<double, 3>> parameterize_on_sphere(const Closed_me
   // descent on E = Σ t_f² / s_f: each vertex moves along the area gradients of
   // its faces weighted by (t_f / s_f)², i.e. it grows its squeezed faces
   std::vector<double> q(nf);
-  const double area_step = 0.3, shape_step = 0.1;
+  // step and sweeps chosen on the fitting suite (benchmark/README.md): twice the
+  // area step in 600 sweeps fits closer than 0.3 in 1500; at 1.0 the faces'
+  // areas oscillate
+  const double area_step = 0.6, shape_step = 0.1;
   for (int it = 0; it < descent_iterations; ++it) {
     double sphere_total = 0;
     for (std::size_t f = 0; f < nf; ++f) sphere_total += q[f] = area(S[F[f][0]], S[F[f][1]], S[F[f][2]]);
