@@ -354,3 +354,19 @@ TEST(WrapStart, TwoAlphasAtATimeGiveTheSequentialStart) {
   EXPECT_GE(same(bull, 4), 2);
 }
 #endif
+
+// CGAL's hand, a fist of 1,197 vertices: its wrap start at level 4 crosses itself
+// between the fingers and smoothing does not undo it, so the fit starts from the
+// sphere, says why, and ends embedded.
+TEST(FitFromWrap, AStartThatCrossesItselfFallsBackOnTheSphere) {
+  std::string file;
+  const std::vector<Point> hand = cgal_mesh_vertices("hand.off", file);
+  if (hand.empty()) GTEST_SKIP() << "no " << file << " (install libcgal-demo and unpack its data.tar.gz there, or set SW_DATA_DIR)";
+  const auto fit = SW::fit_geodesic_dome_from_wrap(hand, SWP::level(4));
+  EXPECT_EQ(fit.start, SW::Fit_start::Sphere);
+  EXPECT_EQ(fit.wrap.nodes.size(), SW::number_of_facets(4)); // the wrap was computed
+  EXPECT_NE(fit.sphere_reason.find("crosses itself"), std::string::npos) << fit.sphere_reason;
+  EXPECT_EQ(fit.dome.history.front().level, 0);
+  EXPECT_EQ(fit.dome.history.back().crossing_faces, 0);
+  EXPECT_EQ(fit.dome.nodes, SW::fit_geodesic_dome(hand, SWP::level(4)).nodes);
+}

@@ -654,6 +654,41 @@ inline std::pair<std::size_t, std::size_t> untangle(const Icosahedral_hierarchy&
   return left;
 }
 
+/// Untangles the start of a level of the surface attraction, P, which the fit
+/// needs embedded to check its moves against. A subdivision's children carry
+/// their parent's offset from the coarser surface (the coarser levels stay as
+/// fitted), which in a narrow gap (between legs) can push the two sides through
+/// each other. Tried in turn until one is embedded, each followed by smoothing
+/// (`untangle`, `rounds`): the start as it is; with `flat` (the children on
+/// their parent's triangle; the coarser levels then follow the children), the
+/// children with half the offset, then on `flat`. If none is, the same again,
+/// untangled coarsest level first. P becomes the candidate with the fewest
+/// crossings in all, then on the coarser levels; returns its counts (first 0:
+/// embedded).
+inline std::pair<std::size_t, std::size_t> untangle_level_start(
+    const Icosahedral_hierarchy& h, int level, const std::vector<std::unique_ptr<Level_surface_check>>& checks,
+    std::vector<Fit_point>& P, int rounds, const std::vector<Fit_point>* flat = nullptr) {
+  const int candidates = flat ? 3 : 1;
+  const auto candidate = [&](int c) {
+    std::vector<Fit_point> Q = P;
+    if (c > 0)
+      for (std::size_t k = 0; k < P.size(); ++k)
+        for (int i = 0; i < 3; ++i) Q[k][i] = (*flat)[k][i] + (c == 1 ? 0.5 : 0.0) * (P[k][i] - (*flat)[k][i]);
+    return Q;
+  };
+  // untangle keeps P when it does not reduce the crossings: the first try's
+  // result is P's own score at worst
+  std::vector<Fit_point> best = P;
+  auto best_score = untangle(h, level, checks, best, rounds);
+  for (int attempt = 1; attempt < 2 * candidates && best_score.first > 0; ++attempt) {
+    std::vector<Fit_point> Q = candidate(attempt % candidates);
+    const auto sc = untangle(h, level, checks, Q, rounds, attempt >= candidates);
+    if (sc < best_score) best.swap(Q), best_score = sc;
+  }
+  P.swap(best);
+  return best_score;
+}
+
 /// One level of `Fitting_method::Surface_attraction`. Each iteration, with all
 /// nodes moving at once (Jacobi: independent of the thread count):
 /// - data → model (`Data_attraction::Nearest_surface_point`, the default): every
@@ -685,37 +720,8 @@ Fit_level_report fit_level_attraction(const Icosahedral_hierarchy& h, int level,
   std::vector<std::vector<Fit_point>> coarse;
   if (s.keep_embedded)
     for (int jj = 0; jj <= level; ++jj) checks.emplace_back(new Level_surface_check(h, jj, parallel));
-  // The moves are checked against an embedded start; a start that is not is
-  // untangled first. A subdivision's children carry their parent's offset from
-  // the coarser surface (the coarser levels stay as fitted), which in a narrow
-  // gap (between legs) can push the two sides through each other. Tried in turn
-  // until one is embedded, each followed by smoothing: the start as it is; the
-  // children with half the offset; the children on their parent's triangle
-  // (`flat`; the coarser levels then follow the children). If none is, the
-  // three again, untangled coarsest level first. Else the candidate with the
-  // fewest crossings in all, then on the coarser levels.
-  bool embedded = checks.empty();
-  if (!embedded) {
-    const int candidates = flat ? 3 : 1;
-    const auto candidate = [&](int c) {
-      std::vector<Fit_point> Q = P;
-      if (c > 0)
-        for (std::size_t k = 0; k < n; ++k)
-          for (int i = 0; i < 3; ++i) Q[k][i] = (*flat)[k][i] + (c == 1 ? 0.5 : 0.0) * (P[k][i] - (*flat)[k][i]);
-      return Q;
-    };
-    // untangle keeps P when it does not reduce the crossings: the first try's
-    // result is P's own score at worst
-    std::vector<Fit_point> best = P;
-    auto best_score = untangle(h, level, checks, best, s.untangle_rounds);
-    for (int attempt = 1; attempt < 2 * candidates && best_score.first > 0; ++attempt) {
-      std::vector<Fit_point> Q = candidate(attempt % candidates);
-      const auto sc = untangle(h, level, checks, Q, s.untangle_rounds, attempt >= candidates);
-      if (sc < best_score) best.swap(Q), best_score = sc;
-    }
-    P.swap(best);
-    embedded = best_score.first == 0;
-  }
+  // the moves are checked against an embedded start (untangle_level_start)
+  bool embedded = checks.empty() || untangle_level_start(h, level, checks, P, s.untangle_rounds, flat).first == 0;
   std::vector<std::uint32_t> owner(to_surface ? 0 : m);
   match.assign(n, std::size_t(-1));
   Fit_level_report rep;

@@ -59,6 +59,7 @@
 #include <array>
 #include <cmath>
 #include <cstdint>
+#include <memory>
 #include <string>
 #include <utility>
 #include <vector>
@@ -247,12 +248,13 @@ struct Wrap_fit {
 
 /// \brief Fits the geodesic dome from the cloud's alpha wrap (`compute_wrap_start`
 /// at `wrap_start_level(J)`), or from the sphere when that start cannot serve:
-/// no alpha gives a genus-0 wrap (a cloud with a handle, kitten), or the fit from
-/// it leaves crossing faces (`Fit_level_report::crossing_faces` of the finest
-/// level: a start resampled too coarsely across a narrow gap, such as between a
-/// fist's fingers, which untangling did not undo). In that last case the fit from
-/// the sphere is run too, and the one with fewer crossing faces kept (the wrap's
-/// on a tie).
+/// no alpha gives a genus-0 wrap (a cloud with a handle, kitten), or the start
+/// crosses itself and the smoothing the fit untangles with does not undo it (a
+/// start resampled too coarsely across a narrow gap, such as between a fist's
+/// fingers: the fit would keep those crossings). Should the fit from the wrap
+/// still end with crossing faces (`Fit_level_report::crossing_faces` of the
+/// finest level), the fit from the sphere is run too, and the one with fewer
+/// crossing faces kept (the wrap's on a tie).
 ///
 /// \tparam ConcurrencyTag as for `fit_geodesic_dome`, and for `compute_wrap_start`
 /// \param points the cloud, read through `point_map`
@@ -260,7 +262,7 @@ struct Wrap_fit {
 ///   `fitting_method` must be `Surface_attraction` (the default); `coarse_level(j)`
 ///   sets the wrap start's level (default `wrap_start_level(J)`; J itself with
 ///   `coarse_to_fine(false)`), not the sphere's, which starts at level 0; the
-///   visitor sees the levels of both fits when the second is run
+///   visitor sees the levels of both fits when both are run
 /// \returns the dome, its start, the wrap start and, for the sphere, why
 /// \throws what `fit_geodesic_dome` throws (Invalid_input on a bad cloud or bad
 ///   parameters, also for `Deformable_model`; Memory_limit_exceeded before any
@@ -322,6 +324,25 @@ auto fit_geodesic_dome_from_wrap(const PointRange& points, const NamedParameters
     if (out.sphere_reason.compare(0, prefix.size(), prefix) == 0) out.sphere_reason.erase(0, prefix.size());
     out.dome = from_sphere();
     return out;
+  }
+  {
+    // A start the fit cannot untangle ends with crossings (the fit keeps what it
+    // cannot undo): such a start is not fitted, the sphere's fit is.
+    constexpr bool parallel = internal::is_parallel<ConcurrencyTag>();
+    const Icosahedral_hierarchy h(j0);
+    std::vector<std::unique_ptr<internal::Level_surface_check>> checks;
+    for (int j = 0; j <= j0; ++j) checks.emplace_back(new internal::Level_surface_check(h, j, parallel));
+    std::vector<internal::Fit_point> P;
+    for (const auto& p : out.wrap.nodes) P.push_back({CGAL::to_double(p.x()), CGAL::to_double(p.y()), CGAL::to_double(p.z())});
+    const std::size_t tangled =
+        internal::untangle_level_start(h, j0, checks, P, internal::Fit_settings().untangle_rounds).first;
+    if (tangled > 0) {
+      out.start = Fit_start::Sphere;
+      out.sphere_reason = "the wrap start at level " + std::to_string(j0) + " crosses itself (" +
+                          std::to_string(tangled) + " faces) and smoothing does not untangle it";
+      out.dome = from_sphere();
+      return out;
+    }
   }
   out.dome = fit_geodesic_dome<ConcurrencyTag>(points, at_level.coarse_level(j0).initial_nodes(out.wrap.nodes));
   const long left = faces_left(out.dome);
