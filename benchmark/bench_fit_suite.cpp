@@ -509,6 +509,15 @@ int main(int argc, char** argv) {
     }
   }
   if (shapes.empty()) return usage(), 2;
+  for (const auto& t : only) {
+    static const char* const tokens[] = {"ours_sa_auto", "ours_sa_l4", "ours_dm_auto", "ours_dm_l4", "ours_nn_l4",
+                                         "ours_wr_auto", "ours_wr_l4", "cgal_poisson", "open3d_poisson"};
+    if (std::find(std::begin(tokens), std::end(tokens), t) == std::end(tokens)) {
+      std::fprintf(stderr, "bench_fit_suite: unknown row token %s\n", t.c_str());
+      usage();
+      return 2;
+    }
+  }
   const auto wanted = [&](const std::string& token) {
     return only.empty() || std::find(only.begin(), only.end(), token) != only.end();
   };

@@ -333,6 +333,35 @@ TEST(WrapStart, ArmadilloFromCgalDataHasNoWebAndIsEmbedded) {
   EXPECT_LT(wrap.far, 0.5 * sphere.far);
 }
 
+// The ladder's search, for every pattern of steps that hold and every first step:
+// the first step that holds and its result, or -1; two at a time the same.
+TEST(WrapStart, LadderSearchFindsTheFirstStepThatHolds) {
+  for (unsigned pattern = 0; pattern < 64; ++pattern)
+    for (int first = 0; first <= 5; ++first) {
+      int expected = -1;
+      for (int i = first; i <= 5 && expected < 0; ++i)
+        if (pattern >> i & 1u) expected = i;
+      const auto holds = [&](int step, int& result) {
+        result = 100 + step;
+        return bool(pattern >> step & 1u);
+      };
+      int r = -1;
+      const int seq = SW::internal::first_step_that_holds<false>(first, 5, holds, r);
+      EXPECT_EQ(seq, expected) << "pattern " << pattern << " first " << first;
+      if (seq >= 0) {
+        EXPECT_EQ(r, 100 + seq);
+      }
+#ifdef CGAL_LINKED_WITH_TBB
+      r = -1;
+      const int par = SW::internal::first_step_that_holds<true>(first, 5, holds, r);
+      EXPECT_EQ(par, expected) << "pattern " << pattern << " first " << first;
+      if (par >= 0) {
+        EXPECT_EQ(r, 100 + par);
+      }
+#endif
+    }
+}
+
 #ifdef CGAL_LINKED_WITH_TBB
 // Two alphas of the ladder at a time give the sequential ladder's start: on the
 // U (its first alpha has genus 0) and on CGAL's bull, whose sparse vertices give

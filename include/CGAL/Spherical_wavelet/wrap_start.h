@@ -8,7 +8,7 @@
 /// \code
 ///   namespace SW = CGAL::Spherical_wavelet;
 ///   namespace SWP = SW::parameters;
-///   // the wrap start, and the sphere's when the wrap has no genus 0 or ends tangled
+///   // the wrap start, and the sphere's when no wrap has genus 0 or the start stays tangled
 ///   const auto fit = SW::fit_geodesic_dome_from_wrap(points, SWP::level(J));
 ///   // or the two steps by hand
 ///   const int start = SW::wrap_start_level(J);
@@ -28,9 +28,9 @@
 /// genus-0 surface: a smaller alpha slips between the points of a sparse cloud and
 /// opens handles into it, and costs the most to compute.
 ///
-/// The wraps (one to six of them; two at a time with `CGAL::Parallel_tag`) and the
-/// descent (sequential) take longer than the
-/// fit itself; results and where the start loses: doc/fitting.md §0.
+/// The wraps (one to six of them; two at a time with `CGAL::Parallel_tag` and more
+/// than one thread) and the descent (sequential) cost about as much as the fit
+/// itself; results and where the start loses: doc/fitting.md §0.
 #ifndef CGAL_SPHERICAL_WAVELET_WRAP_START_H
 #define CGAL_SPHERICAL_WAVELET_WRAP_START_H
 
@@ -53,6 +53,7 @@
 
 #ifdef CGAL_LINKED_WITH_TBB
 #include <tbb/parallel_invoke.h>
+#include <tbb/task_arena.h>
 #endif
 
 #include <algorithm>
@@ -82,6 +83,34 @@ struct Wrap_start {
 namespace internal {
 /// The wrap's alpha, relative to the bounding-box diagonal, at step i = 0..5 of the ladder.
 inline double ladder_alpha(int i) { return std::pow(1.5, i) / 50; }
+
+/// The first step of `first`..`last` for which `holds(step, result)` is true
+/// (its result in `result`), or -1. With `parallel` and more than one thread
+/// available, steps are tried two at a time: the next step's try runs alongside
+/// (on the ladder it costs less than this one) and is the answer when this one
+/// fails, so that the outcome is the sequential one.
+template <bool parallel, class Holds, class Result>
+int first_step_that_holds(int first, int last, const Holds& holds, Result& result) {
+  for (int i = first; i <= last;) {
+    bool pair = false;
+#ifdef CGAL_LINKED_WITH_TBB
+    pair = parallel && i < last && tbb::this_task_arena::max_concurrency() > 1;
+    if (pair) {
+      Result next;
+      bool found = false, found_next = false;
+      tbb::parallel_invoke([&] { found = holds(i, result); }, [&] { found_next = holds(i + 1, next); });
+      if (found) return i;
+      if (found_next) {
+        result = std::move(next);
+        return i + 1;
+      }
+    }
+#endif
+    if (!pair && holds(i, result)) return i;
+    i += pair ? 2 : 1;
+  }
+  return -1;
+}
 
 /// `compute_wrap_start` on points `validate_point_cloud` accepted, in the caller's order.
 /// With `parallel`, two alphas of the ladder are wrapped at a time.
@@ -122,7 +151,7 @@ Wrap_start<K> wrap_start_of_validated(const std::vector<Fit_point>& validated, i
   // nearest (over at most 20,000 points spread through the cloud). An alpha
   // well below it slips between the samples and opens handles: the alpha tried
   // first is the largest of the ladder 1/50 × 1.5^i of the diagonal not above
-  // 2/3 of it (at the spacing itself, a sparse fist's thumb merges with its palm).
+  // 2/3 of it.
   {
     const std::size_t stride = (search.size() + 19999) / 20000;
     std::vector<double> d;
@@ -136,11 +165,13 @@ Wrap_start<K> wrap_start_of_validated(const std::vector<Fit_point>& validated, i
     out.relative_spacing = d[q] / diag;
   }
   // The wrap at a relative alpha, kept when it is one closed genus-0 surface.
-  const auto genus0_wrap = [&](double relative, Closed_mesh& wrap) {
+  const auto genus0_wrap = [&](int step, Closed_mesh& wrap) {
+    wrap = Closed_mesh();
     CGAL::Surface_mesh<EK::Point_3> w;
+    const double alpha = ladder_alpha(step) * diag;
     // offset alpha / 15, twice the manual's alpha / 30: fewer refinement steps, and
     // the fit pulls the nodes onto the points anyway
-    CGAL::alpha_wrap_3(cloud, relative * diag, relative * diag / 15, w);
+    CGAL::alpha_wrap_3(cloud, alpha, alpha / 15, w);
     const long chi = long(w.number_of_vertices()) - long(w.number_of_edges()) + long(w.number_of_faces());
     if (chi != 2 || w.is_empty() || !CGAL::is_closed(w) || !CGAL::is_triangle_mesh(w)) return false;
     std::vector<std::size_t> index(w.number_of_vertices() + w.number_of_removed_vertices());
@@ -161,28 +192,12 @@ Wrap_start<K> wrap_start_of_validated(const std::vector<Fit_point>& validated, i
   int first = 0;
   while (first < 5 && ladder_alpha(first + 1) <= out.relative_spacing / 1.5) ++first;
   Closed_mesh wrap;
-  for (int i = first; i <= 5 && out.wrap_vertices == 0;) {
-    Closed_mesh next;
-    bool found = false, found_next = false;
-    if (parallel && i < 5) {
-      // the next alpha's wrap alongside: it costs less than this one, and is the
-      // answer when this one has a handle (the ladder's outcome is unchanged)
-#ifdef CGAL_LINKED_WITH_TBB
-      tbb::parallel_invoke([&] { found = genus0_wrap(ladder_alpha(i), wrap); },
-                           [&] { found_next = genus0_wrap(ladder_alpha(i + 1), next); });
-#endif
-    } else
-      found = genus0_wrap(ladder_alpha(i), wrap);
-    if (!found && found_next) wrap = std::move(next), ++i;
-    if (found || found_next) {
-      out.attempts = i - first + 1;
-      out.relative_alpha = ladder_alpha(i);
-      out.alpha = out.relative_alpha * diag;
-      out.wrap_vertices = wrap.points.size();
-    } else {
-      wrap = Closed_mesh();
-      i += parallel && i < 5 ? 2 : 1;
-    }
+  const int step = first_step_that_holds<parallel>(first, 5, genus0_wrap, wrap);
+  if (step >= 0) {
+    out.attempts = step - first + 1;
+    out.relative_alpha = ladder_alpha(step);
+    out.alpha = out.relative_alpha * diag;
+    out.wrap_vertices = wrap.points.size();
   }
   if (out.wrap_vertices == 0)
     throw Invalid_input("compute_wrap_start: no alpha wrap of genus 0 (alpha up to " + std::to_string(ladder_alpha(5)) +
@@ -198,7 +213,8 @@ Wrap_start<K> wrap_start_of_validated(const std::vector<Fit_point>& validated, i
 /// alpha wrap (see the file's comment).
 ///
 /// \tparam ConcurrencyTag `CGAL::Parallel_tag` wraps two alphas of the ladder at a
-///   time (the result is the same as with `CGAL::Sequential_tag`)
+///   time when more than one thread is available (the result is the same as with
+///   `CGAL::Sequential_tag`; the memory of two wraps)
 /// \param points the cloud (any range; `point_map` names its points)
 /// \param level the level of the start, 0..`maximum_supported_level`; pass it to
 ///   the fit as `coarse_level`
@@ -251,7 +267,8 @@ struct Wrap_fit {
 /// no alpha gives a genus-0 wrap (a cloud with a handle, kitten), or the start
 /// crosses itself and the smoothing the fit untangles with does not undo it (a
 /// start resampled too coarsely across a narrow gap, such as between a fist's
-/// fingers: the fit would keep those crossings). Should the fit from the wrap
+/// fingers: the fit tries again as it moves, but keeps what it cannot undo, and
+/// such starts ended with crossings on the fitting suite). Should the fit from the wrap
 /// still end with crossing faces (`Fit_level_report::crossing_faces` of the
 /// finest level), the fit from the sphere is run too, and the one with fewer
 /// crossing faces kept (the wrap's on a tie).
@@ -325,9 +342,13 @@ auto fit_geodesic_dome_from_wrap(const PointRange& points, const NamedParameters
     out.dome = from_sphere();
     return out;
   }
+  // The start untangled as the fit untangles a level's start. One that stays
+  // tangled is not fitted: the fit retries as it moves, but it keeps what it
+  // cannot undo, and on the fitting suite such starts (the fists') ended with
+  // crossings. The untangled start is the fit's (its untangling then has
+  // nothing to do, and the dome is the same as from the start itself).
+  std::vector<typename K::Point_3> start;
   {
-    // A start the fit cannot untangle ends with crossings (the fit keeps what it
-    // cannot undo): such a start is not fitted, the sphere's fit is.
     constexpr bool parallel = internal::is_parallel<ConcurrencyTag>();
     const Icosahedral_hierarchy h(j0);
     std::vector<std::unique_ptr<internal::Level_surface_check>> checks;
@@ -343,8 +364,9 @@ auto fit_geodesic_dome_from_wrap(const PointRange& points, const NamedParameters
       out.dome = from_sphere();
       return out;
     }
+    for (const auto& p : P) start.emplace_back(p[0], p[1], p[2]);
   }
-  out.dome = fit_geodesic_dome<ConcurrencyTag>(points, at_level.coarse_level(j0).initial_nodes(out.wrap.nodes));
+  out.dome = fit_geodesic_dome<ConcurrencyTag>(points, at_level.coarse_level(j0).initial_nodes(start));
   const long left = faces_left(out.dome);
   if (left > 0) {
     Fitted_dome<K> sphere = from_sphere();

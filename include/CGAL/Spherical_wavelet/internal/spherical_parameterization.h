@@ -183,9 +183,8 @@ inline std::vector<std::array<double, 3>> parameterize_on_sphere(const Closed_me
   // descent on E = Σ t_f² / s_f: each vertex moves along the area gradients of
   // its faces weighted by (t_f / s_f)², i.e. it grows its squeezed faces
   std::vector<double> q(nf);
-  // step and sweeps chosen on the fitting suite (benchmark/README.md): twice the
-  // area step in 600 sweeps fits closer than 0.3 in 1500; at 1.0 the faces'
-  // areas oscillate
+  // the area step and the sweeps that gave the closest fits for the time on the
+  // fitting suite (benchmark/bench_fit_suite); at 1.0 the faces' areas oscillate
   const double area_step = 0.6, shape_step = 0.1;
   for (int it = 0; it < descent_iterations; ++it) {
     double sphere_total = 0;
