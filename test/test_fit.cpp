@@ -16,6 +16,8 @@
 
 #include <gtest/gtest.h>
 
+#include "cgal_data.h"
+
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
@@ -411,30 +413,6 @@ TEST(FitLimbs, NoisyNeckStaysEmbedded) {
   EXPECT_LT(r.max, 0.18);
 }
 
-namespace {
-// The vertices of a mesh of CGAL's data set (libcgal-demo's, unpacked by
-// scripts/install_deps.sh --demo or pointed to by SW_DATA_DIR), as a scan gives
-// them; empty when the file is not there.
-std::vector<Point> cgal_mesh_vertices(const std::string& name, std::string& file) {
-  const char* env = std::getenv("SW_DATA_DIR");
-  file = std::string(env ? env : SW_BINARY_DIR "/data/data") + "/meshes/" + name;
-  std::ifstream in(file);
-  std::vector<Point> pts;
-  if (!in) return pts;
-  std::string tok;
-  std::size_t nv = 0, nf = 0, ne = 0;
-  in >> tok >> nv >> nf >> ne;
-  if (tok != "OFF") return pts;
-  pts.resize(nv);
-  for (auto& p : pts) {
-    double x, y, z;
-    in >> x >> y >> z;
-    p = Point(x, y, z);
-  }
-  if (!in.good()) pts.clear();
-  return pts;
-}
-} // namespace
 
 // Fits the vertices of CGAL's mesh `name` at `level` and checks that no level of
 // the model self-intersects; skipped without the data set.

@@ -17,6 +17,8 @@
 
 #include <gtest/gtest.h>
 
+#include "cgal_data.h"
+
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
@@ -301,26 +303,6 @@ TEST(FitFromWrap, CrossingFacesAreReportedForSurfaceAttractionOnly) {
   for (const auto& r : paper.history) EXPECT_EQ(r.crossing_faces, -1);
 }
 
-namespace {
-// The vertices of a mesh of CGAL's data set; empty when it is not installed.
-std::vector<Point> cgal_mesh_vertices(const std::string& name, std::string& file) {
-  const char* env = std::getenv("SW_DATA_DIR");
-  file = std::string(env ? env : SW_BINARY_DIR "/data/data") + "/meshes/" + name;
-  std::ifstream in(file);
-  std::vector<Point> pts;
-  std::string tok;
-  std::size_t nv = 0, nf = 0, ne = 0;
-  if (!(in >> tok >> nv >> nf >> ne)) return pts;
-  pts.resize(nv);
-  for (auto& p : pts) {
-    double x, y, z;
-    in >> x >> y >> z;
-    p = Point(x, y, z);
-  }
-  if (!in.good()) pts.clear();
-  return pts;
-}
-} // namespace
 
 // The armadillo's raised arms beside its head, from CGAL's data set when it is installed.
 TEST(WrapStart, ArmadilloFromCgalDataHasNoWebAndIsEmbedded) {

@@ -193,15 +193,13 @@ Wrap_start<K> wrap_start_of_validated(const std::vector<Fit_point>& validated, i
   while (first < 5 && ladder_alpha(first + 1) <= out.relative_spacing / 1.5) ++first;
   Closed_mesh wrap;
   const int step = first_step_that_holds<parallel>(first, 5, genus0_wrap, wrap);
-  if (step >= 0) {
-    out.attempts = step - first + 1;
-    out.relative_alpha = ladder_alpha(step);
-    out.alpha = out.relative_alpha * diag;
-    out.wrap_vertices = wrap.points.size();
-  }
-  if (out.wrap_vertices == 0)
+  if (step < 0)
     throw Invalid_input("compute_wrap_start: no alpha wrap of genus 0 (alpha up to " + std::to_string(ladder_alpha(5)) +
                         " of the diagonal): the cloud has a handle or is too sparse");
+  out.attempts = step - first + 1;
+  out.relative_alpha = ladder_alpha(step);
+  out.alpha = out.relative_alpha * diag;
+  out.wrap_vertices = wrap.points.size();
   const auto S = parameterize_on_sphere(wrap);
   const Icosahedral_hierarchy h(level);
   for (const auto& p : resample_on_hierarchy(wrap, S, h, level)) out.nodes.emplace_back(p[0], p[1], p[2]);
@@ -304,9 +302,9 @@ auto fit_geodesic_dome_from_wrap(const PointRange& points, const NamedParameters
   const std::vector<internal::Fit_point> validated = internal::validated_points(points, pmap);
   std::size_t distinct = 0;
   {
-    std::vector<internal::Fit_point> sorted = validated;
-    std::sort(sorted.begin(), sorted.end());
-    distinct = std::size_t(std::unique(sorted.begin(), sorted.end()) - sorted.begin());
+    std::vector<std::size_t> ids(validated.size());
+    for (std::size_t i = 0; i < ids.size(); ++i) ids[i] = i;
+    for (char r : internal::Cloud_searcher::repeats(validated, ids)) distinct += !r;
   }
   const double ppn = choose_parameter(get_parameter(np, internal_np::points_per_node), 0.0);
   if (!parameters::is_default_parameter<NamedParameters, internal_np::points_per_node_t>::value && !(ppn > 0))
