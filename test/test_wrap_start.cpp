@@ -347,7 +347,7 @@ TEST(WrapStart, LadderSearchFindsTheFirstStepThatHolds) {
 #ifdef CGAL_LINKED_WITH_TBB
 // Two alphas of the ladder at a time give the sequential ladder's start: on the
 // U (its first alpha has genus 0) and on CGAL's bull, whose sparse vertices give
-// the first alphas handles, when the data set is installed.
+// the first alpha a handle, when the data set is installed.
 TEST(WrapStart, TwoAlphasAtATimeGiveTheSequentialStart) {
   const auto same = [](const std::vector<Point>& pts, int level) {
     const auto seq = SW::compute_wrap_start<CGAL::Sequential_tag>(pts, level);

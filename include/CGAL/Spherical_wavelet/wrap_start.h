@@ -22,13 +22,13 @@
 /// enters every gap wider than its alpha; it is parameterized on the sphere
 /// without folds and with its area spread evenly (internal/spherical_parameterization.h),
 /// so that a limb gets its share of the nodes. The fit then pulls these nodes
-/// onto the points. The wrap's alpha is taken from the ladder 1/50 × 1.5^i of the
-/// bounding-box diagonal (i = 0..5), from the largest value not above 2/3 of the
+/// onto the points. The wrap's alpha is taken from the ladder 3/100 × 1.5^i of the
+/// bounding-box diagonal (i = 0..4), from the largest value not above 2/3 of the
 /// cloud's spacing (`Wrap_start::relative_spacing`) upwards, until the wrap is one closed
 /// genus-0 surface: a smaller alpha slips between the points of a sparse cloud and
 /// opens handles into it, and costs the most to compute.
 ///
-/// The wraps (one to six of them; two at a time with `CGAL::Parallel_tag` and more
+/// The wraps (one to five of them; two at a time with `CGAL::Parallel_tag` and more
 /// than one thread) and the descent (sequential) cost about as much as the fit
 /// itself; results and where the start loses: doc/fitting.md §0.
 #ifndef CGAL_SPHERICAL_WAVELET_WRAP_START_H
@@ -81,8 +81,13 @@ struct Wrap_start {
 };
 
 namespace internal {
-/// The wrap's alpha, relative to the bounding-box diagonal, at step i = 0..5 of the ladder.
-inline double ladder_alpha(int i) { return std::pow(1.5, i) / 50; }
+/// The last step of the alpha ladder.
+constexpr int last_ladder_step = 4;
+/// The wrap's alpha, relative to the bounding-box diagonal, at step i = 0..`last_ladder_step`
+/// of the ladder. It starts at 3/100: at 1/50 the wraps of most of the fitting
+/// suite's sparser clouds opened handles (the costliest wraps, thrown away), and
+/// where they held the fits from them were no closer to the points (doc/fitting.md §0).
+inline double ladder_alpha(int i) { return 0.03 * std::pow(1.5, i); }
 
 /// The first step of `first`..`last` for which `holds(step, result)` is true
 /// (its result in `result`), or -1. With `parallel` and more than one thread
@@ -126,7 +131,7 @@ Wrap_start<K> wrap_start_of_validated(const std::vector<Fit_point>& validated, i
     for (int c = 0; c < 3; ++c) lo[c] = std::min(lo[c], search.point(i)[c]), hi[c] = std::max(hi[c], search.point(i)[c]);
   const double diag = std::sqrt((hi[0] - lo[0]) * (hi[0] - lo[0]) + (hi[1] - lo[1]) * (hi[1] - lo[1]) +
                                 (hi[2] - lo[2]) * (hi[2] - lo[2]));
-  // One point per cell of a grid of diag / 200, a quarter of the smallest alpha
+  // One point per cell of a grid of diag / 200, a sixth of the smallest alpha
   // tried: the wrap moves by less than a cell, the fit then pulls it onto every
   // point, and the wrap's cost and memory stay bounded on millions of points.
   std::vector<EK::Point_3> cloud;
@@ -150,8 +155,7 @@ Wrap_start<K> wrap_start_of_validated(const std::vector<Fit_point>& validated, i
   // The spacing: the 99th percentile of the distance from a point to its 6th
   // nearest (over at most 20,000 points spread through the cloud). An alpha
   // well below it slips between the samples and opens handles: the alpha tried
-  // first is the largest of the ladder 1/50 × 1.5^i of the diagonal not above
-  // 2/3 of it.
+  // first is the largest of the ladder not above 2/3 of it.
   {
     const std::size_t stride = (search.size() + 19999) / 20000;
     std::vector<double> d;
@@ -190,11 +194,11 @@ Wrap_start<K> wrap_start_of_validated(const std::vector<Fit_point>& validated, i
     return connected(wrap);
   };
   int first = 0;
-  while (first < 5 && ladder_alpha(first + 1) <= out.relative_spacing / 1.5) ++first;
+  while (first < last_ladder_step && ladder_alpha(first + 1) <= out.relative_spacing / 1.5) ++first;
   Closed_mesh wrap;
-  const int step = first_step_that_holds<parallel>(first, 5, genus0_wrap, wrap);
+  const int step = first_step_that_holds<parallel>(first, last_ladder_step, genus0_wrap, wrap);
   if (step < 0)
-    throw Invalid_input("compute_wrap_start: no alpha wrap of genus 0 (alpha up to " + std::to_string(ladder_alpha(5)) +
+    throw Invalid_input("compute_wrap_start: no alpha wrap of genus 0 (alpha up to " + std::to_string(ladder_alpha(last_ladder_step)) +
                         " of the diagonal): the cloud has a handle or is too sparse");
   out.attempts = step - first + 1;
   out.relative_alpha = ladder_alpha(step);
@@ -219,7 +223,7 @@ Wrap_start<K> wrap_start_of_validated(const std::vector<Fit_point>& validated, i
 /// \param np `point_map`
 /// \returns the start's nodes (pass them as `initial_nodes`) and its wrap
 /// \throws Invalid_input for a cloud `validate_point_cloud` refuses, a level out
-///   of range, when no alpha up to 1/50 × 1.5⁵ of the diagonal gives a genus-0
+///   of range, when no alpha up to 3/100 × 1.5⁴ of the diagonal gives a genus-0
 ///   wrap, or when the wrap cannot be mapped onto the sphere (its area is zero)
 template <class ConcurrencyTag = CGAL::Sequential_tag, class PointRange,
           class NamedParameters = parameters::Default_named_parameters>
