@@ -22,7 +22,11 @@
 /// - Open3D screened Poisson (if CMake found Open3D): KNN-30 normals, consistent
 ///   tangent-plane orientation, the depth in 4..8 whose face count is closest to
 ///   ours at level 4; time = normals + orientation + Poisson (Poisson on one thread:
-///   Open3D's parallel Poisson crashes at random, isl-org/Open3D#6828).
+///   Open3D's parallel Poisson crashes at random, isl-org/Open3D#6828). Where the
+///   automatic level of the surface attraction is not 4, a second row
+///   (`open3d_poisson_auto`) with the depth whose face count is closest to ours at
+///   that level; each of our rows is compared with the Open3D row whose face count
+///   is the closer to its own.
 ///
 /// Errors: 30,000 area-uniform samples on the original mesh, distance to the result
 /// (AABB tree), mean and 99th percentile in % of the original bbox diagonal (how well
@@ -404,10 +408,10 @@ Row run_cgal_poisson(const Input& in, const std::vector<Point>& cloud, Mesh& out
 #ifdef SW_WITH_OPEN3D
 /// Open3D's screened Poisson (see fit_suite_open3d.h).
 Row run_open3d(const Input& in, const std::vector<Point>& cloud, std::size_t target_faces, int threads, Mesh& out,
-               std::string& note) {
+               std::string& note, bool automatic_level = false) {
   Row r;
-  r.method = "Open3D screened Poisson";
-  r.token = "open3d_poisson";
+  r.method = automatic_level ? "Open3D screened Poisson, auto level's faces" : "Open3D screened Poisson";
+  r.token = automatic_level ? "open3d_poisson_auto" : "open3d_poisson";
   std::vector<double> xyz;
   xyz.reserve(3 * cloud.size());
   for (const auto& p : cloud) xyz.insert(xyz.end(), {p.x(), p.y(), p.z()});
@@ -477,7 +481,8 @@ std::string meshes_dir(const std::string& root, const std::string& probe) {
 void usage() {
   std::printf("usage: bench_fit_suite [--data DIR] [--shapes a,b,c] [--rows t1,t2] [--threads N] [--write-dir DIR]\n"
               "  --rows: only the rows of these tokens (ours_sa_auto, ours_sa_l4, ours_dm_auto, ours_dm_l4,\n"
-              "          ours_nn_l4, ours_wr_auto, ours_wr_l4, cgal_poisson, open3d_poisson); default all\n");
+              "          ours_nn_l4, ours_wr_auto, ours_wr_l4, cgal_poisson, open3d_poisson,\n"
+              "          open3d_poisson_auto); default all\n");
 }
 
 } // namespace
@@ -511,7 +516,8 @@ int main(int argc, char** argv) {
   if (shapes.empty()) return usage(), 2;
   for (const auto& t : only) {
     static const char* const tokens[] = {"ours_sa_auto", "ours_sa_l4", "ours_dm_auto", "ours_dm_l4", "ours_nn_l4",
-                                         "ours_wr_auto", "ours_wr_l4", "cgal_poisson", "open3d_poisson"};
+                                         "ours_wr_auto", "ours_wr_l4", "cgal_poisson", "open3d_poisson",
+                                         "open3d_poisson_auto"};
     if (std::find(std::begin(tokens), std::end(tokens), t) == std::end(tokens)) {
       std::fprintf(stderr, "bench_fit_suite: unknown row token %s\n", t.c_str());
       usage();
@@ -642,6 +648,16 @@ int main(int argc, char** argv) {
         notes.push_back(in.name + " " + variant + ", Open3D: " + note);
         keep(std::move(r), &m);
       }
+      // the automatic level's face budget, when it is not level 4's (the clouds
+      // have no repeated points: their size is the distinct count the fit uses)
+      const int auto_level = SW::automatic_fit_level(cloud.size(), SW::Fitting_method::Surface_attraction);
+      if (auto_level != 4 && wanted("open3d_poisson_auto")) {
+        Mesh m;
+        std::string note;
+        Row r = run_open3d(in, cloud, SW::number_of_facets(auto_level), threads, m, note, true);
+        notes.push_back(in.name + " " + variant + ", Open3D at the auto level's faces: " + note);
+        keep(std::move(r), &m);
+      }
 #endif
       summaries.push_back(std::move(s));
     }
@@ -681,15 +697,25 @@ int main(int argc, char** argv) {
   }
 
   // Geometric means over the suite, for each of our four runs.
-  std::printf("\nGeometric mean over the suite (shapes × variants with both rows).\n\n| ours | mean / Open3D | mean / "
+  std::printf("\nGeometric mean over the suite (shapes × variants with both rows; Open3D: its row whose face count is "
+              "the closer to ours).\n\n| ours | mean / Open3D | mean / "
               "CGAL Poisson | p99 / Open3D | back mean / Open3D | back mean / CGAL Poisson | back p99 / Open3D | time / "
               "Open3D |\n|---|---:|---:|---:|---:|---:|---:|---:|\n");
+  // Open3D's row for one of ours: of the depths run, the one whose face count is
+  // the closer to its own
+  auto open3d_for = [](const std::map<std::string, Row>& rows, const std::string& tok) {
+    const auto ours = rows.find(tok), l4 = rows.find("open3d_poisson"), au = rows.find("open3d_poisson_auto");
+    if (ours == rows.end() || au == rows.end() || !au->second.ok) return std::string("open3d_poisson");
+    if (l4 == rows.end() || !l4->second.ok) return std::string("open3d_poisson_auto");
+    const auto off = [&](const Row& o) { return std::abs(std::log(double(o.faces) / double(ours->second.faces))); };
+    return std::string(off(au->second) < off(l4->second) ? "open3d_poisson_auto" : "open3d_poisson");
+  };
   for (const char* tok : {"ours_sa_auto", "ours_sa_l4", "ours_wr_auto", "ours_wr_l4", "ours_dm_auto", "ours_dm_l4"}) {
     auto gmean = [&](const std::string& other, double Row::*field) {
       double s = 0;
       int n = 0;
       for (const auto& x : summaries) {
-        const double r = ratio(x.rows, tok, other, field);
+        const double r = ratio(x.rows, tok, other == "open3d_poisson" ? open3d_for(x.rows, tok) : other, field);
         if (r > 0) s += std::log(r), ++n;
       }
       return n ? std::exp(s / n) : std::nan("");
