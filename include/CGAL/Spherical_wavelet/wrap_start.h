@@ -86,7 +86,7 @@ constexpr int last_ladder_step = 4;
 /// The wrap's alpha, relative to the bounding-box diagonal, at step i = 0..`last_ladder_step`
 /// of the ladder. It starts at 3/100: at 1/50 the wraps of most of the fitting
 /// suite's sparser clouds opened handles (the costliest wraps, thrown away), and
-/// where they held the fits from them were no closer to the points (doc/fitting.md §0).
+/// where they held the fits from them were about as close to the points (doc/fitting.md §0).
 inline double ladder_alpha(int i) { return 0.03 * std::pow(1.5, i); }
 
 /// The first step of `first`..`last` for which `holds(step, result)` is true
