@@ -413,7 +413,6 @@ TEST(FitLimbs, NoisyNeckStaysEmbedded) {
   EXPECT_LT(r.max, 0.18);
 }
 
-
 // Fits the vertices of CGAL's mesh `name` at `level` and checks that no level of
 // the model self-intersects; skipped without the data set.
 void expect_cgal_mesh_fit_embedded(const std::string& name, int level) {

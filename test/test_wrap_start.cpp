@@ -303,7 +303,6 @@ TEST(FitFromWrap, CrossingFacesAreReportedForSurfaceAttractionOnly) {
   for (const auto& r : paper.history) EXPECT_EQ(r.crossing_faces, -1);
 }
 
-
 // The armadillo's raised arms beside its head, from CGAL's data set when it is installed.
 TEST(WrapStart, ArmadilloFromCgalDataHasNoWebAndIsEmbedded) {
   std::string file;

@@ -941,9 +941,7 @@ auto fit_geodesic_dome(const PointRange& points, const NamedParameters& np = par
   const std::size_t input_count = cloud.size();
   std::vector<std::size_t> to_input;
   {
-    std::vector<std::size_t> ids(cloud.size());
-    for (std::size_t i = 0; i < ids.size(); ++i) ids[i] = i;
-    const std::vector<char> repeat = internal::Cloud_searcher::repeats(cloud, ids);
+    const std::vector<char> repeat = internal::Cloud_searcher::repeats(cloud);
     if (std::find(repeat.begin(), repeat.end(), char(1)) != repeat.end()) {
       std::size_t o = 0;
       for (std::size_t i = 0; i < cloud.size(); ++i)

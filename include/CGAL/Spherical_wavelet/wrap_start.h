@@ -305,11 +305,7 @@ auto fit_geodesic_dome_from_wrap(const PointRange& points, const NamedParameters
   // level follows it; the memory is checked before any wrap
   const std::vector<internal::Fit_point> validated = internal::validated_points(points, pmap);
   std::size_t distinct = 0;
-  {
-    std::vector<std::size_t> ids(validated.size());
-    for (std::size_t i = 0; i < ids.size(); ++i) ids[i] = i;
-    for (char r : internal::Cloud_searcher::repeats(validated, ids)) distinct += !r;
-  }
+  for (char r : internal::Cloud_searcher::repeats(validated)) distinct += !r;
   const double ppn = choose_parameter(get_parameter(np, internal_np::points_per_node), 0.0);
   if (!parameters::is_default_parameter<NamedParameters, internal_np::points_per_node_t>::value && !(ppn > 0))
     throw Invalid_input("fit_geodesic_dome_from_wrap: points_per_node must be positive");

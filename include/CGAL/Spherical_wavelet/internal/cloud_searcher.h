@@ -97,6 +97,13 @@ public:
     return repeat;
   }
 
+  /// Marks the points of `all` whose position an earlier point has.
+  static std::vector<char> repeats(const std::vector<Fit_point>& all) {
+    std::vector<std::size_t> ids(all.size());
+    for (std::size_t i = 0; i < ids.size(); ++i) ids[i] = i;
+    return repeats(all, ids);
+  }
+
   std::size_t size() const { return pts_.size(); }
   const Fit_point& point(std::size_t i) const { return pts_[i]; }
   std::size_t original(std::size_t i) const { return ids_.empty() ? i : ids_[i]; }
