@@ -29,3 +29,15 @@ if(TARGET Open3D::Open3D)
 else()
   message(STATUS "bench_fit_suite: Open3D not found, its rows are skipped")
 endif()
+
+# The weighting study (doc/weighting_study.md; scripts/weighting_study.sh runs it):
+# a program of its own, not a Google Benchmark.
+add_executable(weighting_study weighting_study.cpp)
+target_link_libraries(weighting_study PRIVATE sw_project_options)
+target_compile_definitions(weighting_study PRIVATE SW_STUDY_DEFAULT_DATA="${CMAKE_BINARY_DIR}/data")
+# its quick form (two synthetic shapes and the bull when the data set is there) is
+# a test that the study still builds, runs and writes its tables; its figures
+# come from scripts/weighting_study.sh
+add_test(NAME study.weighting_quick
+         COMMAND weighting_study --quick --out ${CMAKE_CURRENT_BINARY_DIR}/weighting_study_quick)
+set_tests_properties(study.weighting_quick PROPERTIES PASS_REGULAR_EXPRESSION "done: ")

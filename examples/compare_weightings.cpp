@@ -1,89 +1,105 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
-// Teaching example 3: the four weightings on the same data.   compare_weightings [J ≥ 1, default 6]
-// - build ms: time to compute the child weights of levels 1..J;
-// - drift: max over j of |I_j − I_J| / |I_J|, I_j = Σ_k α_j,k λ_j,k, with exact spherical
-//   areas α as the reference measure (I_j approximates the integral of f on the sphere);
-// - drop err: zero the finest details (level J−1), synthesise level J, α-weighted relative
-//   L2 error to the original samples; (+x) is its relative excess over the exact policy's.
+// Teaching example 3: which weighting? The five weightings on one shape.   compare_weightings [J ≥ 1, default 5]
+// The dome of a known ellipsoid (node k: the ellipsoid's point on the ray from an
+// off-center point o along facet direction k; no fit needed) is analysed with each weighting: uniform (eq. 13), planar, spherical, exact,
+// and the data's own facet areas (the level-J surface's triangles, through Face_area_map).
+// Printed for every level j, in % of the ellipsoid's diagonal:
+// - the mean distance from the vertices of the level-j surface to the ellipsoid;
+// - the drift of the exact-area mean of λ_j from level J's (what "keeping the integral" means
+//   for a shape: the area-weighted mean of the nodes).
+// This is the entry point of the weighting study (benchmark/weighting_study.cpp,
+// doc/weighting_study.md), which adds fitted real shapes and more metrics.
 #include <CGAL/Spherical_wavelet/Icosahedral_hierarchy.h>
 #include <CGAL/Spherical_wavelet/bio_haar_transform.h>
+#include <CGAL/Spherical_wavelet/hierarchy_meshes.h>
+#include <CGAL/Spherical_wavelet/synthetic_shapes.h>
 #include <CGAL/Spherical_wavelet/weighting.h>
 
+#include <CGAL/Simple_cartesian.h>
+
+#include <boost/property_map/property_map.hpp>
+
 #include <algorithm>
-#include <chrono>
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
 #include <exception>
-#include <random>
 #include <vector>
 
 namespace SW = CGAL::Spherical_wavelet;
-using Coefficients = SW::Multiresolution_coefficients<double>;
+using K = CGAL::Simple_cartesian<double>;
+using Point = K::Point_3;
 
 int main(int argc, char** argv) try {
-  const int J = argc > 1 ? std::atoi(argv[1]) : 6;
-  if (J < 1) return std::fprintf(stderr, "compare_weightings: J must be >= 1 (details to drop)\n"), 1;
-  SW::Icosahedral_hierarchy h(J);
-  std::vector<std::vector<double>> alpha(J + 1); // the reference measure, every level
-  for (int j = 0; j <= J; ++j) alpha[j] = SW::Exact_spherical_area().facet_areas(h, j);
-
-  // Smooth data: exp(2 d·u), u a generic direction. (A polynomial of degree < 6 would be
-  // a bad test: averaged over the icosahedron's symmetries it is a constant, so uniform
-  // weights would show zero drift by symmetry alone.) Rough data: the same plus noise.
-  std::vector<double> smooth(SW::number_of_facets(J)), rough(smooth.size());
-  std::mt19937 rng(1); // fixed seed: the same table every run
-  std::uniform_real_distribution<double> noise(-0.5, 0.5);
-  for (std::size_t k = 0; k < smooth.size(); ++k) {
+  const int J = argc > 1 ? std::atoi(argv[1]) : 5;
+  if (J < 1 || J > 8) return std::fprintf(stderr, "compare_weightings: J must be in 1..8\n"), 1;
+  const SW::Icosahedral_hierarchy h(J);
+  const double a = 1.0, b = 0.7, c = 0.5, diag = 2 * std::sqrt(a * a + b * b + c * c);
+  const SW::synthetic::Ellipsoid<K> truth(a, b, c);
+  // Rays from o, not from the center: a dome symmetric through the origin would keep its
+  // mean there at every level whatever the weights, and the drift would show nothing.
+  const double o[3] = {0.3, 0.2, 0.1}, e[3] = {a, b, c};
+  std::vector<Point> nodes(SW::number_of_facets(J));
+  for (std::size_t k = 0; k < nodes.size(); ++k) {
     const auto d = h.facet_direction(J, k);
-    smooth[k] = std::exp(2 * (0.36 * d[0] + 0.48 * d[1] + 0.8 * d[2]));
-    rough[k] = smooth[k] + noise(rng);
+    double A = 0, B = 0, C = -1; // |(o + t d) / e|² = 1, t > 0
+    for (int i = 0; i < 3; ++i)
+      A += d[i] * d[i] / (e[i] * e[i]), B += o[i] * d[i] / (e[i] * e[i]), C += o[i] * o[i] / (e[i] * e[i]);
+    const double t = (-B + std::sqrt(B * B - A * C)) / A;
+    nodes[k] = Point(o[0] + t * d[0], o[1] + t * d[1], o[2] + t * d[2]);
   }
-  auto integral = [&](const Coefficients& m, const SW::Transform_weights& w, int j) {
-    const std::vector<double> l = SW::synthesize(m, j, w); // λ_j
-    double s = 0;
-    for (std::size_t k = 0; k < l.size(); ++k) s += alpha[j][k] * l[k];
-    return s;
-  };
-  auto drift = [&](const Coefficients& m, const SW::Transform_weights& w) {
-    const double IJ = integral(m, w, J);
-    double worst = 0;
-    for (int j = 0; j < J; ++j) worst = std::max(worst, std::abs(integral(m, w, j) - IJ) / std::abs(IJ));
-    return worst;
-  };
-  auto drop_error = [&](Coefficients m, const SW::Transform_weights& w, const std::vector<double>& f) {
-    m.zero_details(J - 1); // every child of level J now gets its parent's λ_J−1
-    const std::vector<double> g = SW::synthesize(m, w);
-    double e = 0, n = 0;
-    for (std::size_t k = 0; k < f.size(); ++k)
-      e += alpha[J][k] * (g[k] - f[k]) * (g[k] - f[k]), n += alpha[J][k] * f[k] * f[k];
-    return std::sqrt(e / n);
+
+  // the data's own measure: the areas of the level-J surface's triangles
+  const auto v = SW::surface_vertices_from_facet_values(h, J, nodes);
+  std::vector<double> areas;
+  for (const auto& f : h.facets(J)) {
+    const Point p(v[f[0]][0], v[f[0]][1], v[f[0]][2]), q(v[f[1]][0], v[f[1]][1], v[f[1]][2]),
+        r(v[f[2]][0], v[f[2]][1], v[f[2]][2]);
+    areas.push_back(std::sqrt(K::Triangle_3(p, q, r).squared_area()));
+  }
+  const auto area_map = boost::make_iterator_property_map(areas.begin(), boost::typed_identity_property_map<std::size_t>());
+  const char* names[] = {"uniform", "planar", "spherical", "exact", "data"};
+  const SW::Transform_weights weights[] = {
+      SW::make_transform_weights(h, SW::Uniform()), SW::make_transform_weights(h, SW::Planar_area()),
+      SW::make_transform_weights(h, SW::Spherical_area()), SW::make_transform_weights(h, SW::Exact_spherical_area()),
+      SW::make_transform_weights(h, SW::make_face_area_map(area_map, J))};
+
+  std::vector<std::vector<double>> exact_areas; // the reference measure of the drift
+  for (int j = 0; j <= J; ++j) exact_areas.push_back(SW::Exact_spherical_area().facet_areas(h, j));
+  auto exact_mean = [&](const std::vector<Point>& lambda, int j) {
+    double m[3] = {0, 0, 0}, s = 0;
+    for (std::size_t k = 0; k < lambda.size(); ++k) {
+      const double w = exact_areas[std::size_t(j)][k];
+      m[0] += w * lambda[k].x(), m[1] += w * lambda[k].y(), m[2] += w * lambda[k].z(), s += w;
+    }
+    return Point(m[0] / s, m[1] / s, m[2] / s);
   };
 
-  struct Row { const char* name; double ms, drift_s, drop_s, drift_r, drop_r; };
-  std::vector<Row> rows;
-  for (const char* name : {"uniform", "planar", "spherical", "exact"}) {
-    const auto t0 = std::chrono::steady_clock::now();
-    const SW::Transform_weights w = SW::make_transform_weights(h, name); // the weighting, by name
-    const double ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
-    const Coefficients s = SW::analyze(smooth, w), r = SW::analyze(rough, w);
-    rows.push_back({name, ms, drift(s, w), drop_error(s, w, smooth), drift(r, w), drop_error(r, w, rough)});
+  std::printf("ellipsoid %g x %g x %g seen from (%g, %g, %g), J = %d; per level: mean distance surface -> ellipsoid | drift (%% of diagonal)\n",
+              a, b, c, o[0], o[1], o[2], J);
+  std::printf("level");
+  for (const char* n : names) std::printf(" | %-20s", n);
+  std::printf("\n");
+  std::vector<SW::Multiresolution_coefficients<Point>> coefficients;
+  for (const auto& w : weights) coefficients.push_back(SW::analyze(nodes, w));
+  for (int j = 0; j <= J; ++j) {
+    std::printf("%5d", j);
+    for (std::size_t i = 0; i < 5; ++i) {
+      const std::vector<Point> lambda = SW::synthesize(coefficients[i], j, weights[i]);
+      double distance = 0;
+      const auto sv = SW::surface_vertices_from_facet_values(h, j, lambda);
+      for (const auto& p : sv) distance += truth.distance(Point(p[0], p[1], p[2]));
+      const double drift = std::sqrt(CGAL::squared_distance(exact_mean(lambda, j), exact_mean(nodes, J)));
+      std::printf(" | %8.4f  %9.2e ", 100 * distance / double(sv.size()) / diag, 100 * drift / diag);
+    }
+    std::printf("\n");
   }
-  const Row& ex = rows.back();
-  std::printf("J = %d, %zu facets\n%-9s %8s | %-12s %-9s %-8s | %-12s %-9s %s\n", J, smooth.size(), "weighting",
-              "build ms", "smooth drift", "drop err", "(+x)", "rough drift", "drop err", "(+x)");
-  for (const Row& r : rows)
-    std::printf("%-9s %8.2f | %-12.2e %-9.3e %-+8.1e | %-12.2e %-9.3e %+.1e\n", r.name, r.ms, r.drift_s, r.drop_s,
-                r.drop_s / ex.drop_s - 1, r.drift_r, r.drop_r, r.drop_r / ex.drop_r - 1);
   // Reading the table:
-  // - spherical and exact weights keep the integral to rounding: λ_j is the true area mean.
-  // - Uniform drifts little on smooth data: per parent the drift is about
-  //   (α_corner − α_center)·(λ_center − mean of the corners); the linear part of a smooth f
-  //   cancels in the second factor (the center child's centroid is the corners' mean), and
-  //   the children's areas grow more equal as facets flatten. Noise does not cancel.
-  // - Dropping details replaces 4 children by their weighted mean; the α-weighted mean is
-  //   the best constant in the α-weighted L2 norm, and other weights lose only quadratically
-  //   in their distance to it: the excess (+x) is tiny.
+  // - at level J every weighting gives the same surface (perfect reconstruction);
+  // - on the coarse levels the surfaces differ by a fraction of a percent of their own
+  //   error: the weighting is a small correction to a plain mean of 4 children;
+  // - spherical and exact keep the exact-area mean to rounding, uniform and planar
+  //   drift from it a little, the data's areas keep their own mean (of the surface) instead.
   return 0;
 } catch (const std::exception& e) {
   std::fprintf(stderr, "compare_weightings: %s\n", e.what());
