@@ -607,7 +607,7 @@ int main(int argc, char** argv) try {
           SW::internal::descend_to_facet(a, b, c, j, k, &SW::Icosahedral_hierarchy::normalized_midpoint);
           const double e = exact.facet_area(hh, j, k);
           rel.push_back(std::abs(SW::internal::spherical_triangle_area(a, b, c) / e - 1));
-          prel.push_back(std::abs(SW::internal::planar_triangle_area(a, b, c) / e - 1));
+          prel.push_back(std::abs(SW::internal::triangle_area(a, b, c) / e - 1));
         }
         n = rel.size();
       }

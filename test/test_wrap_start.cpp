@@ -60,13 +60,12 @@ SW::internal::Closed_mesh warped_sphere(int j, const Warp& warp) {
 
 // share of the mesh's area whose share of the sphere is below a quarter of it
 double squeezed_area(const SW::internal::Closed_mesh& m, const std::vector<std::array<double, 3>>& S) {
-  namespace SM = SW::internal::sphere_map;
   double t = 0, s = 0;
   std::vector<double> a(m.faces.size()), b(m.faces.size());
   for (std::size_t f = 0; f < m.faces.size(); ++f) {
     const auto& F = m.faces[f];
-    t += a[f] = SM::area(m.points[F[0]], m.points[F[1]], m.points[F[2]]);
-    s += b[f] = SM::area(S[F[0]], S[F[1]], S[F[2]]);
+    t += a[f] = SW::internal::triangle_area(m.points[F[0]], m.points[F[1]], m.points[F[2]]);
+    s += b[f] = SW::internal::triangle_area(S[F[0]], S[F[1]], S[F[2]]);
   }
   double squeezed = 0;
   for (std::size_t f = 0; f < a.size(); ++f)
@@ -76,7 +75,7 @@ double squeezed_area(const SW::internal::Closed_mesh& m, const std::vector<std::
 
 std::size_t folded_faces(const SW::internal::Closed_mesh& m, const std::vector<std::array<double, 3>>& S) {
   std::size_t n = 0;
-  for (const auto& F : m.faces) n += !(SW::internal::sphere_map::det(S[F[0]], S[F[1]], S[F[2]]) > 0);
+  for (const auto& F : m.faces) n += !(SW::internal::det(S[F[0]], S[F[1]], S[F[2]]) > 0);
   return n;
 }
 

@@ -18,6 +18,7 @@
 #define CGAL_SPHERICAL_WAVELET_ICOSAHEDRAL_HIERARCHY_H
 
 #include <CGAL/Spherical_wavelet/errors.h>
+#include <CGAL/Spherical_wavelet/internal/geometry.h>
 #include <CGAL/Spherical_wavelet/internal/memory.h>
 #include <CGAL/Spherical_wavelet/parameters.h>
 
@@ -238,10 +239,7 @@ private:
 
   double orientation(const Facet& f) const {
     const Vertex &a = vertices_[f[0]], &b = vertices_[f[1]], &c = vertices_[f[2]];
-    const double u[3] = {b[0] - a[0], b[1] - a[1], b[2] - a[2]};
-    const double v[3] = {c[0] - a[0], c[1] - a[1], c[2] - a[2]};
-    const double n[3] = {u[1] * v[2] - u[2] * v[1], u[2] * v[0] - u[0] * v[2], u[0] * v[1] - u[1] * v[0]};
-    return n[0] * a[0] + n[1] * a[1] + n[2] * a[2];
+    return internal::dot(internal::cross(internal::sub(b, a), internal::sub(c, a)), a);
   }
 
   std::uint32_t midpoint(std::uint32_t a, std::uint32_t b) {

@@ -21,6 +21,7 @@
 #include <CGAL/Spherical_wavelet/Multiresolution_coefficients.h>
 #include <CGAL/Spherical_wavelet/bio_haar_transform.h>
 #include <CGAL/Spherical_wavelet/errors.h>
+#include <CGAL/Spherical_wavelet/internal/geometry.h>
 
 #include <CGAL/Simple_cartesian.h>
 
@@ -74,8 +75,7 @@ struct Multiresolution_model {
   int coarsest_level() const { return geometry.coarsest_level(); }
   /// Length of the input cloud's bounding-box diagonal (the unit of every relative error).
   double bbox_diagonal() const {
-    const double dx = bbox[3] - bbox[0], dy = bbox[4] - bbox[1], dz = bbox[5] - bbox[2];
-    return std::sqrt(dx * dx + dy * dy + dz * dz);
+    return internal::box_diagonal(bbox);
   }
 
   /// The child weights of the model's policy (built on first use, or given by

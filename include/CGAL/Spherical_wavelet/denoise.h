@@ -57,6 +57,7 @@
 #include <CGAL/Spherical_wavelet/Value_traits.h>
 #include <CGAL/Spherical_wavelet/bio_haar_transform.h>
 #include <CGAL/Spherical_wavelet/errors.h>
+#include <CGAL/Spherical_wavelet/internal/geometry.h>
 #include <CGAL/Spherical_wavelet/internal/memory.h>
 #include <CGAL/Spherical_wavelet/parameters.h>
 
@@ -268,18 +269,11 @@ std::array<double, 3> parent_normal(const std::vector<P>& lambda, const Icosahed
     const P& p = lambda[i];
     return std::array<double, 3>{CGAL::to_double(p.x()), CGAL::to_double(p.y()), CGAL::to_double(p.z())};
   };
-  const auto a = xyz(N[0]), b = xyz(N[1]), c = xyz(N[2]);
-  const double u[3] = {b[0] - a[0], b[1] - a[1], b[2] - a[2]}, v[3] = {c[0] - a[0], c[1] - a[1], c[2] - a[2]};
-  std::array<double, 3> n = {u[1] * v[2] - u[2] * v[1], u[2] * v[0] - u[0] * v[2], u[0] * v[1] - u[1] * v[0]};
-  double len = std::sqrt(n[0] * n[0] + n[1] * n[1] + n[2] * n[2]);
-  const double scale = u[0] * u[0] + u[1] * u[1] + u[2] * u[2] + v[0] * v[0] + v[1] * v[1] + v[2] * v[2];
-  if (!(len > 1e-12 * scale)) {
-    const auto p = xyz(k);
-    n = {p[0] - centroid[0], p[1] - centroid[1], p[2] - centroid[2]};
-    len = std::sqrt(n[0] * n[0] + n[1] * n[1] + n[2] * n[2]);
-    if (!(len > 0)) return {0, 0, 0};
-  }
-  return {n[0] / len, n[1] / len, n[2] / len};
+  constexpr V3 none{{0, 0, 0}};
+  const V3 n = triangle_normal_or(xyz(N[0]), xyz(N[1]), xyz(N[2]), none);
+  if (n != none) return n;
+  const V3 r = sub(xyz(k), centroid);
+  return norm(r) > 0 ? unit(r) : none;
 }
 
 template <class P>

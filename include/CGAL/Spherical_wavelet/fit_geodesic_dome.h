@@ -55,6 +55,7 @@
 #include <CGAL/Spherical_wavelet/internal/concurrency.h>
 #include <CGAL/Spherical_wavelet/internal/directional_distance.h>
 #include <CGAL/Spherical_wavelet/internal/dome_embedding.h>
+#include <CGAL/Spherical_wavelet/internal/geometry.h>
 #include <CGAL/Spherical_wavelet/internal/nearest_surface_pull.h>
 #include <CGAL/Spherical_wavelet/parameters.h>
 #include <CGAL/Spherical_wavelet/validate_point_cloud.h>
@@ -237,10 +238,7 @@ void fit_for(std::size_t n, const F& f) {
   for (std::size_t i = 0; i < n; ++i) f(i);
 }
 
-inline double dist(const Fit_point& a, const Fit_point& b) {
-  const double x = a[0] - b[0], y = a[1] - b[1], z = a[2] - b[2];
-  return std::sqrt(x * x + y * y + z * z);
-}
+inline double dist(const Fit_point& a, const Fit_point& b) { return distance(a, b); }
 
 inline Fit_point dome_normal(const Fit_point& a, const Fit_point& b, const Fit_point& c, const Fit_point& fallback);
 
@@ -409,12 +407,7 @@ std::vector<std::size_t> inliers(const std::vector<Fit_point>& cloud, double rat
 /// seen from outside (the dome's own orientation, valid for shapes that are
 /// not star-shaped); `fallback` when they are degenerate.
 inline Fit_point dome_normal(const Fit_point& a, const Fit_point& b, const Fit_point& c, const Fit_point& fallback) {
-  const double u[3] = {b[0] - a[0], b[1] - a[1], b[2] - a[2]}, v[3] = {c[0] - a[0], c[1] - a[1], c[2] - a[2]};
-  Fit_point n = {u[1] * v[2] - u[2] * v[1], u[2] * v[0] - u[0] * v[2], u[0] * v[1] - u[1] * v[0]};
-  const double len = std::sqrt(n[0] * n[0] + n[1] * n[1] + n[2] * n[2]);
-  const double scale = (u[0] * u[0] + u[1] * u[1] + u[2] * u[2]) + (v[0] * v[0] + v[1] * v[1] + v[2] * v[2]);
-  if (!(len > 1e-12 * scale)) return fallback;
-  return {n[0] / len, n[1] / len, n[2] / len};
+  return triangle_normal_or(a, b, c, fallback);
 }
 
 /// Marks (in `mark`) the level-`level` nodes that shape both faces of the
@@ -1009,9 +1002,7 @@ auto fit_geodesic_dome(const PointRange& points, const NamedParameters& np = par
   double R = 0;
   for (const auto& p : cloud) R = std::max(R, internal::dist(p, c));
   R *= 1.05; // strictly enclosing
-  const double diag = std::sqrt((out.bbox[3] - out.bbox[0]) * (out.bbox[3] - out.bbox[0]) +
-                                (out.bbox[4] - out.bbox[1]) * (out.bbox[4] - out.bbox[1]) +
-                                (out.bbox[5] - out.bbox[2]) * (out.bbox[5] - out.bbox[2]));
+  const double diag = internal::box_diagonal(out.bbox);
 
   // Coarse levels are fitted to a random subset of the cloud (at most
   // coarse_points_per_node points per node): they cannot resolve more, and the

@@ -36,6 +36,7 @@
 #include <CGAL/Spherical_wavelet/hierarchy_meshes.h>
 #include <CGAL/Spherical_wavelet/internal/cloud_searcher.h>
 #include <CGAL/Spherical_wavelet/internal/concurrency.h>
+#include <CGAL/Spherical_wavelet/internal/geometry.h>
 #include <CGAL/Spherical_wavelet/parameters.h>
 
 #include <CGAL/AABB_face_graph_triangle_primitive.h>
@@ -179,8 +180,7 @@ Fit_report compute_fit_report(const Multiresolution_model<K>& model, const Point
 
   Fit_report report;
   report.number_of_points = pts.size();
-  report.bbox_diagonal = std::sqrt((hi[0] - lo[0]) * (hi[0] - lo[0]) + (hi[1] - lo[1]) * (hi[1] - lo[1]) +
-                                   (hi[2] - lo[2]) * (hi[2] - lo[2]));
+  report.bbox_diagonal = internal::box_diagonal(lo, hi);
   // Queries in a spatially coherent order (Hilbert curve) keep the tree's hot
   // nodes in cache; results are stored by point index, so they do not change.
   std::vector<std::size_t> order(pts.size());
@@ -261,8 +261,7 @@ Surface_to_cloud_distance compute_surface_to_cloud_distance(const Multiresolutio
     pts.push_back(q);
   }
   if (pts.empty()) throw Invalid_input("compute_surface_to_cloud_distance: no points");
-  const double diag = std::sqrt((hi[0] - lo[0]) * (hi[0] - lo[0]) + (hi[1] - lo[1]) * (hi[1] - lo[1]) +
-                                (hi[2] - lo[2]) * (hi[2] - lo[2]));
+  const double diag = internal::box_diagonal(lo, hi);
   const bool parallel = threads != 1;
   const internal::Cloud_searcher search = parallel ? internal::Cloud_searcher::make<internal::is_parallel<CGAL::Parallel_if_available_tag>()>(pts)
                                                    : internal::Cloud_searcher::make<false>(pts);
@@ -275,10 +274,7 @@ Surface_to_cloud_distance compute_surface_to_cloud_distance(const Multiresolutio
   auto run = [&](std::size_t b, std::size_t e) {
     for (std::size_t f = b; f < e; ++f) {
       const auto &a = V[F[f][0]], &bb = V[F[f][1]], &c = V[F[f][2]];
-      double u[3], v[3];
-      for (int i = 0; i < 3; ++i) u[i] = bb[i] - a[i], v[i] = c[i] - a[i];
-      const double n[3] = {u[1] * v[2] - u[2] * v[1], u[2] * v[0] - u[0] * v[2], u[0] * v[1] - u[1] * v[0]};
-      const double area = 0.5 * std::sqrt(n[0] * n[0] + n[1] * n[1] + n[2] * n[2]);
+      const double area = internal::triangle_area(a, bb, c);
       const double w[4][3] = {{1. / 3, 1. / 3, 1. / 3}, {4. / 6, 1. / 6, 1. / 6}, {1. / 6, 4. / 6, 1. / 6},
                               {1. / 6, 1. / 6, 4. / 6}};
       for (int k = 0; k < 4; ++k) {

@@ -105,6 +105,7 @@
 #include <CGAL/Spherical_wavelet/Multiresolution_model.h>
 #include <CGAL/Spherical_wavelet/errors.h>
 #include <CGAL/Spherical_wavelet/hierarchy_meshes.h>
+#include <CGAL/Spherical_wavelet/internal/geometry.h>
 #include <CGAL/Spherical_wavelet/internal/memory.h>
 #include <CGAL/Spherical_wavelet/parameters.h>
 
@@ -183,13 +184,12 @@ struct Adaptive_facets {
 namespace internal {
 namespace fusion {
 
-using V3 = std::array<double, 3>;
-inline V3 sub(const V3& a, const V3& b) { return {a[0] - b[0], a[1] - b[1], a[2] - b[2]}; }
-inline double dot(const V3& a, const V3& b) { return a[0] * b[0] + a[1] * b[1] + a[2] * b[2]; }
-inline V3 cross(const V3& a, const V3& b) {
-  return {a[1] * b[2] - a[2] * b[1], a[2] * b[0] - a[0] * b[2], a[0] * b[1] - a[1] * b[0]};
-}
-inline double norm(const V3& a) { return std::sqrt(dot(a, a)); }
+// the package's vector geometry, seen by the functions below that use this namespace
+using internal::V3;
+using internal::cross;
+using internal::dot;
+using internal::norm;
+using internal::sub;
 
 /// Distance to the plane through a, b, c (to a when the triangle is degenerate).
 struct Corner_plane {
@@ -473,7 +473,7 @@ std::vector<std::vector<double>> rugosity_levels(const Multiresolution_model<K>&
         b[i] = std::min(b[i], CGAL::to_double(p[i]));
         b[3 + i] = std::max(b[3 + i], CGAL::to_double(p[i]));
       }
-    D = std::sqrt((b[3] - b[0]) * (b[3] - b[0]) + (b[4] - b[1]) * (b[4] - b[1]) + (b[5] - b[2]) * (b[5] - b[2]));
+    D = internal::box_diagonal(b);
     if (!(D > 0)) D = 1.0; // all nodes at one point: every rugosity is 0 anyway
   }
   if (measure == Rugosity_measure::deviation || measure == Rugosity_measure::area_error) {

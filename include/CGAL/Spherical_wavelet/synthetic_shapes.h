@@ -27,6 +27,7 @@
 
 #include <CGAL/Spherical_wavelet/Point_cloud.h>
 #include <CGAL/Spherical_wavelet/errors.h>
+#include <CGAL/Spherical_wavelet/internal/geometry.h>
 
 #include <CGAL/Simple_cartesian.h>
 #include <CGAL/number_utils.h>
@@ -87,14 +88,16 @@ private:
 
 namespace internal {
 
-using V3 = std::array<double, 3>;
+using Spherical_wavelet::internal::V3;
+using Spherical_wavelet::internal::add;
+using Spherical_wavelet::internal::sub;
+using Spherical_wavelet::internal::mul;
+using Spherical_wavelet::internal::dot;
+using Spherical_wavelet::internal::norm;
 constexpr double pi = Random::pi;
 
-inline V3 add(const V3& a, const V3& b) { return {a[0] + b[0], a[1] + b[1], a[2] + b[2]}; }
-inline V3 sub(const V3& a, const V3& b) { return {a[0] - b[0], a[1] - b[1], a[2] - b[2]}; }
-inline V3 mul(double s, const V3& a) { return {s * a[0], s * a[1], s * a[2]}; }
-inline double dot(const V3& a, const V3& b) { return a[0] * b[0] + a[1] * b[1] + a[2] * b[2]; }
-inline double norm(const V3& a) { return std::sqrt(dot(a, a)); }
+/// a scaled by 1/|a| (the rounding every shape's samples were drawn with: keeps a
+/// seed's cloud the same; `internal::unit` divides each coordinate instead).
 inline V3 normalized(const V3& a) { return mul(1.0 / norm(a), a); }
 
 template <class P> V3 to_v3(const P& p) {
@@ -228,7 +231,7 @@ template <class PointRange> std::pair<V3, V3> bounding_box(const PointRange& poi
 template <class PointRange> double bounding_box_diagonal(const PointRange& points) {
   if (points.empty()) return 0;
   const auto box = bounding_box(points);
-  return norm(sub(box.second, box.first));
+  return Spherical_wavelet::internal::box_diagonal(box.first, box.second);
 }
 template <class PointRange> V3 bounding_box_center(const PointRange& points) {
   if (points.empty()) return {0, 0, 0};

@@ -8,6 +8,7 @@
 #define CGAL_SPHERICAL_WAVELET_VALIDATE_POINT_CLOUD_H
 
 #include <CGAL/Spherical_wavelet/errors.h>
+#include <CGAL/Spherical_wavelet/internal/geometry.h>
 
 #include <CGAL/Simple_cartesian.h>
 #include <CGAL/number_utils.h>
@@ -119,9 +120,7 @@ void validate_point_cloud(const PointRange& points,
   }
 
   // Each extent is ≤ 2e150, so the squares below cannot overflow.
-  const double diagonal = std::sqrt((hi[0] - lo[0]) * (hi[0] - lo[0]) +
-                                    (hi[1] - lo[1]) * (hi[1] - lo[1]) +
-                                    (hi[2] - lo[2]) * (hi[2] - lo[2]));
+  const double diagonal = internal::box_diagonal(lo, hi);
   if (diagonal < minimum_point_cloud_scale)
     throw Invalid_input("point cloud is too small: bounding-box diagonal " +
                         internal::format_number(diagonal) + " is below " +

@@ -67,7 +67,7 @@ struct Planar_area {
     const auto& V = h.vertices();
     const auto& F = h.facets(level);
     for (std::size_t k = 0; k < a.size(); ++k)
-      a[k] = internal::planar_triangle_area(V[F[k][0]], V[F[k][1]], V[F[k][2]]);
+      a[k] = internal::triangle_area(V[F[k][0]], V[F[k][1]], V[F[k][2]]);
     return a;
   }
 };

@@ -39,6 +39,7 @@
 #include <CGAL/Spherical_wavelet/fit_geodesic_dome.h>
 #include <CGAL/Spherical_wavelet/internal/cloud_searcher.h>
 #include <CGAL/Spherical_wavelet/internal/concurrency.h>
+#include <CGAL/Spherical_wavelet/internal/geometry.h>
 #include <CGAL/Spherical_wavelet/internal/spherical_parameterization.h>
 #include <CGAL/Spherical_wavelet/parameters.h>
 #include <CGAL/Spherical_wavelet/validate_point_cloud.h>
@@ -129,8 +130,7 @@ Wrap_start<K> wrap_start_of_validated(const std::vector<Fit_point>& validated, i
   for (int c = 0; c < 3; ++c) lo[c] = hi[c] = search.point(0)[c];
   for (std::size_t i = 0; i < search.size(); ++i)
     for (int c = 0; c < 3; ++c) lo[c] = std::min(lo[c], search.point(i)[c]), hi[c] = std::max(hi[c], search.point(i)[c]);
-  const double diag = std::sqrt((hi[0] - lo[0]) * (hi[0] - lo[0]) + (hi[1] - lo[1]) * (hi[1] - lo[1]) +
-                                (hi[2] - lo[2]) * (hi[2] - lo[2]));
+  const double diag = box_diagonal(lo, hi);
   // One point per cell of a grid of diag / 200, a sixth of the smallest alpha
   // tried: the wrap moves by less than a cell, the fit then pulls it onto every
   // point, and the wrap's cost and memory stay bounded on millions of points.

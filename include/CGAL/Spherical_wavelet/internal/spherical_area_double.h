@@ -4,20 +4,14 @@
 #ifndef CGAL_SPHERICAL_WAVELET_INTERNAL_SPHERICAL_AREA_DOUBLE_H
 #define CGAL_SPHERICAL_WAVELET_INTERNAL_SPHERICAL_AREA_DOUBLE_H
 
+#include <CGAL/Spherical_wavelet/internal/geometry.h>
+
 #include <array>
 #include <cmath>
 
 namespace CGAL {
 namespace Spherical_wavelet {
 namespace internal {
-
-using V3 = std::array<double, 3>;
-
-inline double dot(const V3& a, const V3& b) { return a[0] * b[0] + a[1] * b[1] + a[2] * b[2]; }
-inline V3 sub(const V3& a, const V3& b) { return {a[0] - b[0], a[1] - b[1], a[2] - b[2]}; }
-inline V3 cross(const V3& a, const V3& b) {
-  return {a[1] * b[2] - a[2] * b[1], a[2] * b[0] - a[0] * b[2], a[0] * b[1] - a[1] * b[0]};
-}
 
 /// Spherical excess of the triangle (a, b, c) of unit vectors, Van Oosterom–Strackee:
 /// tan(E/2) = a·(b×c) / (1 + a·b + b·c + c·a), with the numerator in its edge form
@@ -29,12 +23,6 @@ inline double spherical_triangle_area(const V3& a, const V3& b, const V3& c) {
   const double num = dot(a, cross(sub(b, a), sub(c, a)));
   const double den = 1.0 + dot(a, b) + dot(b, c) + dot(c, a);
   return 2.0 * std::atan2(num, den);
-}
-
-/// Area of the flat triangle (a, b, c).
-inline double planar_triangle_area(const V3& a, const V3& b, const V3& c) {
-  const V3 n = cross(sub(b, a), sub(c, a));
-  return 0.5 * std::sqrt(dot(n, n));
 }
 
 } // namespace internal

@@ -20,6 +20,7 @@
 #include <CGAL/Spherical_wavelet/Icosahedral_hierarchy.h>
 #include <CGAL/Spherical_wavelet/errors.h>
 #include <CGAL/Spherical_wavelet/internal/cloud_searcher.h>
+#include <CGAL/Spherical_wavelet/internal/geometry.h>
 #include <CGAL/number_type_config.h>
 
 #include <Eigen/Sparse>
@@ -43,26 +44,10 @@ struct Closed_mesh {
   std::vector<std::array<std::size_t, 3>> faces;
 };
 
-namespace sphere_map {
-using V3 = std::array<double, 3>;
-inline V3 sub(const V3& a, const V3& b) { return {a[0] - b[0], a[1] - b[1], a[2] - b[2]}; }
-inline V3 cross(const V3& a, const V3& b) {
-  return {a[1] * b[2] - a[2] * b[1], a[2] * b[0] - a[0] * b[2], a[0] * b[1] - a[1] * b[0]};
-}
-inline double dot(const V3& a, const V3& b) { return a[0] * b[0] + a[1] * b[1] + a[2] * b[2]; }
-inline V3 unit(const V3& a) {
-  const double n = std::sqrt(dot(a, a));
-  return {a[0] / n, a[1] / n, a[2] / n};
-}
-inline double det(const V3& a, const V3& b, const V3& c) { return dot(a, cross(b, c)); }
-inline double area(const V3& a, const V3& b, const V3& c) {
-  const V3 n = cross(sub(b, a), sub(c, a));
-  return 0.5 * std::sqrt(dot(n, n));
-}
+/// Direction of the centroid of (a, b, c).
 inline V3 centroid_direction(const V3& a, const V3& b, const V3& c) {
   return unit({a[0] + b[0] + c[0], a[1] + b[1] + c[1], a[2] + b[2] + c[2]});
 }
-} // namespace sphere_map
 
 /// Face adjacency of a closed mesh: `across[f][i]` is the face across edge
 /// (i, i+1) of face f. Throws Invalid_input unless every edge has exactly one
@@ -108,8 +93,6 @@ inline bool connected(const Closed_mesh& m) {
 /// Unit-sphere positions of the mesh's vertices (see the file's comment);
 /// `descent_iterations` sweeps of area-distortion descent.
 inline std::vector<std::array<double, 3>> parameterize_on_sphere(const Closed_mesh& m, int descent_iterations = 600) {
-  using sphere_map::V3; using sphere_map::sub; using sphere_map::cross; using sphere_map::dot; using sphere_map::unit;
-  using sphere_map::det; using sphere_map::area; using sphere_map::centroid_direction;
   closed_genus0_adjacency(m);
   const std::size_t nv = m.points.size(), nf = m.faces.size();
   const auto& F = m.faces;
@@ -121,7 +104,7 @@ inline std::vector<std::array<double, 3>> parameterize_on_sphere(const Closed_me
     }
   std::vector<double> t(nf);
   double total = 0;
-  for (std::size_t f = 0; f < nf; ++f) total += t[f] = area(m.points[F[f][0]], m.points[F[f][1]], m.points[F[f][2]]);
+  for (std::size_t f = 0; f < nf; ++f) total += t[f] = triangle_area(m.points[F[f][0]], m.points[F[f][1]], m.points[F[f][2]]);
   if (!(total > 0)) throw Invalid_input("spherical parameterization: the mesh has no area");
   for (auto& x : t) x /= total;
 
@@ -188,7 +171,7 @@ inline std::vector<std::array<double, 3>> parameterize_on_sphere(const Closed_me
   const double area_step = 0.6, shape_step = 0.1;
   for (int it = 0; it < descent_iterations; ++it) {
     double sphere_total = 0;
-    for (std::size_t f = 0; f < nf; ++f) sphere_total += q[f] = area(S[F[f][0]], S[F[f][1]], S[F[f][2]]);
+    for (std::size_t f = 0; f < nf; ++f) sphere_total += q[f] = triangle_area(S[F[f][0]], S[F[f][1]], S[F[f][2]]);
     for (std::size_t f = 0; f < nf; ++f) {
       const double r = t[f] / (q[f] / sphere_total);
       q[f] = std::min(1e8, r * r);
@@ -240,8 +223,6 @@ inline std::vector<std::array<double, 3>> parameterize_on_sphere(const Closed_me
 /// the face whose center is nearest, and the point interpolated in it.
 inline std::vector<Fit_point> resample_on_hierarchy(const Closed_mesh& m, const std::vector<std::array<double, 3>>& S,
                                                     const Icosahedral_hierarchy& h, int level) {
-  using sphere_map::V3; using sphere_map::sub; using sphere_map::cross; using sphere_map::dot; using sphere_map::unit;
-  using sphere_map::det; using sphere_map::area; using sphere_map::centroid_direction;
   const auto across = closed_genus0_adjacency(m);
   const auto& F = m.faces;
   std::vector<Fit_point> centers(F.size());
