@@ -13,7 +13,8 @@
 //   weighting_study [--data DIR] [--out DIR] [--quick]
 //     --data   CGAL's data set (the directory holding meshes/); default: the build's data/data
 //     --out    where tables.md, the .dat files and plots.gp go (default: weighting_study)
-//     --quick  two shapes, hierarchy areas to level 8, deep facets to level 14
+//     --quick  the ellipsoid, the superquadric and the bull; areas to level 8, deep facets
+//              to level 14, cost at level 6 (a test that the study runs)
 #include <CGAL/Spherical_wavelet/Icosahedral_hierarchy.h>
 #include <CGAL/Spherical_wavelet/Multiresolution_model.h>
 #include <CGAL/Spherical_wavelet/bio_haar_transform.h>
@@ -24,6 +25,7 @@
 #include <CGAL/Spherical_wavelet/selective_fusion.h>
 #include <CGAL/Spherical_wavelet/synthetic_shapes.h>
 #include <CGAL/Spherical_wavelet/weighting.h>
+#include <CGAL/Spherical_wavelet/wrap_start.h>
 
 #include <CGAL/AABB_traits.h>
 #include <CGAL/AABB_tree.h>
@@ -97,7 +99,7 @@ double median(std::vector<double> v) {
 struct Shape {
   std::string name;
   std::vector<Point> clean, noisy, truth;
-  double diag = 1; // of the truth: the unit of every distance
+  double diag = 1; // of the truth's box (the real meshes') or its samples' (the synthetic shapes'): the unit of every distance
 };
 
 constexpr std::size_t truth_samples = 30000;
@@ -153,7 +155,7 @@ Shape real(const std::string& dir, const std::string& name) {
   c.points = v;
   SYN::add_gaussian_noise(c, 0.005, 2);
   r.noisy = c.points;
-  r.diag = diagonal(r.truth);
+  r.diag = diagonal(v);
   return r;
 }
 
@@ -185,7 +187,8 @@ Errors truth_to_surface(const std::vector<Triangle>& tris, const Shape& s) {
   return e;
 }
 
-/// Enclosed volume and its centroid (signed tetrahedra from a point inside the box).
+/// Enclosed volume and its centroid (signed tetrahedra from the first vertex: any
+/// origin serves a closed surface, a near one rounds less).
 struct Solid {
   double volume = 0;
   std::array<double, 3> centroid{};
@@ -340,7 +343,7 @@ int main(int argc, char** argv) try {
   nonlin << "# shape-index kept-details weighting-index mean% mean-excess-over-exact%\n";
 
   Table t_lin{{"shape", "J", "level", "uniform", "planar", "spherical", "exact", "data"}, {}};
-  Table t_lin_sum{{"shape", "J", "points", "facets", "uniform", "planar", "spherical", "exact", "data"}, {}};
+  Table t_lin_sum{{"shape", "J", "points", "start", "uniform", "planar", "spherical", "exact", "data"}, {}};
   Table t_nonlin{{"shape", "kept details", "uniform", "planar", "spherical", "exact", "data"}, {}};
   Table t_vol{{"shape", "level", "uniform", "planar", "spherical", "exact", "data"}, {}};
   Table t_mean{{"shape", "measure of the mean", "uniform", "planar", "spherical", "exact", "data"}, {}};
@@ -351,13 +354,18 @@ int main(int argc, char** argv) try {
   Table t_num{{"shape", "level", "λ or γ: median", "max", "max / diagonal"}, {}};
 
   int max_J = 0;
+  // the command-line tool's fit: from the cloud's alpha wrap (or the sphere when the
+  // wrap cannot serve), surface attraction, automatic level
   std::vector<SW::Fitted_dome<K>> domes, noisy_domes;
+  std::vector<std::string> starts;
   for (const auto& s : shapes) {
     progress("fitting " + s.name + " (clean and noisy)");
-    domes.push_back(SW::fit_geodesic_dome(s.clean));
-    // one level finer than the automatic one: there the dome follows the noise
-    // (at the automatic level the fit's own averaging has removed most of it)
-    noisy_domes.push_back(SW::fit_geodesic_dome(s.noisy, SWP::level(domes.back().level + 1)));
+    auto fit = SW::fit_geodesic_dome_from_wrap(s.clean);
+    starts.push_back(fit.start == SW::Fit_start::Wrap ? "wrap" : "sphere");
+    domes.push_back(std::move(fit.dome));
+    // one level finer than the automatic one, so that the dome keeps more of the
+    // noise for the filter to remove (fewer points per node average less of it)
+    noisy_domes.push_back(SW::fit_geodesic_dome_from_wrap(s.noisy, SWP::level(domes.back().level + 1)).dome);
     max_J = std::max(max_J, domes.back().level + 1);
   }
   const SW::Icosahedral_hierarchy h(max_J);
@@ -405,7 +413,6 @@ int main(int argc, char** argv) try {
 
     // 2. nonlinear approximation: the N largest details (Euclidean norm of the 3-D detail)
     {
-      const Errors full{};
       std::size_t total = 0;
       for (int j = 0; j < J; ++j) total += 3 * SW::number_of_facets(j);
       std::vector<std::size_t> grid;
@@ -435,16 +442,17 @@ int main(int argc, char** argv) try {
         for (std::size_t wi = 0; wi < W.size(); ++wi) row.push_back(format("%.3f", curve[wi][g]));
         t_nonlin.rows.push_back(row);
       }
-      std::vector<std::string> row{s.name, std::to_string(J), std::to_string(s.clean.size()),
-                                   std::to_string(SW::number_of_facets(J))};
+      std::vector<std::string> row{s.name, std::to_string(J), std::to_string(s.clean.size()), starts[si]};
       for (std::size_t wi = 0; wi < W.size(); ++wi) {
         auto c = curve[wi], ref = curve[3];
         c.pop_back(), ref.pop_back(); // every detail kept: the dome itself
-        row.push_back(format("%+.2f %% / %+.2f %%", 100 * worst_excess(lin_mean[wi], lin_mean[3]),
-                             100 * worst_excess(c, ref)));
+        double mean_excess = 0;
+        for (std::size_t g = 0; g < c.size(); ++g) mean_excess += c[g] / ref[g] - 1;
+        mean_excess /= double(c.size());
+        row.push_back(format("%+.2f %% / %+.2f %% (%+.2f %%)", 100 * worst_excess(lin_mean[wi], lin_mean[3]),
+                             100 * worst_excess(c, ref), 100 * mean_excess));
       }
       t_lin_sum.rows.push_back(row);
-      (void)full;
     }
 
     // 3. what the weighting preserves: volume and centroid of each level's surface
@@ -593,7 +601,8 @@ int main(int argc, char** argv) try {
         const auto d = SW::Spherical_area().facet_areas(hh, j);
         const auto p = SW::Planar_area().facet_areas(hh, j);
         n = e.size();
-        // the 20 root faces' subtrees are rotations of each other: one is all there is
+        // root face 0's subtree: the exact areas of the other 19 repeat it bitwise (they
+        // are its rotations); the doubles' errors shown are those of root face 0
         for (std::size_t k = 0; k < std::min(e.size(), std::size_t(1) << (2 * j)); ++k)
           rel.push_back(std::abs(d[k] / e[k] - 1)), prel.push_back(std::abs(p[k] / e[k] - 1));
       } else {
@@ -663,8 +672,9 @@ int main(int argc, char** argv) try {
   }
 
   const std::vector<std::pair<std::string, const Table*>> sections = {
-      {"Shapes and the largest excess of each weighting's mean error over exact's: linear (levels 0..J−1) / "
-       "nonlinear (N < all details)", &t_lin_sum},
+      {"Shapes, their fit's start, and each weighting's mean error against exact's: the largest excess over levels "
+       "0..J−1 (linear) / over N < all details (nonlinear), and in brackets the nonlinear excess averaged over N",
+       &t_lin_sum},
       {"Linear approximation: mean / p99 distance truth → level-j surface, % of the diagonal", &t_lin},
       {"Nonlinear approximation: mean distance (%) with the N largest details kept", &t_nonlin},
       {"Volume and centroid of level j against level J: V_j / V_J − 1 / |c_j − c_J| (% of the diagonal)", &t_vol},
@@ -677,7 +687,8 @@ int main(int argc, char** argv) try {
        &t_agree},
       {"Coefficients, exact − spherical (double): relative to the exact coefficient's norm", &t_num},
       {"Facet areas in doubles against exact ones", &t_area},
-      {"Cost, one thread (the fastest of 5 precomputes and of 15 analyses into reused storage, run in turn)", &t_cost}};
+      {"Cost, one thread (the fastest of 5 precomputes and of 15 analyses into reused storage, run in turn; "
+       "data: the areas given)", &t_cost}};
   for (const auto& [title, table] : sections) md += "### " + title + "\n\n" + table->str() + "\n";
   std::ofstream(out + "/tables.md") << md;
 

@@ -1,5 +1,5 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
-// Teaching example 3: which weighting? The five weightings on one shape.   compare_weightings [J ≥ 1, default 5]
+// Teaching example 3: which weighting? The five weightings on one shape.   compare_weightings [J in 1..8, default 5]
 // The dome of a known ellipsoid (node k: the ellipsoid's point on the ray from an
 // off-center point o along facet direction k; no fit needed) is analysed with each weighting: uniform (eq. 13), planar, spherical, exact,
 // and the data's own facet areas (the level-J surface's triangles, through Face_area_map).

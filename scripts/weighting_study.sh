@@ -3,7 +3,7 @@
 # The weighting study (doc/weighting_study.md), end to end: installs what it
 # needs (CGAL's data set, gnuplot), builds benchmark/weighting_study, runs it,
 # draws its plots into doc/images/ and replaces the chapter's generated tables.
-# A few minutes on 2 cores once built.
+# About a minute on 2 cores once built.
 # Usage: scripts/weighting_study.sh [BUILD_DIR]   (default: build)
 set -euo pipefail
 root=$(cd "$(dirname "$0")/.." && pwd)
