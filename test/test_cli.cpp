@@ -283,6 +283,23 @@ TEST_F(Cli_test, SurfaceOneLevelEveryFormat) {
   EXPECT_EQ(entries(), (std::set<std::string>{"m.swm", "s.off", "s.ply", "s.obj", "d.off"})); // no temporaries
 }
 
+TEST_F(Cli_test, SimplifyWritesTheModelsColors) {
+  write_sphere_model("m.swm", 3);
+  // surface and dome with the color channel: COFF; with --no-color: OFF
+  for (const bool wire : {false, true})
+    for (const bool color : {true, false}) {
+      std::vector<std::string> args{"simplify", "m.swm", "-o", "s.off", "--target-faces", "400", "--quiet"};
+      if (wire) args.push_back("--wireframe");
+      if (!color) args.push_back("--no-color");
+      const Result r = run(args);
+      ASSERT_EQ(r.code, 0) << r.err;
+      std::istringstream off(slurp(file("s.off")));
+      std::string head;
+      off >> head;
+      EXPECT_EQ(head, color ? "COFF" : "OFF") << (wire ? "wireframe" : "surface");
+    }
+}
+
 TEST_F(Cli_test, SurfaceAllLevels) {
   write_sphere_model("m.swm", 2);
   Result r = run({"surface", "m.swm", "--all-levels", "out/levels"});

@@ -652,7 +652,7 @@ TEST(WriteSurfaces, EveryFormatSurfaceAndDome) {
     for (auto kind : {SW::Level_mesh_kind::surface, SW::Level_mesh_kind::dome}) {
       const bool dome = kind == SW::Level_mesh_kind::dome;
       const std::string f = d.file(std::string(dome ? "dome." : "surface.") + ext);
-      SW::write_level_mesh(f, m, 2, h, {kind});
+      SW::write_level_mesh(f, m, 2, h, SW::parameters::mesh_kind(kind));
       Mesh back;
       ASSERT_TRUE(CGAL::IO::read_polygon_mesh(f, back)) << f;
       EXPECT_EQ(num_faces(back), dome ? SW::number_of_vertices(2) : SW::number_of_facets(2)) << f;
@@ -660,7 +660,7 @@ TEST(WriteSurfaces, EveryFormatSurfaceAndDome) {
       EXPECT_TRUE(CGAL::is_closed(back)) << f;
       // 17 significant digits (text) or binary doubles: positions exact.
       SW::Level_surface_mesh ref;
-      SW::make_level_mesh(m, 2, h, ref, {kind});
+      SW::make_level_mesh(m, 2, h, ref, SW::parameters::mesh_kind(kind));
       auto it = vertices(back).begin();
       for (auto v : vertices(ref)) {
         ASSERT_EQ(back.point(*it), ref.point(v)) << f;
@@ -693,9 +693,7 @@ TEST(WriteSurfaces, ColorsInOffAndPly) {
     }
   }
   // Without colors when asked.
-  SW::Level_mesh_options o;
-  o.colors = false;
-  SW::write_level_mesh(d.file("n.off"), m, 1, o);
+  SW::write_level_mesh(d.file("n.off"), m, 1, SW::parameters::use_colors(false));
   Mesh back;
   std::ifstream is(d.file("n.off"));
   ASSERT_TRUE(CGAL::IO::read_OFF(is, back));
@@ -737,9 +735,8 @@ TEST(WriteSurfaces, AllLevels) {
     ASSERT_TRUE(CGAL::IO::read_polygon_mesh(files[j], back));
     EXPECT_EQ(num_faces(back), SW::number_of_facets(j));
   }
-  SW::Level_mesh_options o;
-  o.kind = SW::Level_mesh_kind::dome;
-  const auto domes = SW::write_all_levels(d.file("out/sub"), m, "off", o);
+  const auto domes =
+      SW::write_all_levels(d.file("out/sub"), m, "off", SW::parameters::mesh_kind(SW::Level_mesh_kind::dome));
   EXPECT_EQ(domes.back(), d.file("out/sub") + "/dome_3.off");
   EXPECT_EQ(fs::directory_iterator(d.file("out/sub")) == fs::directory_iterator(), false);
   std::size_t n = 0;

@@ -665,6 +665,45 @@ TEST(AdaptiveDome, IsTheClosedDualOfTheActiveSet) {
   EXPECT_EQ(pent, 12u);
 }
 
+TEST(AdaptiveMeshes, VertexColorMapTakesTheColorChannel) {
+  const Fitted& f = fitted(box);
+  auto model = f.model;
+  // color = a function of the node's facet direction at level J: each level's
+  // colors are then the transform's means of it, which the outputs must carry
+  const int J = model.finest_level();
+  std::vector<SW::Channel_value> col(SW::number_of_facets(J));
+  for (std::size_t k = 0; k < col.size(); ++k) {
+    const auto d = f.h->facet_direction(J, k);
+    col[k] = {0.5 + 0.5 * d[0], 0.5 + 0.5 * d[1], 0.5 + 0.5 * d[2]};
+  }
+  model.channels["color"] = SW::analyze(col, model.weights());
+  const auto a = SW::selective_fusion(model, *f.h, SWP::threshold(0.01));
+  ASSERT_LT(a.facets.size(), SW::number_of_facets(J)); // something fused: several levels
+  // surface: a vertex takes the level-J surface's color at its hierarchy vertex
+  Mesh s;
+  auto sc = s.add_property_map<Mesh::Vertex_index, std::array<double, 3>>("v:rgb").first;
+  std::vector<std::uint32_t> ids;
+  SW::adaptive_surface(model, *f.h, a, s, SWP::vertex_ids(&ids).vertex_color_map(sc));
+  const auto vcol = SW::surface_vertices_from_facet_values(*f.h, J, model.level_channel("color", J));
+  std::size_t i = 0;
+  for (auto v : s.vertices()) EXPECT_EQ(sc[v], vcol[ids[i++]]);
+  // dome: node i takes its facet's color at the facet's level, as CGAL::IO::Color
+  Mesh d;
+  auto dc = d.add_property_map<Mesh::Vertex_index, CGAL::IO::Color>("v:color").first;
+  SW::adaptive_dome(model, *f.h, a, d, CGAL::parameters::vertex_color_map(dc));
+  i = 0;
+  for (auto v : d.vertices()) {
+    const auto& x = a.facets[i++];
+    const auto c = model.level_channel("color", x.level)[x.index];
+    EXPECT_EQ(dc[v], SW::internal::to_color(c));
+  }
+  // a model without the channel leaves the map as it was
+  Mesh e;
+  auto ec = e.add_property_map<Mesh::Vertex_index, CGAL::IO::Color>("v:color", CGAL::IO::Color(1, 2, 3)).first;
+  SW::adaptive_surface(f.model, *f.h, a, e, CGAL::parameters::vertex_color_map(ec));
+  for (auto v : e.vertices()) EXPECT_EQ(ec[v], CGAL::IO::Color(1, 2, 3));
+}
+
 TEST(SelectiveFusion, RejectsBadParameters) {
   const Fitted& f = fitted(box);
   EXPECT_THROW(SW::selective_fusion(f.model, *f.h), SW::Invalid_input);

@@ -137,7 +137,7 @@ int run(const std::vector<std::string>& argv) {
     SW::Level_surface_mesh mesh;
     const SW::Fusion_collapse_result r =
         SW::fusion_edge_collapse(model, h, std::size_t(N), mesh, SWP::prefusion_factor(prefusion).fusion_steps(K));
-    SW::internal::write_mesh_atomically(out, mesh, !args.has("--ascii"));
+    SW::write_mesh(out, mesh, CGAL::parameters::use_binary_mode(!args.has("--ascii")));
     if (!quiet)
       std::printf("wrote %s: surface, %zu triangles from %zu level-%d facets: fusion to %zu, edge collapse of %zu edges\n",
                   out.c_str(), r.faces, SW::number_of_facets(J), J, r.fused_faces, r.collapsed_edges);
@@ -154,29 +154,18 @@ int run(const std::vector<std::string>& argv) {
   SW::Level_surface_mesh mesh;
   const auto color = model.channels.find("color");
   const bool colors = !args.has("--no-color") && color != model.channels.end();
+  // the colors, when wanted, in the property CGAL's writers pick up
+  auto cmap = colors ? mesh.add_property_map<SW::Level_surface_mesh::Vertex_index, CGAL::IO::Color>("v:color").first
+                     : SW::Level_surface_mesh::Property_map<SW::Level_surface_mesh::Vertex_index, CGAL::IO::Color>();
   if (wireframe) {
-    SW::adaptive_dome(model, h, facets, mesh);
-    if (colors) { // a node takes its facet's color at the facet's level (vertex i = facet i)
-      auto cmap = mesh.add_property_map<SW::Level_surface_mesh::Vertex_index, CGAL::IO::Color>("v:color").first;
-      std::vector<SW::Channel_value> col;
-      int level = -1;
-      for (std::size_t i = 0; i < facets.facets.size(); ++i) {
-        const auto& f = facets.facets[i]; // sorted by level: one synthesis per level
-        if (f.level != level) col = model.level_channel("color", level = f.level);
-        cmap[SW::Level_surface_mesh::Vertex_index(std::uint32_t(i))] = SW::internal::to_color(col[f.index]);
-      }
-    }
+    if (colors) SW::adaptive_dome(model, h, facets, mesh, CGAL::parameters::vertex_color_map(cmap));
+    else SW::adaptive_dome(model, h, facets, mesh);
   } else {
-    std::vector<std::uint32_t> ids;
-    SW::adaptive_surface(model, h, facets, mesh, SW::parameters::vertex_placement(placement).vertex_ids(&ids));
-    if (colors) { // the level-J surface's colors: vertex = mean of its facets' colors
-      const auto vcol = SW::surface_vertices_from_facet_values(h, J, model.level_channel("color", J));
-      auto cmap = mesh.add_property_map<SW::Level_surface_mesh::Vertex_index, CGAL::IO::Color>("v:color").first;
-      std::size_t i = 0;
-      for (auto v : mesh.vertices()) cmap[v] = SW::internal::to_color(vcol[ids[i++]]);
-    }
+    const auto np = SW::parameters::vertex_placement(placement);
+    if (colors) SW::adaptive_surface(model, h, facets, mesh, np.vertex_color_map(cmap));
+    else SW::adaptive_surface(model, h, facets, mesh, np);
   }
-  SW::internal::write_mesh_atomically(out, mesh, !args.has("--ascii"));
+  SW::write_mesh(out, mesh, CGAL::parameters::use_binary_mode(!args.has("--ascii")));
 
   if (!quiet) {
     std::printf("wrote %s: %s, %zu %s from %zu level-%d facets; active facets per level:", out.c_str(),

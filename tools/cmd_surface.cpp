@@ -60,10 +60,8 @@ int run(const std::vector<std::string>& argv) {
   const int level_opt = args.get_int("--level", -1);
   if (args.has("--level") && level_opt < 0) throw Usage_error("--level expects a level >= 0");
 
-  SW::Level_mesh_options opt;
-  opt.kind = args.has("--wireframe") ? SW::Level_mesh_kind::dome : SW::Level_mesh_kind::surface;
-  opt.colors = !args.has("--no-color");
-  opt.binary_ply = !args.has("--ascii");
+  const SW::Level_mesh_kind kind = args.has("--wireframe") ? SW::Level_mesh_kind::dome : SW::Level_mesh_kind::surface;
+  const auto opt = SW::parameters::mesh_kind(kind).use_colors(!args.has("--no-color")).use_binary_mode(!args.has("--ascii"));
   const bool quiet = args.has("--quiet");
 
   // The outputs are checked before the (possibly large) model is read.
@@ -86,11 +84,11 @@ int run(const std::vector<std::string>& argv) {
     SW::write_level_mesh(out, model, level, opt);
     if (!quiet)
       std::printf("wrote %s: level %d %s\n", out.c_str(), level,
-                  opt.kind == SW::Level_mesh_kind::dome ? "dome" : "surface");
+                  kind == SW::Level_mesh_kind::dome ? "dome" : "surface");
   } else {
     // Every file of the set is checked before the first is written.
     const std::string dir = args.get("--all-levels");
-    const std::string prefix = opt.kind == SW::Level_mesh_kind::dome ? "/dome_" : "/level_";
+    const std::string prefix = kind == SW::Level_mesh_kind::dome ? "/dome_" : "/level_";
     for (int j = model.coarsest_level(); j <= model.finest_level(); ++j) {
       const std::string f = dir + prefix + std::to_string(j) + "." + format;
       check_not_input("--all-levels", f, model_file, "MODEL");

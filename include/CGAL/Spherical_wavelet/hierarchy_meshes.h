@@ -39,8 +39,11 @@ inline void check_level(const Icosahedral_hierarchy& h, int level, const char* w
                         std::to_string(h.max_level()) + "]");
 }
 
+/// Adds `points` as vertices and `polys` (indices into them) as faces; returns the
+/// vertices added, in the order of `points`.
 template <class FaceGraph, class PointRange>
-void add_polygons(FaceGraph& g, const PointRange& points, const std::vector<std::vector<std::size_t>>& polys) {
+std::vector<typename boost::graph_traits<FaceGraph>::vertex_descriptor>
+add_polygons(FaceGraph& g, const PointRange& points, const std::vector<std::vector<std::size_t>>& polys) {
   using GT = boost::graph_traits<FaceGraph>;
   using vertex_descriptor = typename GT::vertex_descriptor;
   using Point = typename boost::property_traits<
@@ -60,6 +63,7 @@ void add_polygons(FaceGraph& g, const PointRange& points, const std::vector<std:
     if (CGAL::Euler::add_face(f, g) == GT::null_face())
       throw Error("could not add a face to the output mesh (is it empty on entry?)");
   }
+  return vd;
 }
 
 template <class P>

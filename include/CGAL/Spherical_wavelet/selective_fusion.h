@@ -98,6 +98,14 @@
 /// `finest_level`'s), kept for comparison.
 ///
 /// This header needs only BGL-level CGAL (Euler operations): no PMP, no AABB tree.
+///
+/// **Colors.** With `vertex_color_map(m)`, `adaptive_surface` and `adaptive_dome`
+/// also give every vertex they add the model's "color" channel (a vertex property
+/// map of `CGAL::IO::Color`, which CGAL's OFF and PLY writers pick up, or of
+/// `std::array<double, 3>`): a surface vertex the level-J surface's color there
+/// (the mean of its facets' colors, as the level meshes do), a dome node its
+/// facet's color at the facet's level. A model without that channel leaves the map
+/// as it is.
 #ifndef CGAL_SPHERICAL_WAVELET_SELECTIVE_FUSION_H
 #define CGAL_SPHERICAL_WAVELET_SELECTIVE_FUSION_H
 
@@ -105,6 +113,7 @@
 #include <CGAL/Spherical_wavelet/Multiresolution_model.h>
 #include <CGAL/Spherical_wavelet/errors.h>
 #include <CGAL/Spherical_wavelet/hierarchy_meshes.h>
+#include <CGAL/Spherical_wavelet/internal/color.h>
 #include <CGAL/Spherical_wavelet/internal/geometry.h>
 #include <CGAL/Spherical_wavelet/internal/memory.h>
 #include <CGAL/Spherical_wavelet/parameters.h>
@@ -1079,6 +1088,7 @@ std::vector<std::array<double, 3>> adaptive_surface_vertices(const Multiresoluti
 ///   - `vertex_ids(std::vector<std::uint32_t>*)`: receives the hierarchy vertex of
 ///     each vertex added to `g`, in the order they were added (e.g. to attach
 ///     per-vertex attributes); default none
+///   - `vertex_color_map(m)`: receives the vertices' colors (see the file comment)
 /// \returns the number of triangles written
 /// \throws Invalid_input if `facets` is not a balanced partition of the sphere
 template <class K, class FaceGraph, class NamedParameters = parameters::Default_named_parameters>
@@ -1090,8 +1100,8 @@ std::size_t adaptive_surface(const Multiresolution_model<K>& model, const Icosah
   using parameters::get_parameter;
   const Vertex_placement placement =
       choose_parameter(get_parameter(np, internal_np::vertex_placement), Vertex_placement::least_squares);
-  std::vector<std::uint32_t>* vertex_ids = choose_parameter(get_parameter(np, internal_np::vertex_ids),
-                                                            static_cast<std::vector<std::uint32_t>*>(nullptr));
+  std::vector<std::uint32_t> ids;
+  std::vector<std::uint32_t>* vertex_ids = choose_parameter(get_parameter(np, internal_np::vertex_ids), &ids);
   Active_state st(h, facets);
   for (const Active_facet& f : facets.facets)
     if (st.violates_balance(f.level, f.index))
@@ -1109,7 +1119,7 @@ std::size_t adaptive_surface(const Multiresolution_model<K>& model, const Icosah
   std::vector<std::array<double, 3>> pts;
   std::vector<std::vector<std::size_t>> polys;
   polys.reserve(tris.size());
-  if (vertex_ids) vertex_ids->clear();
+  vertex_ids->clear();
   for (const auto& t : tris) {
     std::vector<std::size_t> p(3);
     for (int i = 0; i < 3; ++i) {
@@ -1117,13 +1127,22 @@ std::size_t adaptive_surface(const Multiresolution_model<K>& model, const Icosah
       if (it == id.end()) {
         it = id.emplace(t[i], pts.size()).first;
         pts.push_back(pos[t[i]]);
-        if (vertex_ids) vertex_ids->push_back(t[i]);
+        vertex_ids->push_back(t[i]);
       }
       p[i] = it->second;
     }
     polys.push_back(std::move(p));
   }
-  internal::add_polygons(g, pts, polys);
+  const auto added = internal::add_polygons(g, pts, polys);
+  const auto colors = get_parameter(np, CGAL::internal_np::vertex_color_map);
+  if constexpr (!std::is_same<std::decay_t<decltype(colors)>, CGAL::internal_np::Param_not_found>::value) {
+    using Value = typename boost::property_traits<std::decay_t<decltype(colors)>>::value_type;
+    if (model.channels.count("color")) {
+      const int J = model.finest_level();
+      const auto vcol = surface_vertices_from_facet_values(h, J, model.level_channel("color", J));
+      for (std::size_t i = 0; i < added.size(); ++i) put(colors, added[i], internal::color_value<Value>(vcol[(*vertex_ids)[i]]));
+    }
+  }
   return tris.size();
 }
 
@@ -1136,10 +1155,13 @@ std::size_t adaptive_surface(const Multiresolution_model<K>& model, const Icosah
 /// \param h      a hierarchy with `h.max_level() ≥` the model's finest level
 /// \param facets a balanced active set of the model's finest level
 /// \param g      output, any `MutableFaceGraph` with a point property (should be empty)
+/// \param np     optional `vertex_color_map(m)`: receives the nodes' colors (see the
+///               file comment)
 /// \throws Invalid_input if `facets` is not a balanced partition of the sphere
-template <class K, class FaceGraph>
+template <class K, class FaceGraph, class NamedParameters = parameters::Default_named_parameters>
 void adaptive_dome(const Multiresolution_model<K>& model, const Icosahedral_hierarchy& h,
-                   const Adaptive_facets& facets, FaceGraph& g) {
+                   const Adaptive_facets& facets, FaceGraph& g,
+                   const NamedParameters& np = parameters::default_values()) {
   using namespace internal::fusion;
   const int J = model.finest_level();
   if (facets.finest_level != J)
@@ -1193,7 +1215,20 @@ void adaptive_dome(const Multiresolution_model<K>& model, const Icosahedral_hier
       } while (f != i && cell.size() <= poly.size());
       cells.push_back(std::move(cell));
     }
-  internal::add_polygons(g, pts, cells);
+  const auto added = internal::add_polygons(g, pts, cells);
+  const auto colors = parameters::get_parameter(np, CGAL::internal_np::vertex_color_map);
+  if constexpr (!std::is_same<std::decay_t<decltype(colors)>, CGAL::internal_np::Param_not_found>::value) {
+    using Value = typename boost::property_traits<std::decay_t<decltype(colors)>>::value_type;
+    if (model.channels.count("color")) {
+      std::vector<Channel_value> col;
+      int level = -1;
+      for (std::size_t i = 0; i < facets.facets.size(); ++i) { // sorted by level: one synthesis per level
+        const Active_facet& f = facets.facets[i];
+        if (f.level != level) col = model.level_channel("color", level = f.level);
+        put(colors, added[i], internal::color_value<Value>(col[f.index]));
+      }
+    }
+  }
 }
 
 /// \brief One call: hierarchy, selective fusion of `model` with `np` (as

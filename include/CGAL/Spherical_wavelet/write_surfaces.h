@@ -6,10 +6,18 @@
 /// OFF, PLY or OBJ with CGAL's mesh writers (`CGAL::IO::write_OFF`, `write_PLY`, `write_OBJ`).
 ///
 /// \code
-///   write_level_mesh("kitten_3.ply", model, 3);                          // closed surface
-///   write_level_mesh("dome_3.off", model, 3, {Level_mesh_kind::dome});   // wireframe dome
-///   write_all_levels("out", model);                                      // out/level_0.off ...
+///   namespace SWP = CGAL::Spherical_wavelet::parameters;
+///   write_level_mesh("kitten_3.ply", model, 3);                                   // closed surface
+///   write_level_mesh("dome_3.off", model, 3, SWP::mesh_kind(Level_mesh_kind::dome)); // wireframe dome
+///   write_all_levels("out", model);                                               // out/level_0.off ...
+///   write_mesh("adaptive.ply", mesh);                     // any Surface_mesh, e.g. an adaptive surface
 /// \endcode
+///
+/// Named parameters of the level writers (`make_level_mesh`, `write_level_mesh`,
+/// `write_all_levels`):
+/// - `mesh_kind(Level_mesh_kind)`: the closed surface (default) or the dome;
+/// - `use_colors(bool)`: vertex colors from the "color" channel when present (default true);
+/// - `use_binary_mode(bool)` (CGAL's name): PLY in binary (default true) or ASCII.
 ///
 /// Text formats are written with 17 significant digits (round-trip exact
 /// doubles), PLY in binary. When the model has a "color" channel (RGB in
@@ -26,7 +34,9 @@
 #include <CGAL/Spherical_wavelet/errors.h>
 #include <CGAL/Spherical_wavelet/hierarchy_meshes.h>
 #include <CGAL/Spherical_wavelet/internal/atomic_file.h>
+#include <CGAL/Spherical_wavelet/internal/color.h>
 #include <CGAL/Spherical_wavelet/internal/memory.h>
+#include <CGAL/Spherical_wavelet/parameters.h>
 
 #include <CGAL/IO/Color.h>
 #include <CGAL/Simple_cartesian.h>
@@ -44,6 +54,7 @@
 #include <filesystem>
 #include <fstream>
 #include <string>
+#include <type_traits>
 #include <vector>
 
 namespace CGAL {
@@ -53,13 +64,6 @@ namespace Spherical_wavelet {
 enum class Level_mesh_kind {
   surface, ///< closed triangle surface: vertex = mean of its 5 or 6 facets' nodes (face k = facet k)
   dome     ///< wireframe dome: node k at λ_j,k, 12 pentagons and hexagons (vertex k = node k)
-};
-
-/// Options of `write_level_mesh` / `write_all_levels`.
-struct Level_mesh_options {
-  Level_mesh_kind kind = Level_mesh_kind::surface;
-  bool colors = true;      ///< write the "color" channel as vertex colors when present and the format allows
-  bool binary_ply = true;  ///< PLY in binary (false: ASCII PLY)
 };
 
 /// The mesh type the writers build (`Surface_mesh` of double points).
@@ -91,28 +95,39 @@ inline void check_mesh_extension(const std::string& file) {
                      " (accepted: .off, .ply, .obj)");
 }
 
-inline CGAL::IO::Color to_color(const Channel_value& c) {
-  auto u = [](double x) {
-    if (!(x > 0)) return (unsigned char)0; // also NaN
-    if (x >= 1) return (unsigned char)255;
-    return (unsigned char)std::lround(x * 255.0);
-  };
-  return CGAL::IO::Color(u(c[0]), u(c[1]), u(c[2]));
+/// The level writers' named parameters.
+struct Level_mesh_settings {
+  Level_mesh_kind kind = Level_mesh_kind::surface;
+  bool colors = true;
+  bool binary = true;
+};
+
+template <class NamedParameters>
+Level_mesh_settings level_mesh_settings(const NamedParameters& np) {
+  using parameters::choose_parameter;
+  using parameters::get_parameter;
+  Level_mesh_settings s;
+  s.kind = choose_parameter(get_parameter(np, internal_np::mesh_kind), Level_mesh_kind::surface);
+  s.colors = choose_parameter(get_parameter(np, internal_np::use_colors), true);
+  s.binary = choose_parameter(get_parameter(np, CGAL::internal_np::use_binary_mode), true);
+  return s;
 }
 
 } // namespace internal
 
 /// \brief Builds the level-`level` mesh of `model` into `mesh` (cleared first).
-/// \param model model whose geometry (and "color" channel when `options.colors`) is used
+/// \param model model whose geometry (and "color" channel with `use_colors`) is used
 /// \param level j, coarsest ≤ j ≤ finest level of the model
 /// \param h     a hierarchy with `h.max_level() ≥ level` (reuse one for many levels)
 /// \param mesh  output; with colors, a vertex property "v:color" (`CGAL::IO::Color`)
 ///              that CGAL's OFF and PLY writers pick up
+/// \param np    `mesh_kind`, `use_colors` (see the file comment)
 /// \throws Invalid_input when `level` is out of range
 /// \throws Memory_limit_exceeded when the mesh would not fit in the memory available
-template <class K>
+template <class K, class NamedParameters = parameters::Default_named_parameters>
 void make_level_mesh(const Multiresolution_model<K>& model, int level, const Icosahedral_hierarchy& h,
-                     Level_surface_mesh& mesh, const Level_mesh_options& options = Level_mesh_options()) {
+                     Level_surface_mesh& mesh, const NamedParameters& np = parameters::default_values()) {
+  const internal::Level_mesh_settings options = internal::level_mesh_settings(np);
   if (level < model.coarsest_level() || level > model.finest_level())
     throw Invalid_input("level " + std::to_string(level) + " is not in the model's levels " +
                         std::to_string(model.coarsest_level()) + ".." + std::to_string(model.finest_level()));
@@ -138,16 +153,20 @@ void make_level_mesh(const Multiresolution_model<K>& model, int level, const Ico
   for (auto v : vertices(mesh)) cmap[v] = internal::to_color(vcol[i++]); // vertex index = creation order
 }
 
-namespace internal {
-
 /// \brief Writes `mesh` (a `Surface_mesh`, with its "v:color" property if any) to
-/// `file` atomically, in the format of its extension (`check_mesh_extension` first).
-/// \throws File_error when the file cannot be created or written (the target is left
-/// untouched and no temporary file remains)
-template <class Mesh>
-void write_mesh_atomically(const std::string& file, const Mesh& mesh, bool binary_ply) {
-  Atomic_output out(file); // same extension as the target
-  const std::string ext = mesh_file_extension(file);
+/// `file` atomically, in the format of its extension: `.off`, `.ply` or `.obj` (any
+/// case), text with 17 significant digits.
+/// \param np optional `use_binary_mode(bool)` (CGAL's name): PLY in binary (default
+///           true) or ASCII
+/// \throws File_error for an unknown extension (nothing is created), or when the file
+/// cannot be created or written (the target is left untouched and no temporary file
+/// remains)
+template <class Mesh, class NamedParameters = parameters::Default_named_parameters>
+void write_mesh(const std::string& file, const Mesh& mesh, const NamedParameters& np = parameters::default_values()) {
+  internal::check_mesh_extension(file);
+  const bool binary_ply = internal::level_mesh_settings(np).binary;
+  internal::Atomic_output out(file); // same extension as the target
+  const std::string ext = internal::mesh_file_extension(file);
   bool ok = false;
   {
     // Stream writers, called directly: for a Surface_mesh they are CGAL's
@@ -175,8 +194,6 @@ void write_mesh_atomically(const std::string& file, const Mesh& mesh, bool binar
   out.commit();
 }
 
-} // namespace internal
-
 /// \brief Writes the level-`level` surface or dome of `model` to `file`.
 ///
 /// The format follows the extension: `.off`, `.ply` or `.obj` (any case).
@@ -184,27 +201,28 @@ void write_mesh_atomically(const std::string& file, const Mesh& mesh, bool binar
 /// \param model   the model
 /// \param level   j in the model's levels
 /// \param h       a hierarchy with `h.max_level() ≥ level`
-/// \param options surface or dome, colors, PLY mode
+/// \param np      `mesh_kind`, `use_colors`, `use_binary_mode` (see the file comment)
 /// \throws File_error for an unknown extension (the message lists the accepted
 ///         ones; nothing is created), or when writing fails (the target is left
 ///         untouched and no temporary file remains)
 /// \throws Invalid_input when `level` is out of range
-template <class K>
+template <class K, class NamedParameters = parameters::Default_named_parameters>
 void write_level_mesh(const std::string& file, const Multiresolution_model<K>& model, int level,
-                      const Icosahedral_hierarchy& h, const Level_mesh_options& options = Level_mesh_options()) {
+                      const Icosahedral_hierarchy& h, const NamedParameters& np = parameters::default_values()) {
   internal::check_mesh_extension(file);
   Level_surface_mesh mesh;
-  make_level_mesh(model, level, h, mesh, options);
-  internal::write_mesh_atomically(file, mesh, options.binary_ply);
+  make_level_mesh(model, level, h, mesh, np);
+  write_mesh(file, mesh, np);
 }
 
 /// \brief As above, building the hierarchy of the model's finest level.
-template <class K>
+template <class K, class NamedParameters = parameters::Default_named_parameters,
+          std::enable_if_t<!std::is_same<NamedParameters, Icosahedral_hierarchy>::value, int> = 0>
 void write_level_mesh(const std::string& file, const Multiresolution_model<K>& model, int level,
-                      const Level_mesh_options& options = Level_mesh_options()) {
+                      const NamedParameters& np = parameters::default_values()) {
   internal::check_mesh_extension(file); // before the (possibly large) hierarchy
   const Icosahedral_hierarchy h(std::clamp(level, 0, model.finest_level())); // out of range: make_level_mesh says so
-  write_level_mesh(file, model, level, h, options);
+  write_level_mesh(file, model, level, h, np);
 }
 
 /// \brief Writes every level of `model`, coarsest to finest, into `directory`
@@ -212,16 +230,16 @@ void write_level_mesh(const std::string& file, const Multiresolution_model<K>& m
 /// \param directory  output directory
 /// \param model      the model
 /// \param extension  "off", "ply" or "obj"
-/// \param options    surface or dome, colors, PLY mode
+/// \param np         `mesh_kind`, `use_colors`, `use_binary_mode` (see the file comment)
 /// \returns the paths written, coarsest level first
 /// \throws File_error for an unknown extension, a directory that cannot be
 ///         created, or a file that cannot be written (the files already
 ///         written stay; each file is complete or absent)
-template <class K>
+template <class K, class NamedParameters = parameters::Default_named_parameters>
 std::vector<std::string> write_all_levels(const std::string& directory, const Multiresolution_model<K>& model,
                                           const std::string& extension = "off",
-                                          const Level_mesh_options& options = Level_mesh_options()) {
-  const std::string prefix = options.kind == Level_mesh_kind::dome ? "dome_" : "level_";
+                                          const NamedParameters& np = parameters::default_values()) {
+  const std::string prefix = internal::level_mesh_settings(np).kind == Level_mesh_kind::dome ? "dome_" : "level_";
   const std::string dir = directory.empty() ? std::string(".") : directory;
   internal::check_mesh_extension(dir + "/" + prefix + "0." + extension);
   namespace fs = std::filesystem;
@@ -238,7 +256,7 @@ std::vector<std::string> write_all_levels(const std::string& directory, const Mu
   std::vector<std::string> written;
   for (int j = model.coarsest_level(); j <= model.finest_level(); ++j) {
     const std::string f = dir + "/" + prefix + std::to_string(j) + "." + extension;
-    write_level_mesh(f, model, j, h, options);
+    write_level_mesh(f, model, j, h, np);
     written.push_back(f);
   }
   return written;

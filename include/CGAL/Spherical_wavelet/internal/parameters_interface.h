@@ -45,3 +45,6 @@ CGAL_SW_add_named_parameter(reference_direction_t, reference_direction, referenc
 CGAL_SW_add_named_parameter(maximum_points_t, maximum_points, maximum_points)
 CGAL_SW_add_named_parameter(vertex_placement_t, vertex_placement, vertex_placement)
 CGAL_SW_add_named_parameter(vertex_ids_t, vertex_ids, vertex_ids)
+// output meshes
+CGAL_SW_add_named_parameter(mesh_kind_t, mesh_kind, mesh_kind)
+CGAL_SW_add_named_parameter(use_colors_t, use_colors, use_colors)
