@@ -3,6 +3,7 @@
 // face budget, balance, the crack-free surface and the adaptive dome, on fitted
 // synthetic shapes with fixed seeds.
 #include <CGAL/Spherical_wavelet/internal/platform.h>
+#include <CGAL/Spherical_wavelet/denoise.h>
 #include <CGAL/Spherical_wavelet/fit_geodesic_dome.h>
 #include <CGAL/Spherical_wavelet/fusion_edge_collapse.h>
 #include <CGAL/Spherical_wavelet/hierarchy_meshes.h>
@@ -702,6 +703,28 @@ TEST(AdaptiveMeshes, VertexColorMapTakesTheColorChannel) {
   auto ec = e.add_property_map<Mesh::Vertex_index, CGAL::IO::Color>("v:color", CGAL::IO::Color(1, 2, 3)).first;
   SW::adaptive_surface(f.model, *f.h, a, e, CGAL::parameters::vertex_color_map(ec));
   for (auto v : e.vertices()) EXPECT_EQ(ec[v], CGAL::IO::Color(1, 2, 3));
+}
+
+template <class Value>
+void expect_round_trip(const SW::Name_table<Value>& t) {
+  ASSERT_FALSE(t.empty());
+  for (const auto& [name, value] : t) {
+    EXPECT_EQ(SW::value_of_name(t, name), value) << name;
+    EXPECT_EQ(SW::name_of_value(t, value), name) << name;
+  }
+  EXPECT_FALSE(SW::value_of_name(t, "no such name"));
+}
+
+TEST(NameTables, EveryChoiceRoundTripsAndListsItsNames) {
+  expect_round_trip(SW::fitting_method_names());
+  expect_round_trip(SW::matching_names());
+  expect_round_trip(SW::level_scaling_names());
+  expect_round_trip(SW::rugosity_measure_names());
+  expect_round_trip(SW::vertex_placement_names());
+  EXPECT_EQ(SW::rugosity_measure_names().size(), 5u); // every measure has a name
+  EXPECT_EQ(SW::name_list(SW::level_scaling_names()), "per-level, halving or none");
+  EXPECT_EQ(SW::name_list(SW::matching_names()), "directional or euclidean");
+  EXPECT_EQ(SW::value_of_name(SW::vertex_placement_names(), "least-squares"), SW::Vertex_placement::least_squares);
 }
 
 TEST(SelectiveFusion, RejectsBadParameters) {

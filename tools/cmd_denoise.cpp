@@ -107,13 +107,6 @@ Threshold_arg parse_threshold(const std::string& option, const std::string& s) {
   }
 }
 
-SW::Level_scaling parse_scaling(const std::string& s) {
-  if (s == "per-level") return SW::Level_scaling::Per_level;
-  if (s == "halving") return SW::Level_scaling::Halving;
-  if (s == "none") return SW::Level_scaling::None;
-  throw Usage_error("--scaling expects per-level, halving or none, got '" + s + "'");
-}
-
 /// Usage error unless every item of `levels` (given with `option`) is a detail
 /// level of `m`: a level the model does not have is a bad option value.
 void check_detail_levels(const std::string& option, const std::vector<int>& levels, const SW::Multiresolution_model<>& m) {
@@ -192,7 +185,7 @@ int run(const std::vector<std::string>& argv) {
   if (args.has("--factor") && !t.automatic) throw Usage_error("--factor applies to --threshold auto only");
   const bool levels_given = args.has("--levels");
   const std::vector<int> levels = levels_given ? parse_levels("--levels", args.get("--levels")) : std::vector<int>();
-  const SW::Level_scaling scaling = parse_scaling(args.get("--scaling", "per-level"));
+  const SW::Level_scaling scaling = parse_choice(SW::level_scaling_names(), "--scaling", args.get("--scaling", "per-level"));
   const bool quiet = args.has("--quiet");
   const std::string model_file = args.positional[0];
   check_not_input("-o", out, model_file, "MODEL");

@@ -97,18 +97,6 @@ struct Progress_visitor {
   void on_level_finished(const SW::Fit_level_report& r) { done += double(SW::number_of_facets(r.level)); }
 };
 
-SW::Fitting_method parse_method(const std::string& s) {
-  if (s == "attraction") return SW::Fitting_method::Surface_attraction;
-  if (s == "paper") return SW::Fitting_method::Deformable_model;
-  throw Usage_error("--method expects attraction or paper, got '" + s + "'");
-}
-
-SW::Matching parse_matching(const std::string& s) {
-  if (s == "directional") return SW::Matching::Directional;
-  if (s == "euclidean") return SW::Matching::Euclidean;
-  throw Usage_error("--matching expects directional or euclidean, got '" + s + "'");
-}
-
 int run(const std::vector<std::string>& argv) {
   std::vector<std::string> a = argv;
   for (auto& s : a)
@@ -121,8 +109,8 @@ int run(const std::vector<std::string>& argv) {
   if (!args.has("--output")) throw Usage_error("missing -o MODEL");
   const std::string out = args.get("--output");
   if (out.empty()) throw Usage_error("-o needs a file name");
-  const SW::Fitting_method method = parse_method(args.get("--method", "attraction"));
-  const SW::Matching matching = parse_matching(args.get("--matching", "directional"));
+  const SW::Fitting_method method = parse_choice(SW::fitting_method_names(), "--method", args.get("--method", "attraction"));
+  const SW::Matching matching = parse_choice(SW::matching_names(), "--matching", args.get("--matching", "directional"));
   if (args.has("--matching") && method != SW::Fitting_method::Deformable_model)
     throw Usage_error("--matching applies to --method paper only");
   const std::string start =
@@ -240,7 +228,7 @@ int run(const std::vector<std::string>& argv) {
                 cloud.size(), fit_seconds);
   else
     std::printf("fitted level %d (%zu nodes) to %zu points with the paper's model, %s matching, in %.2f s", J,
-                dome.nodes.size(), cloud.size(), matching == SW::Matching::Directional ? "directional" : "euclidean",
+                dome.nodes.size(), cloud.size(), SW::name_of_value(SW::matching_names(), matching).c_str(),
                 fit_seconds);
   std::printf(" (reading included; %.2f s in all)\n", seconds);
   if (!start_line.empty()) std::printf("%s\n", start_line.c_str());

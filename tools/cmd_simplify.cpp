@@ -60,7 +60,8 @@ const char* const usage =
     "  --measure M          rugosity: relative (children's deviation from the\n"
     "                       parent's plane / parent's size; default with\n"
     "                       --threshold), absolute (/ the model's bounding-box\n"
-    "                       diagonal), deviation (max distance of the finest\n"
+    "                       diagonal), magnitude (the whole details, not only\n"
+    "                       their normal parts, / parent's size), deviation (max distance of the finest\n"
     "                       surface inside the parent to the parent's triangle /\n"
     "                       the diagonal: the error of fusing it; default with\n"
     "                       --target-faces; with --threshold T it bounds that error)\n"
@@ -99,20 +100,10 @@ int run(const std::vector<std::string>& argv) {
   if (by_target && N < 1) throw Usage_error("--target-faces expects a positive number of triangles");
   const int steps = args.get_int("--steps", -1);
   if (args.has("--steps") && steps < 0) throw Usage_error("--steps expects a number >= 0");
-  const std::string pl = args.get("--placement", "least-squares");
-  SW::Vertex_placement placement = SW::Vertex_placement::least_squares;
-  if (pl == "finest") placement = SW::Vertex_placement::finest_level;
-  else if (pl == "coarsest") placement = SW::Vertex_placement::coarsest_active_level;
-  else if (pl == "offset") placement = SW::Vertex_placement::offset;
-  else if (pl != "least-squares")
-    throw Usage_error("--placement expects least-squares, offset, finest or coarsest, got '" + pl + "'");
-  const std::string me = args.get("--measure", by_target ? "deviation" : "relative");
-  if (me != "relative" && me != "absolute" && me != "deviation" && me != "area-error")
-    throw Usage_error("--measure expects relative, absolute, deviation or area-error, got '" + me + "'");
-  const SW::Rugosity_measure measure = me == "absolute"     ? SW::Rugosity_measure::absolute
-                                       : me == "deviation"  ? SW::Rugosity_measure::deviation
-                                       : me == "area-error" ? SW::Rugosity_measure::area_error
-                                                            : SW::Rugosity_measure::relative;
+  const SW::Vertex_placement placement =
+      parse_choice(SW::vertex_placement_names(), "--placement", args.get("--placement", "least-squares"));
+  const SW::Rugosity_measure measure = parse_choice(SW::rugosity_measure_names(), "--measure",
+                                                    args.get("--measure", by_target ? "deviation" : "relative"));
   const bool wireframe = args.has("--wireframe"), quiet = args.has("--quiet"), collapse = args.has("--collapse");
   const std::string out = args.get("--output");
   if (!collapse && args.has("--prefusion")) throw Usage_error("--prefusion needs --collapse");

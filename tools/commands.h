@@ -5,6 +5,8 @@
 #ifndef SW_TOOLS_COMMANDS_H
 #define SW_TOOLS_COMMANDS_H
 
+#include <CGAL/Spherical_wavelet/name_tables.h>
+
 #include <cctype>
 #include <cstdio>
 #include <functional>
@@ -20,6 +22,15 @@ namespace sw_tool {
 struct Usage_error : std::runtime_error {
   explicit Usage_error(const std::string& s) : std::runtime_error(s) {}
 };
+
+/// The value that `option`'s text `s` names in the library's table, or a usage
+/// error listing the names.
+template <class Value>
+Value parse_choice(const CGAL::Spherical_wavelet::Name_table<Value>& table, const std::string& option,
+                   const std::string& s) {
+  if (const auto v = CGAL::Spherical_wavelet::value_of_name(table, s)) return *v;
+  throw Usage_error(option + " expects " + CGAL::Spherical_wavelet::name_list(table) + ", got '" + s + "'");
+}
 
 struct Command {
   std::string summary; ///< one line for `spherical_wavelet --help`

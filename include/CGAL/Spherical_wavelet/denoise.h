@@ -59,6 +59,7 @@
 #include <CGAL/Spherical_wavelet/errors.h>
 #include <CGAL/Spherical_wavelet/internal/geometry.h>
 #include <CGAL/Spherical_wavelet/internal/memory.h>
+#include <CGAL/Spherical_wavelet/name_tables.h>
 #include <CGAL/Spherical_wavelet/parameters.h>
 
 #include <CGAL/Point_3.h>
@@ -86,6 +87,13 @@ enum class Level_scaling {
   Halving,   ///< σ_j = σ_{J−1}·2^{j−(J−1)}: the white-noise model (noise averaged over 4 children a level)
   None       ///< σ_j = σ_{J−1} at every level
 };
+
+/// Run-time names of the level scalings (the tool's `--scaling`; name_tables.h).
+inline const Name_table<Level_scaling>& level_scaling_names() {
+  static const Name_table<Level_scaling> t{
+      {"per-level", Level_scaling::Per_level}, {"halving", Level_scaling::Halving}, {"none", Level_scaling::None}};
+  return t;
+}
 
 /// Which part of a geometric detail is thresholded (named parameter `geometry_details`).
 enum class Geometry_details {

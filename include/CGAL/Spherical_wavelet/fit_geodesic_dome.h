@@ -57,6 +57,7 @@
 #include <CGAL/Spherical_wavelet/internal/dome_embedding.h>
 #include <CGAL/Spherical_wavelet/internal/geometry.h>
 #include <CGAL/Spherical_wavelet/internal/nearest_surface_pull.h>
+#include <CGAL/Spherical_wavelet/name_tables.h>
 #include <CGAL/Spherical_wavelet/parameters.h>
 #include <CGAL/Spherical_wavelet/validate_point_cloud.h>
 
@@ -99,6 +100,12 @@ enum class Matching {
   Euclidean    ///< nearest point (paper Fig. 4b)
 };
 
+/// Run-time names of the matchings (the tool's `--matching`; name_tables.h).
+inline const Name_table<Matching>& matching_names() {
+  static const Name_table<Matching> t{{"directional", Matching::Directional}, {"euclidean", Matching::Euclidean}};
+  return t;
+}
+
 /// How the dome is pulled onto the cloud (DESIGN §6).
 enum class Fitting_method {
   /// Beyond the paper (default): every input point pulls the nearest place of the
@@ -110,6 +117,13 @@ enum class Fitting_method {
   /// Euclidean) plus a curvature force.
   Deformable_model
 };
+
+/// Run-time names of the fitting methods (the tool's `--method`; name_tables.h).
+inline const Name_table<Fitting_method>& fitting_method_names() {
+  static const Name_table<Fitting_method> t{{"attraction", Fitting_method::Surface_attraction},
+                                            {"paper", Fitting_method::Deformable_model}};
+  return t;
+}
 
 /// Where, with `Fitting_method::Surface_attraction`, each input point pulls the
 /// dome (data → model).

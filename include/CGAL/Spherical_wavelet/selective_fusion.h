@@ -116,6 +116,7 @@
 #include <CGAL/Spherical_wavelet/internal/color.h>
 #include <CGAL/Spherical_wavelet/internal/geometry.h>
 #include <CGAL/Spherical_wavelet/internal/memory.h>
+#include <CGAL/Spherical_wavelet/name_tables.h>
 #include <CGAL/Spherical_wavelet/parameters.h>
 
 #include <algorithm>
@@ -160,6 +161,25 @@ enum class Vertex_placement {
                          ///< minimise the squared distance, along the normals of the level-J surface,
                          ///< from its vertices to the adaptive surface, all vertices at once (default)
 };
+
+/// Run-time names of the rugosity measures (the tool's `--measure`; name_tables.h).
+inline const Name_table<Rugosity_measure>& rugosity_measure_names() {
+  static const Name_table<Rugosity_measure> t{{"relative", Rugosity_measure::relative},
+                                              {"absolute", Rugosity_measure::absolute},
+                                              {"magnitude", Rugosity_measure::magnitude},
+                                              {"deviation", Rugosity_measure::deviation},
+                                              {"area-error", Rugosity_measure::area_error}};
+  return t;
+}
+
+/// Run-time names of the vertex placements (the tool's `--placement`; name_tables.h).
+inline const Name_table<Vertex_placement>& vertex_placement_names() {
+  static const Name_table<Vertex_placement> t{{"least-squares", Vertex_placement::least_squares},
+                                              {"offset", Vertex_placement::offset},
+                                              {"finest", Vertex_placement::finest_level},
+                                              {"coarsest", Vertex_placement::coarsest_active_level}};
+  return t;
+}
 
 /// One active facet: facet `index` of level `level`.
 struct Active_facet {
