@@ -126,7 +126,7 @@ struct Nothing_done : std::runtime_error {
 
 /// Why the automatic choice of levels (denoise.h) took no level of `m`.
 std::string no_automatic_level(const SW::Multiresolution_model<>& m) {
-  const int lowest = std::max(m.coarsest_level(), SW::internal::denoise::lowest_automatic_level);
+  const int lowest = std::max(m.coarsest_level(), SW::lowest_automatic_threshold_level);
   const int finest_detail = m.finest_level() - 1;
   const std::string force = "; --levels LIST (or --zero-levels LIST) names levels to filter";
   if (finest_detail < lowest)

@@ -189,7 +189,7 @@ int run_label(const std::vector<std::string>& argv) {
   const sw_tool::Args a(argv, {"--level", "--slices", "--tolerance", "--min-points", "--up"}, {"--json", "--quiet"});
   if (a.positional.size() != 1) throw sw_tool::Usage_error("expects one input file (see --help)");
   const std::string& file = a.positional[0];
-  const std::string ext = SW::internal::lower_extension(file);
+  const std::string ext = SW::lower_case_extension(file);
   const auto loader = label_loaders().find(ext);
   if (loader == label_loaders().end()) {
     std::string known;

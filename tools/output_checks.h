@@ -11,6 +11,7 @@
 #include "commands.h"
 
 #include <CGAL/Spherical_wavelet/internal/platform.h>
+#include <CGAL/Spherical_wavelet/read_point_cloud.h>
 
 #include <algorithm>
 #include <cctype>
@@ -34,17 +35,11 @@ struct Output_error : std::runtime_error {
 /// Extension of the model files `fit` and `denoise` write.
 inline const std::string model_extension = "swm";
 
-/// Lower-case extension of `path` without the dot; empty when there is none.
-inline std::string lower_extension(const std::string& path) {
-  std::string e = std::filesystem::path(path).extension().string();
-  if (!e.empty()) e.erase(0, 1);
-  for (char& c : e) c = char(std::tolower((unsigned char)c));
-  return e;
-}
+using CGAL::Spherical_wavelet::lower_case_extension;
 
 /// Usage error unless `out` (given with `option`) ends in .swm.
 inline void check_model_extension(const std::string& option, const std::string& out) {
-  const std::string e = lower_extension(out);
+  const std::string e = lower_case_extension(out);
   if (e != model_extension)
     throw Usage_error(option + " " + out + ": a model file must end in ." + model_extension + " (got " +
                       (e.empty() ? std::string("no extension") : "'." + e + "'") +
@@ -53,7 +48,7 @@ inline void check_model_extension(const std::string& option, const std::string& 
 
 /// Usage error unless `out` ends in a mesh extension the tool writes.
 inline void check_mesh_extension(const std::string& option, const std::string& out) {
-  const std::string e = lower_extension(out);
+  const std::string e = lower_case_extension(out);
   if (e != "off" && e != "ply" && e != "obj")
     throw Usage_error(option + " " + out + ": unknown mesh format " +
                       (e.empty() ? std::string("(no extension)") : "'." + e + "'") + " (accepted: .off, .ply, .obj)");

@@ -370,6 +370,15 @@ struct Level_stats {
 /// thresholding them cost 7 % to 500 %, although the noise tests below do not
 /// always see it (the kitten's saddles hide the curvature bias).
 constexpr int lowest_automatic_level = 3;
+} // namespace denoise
+} // namespace internal
+
+/// The finest-first automatic choice of `threshold_details` and `denoise` never
+/// thresholds a detail level below this one (level 2 was shape on every cloud measured).
+constexpr int lowest_automatic_threshold_level = internal::denoise::lowest_automatic_level;
+
+namespace internal {
+namespace denoise {
 
 /// Bias above which a level is taken as signal (shape), not noise: on 15 fitted
 /// noisy shapes (doc/denoising.md) the noise-dominated levels showed ≤ 0.07 and

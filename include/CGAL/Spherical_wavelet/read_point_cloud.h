@@ -30,15 +30,18 @@
 namespace CGAL {
 namespace Spherical_wavelet {
 
-namespace internal {
-
-inline std::string lower_extension(const std::string& filename) {
+/// The extension of `filename` in lower case, without the dot (`std::filesystem`'s
+/// rule: "a/b.PLY" gives "ply"; "a/.ply" and "a/b" give ""): what the readers
+/// dispatch on.
+inline std::string lower_case_extension(const std::string& filename) {
   std::string ext = std::filesystem::path(filename).extension().string();
   if (!ext.empty()) ext.erase(0, 1); // the dot
   std::transform(ext.begin(), ext.end(), ext.begin(),
                  [](unsigned char c) { return char(std::tolower(c)); });
   return ext;
 }
+
+namespace internal {
 
 inline bool is_point_cloud_format(const std::string& f) { return f == "xyz" || f == "pwn" || f == "ply" || f == "off"; }
 
@@ -116,7 +119,7 @@ Point_cloud<K> read_point_cloud(const std::string& filename) {
   std::ifstream in(filename, std::ios::binary);
   if (!in) throw File_error("cannot open " + quoted + " for reading");
 
-  const std::string ext = internal::lower_extension(filename);
+  const std::string ext = lower_case_extension(filename);
   if (!internal::is_point_cloud_format(ext))
     throw File_error("cannot read " + quoted + ": unknown point cloud format " +
                      (ext.empty() ? std::string("(no extension)") : "'." + ext + "'") +
