@@ -698,6 +698,10 @@ TEST(AdaptiveMeshes, VertexColorMapTakesTheColorChannel) {
     const auto c = model.level_channel("color", x.level)[x.index];
     EXPECT_EQ(dc[v], SW::internal::to_color(c));
   }
+  // vertex_ids(nullptr) means none wanted
+  Mesh s2;
+  SW::adaptive_surface(model, *f.h, a, s2, SWP::vertex_ids(static_cast<std::vector<std::uint32_t>*>(nullptr)));
+  EXPECT_EQ(s2.number_of_vertices(), s.number_of_vertices());
   // a model without the channel leaves the map as it was
   Mesh e;
   auto ec = e.add_property_map<Mesh::Vertex_index, CGAL::IO::Color>("v:color", CGAL::IO::Color(1, 2, 3)).first;

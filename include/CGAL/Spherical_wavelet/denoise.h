@@ -277,11 +277,10 @@ std::array<double, 3> parent_normal(const std::vector<P>& lambda, const Icosahed
     const P& p = lambda[i];
     return std::array<double, 3>{CGAL::to_double(p.x()), CGAL::to_double(p.y()), CGAL::to_double(p.z())};
   };
-  constexpr V3 none{{0, 0, 0}};
-  const V3 n = triangle_normal_or(xyz(N[0]), xyz(N[1]), xyz(N[2]), none);
-  if (n != none) return n;
+  V3 n;
+  if (unit_triangle_normal(xyz(N[0]), xyz(N[1]), xyz(N[2]), n)) return n;
   const V3 r = sub(xyz(k), centroid);
-  return norm(r) > 0 ? unit(r) : none;
+  return norm(r) > 0 ? unit(r) : V3{{0, 0, 0}};
 }
 
 template <class P>

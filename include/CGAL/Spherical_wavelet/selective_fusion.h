@@ -1122,6 +1122,7 @@ std::size_t adaptive_surface(const Multiresolution_model<K>& model, const Icosah
       choose_parameter(get_parameter(np, internal_np::vertex_placement), Vertex_placement::least_squares);
   std::vector<std::uint32_t> ids;
   std::vector<std::uint32_t>* vertex_ids = choose_parameter(get_parameter(np, internal_np::vertex_ids), &ids);
+  if (!vertex_ids) vertex_ids = &ids; // vertex_ids(nullptr): not wanted
   Active_state st(h, facets);
   for (const Active_facet& f : facets.facets)
     if (st.violates_balance(f.level, f.index))
@@ -1252,8 +1253,8 @@ void adaptive_dome(const Multiresolution_model<K>& model, const Icosahedral_hier
 }
 
 /// \brief One call: hierarchy, selective fusion of `model` with `np` (as
-/// `selective_fusion`), and its crack-free surface into `g` (`vertex_placement`
-/// and `vertex_ids` as in `adaptive_surface`).
+/// `selective_fusion`), and its crack-free surface into `g` (`vertex_placement`,
+/// `vertex_ids` and `vertex_color_map` as in `adaptive_surface`).
 /// \returns the active set
 template <class K, class FaceGraph, class NamedParameters = parameters::Default_named_parameters>
 Adaptive_facets simplify_model(const Multiresolution_model<K>& model, FaceGraph& g,

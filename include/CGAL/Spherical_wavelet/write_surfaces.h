@@ -20,7 +20,7 @@
 /// - `use_binary_mode(bool)` (CGAL's name): PLY in binary (default true) or ASCII.
 ///
 /// Text formats are written with 17 significant digits (round-trip exact
-/// doubles), PLY in binary. When the model has a "color" channel (RGB in
+/// doubles), PLY in binary unless `use_binary_mode(false)`. When the model has a "color" channel (RGB in
 /// [0, 1]) and the format can hold it (OFF, PLY), vertices carry colors.
 /// Every file is written atomically: a temporary sibling with the same
 /// extension, renamed over the target once complete.
@@ -157,7 +157,8 @@ void make_level_mesh(const Multiresolution_model<K>& model, int level, const Ico
 /// `file` atomically, in the format of its extension: `.off`, `.ply` or `.obj` (any
 /// case), text with 17 significant digits.
 /// \param np optional `use_binary_mode(bool)` (CGAL's name): PLY in binary (default
-///           true) or ASCII
+///           true) or ASCII; no other parameter is read (the writers get 17 digits and,
+///           for a `Surface_mesh`, its "v:color" property)
 /// \throws File_error for an unknown extension (nothing is created), or when the file
 /// cannot be created or written (the target is left untouched and no temporary file
 /// remains)
@@ -176,15 +177,15 @@ void write_mesh(const std::string& file, const Mesh& mesh, const NamedParameters
     // being printed by CGAL on std::cerr.
     std::ofstream os(out.path(), std::ios::binary | std::ios::trunc);
     if (!os) throw File_error("cannot create '" + file + "': " + std::strerror(errno));
-    const auto np = CGAL::parameters::stream_precision(17);
+    const auto writer_np = CGAL::parameters::stream_precision(17);
     errno = 0;
     if (ext == "ply") {
       CGAL::IO::set_mode(os, binary_ply ? CGAL::IO::BINARY : CGAL::IO::ASCII);
-      ok = CGAL::IO::write_PLY(os, mesh, np);
+      ok = CGAL::IO::write_PLY(os, mesh, writer_np);
     } else if (ext == "obj") {
-      ok = CGAL::IO::write_OBJ(os, mesh, np);
+      ok = CGAL::IO::write_OBJ(os, mesh, writer_np);
     } else {
-      ok = CGAL::IO::write_OFF(os, mesh, np);
+      ok = CGAL::IO::write_OFF(os, mesh, writer_np);
     }
     os.flush();
     ok = ok && bool(os);

@@ -38,14 +38,22 @@ inline double det(const V3& a, const V3& b, const V3& c) { return dot(a, cross(b
 /// Area of the flat triangle (a, b, c).
 inline double triangle_area(const V3& a, const V3& b, const V3& c) { return 0.5 * norm(cross(sub(b, a), sub(c, a))); }
 
-/// Unit normal of the triangle (a, b, c), counter-clockwise seen from where it
-/// points; `fallback` when the triangle is degenerate: |(b−a)×(c−a)| at most 1e-12
-/// of |b−a|² + |c−a|² (scale-free: flat to rounding, whatever the units).
+/// Whether the triangle (a, b, c) has a normal, and if so its unit normal in `n`,
+/// counter-clockwise seen from where it points. It has none when degenerate:
+/// |(b−a)×(c−a)| at most 1e-12 of |b−a|² + |c−a|² (scale-free: flat to rounding,
+/// whatever the units).
+inline bool unit_triangle_normal(const V3& a, const V3& b, const V3& c, V3& n) {
+  const V3 u = sub(b, a), v = sub(c, a), m = cross(u, v);
+  const double len = norm(m);
+  if (!(len > 1e-12 * (dot(u, u) + dot(v, v)))) return false;
+  n = {m[0] / len, m[1] / len, m[2] / len};
+  return true;
+}
+
+/// The unit normal of `unit_triangle_normal`, or `fallback` when there is none.
 inline V3 triangle_normal_or(const V3& a, const V3& b, const V3& c, const V3& fallback) {
-  const V3 u = sub(b, a), v = sub(c, a), n = cross(u, v);
-  const double len = norm(n);
-  if (!(len > 1e-12 * (dot(u, u) + dot(v, v)))) return fallback;
-  return {n[0] / len, n[1] / len, n[2] / len};
+  V3 n;
+  return unit_triangle_normal(a, b, c, n) ? n : fallback;
 }
 
 /// Diagonal of the box with corners `lo` and `hi` (any indexable triples).
