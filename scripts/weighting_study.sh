@@ -9,10 +9,14 @@ set -euo pipefail
 root=$(cd "$(dirname "$0")/.." && pwd)
 build=$(realpath -m "${1:-$root/build}")
 "$root/scripts/install_deps.sh" --study
-if [[ ! -d "$build/data/data/meshes" ]]; then
-  mkdir -p "$build/data"
-  tar xzf /usr/share/doc/libcgal-dev/data.tar.gz -C "$build/data" data/meshes
-fi
+# the study's real shapes (scripts/test.sh unpacks only some of the data set)
+for m in bull camel armadillo bunny00; do
+  if [[ ! -f "$build/data/data/meshes/$m.off" ]]; then
+    mkdir -p "$build/data"
+    tar xzf /usr/share/doc/libcgal-dev/data.tar.gz -C "$build/data" data/meshes
+    break
+  fi
+done
 [[ -f "$build/CMakeCache.txt" ]] || cmake -S "$root" -B "$build" -DCMAKE_BUILD_TYPE=Release
 cmake --build "$build" --target weighting_study -j "$(nproc)"
 out="$build/weighting_study"
