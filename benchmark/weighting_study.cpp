@@ -83,12 +83,6 @@ std::string format(const char* f, ...) {
 
 double norm(const Point& p) { return std::sqrt(p.x() * p.x() + p.y() * p.y() + p.z() * p.z()); }
 
-double diagonal(const std::vector<Point>& p) {
-  const auto [lo, hi] = SYN::internal::bounding_box(p);
-  return std::sqrt((hi[0] - lo[0]) * (hi[0] - lo[0]) + (hi[1] - lo[1]) * (hi[1] - lo[1]) +
-                   (hi[2] - lo[2]) * (hi[2] - lo[2]));
-}
-
 double median(std::vector<double> v) {
   if (v.empty()) return 0;
   std::nth_element(v.begin(), v.begin() + std::ptrdiff_t(v.size() / 2), v.end());
@@ -113,7 +107,7 @@ Shape synthetic(const std::string& name, const S& s, std::size_t n) {
   SYN::add_gaussian_noise(c, 0.005, 2);
   r.noisy = c.points;
   r.truth = s.sample(truth_samples, 3).points;
-  r.diag = diagonal(r.truth);
+  r.diag = SYN::internal::bounding_box_diagonal(r.truth);
   return r;
 }
 
@@ -155,7 +149,7 @@ Shape real(const std::string& dir, const std::string& name) {
   c.points = v;
   SYN::add_gaussian_noise(c, 0.005, 2);
   r.noisy = c.points;
-  r.diag = diagonal(v);
+  r.diag = SYN::internal::bounding_box_diagonal(v);
   return r;
 }
 
@@ -206,10 +200,6 @@ Solid solid(const std::vector<Triangle>& tris) {
   }
   for (int i = 0; i < 3; ++i) s.centroid[i] = s.centroid[i] / s.volume + (i == 0 ? o.x() : i == 1 ? o.y() : o.z());
   return s;
-}
-
-double distance(const std::array<double, 3>& a, const std::array<double, 3>& b) {
-  return std::sqrt((a[0] - b[0]) * (a[0] - b[0]) + (a[1] - b[1]) * (a[1] - b[1]) + (a[2] - b[2]) * (a[2] - b[2]));
 }
 
 /// One weighting: its name, the child weights of levels 1..J and its measure α
@@ -466,7 +456,7 @@ int main(int argc, char** argv) try {
         for (std::size_t wi = 0; wi < W.size(); ++wi) {
           const Solid sj = solid(level_triangles(h, j, L[wi][std::size_t(j)]));
           row.push_back(format("%+.2f %% / %.3f %%", 100 * (sj.volume / fine[wi].volume - 1),
-                               100 * distance(sj.centroid, fine[wi].centroid) / s.diag));
+                               100 * SW::internal::distance(sj.centroid, fine[wi].centroid) / s.diag));
         }
         t_vol.rows.push_back(row);
       }
@@ -484,7 +474,7 @@ int main(int argc, char** argv) try {
         };
         const auto mJ = mean(J);
         double d = 0;
-        for (int j = 0; j < J; ++j) d = std::max(d, distance(mean(j), mJ) / s.diag);
+        for (int j = 0; j < J; ++j) d = std::max(d, SW::internal::distance(mean(j), mJ) / s.diag);
         return d;
       };
       std::vector<std::string> re{s.name, "exact areas: max_j drift / diagonal"},
