@@ -740,6 +740,128 @@ TEST(SelectiveFusion, RejectsBadParameters) {
   EXPECT_THROW(SW::selective_fusion(f.model, small, SWP::threshold(0.1)), SW::Invalid_input);
 }
 
+TEST(SelectivePolicies, EachRunTimeNameIsItsPolicy) {
+  // the enum and the policy it names give the same numbers, bit for bit
+  const Fitted& f = fitted(SY::Surface_of_revolution<K>::vase());
+  const std::pair<SW::Rugosity_measure, std::vector<std::vector<double>>> measures[] = {
+      {SW::Rugosity_measure::relative, SW::rugosity_levels(f.model, *f.h, SW::Relative_rugosity())},
+      {SW::Rugosity_measure::absolute, SW::rugosity_levels(f.model, *f.h, SW::Absolute_rugosity())},
+      {SW::Rugosity_measure::magnitude, SW::rugosity_levels(f.model, *f.h, SW::Magnitude_rugosity())},
+      {SW::Rugosity_measure::deviation, SW::rugosity_levels(f.model, *f.h, SW::Deviation_rugosity())},
+      {SW::Rugosity_measure::area_error, SW::rugosity_levels(f.model, *f.h, SW::Area_error_rugosity())}};
+  for (const auto& [m, r] : measures) {
+    EXPECT_EQ(SW::rugosity_levels(f.model, *f.h, m), r) << SW::name_of_value(SW::rugosity_measure_names(), m);
+    ASSERT_EQ(r.size(), std::size_t(kLevel));
+    EXPECT_GT(*std::max_element(r[kLevel - 1].begin(), r[kLevel - 1].end()), 0.0);
+  }
+  EXPECT_EQ(SW::rugosity_levels(f.model, *f.h), measures[0].second); // the default is relative
+  EXPECT_NE(measures[0].second, measures[1].second);
+  // through selective_fusion's named parameter, as through its rugosity overload
+  for (const auto& [m, r] : measures) {
+    const auto a = SW::selective_fusion(f.model, *f.h, SWP::rugosity_measure(m).target_faces(3000));
+    const auto b = SW::selective_fusion(*f.h, kLevel, r, SWP::target_faces(3000));
+    EXPECT_EQ(a.facets, b.facets) << SW::name_of_value(SW::rugosity_measure_names(), m);
+  }
+  // the defaults: deviation for a target, relative for a threshold alone
+  EXPECT_EQ(SW::selective_fusion(f.model, *f.h, SWP::target_faces(3000)).facets,
+            SW::selective_fusion(f.model, *f.h, SWP::rugosity_measure(SW::Deviation_rugosity()).target_faces(3000)).facets);
+  EXPECT_EQ(SW::selective_fusion(f.model, *f.h, SWP::threshold(0.02)).facets,
+            SW::selective_fusion(f.model, *f.h, SWP::rugosity_measure(SW::Relative_rugosity()).threshold(0.02)).facets);
+  // placements
+  const auto a = SW::selective_fusion(f.model, *f.h, SWP::target_faces(2000));
+  const std::pair<SW::Vertex_placement, std::vector<std::array<double, 3>>> placements[] = {
+      {SW::Vertex_placement::least_squares, SW::adaptive_surface_vertices(f.model, *f.h, a, SW::Least_squares_placement())},
+      {SW::Vertex_placement::offset, SW::adaptive_surface_vertices(f.model, *f.h, a, SW::Offset_placement())},
+      {SW::Vertex_placement::finest_level, SW::adaptive_surface_vertices(f.model, *f.h, a, SW::Finest_level_placement())},
+      {SW::Vertex_placement::coarsest_active_level,
+       SW::adaptive_surface_vertices(f.model, *f.h, a, SW::Coarsest_active_level_placement())}};
+  auto same = [](const std::vector<std::array<double, 3>>& x, const std::vector<std::array<double, 3>>& y) {
+    if (x.size() != y.size()) return false;
+    for (std::size_t i = 0; i < x.size(); ++i)
+      for (int c = 0; c < 3; ++c)
+        if (!(x[i][c] == y[i][c]) && !(std::isnan(x[i][c]) && std::isnan(y[i][c]))) return false;
+    return true;
+  };
+  for (const auto& [p, v] : placements) {
+    EXPECT_TRUE(same(SW::adaptive_surface_vertices(f.model, *f.h, a, p), v))
+        << SW::name_of_value(SW::vertex_placement_names(), p);
+    Mesh by_name, by_policy;
+    SW::adaptive_surface(f.model, *f.h, a, by_name, SWP::vertex_placement(p));
+    std::vector<std::uint32_t> ids;
+    const std::size_t faces = SW::adaptive_surface(f.model, *f.h, a, by_policy, SWP::vertex_placement(p).vertex_ids(&ids));
+    EXPECT_EQ(faces, a.surface_faces);
+    std::size_t i = 0, wrong = 0;
+    for (auto vd : by_policy.vertices()) {
+      const auto& q = by_policy.point(vd);
+      const auto& w = v[ids[i++]];
+      wrong += q.x() != w[0] || q.y() != w[1] || q.z() != w[2];
+    }
+    EXPECT_EQ(wrong, 0u);
+  }
+  EXPECT_TRUE(same(SW::adaptive_surface_vertices(f.model, *f.h, a), placements[0].second)); // the default
+  EXPECT_FALSE(same(placements[0].second, placements[1].second));
+}
+
+TEST(SelectivePolicies, PoliciesOfTheCallersOwnAndParameterisedOnes) {
+  const Fitted& f = fitted(SY::Surface_of_revolution<K>::vase());
+  // a measure of the caller's: the parent's level-j node height |z|, so that fusion
+  // with a threshold keeps fine facets only above |z| = 0.5 (levels below `coarsest` empty)
+  struct Height {
+    int* calls;
+    std::vector<std::vector<double>> operator()(const Model& m, const SW::Icosahedral_hierarchy&, int coarsest) const {
+      ++*calls;
+      std::vector<std::vector<double>> r(std::size_t(m.finest_level()));
+      for (int j = coarsest; j < m.finest_level(); ++j)
+        for (const auto& p : m.level_points(j)) r[j].push_back(std::abs(p.z()));
+      return r;
+    }
+  };
+  int calls = 0;
+  const auto a = SW::selective_fusion(f.model, *f.h, SWP::rugosity_measure(Height{&calls}).threshold(0.5).fusion_steps(2));
+  EXPECT_EQ(calls, 1);
+  const auto lam = f.model.level_points(kLevel - 1);
+  std::size_t fused = 0;
+  for (const auto& af : a.facets)
+    if (af.level == kLevel - 1) {
+      EXPECT_LT(std::abs(lam[af.index].z()), 0.5);
+      ++fused;
+    }
+  EXPECT_GT(fused, 0u);
+  EXPECT_EQ(a.count(kLevel - 3), 0u); // two steps
+  // a placement of the caller's: the level-J positions scaled by 2 reach the mesh
+  struct Doubled {
+    std::vector<std::array<double, 3>> operator()(const SW::Adaptive_surface_input<K>& in) const {
+      auto p = in.finest_positions();
+      for (auto& q : p)
+        for (double& c : q) c *= 2;
+      return p;
+    }
+  };
+  Mesh fine, doubled;
+  SW::adaptive_surface(f.model, *f.h, a, fine, SWP::vertex_placement(SW::Finest_level_placement()));
+  SW::adaptive_surface(f.model, *f.h, a, doubled, SWP::vertex_placement(Doubled()));
+  ASSERT_EQ(fine.number_of_vertices(), doubled.number_of_vertices());
+  auto vd = doubled.vertices().begin();
+  for (auto v : fine.vertices()) {
+    EXPECT_EQ(doubled.point(*vd).x(), 2 * fine.point(v).x());
+    ++vd;
+  }
+  // Offset_placement's fraction: a quarter of the offset moves the vertices about half as far
+  const auto a2 = SW::selective_fusion(f.model, *f.h, SWP::target_faces(2000));
+  const auto P0 = SW::adaptive_surface_vertices(f.model, *f.h, a2, SW::Finest_level_placement());
+  const auto Ph = SW::adaptive_surface_vertices(f.model, *f.h, a2, SW::Offset_placement(0.5));
+  const auto Pq = SW::adaptive_surface_vertices(f.model, *f.h, a2, SW::Offset_placement(0.25));
+  double move_h = 0, move_q = 0;
+  for (std::size_t v = 0; v < P0.size(); ++v)
+    if (!std::isnan(P0[v][0]))
+      for (int c = 0; c < 3; ++c) move_h += std::abs(Ph[v][c] - P0[v][c]), move_q += std::abs(Pq[v][c] - P0[v][c]);
+  EXPECT_GT(move_h, 0.0);
+  EXPECT_GT(move_q, 0.4 * move_h);
+  EXPECT_LT(move_q, 0.6 * move_h);
+  EXPECT_THROW(SW::Offset_placement(0.0), SW::Invalid_input);
+  EXPECT_THROW(SW::Offset_placement(1.5), SW::Invalid_input);
+}
+
 // ------------------------------------------------------- fusion + edge collapse
 
 namespace {

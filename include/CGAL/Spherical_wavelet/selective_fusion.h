@@ -97,7 +97,40 @@
 /// level L); it shrinks curved parts (a larger Hausdorff distance than
 /// `finest_level`'s), kept for comparison.
 ///
-/// This header needs only BGL-level CGAL (Euler operations): no PMP, no AABB tree.
+/// **Policies.** The rugosity measure and the vertex placement are policies, passed
+/// as named parameters the way `edge_collapse` takes its cost and placement:
+/// `rugosity_measure(Deviation_rugosity())`, `vertex_placement(Offset_placement(0.4))`.
+/// The built-in ones are in `Policies/Selective_fusion/`; the enums
+/// `Rugosity_measure` and `Vertex_placement` name them at run time (their name
+/// tables are the tool's `--measure` and `--placement`) and are accepted wherever a
+/// policy is. A model of the concept `RugosityMeasure` provides
+/// \code
+///   // rugosity of every parent of levels coarsest..J−1 (result[j], size J; coarsest < J)
+///   template <class K> std::vector<std::vector<double>>
+///   operator()(const Multiresolution_model<K>&, const Icosahedral_hierarchy&, int coarsest) const;
+/// \endcode
+/// and a model of `AdaptiveVertexPlacement`
+/// \code
+///   // a position for every hierarchy vertex of level J that the surface uses
+///   template <class K> std::vector<std::array<double, 3>>
+///   operator()(const Adaptive_surface_input<K>&) const;
+/// \endcode
+///
+/// | family     | policy (Policies/Selective_fusion/) | run-time name  | default of            |
+/// |------------|-------------------------------------|----------------|-----------------------|
+/// | rugosity   | `Relative_rugosity`                 | `relative`     | `threshold`           |
+/// | rugosity   | `Absolute_rugosity`                 | `absolute`     |                       |
+/// | rugosity   | `Magnitude_rugosity`                | `magnitude`    |                       |
+/// | rugosity   | `Deviation_rugosity`                | `deviation`    | `target_faces`        |
+/// | rugosity   | `Area_error_rugosity`               | `area-error`   |                       |
+/// | placement  | `Least_squares_placement`           | `least-squares`| `adaptive_surface`    |
+/// | placement  | `Offset_placement`                  | `offset`       |                       |
+/// | placement  | `Finest_level_placement`            | `finest`       |                       |
+/// | placement  | `Coarsest_active_level_placement`   | `coarsest`     |                       |
+///
+/// The machinery (active set, balance, triangulation, the offsets' solver) is in
+/// `internal/Selective_fusion/`. This header needs only BGL-level CGAL (Euler
+/// operations): no PMP, no AABB tree.
 ///
 /// **Colors.** With `vertex_color_map(m)`, `adaptive_surface` and `adaptive_dome`
 /// also give every vertex they add the model's "color" channel (a vertex property
@@ -109,12 +142,26 @@
 #ifndef CGAL_SPHERICAL_WAVELET_SELECTIVE_FUSION_H
 #define CGAL_SPHERICAL_WAVELET_SELECTIVE_FUSION_H
 
+#include <CGAL/Spherical_wavelet/Adaptive_facets.h>
 #include <CGAL/Spherical_wavelet/Icosahedral_hierarchy.h>
 #include <CGAL/Spherical_wavelet/Multiresolution_model.h>
+#include <CGAL/Spherical_wavelet/Policies/Selective_fusion/Absolute_rugosity.h>
+#include <CGAL/Spherical_wavelet/Policies/Selective_fusion/Adaptive_surface_input.h>
+#include <CGAL/Spherical_wavelet/Policies/Selective_fusion/Area_error_rugosity.h>
+#include <CGAL/Spherical_wavelet/Policies/Selective_fusion/Coarsest_active_level_placement.h>
+#include <CGAL/Spherical_wavelet/Policies/Selective_fusion/Deviation_rugosity.h>
+#include <CGAL/Spherical_wavelet/Policies/Selective_fusion/Finest_level_placement.h>
+#include <CGAL/Spherical_wavelet/Policies/Selective_fusion/Least_squares_placement.h>
+#include <CGAL/Spherical_wavelet/Policies/Selective_fusion/Magnitude_rugosity.h>
+#include <CGAL/Spherical_wavelet/Policies/Selective_fusion/Offset_placement.h>
+#include <CGAL/Spherical_wavelet/Policies/Selective_fusion/Relative_rugosity.h>
 #include <CGAL/Spherical_wavelet/errors.h>
 #include <CGAL/Spherical_wavelet/hierarchy_meshes.h>
+#include <CGAL/Spherical_wavelet/internal/Selective_fusion/Active_state.h>
+#include <CGAL/Spherical_wavelet/internal/Selective_fusion/rugosity.h>
+#include <CGAL/Spherical_wavelet/internal/Selective_fusion/triangulate.h>
+#include <CGAL/Spherical_wavelet/internal/Selective_fusion/vertex_placement.h>
 #include <CGAL/Spherical_wavelet/internal/color.h>
-#include <CGAL/Spherical_wavelet/internal/geometry.h>
 #include <CGAL/Spherical_wavelet/internal/memory.h>
 #include <CGAL/Spherical_wavelet/name_tables.h>
 #include <CGAL/Spherical_wavelet/parameters.h>
@@ -137,7 +184,8 @@
 namespace CGAL {
 namespace Spherical_wavelet {
 
-/// How the rugosity of a parent is measured from its details (see the file comment).
+/// The built-in rugosity measures by run-time name (see the file comment): each value
+/// stands for the policy of its name, e.g. `relative` for `Relative_rugosity`.
 enum class Rugosity_measure {
   relative, ///< Σ|n·γ_l| / (4 s): normal details over the parent's size (default)
   absolute, ///< Σ|n·γ_l| / (4 D): normal details over the object's size D (the model's
@@ -151,7 +199,8 @@ enum class Rugosity_measure {
              ///< level to J, as `deviation`): the greedy choice for the mean distance
 };
 
-/// Where the vertices of the adaptive surface go (see the file comment).
+/// The built-in vertex placements by run-time name (see the file comment): each value
+/// stands for the policy of its name, e.g. `least_squares` for `Least_squares_placement`.
 enum class Vertex_placement {
   finest_level,          ///< the level-J surface position
   coarsest_active_level, ///< the level-L surface position, L = coarsest active facet with v as corner
@@ -181,245 +230,46 @@ inline const Name_table<Vertex_placement>& vertex_placement_names() {
   return t;
 }
 
-/// One active facet: facet `index` of level `level`.
-struct Active_facet {
-  int level = 0;            ///< j
-  std::uint32_t index = 0;  ///< k, hierarchical index in level j
-  /// Ordered by (level, index).
-  friend bool operator<(const Active_facet& a, const Active_facet& b) {
-    return a.level != b.level ? a.level < b.level : a.index < b.index;
-  }
-  /// Same level and index.
-  friend bool operator==(const Active_facet& a, const Active_facet& b) {
-    return a.level == b.level && a.index == b.index;
-  }
-};
-
-/// \brief An adaptive set of active facets: a partition of the sphere into facets
-/// of levels ≤ J (every level-J facet lies in exactly one active facet).
-struct Adaptive_facets {
-  int finest_level = 0;              ///< J, the level fusion started from
-  std::vector<Active_facet> facets;  ///< sorted by (level, index)
-  std::size_t surface_faces = 0;     ///< triangles of the crack-free surface of this set
-  bool target_reached = true;        ///< false if `target_faces` could not be reached
-
-  /// Number of active facets of level j.
-  std::size_t count(int level) const {
-    return std::size_t(std::count_if(facets.begin(), facets.end(),
-                                     [level](const Active_facet& f) { return f.level == level; }));
-  }
-};
-
 namespace internal {
 namespace fusion {
 
-// the package's vector geometry, seen by the functions below that use this namespace
-using internal::V3;
-using internal::cross;
-using internal::dot;
-using internal::norm;
-using internal::sub;
-
-/// Distance to the plane through a, b, c (to a when the triangle is degenerate).
-struct Corner_plane {
-  V3 a, n{{0, 0, 0}};
-  bool flat = false; // degenerate: no plane
-  Corner_plane(const V3& a_, const V3& b, const V3& c) : a(a_) {
-    n = cross(sub(b, a), sub(c, a));
-    const double nn = norm(n);
-    flat = !(nn > 0);
-    if (!flat)
-      for (int i = 0; i < 3; ++i) n[i] /= nn;
-  }
-  double distance(const V3& p) const { return flat ? norm(sub(p, a)) : std::abs(dot(n, sub(p, a))); }
-};
-
-/// State of a facet of some level in an adaptive set.
-enum State : unsigned char {
-  covered = 0, ///< an ancestor is active
-  active = 1,  ///< a leaf of the set
-  refined = 2  ///< some descendant is active
-};
-
-/// The adaptive set as one state byte per facet of every level 0..J
-/// (≈ 1.33·F_J bytes): constant-time neighbor-level queries.
-class Active_state {
-public:
-  Active_state(const Icosahedral_hierarchy& h, int J) : h_(h), J_(J), s_(std::size_t(J) + 1) {
-    for (int j = 0; j <= J; ++j) s_[j].assign(number_of_facets(j), j == J ? active : refined);
-  }
-
-  /// From a list of facets; throws Invalid_input unless it is a partition.
-  Active_state(const Icosahedral_hierarchy& h, const Adaptive_facets& a) : h_(h), J_(a.finest_level) {
-    if (J_ < 0 || J_ > h.max_level())
-      throw Invalid_input("adaptive facets: finest level " + std::to_string(J_) + " not in the hierarchy's 0.." +
-                          std::to_string(h.max_level()));
-    s_.resize(std::size_t(J_) + 1);
-    for (int j = 0; j <= J_; ++j) s_[j].assign(number_of_facets(j), covered);
-    for (const Active_facet& f : a.facets) {
-      if (f.level < 0 || f.level > J_ || f.index >= number_of_facets(f.level))
-        throw Invalid_input("adaptive facets: no facet " + std::to_string(f.index) + " at level " +
-                            std::to_string(f.level));
-      if (s_[f.level][f.index] != covered)
-        throw Invalid_input("adaptive facets: facet (" + std::to_string(f.level) + ", " + std::to_string(f.index) +
-                            ") overlaps another active facet");
-      s_[f.level][f.index] = active;
-      std::size_t k = f.index;
-      for (int i = f.level - 1; i >= 0; --i) {
-        k >>= 2;
-        if (s_[i][k] == active)
-          throw Invalid_input("adaptive facets: facet (" + std::to_string(f.level) + ", " +
-                              std::to_string(f.index) + ") lies inside the active facet (" + std::to_string(i) +
-                              ", " + std::to_string(k) + ")");
-        if (s_[i][k] == refined) break; // the rest of the chain is marked already
-        s_[i][k] = refined;
-      }
+/// `f(policy)` with the policy `m` names, or `f(m)` when `m` is a policy already:
+/// the one place where a run-time choice becomes a type.
+template <class Measure, class F>
+decltype(auto) with_rugosity_measure(const Measure& m, F&& f) {
+  if constexpr (std::is_same<Measure, Rugosity_measure>::value) {
+    switch (m) {
+    case Rugosity_measure::absolute: return f(Absolute_rugosity());
+    case Rugosity_measure::magnitude: return f(Magnitude_rugosity());
+    case Rugosity_measure::deviation: return f(Deviation_rugosity());
+    case Rugosity_measure::area_error: return f(Area_error_rugosity());
+    case Rugosity_measure::relative: break;
     }
-    // coverage: every level-0 facet and every child of a refined facet is used
-    for (std::size_t k = 0; k < s_[0].size(); ++k)
-      if (s_[0][k] == covered) throw hole(0, k);
-    for (int j = 0; j < J_; ++j)
-      for (std::size_t k = 0; k < s_[j].size(); ++k)
-        if (s_[j][k] == refined)
-          for (int l = 0; l < 4; ++l)
-            if (s_[j + 1][4 * k + l] == covered) throw hole(j + 1, 4 * k + l);
-  }
-
-  int finest_level() const { return J_; }
-  State state(int j, std::size_t k) const { return State(s_[j][k]); }
-  const Icosahedral_hierarchy& hierarchy() const { return h_; }
-
-  bool children_active(int j, std::size_t k) const {
-    if (j >= J_) return false;
-    const auto& c = s_[j + 1];
-    return c[4 * k] == active && c[4 * k + 1] == active && c[4 * k + 2] == active && c[4 * k + 3] == active;
-  }
-
-  /// Is edge e of facet (j, k) split, i.e. is the facet across it refined?
-  bool split(int j, std::size_t k, int e) const { return s_[j][h_.neighbors(j, k)[e]] == refined; }
-
-  /// Triangles of active facet (j, k) in the crack-free surface.
-  int triangles(int j, std::size_t k) const {
-    return 1 + int(split(j, k, 0)) + int(split(j, k, 1)) + int(split(j, k, 2));
-  }
-
-  /// Does leaf (j, k) meet, along one of its edges, an active facet ≥ 2 levels finer?
-  bool violates_balance(int j, std::size_t k) const {
-    for (int e = 0; e < 3; ++e)
-      if (too_fine_across(j, k, e)) return true;
-    return false;
-  }
-
-  /// Would facet (j, k), made a leaf, meet an active facet ≥ 2 levels finer?
-  /// (Same test as `violates_balance`: it reads only the neighbors' states.)
-  bool can_fuse(int j, std::size_t k) const { return !violates_balance(j, k); }
-
-  /// Makes the refined parent (j, k) with 4 active children a leaf.
-  void fuse(int j, std::size_t k) {
-    s_[j][k] = active;
-    for (int l = 0; l < 4; ++l) s_[j + 1][4 * k + l] = covered;
-  }
-
-  /// Makes leaf (j, k), j < J, refined with its 4 children active.
-  void split_leaf(int j, std::size_t k) {
-    s_[j][k] = refined;
-    for (int l = 0; l < 4; ++l) s_[j + 1][4 * k + l] = active;
-  }
-
-  /// Change of the surface's triangle count if the refined parent (j, k), whose
-  /// children are active, were fused (counted locally: only the parent, its
-  /// children and its same-level active neighbors change).
-  long fusion_delta(int j, std::size_t k) {
-    const auto& N = h_.neighbors(j, k);
-    long before = 0, after = 0;
-    for (int l = 0; l < 4; ++l) before += triangles(j + 1, 4 * k + l);
-    for (int e = 0; e < 3; ++e)
-      if (s_[j][N[e]] == active) before += triangles(j, N[e]);
-    fuse(j, k);
-    after += triangles(j, k);
-    for (int e = 0; e < 3; ++e)
-      if (s_[j][N[e]] == active) after += triangles(j, N[e]);
-    // undo
-    s_[j][k] = refined;
-    for (int l = 0; l < 4; ++l) s_[j + 1][4 * k + l] = active;
-    return after - before;
-  }
-
-  /// The active ancestor (level, index) of a covered facet (j, k).
-  std::pair<int, std::size_t> active_ancestor(int j, std::size_t k) const {
-    while (j > 0 && s_[j][k] != active) {
-      --j;
-      k >>= 2;
-    }
-    return {j, k};
-  }
-
-  std::size_t total_triangles() const {
-    std::size_t t = 0;
-    for (int j = 0; j <= J_; ++j)
-      for (std::size_t k = 0; k < s_[j].size(); ++k)
-        if (s_[j][k] == active) t += std::size_t(triangles(j, k));
-    return t;
-  }
-
-  Adaptive_facets to_facets() const {
-    Adaptive_facets a;
-    a.finest_level = J_;
-    for (int j = 0; j <= J_; ++j)
-      for (std::size_t k = 0; k < s_[j].size(); ++k)
-        if (s_[j][k] == active) a.facets.push_back({j, std::uint32_t(k)});
-    a.surface_faces = total_triangles();
-    return a;
-  }
-
-private:
-  bool too_fine_across(int j, std::size_t k, int e) const {
-    const std::size_t n = h_.neighbors(j, k)[e];
-    if (s_[j][n] != refined) return false;
-    const int e2 = h_.edge_towards(j, n, k);
-    // the children of n along its edge e2: the corner children at its vertices e2 and e2+1
-    return s_[j + 1][4 * n + 1 + std::size_t(e2)] == refined ||
-           s_[j + 1][4 * n + 1 + std::size_t((e2 + 1) % 3)] == refined;
-  }
-
-  static Invalid_input hole(int j, std::size_t k) {
-    return Invalid_input("adaptive facets: facet (" + std::to_string(j) + ", " + std::to_string(k) +
-                         ") is covered by no active facet");
-  }
-
-  const Icosahedral_hierarchy& h_;
-  int J_;
-  std::vector<std::vector<unsigned char>> s_;
-};
-
-/// Refines until balanced (worklist; each split may force coarser neighbors to split).
-inline void balance(Active_state& st) {
-  const Icosahedral_hierarchy& h = st.hierarchy();
-  std::vector<std::pair<int, std::size_t>> work;
-  for (int j = 0; j < st.finest_level(); ++j)
-    for (std::size_t k = 0; k < number_of_facets(j); ++k)
-      if (st.state(j, k) == active) work.push_back({j, k});
-  while (!work.empty()) {
-    const auto [j, k] = work.back();
-    work.pop_back();
-    if (j >= st.finest_level() || st.state(j, k) != active || !st.violates_balance(j, k)) continue;
-    st.split_leaf(j, k);
-    for (int l = 0; l < 4; ++l) work.push_back({j + 1, 4 * k + std::size_t(l)});
-    // a coarser neighbor may now face a facet two levels finer
-    for (int e = 0; e < 3; ++e) {
-      const std::size_t n = h.neighbors(j, k)[e];
-      if (st.state(j, n) == covered) work.push_back(st.active_ancestor(j, n));
-    }
+    return f(Relative_rugosity());
+  } else {
+    return f(m);
   }
 }
 
-template <class P>
-V3 xyz(const P& p) {
-  return {CGAL::to_double(p[0]), CGAL::to_double(p[1]), CGAL::to_double(p[2])};
+/// As `with_rugosity_measure`, for vertex placements.
+template <class Placement, class F>
+decltype(auto) with_vertex_placement(const Placement& p, F&& f) {
+  if constexpr (std::is_same<Placement, Vertex_placement>::value) {
+    switch (p) {
+    case Vertex_placement::finest_level: return f(Finest_level_placement());
+    case Vertex_placement::coarsest_active_level: return f(Coarsest_active_level_placement());
+    case Vertex_placement::offset: return f(Offset_placement());
+    case Vertex_placement::least_squares: break;
+    }
+    return f(Least_squares_placement());
+  } else {
+    return f(p);
+  }
 }
 
 } // namespace fusion
 } // namespace internal
+
 
 /// \brief Rugosity of every parent facet of level j from λ_j and λ_j+1 (see the
 /// file comment for the definition).
@@ -447,119 +297,30 @@ std::vector<double> rugosity(const Icosahedral_hierarchy& h, int level, const Po
     throw Invalid_input("rugosity: the deviation and area_error measures need the finest level (use rugosity_levels)");
   if (measure == Rugosity_measure::absolute && !(diagonal > 0 && std::isfinite(diagonal)))
     throw Invalid_input("rugosity: the object's size must be positive and finite");
-  std::vector<double> r(number_of_facets(level));
-  for (std::size_t k = 0; k < r.size(); ++k) {
-    const V3 p = xyz(parents[k]);
-    const auto& N = h.neighbors(level, k);
-    const V3 q0 = xyz(parents[N[0]]), q1 = xyz(parents[N[1]]), q2 = xyz(parents[N[2]]);
-    const double s = (norm(sub(p, q0)) + norm(sub(p, q1)) + norm(sub(p, q2))) / 3.0;
-    V3 g[4];
-    for (int l = 0; l < 4; ++l) g[l] = sub(xyz(children[4 * k + std::size_t(l)]), p); // γ_l, eq. 14
-    double num = 0;
-    if (measure == Rugosity_measure::magnitude) {
-      for (int l = 0; l < 4; ++l) num += norm(g[l]);
-    } else {
-      V3 n = cross(sub(q1, q0), sub(q2, q0));
-      double nn = norm(n);
-      if (!(nn > 1e-12 * s * s)) { // neighbors (nearly) collinear: use the corner children's plane
-        n = cross(sub(g[2], g[1]), sub(g[3], g[1]));
-        nn = norm(n);
-      }
-      if (nn > 0)
-        for (int l = 0; l < 4; ++l) num += std::abs(dot(n, g[l])) / nn;
-      else
-        for (int l = 0; l < 4; ++l) num += norm(g[l]);
-    }
-    const double size = measure == Rugosity_measure::absolute ? diagonal : s;
-    r[k] = size > 0 ? num / (4.0 * size) : (num > 0 ? std::numeric_limits<double>::infinity() : 0.0);
-  }
-  return r;
+  return detail_rugosity(h, level, parents, children,
+                         {measure != Rugosity_measure::magnitude, measure == Rugosity_measure::absolute}, diagonal);
 }
 
 /// \brief Rugosity of every parent of every level `coarsest`..J−1 of a model
 /// (`result[j]`, empty below `coarsest`).
 /// \param model    the model (its geometry channel)
 /// \param h        a hierarchy with `h.max_level() ≥` the model's finest level
-/// \param measure  which rugosity
+/// \param measure  a `RugosityMeasure` policy, or a `Rugosity_measure` naming one
 /// \param coarsest first parent level (default: the model's coarsest level)
-template <class K>
+template <class K, class Measure = Relative_rugosity>
 std::vector<std::vector<double>> rugosity_levels(const Multiresolution_model<K>& model, const Icosahedral_hierarchy& h,
-                                                 Rugosity_measure measure = Rugosity_measure::relative,
-                                                 int coarsest = -1) {
+                                                 const Measure& measure = Measure(), int coarsest = -1) {
   const int J = model.finest_level();
   if (h.max_level() < J)
     throw Invalid_input("rugosity_levels: the hierarchy (level " + std::to_string(h.max_level()) +
                         ") is coarser than the model (level " + std::to_string(J) + ")");
   const int c = std::max(coarsest < 0 ? model.coarsest_level() : coarsest, model.coarsest_level());
-  std::vector<std::vector<double>> r(std::size_t(std::max(J, 0)));
-  if (c >= J) return r;
-  auto fine = model.level_points(J);
-  double D = model.bbox_diagonal();
-  if (!(D > 0)) { // a model made from nodes alone: the nodes' bounding box
-    std::array<double, 6> b{{1e300, 1e300, 1e300, -1e300, -1e300, -1e300}};
-    for (const auto& p : fine)
-      for (int i = 0; i < 3; ++i) {
-        b[i] = std::min(b[i], CGAL::to_double(p[i]));
-        b[3 + i] = std::max(b[3 + i], CGAL::to_double(p[i]));
-      }
-    D = internal::box_diagonal(b);
-    if (!(D > 0)) D = 1.0; // all nodes at one point: every rugosity is 0 anyway
-  }
-  if (measure == Rugosity_measure::deviation || measure == Rugosity_measure::area_error) {
-    // The level-J surface inside parent (j, k) is the range of level-J facets
-    // [k·4^(J−j), (k+1)·4^(J−j)); both measures compare it with the plane through the
-    // parent's corners (at their level-J positions, where the adaptive surface puts
-    // them before the offset): replacing that patch by one triangle.
-    using namespace internal::fusion;
-    const auto P = surface_vertices_from_facet_values(h, J, fine);
-    const auto& FJ = h.facets(J);
-    const bool by_area = measure == Rugosity_measure::area_error;
-    std::vector<double> area; // of the level-J triangles (area_error)
-    if (by_area) {
-      area.resize(FJ.size());
-      for (std::size_t t = 0; t < FJ.size(); ++t)
-        area[t] = 0.5 * norm(cross(sub(P[FJ[t][1]], P[FJ[t][0]]), sub(P[FJ[t][2]], P[FJ[t][0]])));
-    }
-    // area_error: E(j, k) = Σ over those triangles t of area(t) × the mean distance
-    // of t's corners to the plane, the L1 error of the patch once fused. Fusing (j, k)
-    // replaces its 4 active children, so its cost is E(j, k) − Σ_l E(j+1, 4k+l), with
-    // E = 0 at level J. deviation: the largest corner distance.
-    std::vector<double> below; // E of level j + 1 (empty: level J)
-    for (int j = J - 1; j >= c; --j) {
-      const std::size_t m = std::size_t(1) << (2 * (J - j));
-      std::vector<double> E(by_area ? number_of_facets(j) : 0);
-      r[j].assign(number_of_facets(j), 0.0);
-      for (std::size_t k = 0; k < r[j].size(); ++k) {
-        const auto& F = h.facet(j, k);
-        const Corner_plane plane(P[F[0]], P[F[1]], P[F[2]]);
-        double e = 0;
-        for (std::size_t t = k * m; t < (k + 1) * m; ++t) {
-          if (by_area) {
-            double d = 0;
-            for (int i = 0; i < 3; ++i) d += plane.distance(P[FJ[t][i]]);
-            e += area[t] * d / 3;
-          } else {
-            for (int i = 0; i < 3; ++i) e = std::max(e, plane.distance(P[FJ[t][i]]));
-          }
-        }
-        if (!by_area) {
-          r[j][k] = e / D;
-          continue;
-        }
-        E[k] = e;
-        const double children = below.empty() ? 0.0 : below[4 * k] + below[4 * k + 1] + below[4 * k + 2] + below[4 * k + 3];
-        r[j][k] = std::max(0.0, e - children) / (D * D * D);
-      }
-      below.swap(E);
-    }
+  if (c >= J) return std::vector<std::vector<double>>(std::size_t(std::max(J, 0)));
+  return internal::fusion::with_rugosity_measure(measure, [&](const auto& m) {
+    std::vector<std::vector<double>> r = m(model, h, c);
+    r.resize(std::size_t(J)); // a measure of the caller's may leave out the levels below c
     return r;
-  }
-  for (int j = J - 1; j >= c; --j) {
-    auto coarse = model.level_points(j);
-    r[j] = rugosity(h, j, coarse, fine, measure, D);
-    fine.swap(coarse);
-  }
-  return r;
+  });
 }
 
 /// \brief Selective fusion from given rugosities (any measure: `rugosity_levels`,
@@ -660,17 +421,18 @@ Adaptive_facets selective_fusion(const Icosahedral_hierarchy& h, int J,
   return a;
 }
 
-/// \brief Selective fusion of a model; parameters as in the overload above.
+/// \brief Selective fusion of a model; parameters as in the overload above, and
+/// `rugosity_measure(M)`: a `RugosityMeasure` policy (or a `Rugosity_measure`
+/// naming one) ranking the parents.
 ///
-/// The rugosity is `Rugosity_measure::relative` for a threshold alone (the
-/// paper's scale-free flatness test), and `Rugosity_measure::deviation` with
+/// The default rugosity is `Relative_rugosity` for a threshold alone (the
+/// paper's scale-free flatness test), and `Deviation_rugosity` with
 /// `target_faces` (then "smoothest" is the largest distance of the level-J patch
 /// to the parent's plane over the object's size: the geometric error of the
 /// fusion, which spends the face budget where it matters: in most cases a lower
 /// Hausdorff distance than the one-level `absolute` measure at the same face
 /// count, doc/simplification.md); a threshold given with `target_faces` bounds
-/// that deviation. For another measure, pass `rugosity_levels(model, h, measure)`
-/// to the overload above.
+/// that deviation.
 template <class K, class NamedParameters = parameters::Default_named_parameters>
 Adaptive_facets selective_fusion(const Multiresolution_model<K>& model, const Icosahedral_hierarchy& h,
                                  const NamedParameters& np = parameters::default_values()) {
@@ -685,9 +447,15 @@ Adaptive_facets selective_fusion(const Multiresolution_model<K>& model, const Ic
   internal::check_memory(260 * std::uint64_t(number_of_facets(J)), 0,
                          "selective fusion from level " + std::to_string(J));
   const int steps = int(choose_parameter(get_parameter(np, internal_np::fusion_steps), J));
-  const auto r = rugosity_levels(model, h, has_target ? Rugosity_measure::deviation : Rugosity_measure::relative,
-                                 std::max(0, J - std::max(steps, 0)));
-  return selective_fusion(h, J, r, np);
+  const int coarsest = std::max(0, J - std::max(steps, 0));
+  const auto measure = get_parameter(np, internal_np::rugosity_measure);
+  if constexpr (std::is_same<std::decay_t<decltype(measure)>, CGAL::internal_np::Param_not_found>::value)
+    return selective_fusion(h, J,
+                            has_target ? rugosity_levels(model, h, Deviation_rugosity(), coarsest)
+                                       : rugosity_levels(model, h, Relative_rugosity(), coarsest),
+                            np);
+  else
+    return selective_fusion(h, J, rugosity_levels(model, h, measure, coarsest), np);
 }
 
 /// \brief Refines `facets` (splitting active facets) until active facets that share
@@ -710,389 +478,21 @@ inline bool is_balanced(const Icosahedral_hierarchy& h, const Adaptive_facets& f
   return true;
 }
 
-namespace internal {
-namespace fusion {
-
-/// The crack-free triangles of a balanced set, as hierarchy vertex indices.
-/// `position(v)` gives the 3-D position of hierarchy vertex v (for the choice of
-/// the quad diagonal).
-template <class Position>
-std::vector<std::array<std::uint32_t, 3>> triangulate(const Active_state& st, const Adaptive_facets& a,
-                                                      const Position& position) {
-  const Icosahedral_hierarchy& h = st.hierarchy();
-  std::vector<std::array<std::uint32_t, 3>> tris;
-  tris.reserve(a.surface_faces);
-  // smallest angle of triangle (p, q, r), as a cosine (larger cosine = smaller angle)
-  auto max_cos = [](const V3& p, const V3& q, const V3& r) {
-    const V3 P[3] = {p, q, r};
-    double m = -1;
-    for (int i = 0; i < 3; ++i) {
-      const V3 u = sub(P[(i + 1) % 3], P[i]), w = sub(P[(i + 2) % 3], P[i]);
-      const double d = norm(u) * norm(w);
-      m = std::max(m, d > 0 ? dot(u, w) / d : 1.0);
-    }
-    return m;
-  };
-  for (const Active_facet& f : a.facets) {
-    const auto& F = h.facet(f.level, f.index);
-    bool sp[3];
-    std::uint32_t m[3] = {0, 0, 0};
-    int ns = 0;
-    for (int e = 0; e < 3; ++e) {
-      sp[e] = f.level < st.finest_level() && st.split(f.level, f.index, e);
-      // midpoint of edge e: vertex 1 of our corner child at v_e (v_e, m_e, m_{e−1})
-      if (sp[e]) m[e] = h.facet(f.level + 1, 4 * std::size_t(f.index) + 1 + std::size_t(e))[1];
-      ns += int(sp[e]);
-    }
-    if (ns == 0) {
-      tris.push_back({F[0], F[1], F[2]});
-    } else if (ns == 3) { // the 4 children
-      tris.push_back({F[0], m[0], m[2]});
-      tris.push_back({F[1], m[1], m[0]});
-      tris.push_back({F[2], m[2], m[1]});
-      tris.push_back({m[0], m[1], m[2]});
-    } else if (ns == 1) { // midpoint to the opposite corner
-      const int e = sp[0] ? 0 : sp[1] ? 1 : 2;
-      const std::uint32_t A = F[e], B = F[(e + 1) % 3], C = F[(e + 2) % 3];
-      tris.push_back({A, m[e], C});
-      tris.push_back({m[e], B, C});
-    } else { // two split edges e, e+1 around corner B = v_{e+1}
-      const int e = (sp[0] && sp[1]) ? 0 : (sp[1] && sp[2]) ? 1 : 2;
-      const std::uint32_t A = F[e], B = F[(e + 1) % 3], C = F[(e + 2) % 3], M = m[e], N = m[(e + 1) % 3];
-      tris.push_back({M, B, N});
-      // quad (A, M, N, C): the diagonal whose worse triangle has the larger smallest angle
-      const V3 pa = position(A), pm = position(M), pn = position(N), pc = position(C);
-      const double d1 = std::max(max_cos(pa, pm, pn), max_cos(pa, pn, pc)); // diagonal A–N
-      const double d2 = std::max(max_cos(pa, pm, pc), max_cos(pm, pn, pc)); // diagonal M–C
-      if (d1 <= d2) {
-        tris.push_back({A, M, N});
-        tris.push_back({A, N, C});
-      } else {
-        tris.push_back({A, M, C});
-        tris.push_back({M, N, C});
-      }
-    }
-  }
-  return tris;
-}
-
-/// Offsets t_v along the unit normals N[v] of the moving vertices (`moves[v]`) that
-/// minimise Σ_p w_p r_p², r_p = n_p·(S(p) − P[p]), over every level-J vertex p:
-/// S(p) = Σ_i b_i (P[v_i] + t_i N[v_i]) is the point of the adaptive surface
-/// whose triangle (v_0, v_1, v_2) contains p in the hierarchy's parametrisation,
-/// b its barycentric coordinates there (the central projection of p's direction on
-/// the sphere onto the plane of the triangle's directions: exact on the shared
-/// edges, so neighboring triangles agree), n_p and w_p the level-J normal and
-/// area at p. Linear least squares (normal equations by Jacobi-preconditioned
-/// conjugate gradients); each t_v is then clamped to ±cap[v]. `tris` is the
-/// output of `triangulate` (per active facet, in order, `st.triangles` each).
-inline std::vector<double> least_squares_offsets(const Active_state& st, const Adaptive_facets& a,
-                                                 const std::vector<std::array<std::uint32_t, 3>>& tris,
-                                                 const std::vector<V3>& P, const std::vector<V3>& N,
-                                                 const std::vector<char>& moves, const std::vector<double>& cap) {
-  const Icosahedral_hierarchy& h = st.hierarchy();
-  const int J = st.finest_level();
-  const auto& FJ = h.facets(J);
-  const std::size_t nv = P.size();
-  // level-J vertex normals and areas (a third of the incident triangles')
-  std::vector<V3> np(nv, V3{{0, 0, 0}});
-  std::vector<double> w(nv, 0.0);
-  for (const auto& f : FJ) {
-    const V3 c = cross(sub(P[f[1]], P[f[0]]), sub(P[f[2]], P[f[0]]));
-    const double ar = 0.5 * norm(c);
-    for (int i = 0; i < 3; ++i) {
-      for (int k = 0; k < 3; ++k) np[f[i]][k] += c[k];
-      w[f[i]] += ar / 3.0;
-    }
-  }
-  for (V3& n : np) {
-    const double l = norm(n);
-    if (l > 0)
-      for (double& x : n) x /= l;
-  }
-  // samples: each level-J vertex inside a fused facet, once, with its triangle and coordinates
-  struct Sample {
-    std::array<std::uint32_t, 3> v;
-    std::array<double, 3> a; // b_i (n_p · N[v_i])
-    double c;                // n_p · (Σ b_i P[v_i] − P[p])
-    double w;
-  };
-  // at most one sample per vertex, plus the solver's vectors: fail up front if that cannot fit
-  check_memory(std::uint64_t(nv) * (sizeof(Sample) + 8 * sizeof(double) + sizeof(std::uint32_t) + 1), 0,
-               "least-squares vertex placement at level " + std::to_string(J));
-  std::vector<Sample> S;
-  std::vector<char> seen(nv, 0);
-  std::size_t first = 0;
-  for (const Active_facet& f : a.facets) {
-    const std::size_t nt = std::size_t(st.triangles(f.level, f.index));
-    if (f.level < J) {
-      const std::size_t m = std::size_t(1) << (2 * (J - f.level));
-      for (std::size_t t = f.index * m; t < (f.index + 1) * m; ++t)
-        for (std::uint32_t p : FJ[t]) {
-          if (seen[p]) continue;
-          seen[p] = 1;
-          const V3& d = h.vertex(p);
-          double best = -1e300;
-          std::array<double, 3> bb{{1, 0, 0}};
-          std::size_t bt = first;
-          for (std::size_t q = first; q < first + nt; ++q) {
-            const V3 &A = h.vertex(tris[q][0]), &B = h.vertex(tris[q][1]), &C = h.vertex(tris[q][2]);
-            const double det = dot(A, cross(B, C));
-            if (!(det != 0)) continue;
-            std::array<double, 3> b{{dot(d, cross(B, C)) / det, dot(A, cross(d, C)) / det, dot(A, cross(B, d)) / det}};
-            const double sum = b[0] + b[1] + b[2];
-            if (!(sum > 0)) continue;
-            for (double& x : b) x /= sum;
-            const double mn = std::min(b[0], std::min(b[1], b[2]));
-            if (mn > best) best = mn, bb = b, bt = q;
-          }
-          Sample smp;
-          smp.v = tris[bt];
-          V3 s{{0, 0, 0}};
-          for (int i = 0; i < 3; ++i) {
-            smp.a[std::size_t(i)] = bb[std::size_t(i)] * dot(np[p], N[smp.v[std::size_t(i)]]);
-            for (int k = 0; k < 3; ++k) s[k] += bb[std::size_t(i)] * P[smp.v[std::size_t(i)]][k];
-          }
-          smp.c = dot(np[p], sub(s, P[p]));
-          smp.w = w[p];
-          S.push_back(smp);
-        }
-    }
-    first += nt;
-  }
-  // unknowns: the moving vertices
-  std::vector<std::uint32_t> idx(nv, std::uint32_t(-1));
-  std::size_t n = 0;
-  for (std::size_t v = 0; v < nv; ++v)
-    if (moves[v]) idx[v] = std::uint32_t(n++);
-  std::vector<double> t(nv, 0.0);
-  if (n == 0) return t;
-  // A x = Σ w a (aᵀ x) over the samples (fixed vertices contribute nothing: t = 0)
-  auto apply = [&](const std::vector<double>& x, std::vector<double>& y) {
-    std::fill(y.begin(), y.end(), 0.0);
-    for (const Sample& q : S) {
-      double s = 0;
-      for (int i = 0; i < 3; ++i)
-        if (idx[q.v[i]] != std::uint32_t(-1)) s += q.a[i] * x[idx[q.v[i]]];
-      s *= q.w;
-      for (int i = 0; i < 3; ++i)
-        if (idx[q.v[i]] != std::uint32_t(-1)) y[idx[q.v[i]]] += q.a[i] * s;
-    }
-  };
-  std::vector<double> rhs(n, 0.0), diag(n, 0.0);
-  double scale = 0;
-  for (const Sample& q : S)
-    for (int i = 0; i < 3; ++i)
-      if (idx[q.v[i]] != std::uint32_t(-1)) {
-        rhs[idx[q.v[i]]] -= q.w * q.a[i] * q.c;
-        diag[idx[q.v[i]]] += q.w * q.a[i] * q.a[i];
-        scale = std::max(scale, diag[idx[q.v[i]]]);
-      }
-  // a vertex no sample sees stays (a tiny ridge keeps the system definite)
-  const double ridge = 1e-12 * (scale > 0 ? scale : 1.0);
-  for (double& d : diag) d += ridge;
-  std::vector<double> x(n, 0.0), r = rhs, z(n), pdir(n), Ap(n);
-  for (std::size_t i = 0; i < n; ++i) z[i] = r[i] / diag[i];
-  pdir = z;
-  double rz = 0, r0 = 0;
-  for (std::size_t i = 0; i < n; ++i) rz += r[i] * z[i], r0 += r[i] * r[i];
-  for (int it = 0; it < 200 && r0 > 0; ++it) {
-    apply(pdir, Ap);
-    double pAp = 0;
-    for (std::size_t i = 0; i < n; ++i) Ap[i] += ridge * pdir[i], pAp += pdir[i] * Ap[i];
-    if (!(pAp > 0)) break;
-    const double alpha = rz / pAp;
-    double rr = 0;
-    for (std::size_t i = 0; i < n; ++i) {
-      x[i] += alpha * pdir[i];
-      r[i] -= alpha * Ap[i];
-      rr += r[i] * r[i];
-    }
-    if (rr <= 1e-20 * r0) break;
-    double rz2 = 0;
-    for (std::size_t i = 0; i < n; ++i) z[i] = r[i] / diag[i], rz2 += r[i] * z[i];
-    const double beta = rz2 / rz;
-    rz = rz2;
-    for (std::size_t i = 0; i < n; ++i) pdir[i] = z[i] + beta * pdir[i];
-  }
-  for (std::size_t v = 0; v < nv; ++v)
-    if (idx[v] != std::uint32_t(-1)) {
-      const double y = x[idx[v]];
-      t[v] = std::isfinite(y) ? std::max(-cap[v], std::min(cap[v], y)) : 0.0;
-    }
-  return t;
-}
-
-} // namespace fusion
-} // namespace internal
-
-namespace internal {
-namespace fusion {
-
-/// The active set must start at the model's finest level, within the hierarchy.
-template <class K>
-void check_adaptive_inputs(const Multiresolution_model<K>& model, const Icosahedral_hierarchy& h,
-                           const Adaptive_facets& facets) {
-  const int J = model.finest_level();
-  if (facets.finest_level != J)
-    throw Invalid_input("adaptive surface: the active set starts at level " + std::to_string(facets.finest_level) +
-                        ", the model's finest level is " + std::to_string(J));
-  if (h.max_level() < J)
-    throw Invalid_input("adaptive surface: the hierarchy is coarser than the model");
-}
-
-/// The vertex positions of `adaptive_surface_vertices`, after its checks, given the
-/// level-J surface's vertices `PJ` and, for `offset` and `least_squares`, the active
-/// set's state `st` and (`least_squares`) the crack-free triangles `tris`: shared
-/// with `adaptive_surface`, which needs them too.
-template <class K>
-std::vector<std::array<double, 3>> place_vertices(const Multiresolution_model<K>& model, const Icosahedral_hierarchy& h,
-                                                  const Adaptive_facets& facets, Vertex_placement placement,
-                                                  const Active_state* st, const std::vector<V3>& PJ,
-                                                  const std::vector<std::array<std::uint32_t, 3>>& tris) {
-  const int J = model.finest_level();
-  if (placement == Vertex_placement::finest_level) return PJ; // DESIGN §5 at level J
-  if (placement == Vertex_placement::offset || placement == Vertex_placement::least_squares) {
-    auto P = PJ;
-    const auto& FJ = h.facets(J);
-    // Per active facet, the plane quadric of the level-J triangles it covers (a
-    // contiguous index range): area·n nᵀ, area·d·n, the area-weighted normal, the area.
-    struct Quadric {
-      std::array<double, 6> A{{0, 0, 0, 0, 0, 0}};
-      V3 b{{0, 0, 0}}, n{{0, 0, 0}};
-      double area = 0;
-      void add(const Quadric& q) {
-        for (int k = 0; k < 6; ++k) A[k] += q.A[k];
-        for (int k = 0; k < 3; ++k) b[k] += q.b[k], n[k] += q.n[k];
-        area += q.area;
-      }
-    };
-    std::vector<Quadric> QF(facets.facets.size());
-    for (std::size_t i = 0; i < facets.facets.size(); ++i) {
-      const Active_facet& f = facets.facets[i];
-      const std::size_t m = std::size_t(1) << (2 * (J - f.level));
-      Quadric& q = QF[i];
-      for (std::size_t t = f.index * m; t < (f.index + 1) * m; ++t) {
-        const V3 &p0 = P[FJ[t][0]], &p1 = P[FJ[t][1]], &p2 = P[FJ[t][2]];
-        const V3 c = cross(sub(p1, p0), sub(p2, p0));
-        const double l = norm(c);
-        if (!(l > 0)) continue;
-        const V3 u = {c[0] / l, c[1] / l, c[2] / l};
-        const double a = 0.5 * l, d = dot(u, p0);
-        q.A[0] += a * u[0] * u[0]; q.A[1] += a * u[0] * u[1]; q.A[2] += a * u[0] * u[2];
-        q.A[3] += a * u[1] * u[1]; q.A[4] += a * u[1] * u[2]; q.A[5] += a * u[2] * u[2];
-        for (int k = 0; k < 3; ++k) q.b[k] += a * d * u[k], q.n[k] += 0.5 * c[k];
-        q.area += a;
-      }
-    }
-    // per output vertex: the sum over the active facets around it (corner or split-edge midpoint)
-    std::vector<Quadric> QV(number_of_vertices(J));
-    // only vertices of a fused facet move: with nothing fused the output is the level-J surface
-    std::vector<char> moves(number_of_vertices(J), 0);
-    for (std::size_t i = 0; i < facets.facets.size(); ++i) {
-      const Active_facet& f = facets.facets[i];
-      const auto& F = h.facet(f.level, f.index);
-      for (int e = 0; e < 3; ++e) {
-        QV[F[e]].add(QF[i]);
-        moves[F[e]] |= char(f.level < J);
-        if (f.level < J && st->split(f.level, f.index, e)) {
-          const std::uint32_t mid = h.facet(f.level + 1, 4 * std::size_t(f.index) + 1 + std::size_t(e))[1];
-          QV[mid].add(QF[i]);
-          moves[mid] = 1;
-        }
-      }
-    }
-    if (placement == Vertex_placement::least_squares) {
-      std::vector<V3> N(P.size(), V3{{0, 0, 0}});
-      std::vector<double> cap(P.size(), 0.0);
-      for (std::size_t v = 0; v < P.size(); ++v) {
-        const Quadric& q = QV[v];
-        const double nl = norm(q.n);
-        if (!moves[v] || !(nl > 0) || !(q.area > 0)) {
-          moves[v] = 0;
-          continue;
-        }
-        N[v] = {q.n[0] / nl, q.n[1] / nl, q.n[2] / nl};
-        cap[v] = 0.1 * std::sqrt(q.area / 3.141592653589793); // as for `offset`: a tenth of the region's radius
-      }
-      const std::vector<double> t = least_squares_offsets(*st, facets, tris, P, N, moves, cap);
-      for (std::size_t v = 0; v < P.size(); ++v)
-        for (int c = 0; c < 3; ++c) P[v][c] += t[v] * N[v][c];
-      return P;
-    }
-    constexpr double alpha = 0.5; // of 0.3..0.6 the best or within 5 % of it in 8 of 9 cases (doc/simplification.md)
-    for (std::size_t v = 0; v < P.size(); ++v) {
-      if (!moves[v]) continue;
-      const Quadric& q = QV[v];
-      const double nl = norm(q.n);
-      if (!(nl > 0) || !(q.area > 0)) continue;
-      const V3 n = {q.n[0] / nl, q.n[1] / nl, q.n[2] / nl};
-      const auto& A = q.A;
-      const V3 An = {A[0] * n[0] + A[1] * n[1] + A[2] * n[2], A[1] * n[0] + A[3] * n[1] + A[4] * n[2],
-                     A[2] * n[0] + A[4] * n[1] + A[5] * n[2]};
-      const double nAn = dot(n, An);
-      if (!(nAn > 0)) continue;
-      // least-squares offset along n to the planes, halved; at most a tenth of the region's radius
-      const double t_ls = (dot(q.b, n) - dot(An, P[v])) / nAn;
-      const double cap = 0.1 * std::sqrt(q.area / 3.141592653589793);
-      const double t = std::max(-cap, std::min(cap, alpha * t_ls));
-      for (int c = 0; c < 3; ++c) P[v][c] += t * n[c];
-    }
-    return P;
-  }
-  // coarsest active level having v as a corner; split-edge midpoints are corners of finer facets
-  const double nan = std::numeric_limits<double>::quiet_NaN();
-  std::vector<std::array<double, 3>> pos(number_of_vertices(J), {nan, nan, nan});
-  std::vector<signed char> L(number_of_vertices(J), std::numeric_limits<signed char>::max());
-  for (const Active_facet& f : facets.facets)
-    for (std::uint32_t v : h.facet(f.level, f.index)) L[v] = std::min<signed char>(L[v], (signed char)f.level);
-  for (int j = model.coarsest_level(); j <= J; ++j) {
-    bool any = false;
-    for (std::size_t v = 0; v < number_of_vertices(j) && !any; ++v) any = L[v] == j;
-    if (!any) continue;
-    const auto lam = model.level_points(j);
-    const Vertex_facets vf = h.vertex_facets(j);
-    for (std::size_t v = 0; v < number_of_vertices(j); ++v) {
-      if (L[v] != j) continue;
-      std::array<double, 3> s{0, 0, 0};
-      for (const std::uint32_t* f = vf.begin(v); f != vf.end(v); ++f)
-        for (int c = 0; c < 3; ++c) s[c] += CGAL::to_double(lam[*f][c]);
-      for (int c = 0; c < 3; ++c) pos[v][c] = s[c] / double(vf.valence(v));
-    }
-  }
-  for (const Active_facet& f : facets.facets)
-    for (std::uint32_t v : h.facet(f.level, f.index))
-      if (L[v] < model.coarsest_level())
-        throw Invalid_input("adaptive surface: active facet below the model's coarsest level");
-  return pos;
-}
-
-} // namespace fusion
-} // namespace internal
-
 /// \brief Vertex positions of the adaptive surface, for every hierarchy vertex
 /// used by it (`result[v]`, size V_J; unused entries are NaN).
 /// \param model     the model
 /// \param h         a hierarchy with `h.max_level() ≥` the model's finest level
 /// \param facets    an active set of the model's finest level
-/// \param placement where the vertices go (see the file comment)
-template <class K>
+/// \param placement an `AdaptiveVertexPlacement` policy, or a `Vertex_placement`
+///                  naming one (see the file comment)
+template <class K, class Placement = Least_squares_placement>
 std::vector<std::array<double, 3>> adaptive_surface_vertices(const Multiresolution_model<K>& model,
                                                              const Icosahedral_hierarchy& h,
                                                              const Adaptive_facets& facets,
-                                                             Vertex_placement placement = Vertex_placement::least_squares) {
-  using namespace internal::fusion;
-  check_adaptive_inputs(model, h, facets);
-  const int J = model.finest_level();
-  const auto PJ = surface_vertices_from_facet_values(h, J, model.level_points(J));
-  if (placement != Vertex_placement::offset && placement != Vertex_placement::least_squares)
-    return place_vertices(model, h, facets, placement, nullptr, PJ, {});
-  const Active_state st(h, facets);
-  // the quad diagonals are chosen on the level-J surface (as in adaptive_surface)
-  const auto tris = placement == Vertex_placement::least_squares
-                        ? triangulate(st, facets, [&](std::uint32_t v) { return PJ[v]; })
-                        : std::vector<std::array<std::uint32_t, 3>>();
-  return place_vertices(model, h, facets, placement, &st, PJ, tris);
+                                                             const Placement& placement = Placement()) {
+  internal::fusion::check_adaptive_inputs(model, h, facets);
+  const Adaptive_surface_input<K> in(model, h, facets);
+  return internal::fusion::with_vertex_placement(placement, [&](const auto& p) { return p(in); });
 }
 
 /// \brief The closed, crack-free triangle surface of an active set (see the file
@@ -1103,8 +503,9 @@ std::vector<std::array<double, 3>> adaptive_surface_vertices(const Multiresoluti
 ///                  `balance_active_facets` first on a set of your own)
 /// \param g         output, any `MutableFaceGraph` with a point property
 /// \param np        optional named parameters:
-///   - `vertex_placement(Vertex_placement)`: where the vertices go (see the file
-///     comment); default `Vertex_placement::least_squares`
+///   - `vertex_placement(P)`: where the vertices go, an `AdaptiveVertexPlacement`
+///     policy or a `Vertex_placement` naming one (see the file comment); default
+///     `Least_squares_placement`
 ///   - `vertex_ids(std::vector<std::uint32_t>*)`: receives the hierarchy vertex of
 ///     each vertex added to `g`, in the order they were added (e.g. to attach
 ///     per-vertex attributes); default none
@@ -1118,22 +519,21 @@ std::size_t adaptive_surface(const Multiresolution_model<K>& model, const Icosah
   using namespace internal::fusion;
   using parameters::choose_parameter;
   using parameters::get_parameter;
-  const Vertex_placement placement =
-      choose_parameter(get_parameter(np, internal_np::vertex_placement), Vertex_placement::least_squares);
   std::vector<std::uint32_t> ids;
   std::vector<std::uint32_t>* vertex_ids = choose_parameter(get_parameter(np, internal_np::vertex_ids), &ids);
   if (!vertex_ids) vertex_ids = &ids; // vertex_ids(nullptr): not wanted
-  Active_state st(h, facets);
+  check_adaptive_inputs(model, h, facets);
+  const Adaptive_surface_input<K> in(model, h, facets);
   for (const Active_facet& f : facets.facets)
-    if (st.violates_balance(f.level, f.index))
+    if (in.state().violates_balance(f.level, f.index))
       throw Invalid_input("adaptive surface: active facet (" + std::to_string(f.level) + ", " +
                           std::to_string(f.index) + ") meets a facet two levels finer (balance it first)");
-  check_adaptive_inputs(model, h, facets);
   // the quad diagonals are chosen on the level-J surface, so that every placement
-  // (and `least_squares`, which needs the triangles first) shares one triangulation
-  const auto PJ = surface_vertices_from_facet_values(h, model.finest_level(), model.level_points(model.finest_level()));
-  const auto tris = triangulate(st, facets, [&](std::uint32_t v) { return PJ[v]; });
-  const auto pos = place_vertices(model, h, facets, placement, &st, PJ, tris);
+  // shares one triangulation
+  const auto& tris = in.triangles();
+  const auto pos = with_vertex_placement(
+      choose_parameter(get_parameter(np, internal_np::vertex_placement), Least_squares_placement()),
+      [&](const auto& p) { return p(in); });
   // compact numbering in order of first use: every output vertex is used
   std::unordered_map<std::uint32_t, std::size_t> id;
   id.reserve(tris.size());

@@ -43,6 +43,7 @@ CGAL_SW_add_named_parameter(trend_tolerance_t, trend_tolerance, trend_tolerance)
 CGAL_SW_add_named_parameter(min_points_per_slice_t, min_points_per_slice, min_points_per_slice)
 CGAL_SW_add_named_parameter(reference_direction_t, reference_direction, reference_direction)
 CGAL_SW_add_named_parameter(maximum_points_t, maximum_points, maximum_points)
+CGAL_SW_add_named_parameter(rugosity_measure_t, rugosity_measure, rugosity_measure)
 CGAL_SW_add_named_parameter(vertex_placement_t, vertex_placement, vertex_placement)
 CGAL_SW_add_named_parameter(vertex_ids_t, vertex_ids, vertex_ids)
 // output meshes
