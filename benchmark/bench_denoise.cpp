@@ -26,6 +26,7 @@
 /// \code
 ///   ./bin/bench_denoise --benchmark_counters_tabular=true
 /// \endcode
+#include <CGAL/Spherical_wavelet/Multiresolution_model.h>
 #include <CGAL/Spherical_wavelet/denoise.h>
 #include <CGAL/Spherical_wavelet/fit_geodesic_dome.h>
 #include <CGAL/Spherical_wavelet/hierarchy_meshes.h>

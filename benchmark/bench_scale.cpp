@@ -16,6 +16,7 @@
 /// load on the machine), `estimate_MiB` =
 /// `fit_memory_needed(level, n)`, `peak_MiB` (whole process, cloud included) and
 /// `peak_over_estimate`.
+#include <CGAL/Spherical_wavelet/Multiresolution_model.h>
 #include <CGAL/Spherical_wavelet/fit_geodesic_dome.h>
 #include <CGAL/Spherical_wavelet/fit_report.h>
 #include <CGAL/Spherical_wavelet/synthetic_shapes.h>

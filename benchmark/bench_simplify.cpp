@@ -36,6 +36,7 @@
 ///   ./bin/bench_simplify                           # everything (~7 min on 2 cores)
 ///   ./bin/bench_simplify --benchmark_filter=box    # one cloud
 /// \endcode
+#include <CGAL/Spherical_wavelet/Multiresolution_model.h>
 #include <CGAL/Spherical_wavelet/internal/platform.h>
 #include <CGAL/Spherical_wavelet/fit_geodesic_dome.h>
 #include <CGAL/Spherical_wavelet/fusion_edge_collapse.h>

@@ -239,12 +239,10 @@ std::vector<Weighting> weightings(const SW::Icosahedral_hierarchy& h, int J, con
 }
 
 /// A model holding the coefficients and weights of any weighting (a data-driven
-/// one included: it lives in memory, not in a file).
+/// one included: such a model lives in memory, write_model refuses it).
 SW::Multiresolution_model<K> model_of(const Coefficients& c, const Weighting& w, const SW::Fitted_dome<K>& dome) {
-  SW::Multiresolution_model<K> m;
+  SW::Multiresolution_model<K> m(w.w);
   m.geometry = c;
-  m.weighting = w.w->name();
-  m.set_weights(w.w);
   m.center = {dome.center.x(), dome.center.y(), dome.center.z()};
   m.radius = dome.radius;
   m.bbox = dome.bbox;

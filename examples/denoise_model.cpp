@@ -7,6 +7,7 @@
 // A vase with known truth is sampled, noise is added, the dome is fitted and
 // the model built. Each filter below works on a copy of the model and is judged
 // by the distance from the level-J closed surface to the true vase.
+#include <CGAL/Spherical_wavelet/Multiresolution_model.h>
 #include <CGAL/Spherical_wavelet/denoise.h>
 #include <CGAL/Spherical_wavelet/fit_geodesic_dome.h>
 #include <CGAL/Spherical_wavelet/hierarchy_meshes.h>

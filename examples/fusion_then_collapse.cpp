@@ -14,6 +14,7 @@
 // for nearly nothing where the surface is flattest.
 //
 // Run: ./fusion_then_collapse   (no arguments; a few seconds)
+#include <CGAL/Spherical_wavelet/Multiresolution_model.h>
 #include <CGAL/Spherical_wavelet/fit_geodesic_dome.h>
 #include <CGAL/Spherical_wavelet/fusion_edge_collapse.h>
 #include <CGAL/Spherical_wavelet/hierarchy_meshes.h>

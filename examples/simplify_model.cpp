@@ -9,6 +9,7 @@
 //   4. write the crack-free surface and the adaptive dome as OFF files.
 //
 // Run: ./simplify_model   (no arguments; a few seconds; writes two .off files here)
+#include <CGAL/Spherical_wavelet/Multiresolution_model.h>
 #include <CGAL/Spherical_wavelet/fit_geodesic_dome.h>
 #include <CGAL/Spherical_wavelet/selective_fusion.h>
 #include <CGAL/Spherical_wavelet/synthetic_shapes.h>

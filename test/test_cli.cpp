@@ -346,7 +346,7 @@ TEST_F(Cli_test, FitThenInfoThenSurface) {
   std::optional<SW::Fit_report> rep;
   const auto m = SW::read_model<K>(file("c.swm"), &rep);
   EXPECT_EQ(m.finest_level(), 3);
-  EXPECT_EQ(m.weighting, "uniform");
+  EXPECT_EQ(m.weighting(), "uniform");
   EXPECT_EQ(m.input_points, 4000u);
   ASSERT_TRUE(rep.has_value());
   ASSERT_EQ(rep->levels.size(), 4u);

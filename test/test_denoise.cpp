@@ -6,6 +6,7 @@
 // Gains are asserted at about half of what was measured when the test was
 // written (each case prints its figures), so that they mean something and
 // survive small changes of the fit.
+#include <CGAL/Spherical_wavelet/Multiresolution_model.h>
 #include <CGAL/Spherical_wavelet/internal/platform.h>
 #include <CGAL/Spherical_wavelet/denoise.h>
 #include <CGAL/Spherical_wavelet/fit_geodesic_dome.h>

@@ -103,7 +103,7 @@ Model random_model(int J, const std::string& weighting, unsigned seed = 7, bool 
 void expect_bit_identical(const Model& a, const Model& b) {
   ASSERT_EQ(a.coarsest_level(), b.coarsest_level());
   ASSERT_EQ(a.finest_level(), b.finest_level());
-  EXPECT_EQ(a.weighting, b.weighting);
+  EXPECT_EQ(a.weighting(), b.weighting());
   EXPECT_EQ(a.input_points, b.input_points);
   EXPECT_EQ(0, std::memcmp(a.center.data(), b.center.data(), sizeof a.center));
   EXPECT_EQ(0, std::memcmp(&a.radius, &b.radius, sizeof a.radius));
@@ -277,12 +277,10 @@ TEST(Model, PrecomputedWeightsThatDoNotFitAreRefused) {
   const SW::Icosahedral_hierarchy h(3);
   auto spherical2 = std::make_shared<const SW::Transform_weights>(SW::make_transform_weights(h, "spherical", 2));
   auto uniform2 = std::make_shared<const SW::Transform_weights>(2);
-  auto user = std::make_shared<const SW::Transform_weights>(h, Unnamed_policy());
   EXPECT_THROW(SW::make_multiresolution_model<K>(nodes, std::shared_ptr<const SW::Transform_weights>()),
                SW::Invalid_input);
   EXPECT_THROW(SW::make_multiresolution_model<K>(nodes, spherical2), SW::Invalid_input); // to level 2 only
   EXPECT_THROW(SW::make_multiresolution_model<K>(nodes, uniform2), SW::Invalid_input);
-  EXPECT_THROW(SW::make_multiresolution_model<K>(nodes, user), SW::Invalid_input);     // no name a file can hold
   const std::map<std::string, std::vector<SW::Channel_value>> short_channel{{"color", {{0, 0, 0}}}};
   auto spherical3 = std::make_shared<const SW::Transform_weights>(SW::make_transform_weights(h, "spherical"));
   EXPECT_THROW(SW::make_multiresolution_model<K>(nodes, spherical3, short_channel), SW::Invalid_input);
@@ -293,8 +291,53 @@ TEST(Model, PrecomputedWeightsThatDoNotFitAreRefused) {
   EXPECT_THROW(m.set_weights(std::make_shared<const SW::Transform_weights>(3)), SW::Invalid_input); // "uniform"
   m.set_weights(spherical3);
   EXPECT_EQ(&m.weights(), spherical3.get());
-  m.weighting = "uniform"; // another policy: rebuilt
+  m.set_weighting("uniform"); // another built-in policy: its weights built on first use
   EXPECT_TRUE(m.weights().is_uniform());
+  EXPECT_THROW(m.set_weighting("cubic"), SW::Invalid_input);
+  EXPECT_THROW(m.set_weighting("user"), SW::Invalid_input);
+  EXPECT_EQ(m.weighting(), "uniform");
+}
+
+TEST(Model, AUsersWeightingReachesTheModelButNotAFile) {
+  // a Face_area_map: random positive weights on level 3, the model's own
+  const SW::Icosahedral_hierarchy h(3);
+  std::mt19937 rng(11);
+  std::uniform_real_distribution<double> u(0.5, 2.0);
+  std::vector<double> area(SW::number_of_facets(3));
+  for (double& a : area) a = u(rng);
+  const auto map = boost::make_iterator_property_map(area.begin(), boost::typed_identity_property_map<std::size_t>());
+  const auto w = std::make_shared<const SW::Transform_weights>(h, SW::make_face_area_map(map, 3));
+  const Model a = random_model(3, "spherical");
+  const std::vector<Point> nodes = a.level_points(3);
+  const Model m = SW::make_multiresolution_model<K>(nodes, w);
+  EXPECT_EQ(m.weighting(), "user");
+  EXPECT_FALSE(m.has_built_in_weighting());
+  EXPECT_EQ(&m.weights(), w.get());
+  // its coefficients are those of that weighting (not of a built-in one), and it reconstructs
+  const auto direct = SW::analyze(nodes, *w);
+  for (std::size_t i = 0; i < direct.size(); ++i) EXPECT_EQ(m.geometry.data()[i], direct.data()[i]);
+  const auto back = m.level_points(3);
+  for (std::size_t i = 0; i < nodes.size(); ++i) EXPECT_NEAR(CGAL::squared_distance(back[i], nodes[i]), 0.0, 1e-24);
+  EXPECT_NE(m.geometry.data()[1], a.geometry.data()[1]);
+  const Model copy = m; // copies share the weights
+  EXPECT_EQ(&copy.weights(), w.get());
+  // a file holds built-in weightings only: refused with a message that says so, nothing written
+  Temp_dir d;
+  const std::string f = d.file("user.swm");
+  try {
+    SW::write_model(f, m);
+    ADD_FAILURE() << "a user weighting was written";
+  } catch (const SW::Invalid_input& e) {
+    EXPECT_NE(std::string(e.what()).find("'user' is not a built-in one"), std::string::npos) << e.what();
+  }
+  EXPECT_FALSE(std::filesystem::exists(f));
+  // a user weighting with coefficients finer than its weights is an error, not a rebuild
+  Model finer = m;
+  finer.geometry = SW::Multiresolution_coefficients<Point>(0, 4);
+  EXPECT_THROW(finer.weights(), SW::Invalid_input);
+  // another user policy's weights cannot replace them under another name
+  EXPECT_THROW(finer.set_weights(std::make_shared<const SW::Transform_weights>(h, SW::Spherical_area())),
+               SW::Invalid_input);
 }
 
 TEST(ModelIo, FitReportSectionRoundTrip) {
@@ -453,7 +496,8 @@ TEST(ModelIo, WriteRefusesBadModelsAndLeavesTargetUntouched) {
   const auto before = read_bytes(f);
 
   Model bad = random_model(1, "uniform", 9);
-  bad.weighting = "cubic";
+  bad = SW::make_multiresolution_model<K>(bad.level_points(1), std::make_shared<const SW::Transform_weights>(
+                                                                   SW::Icosahedral_hierarchy(1), Unnamed_policy()));
   EXPECT_THROW(SW::write_model(f, bad), SW::Invalid_input);
   bad = random_model(1, "uniform", 9);
   bad.geometry.data()[5] = Point(std::nan(""), 0, 0);

@@ -2,6 +2,7 @@
 // Tests of selective_fusion.h (paper §6.2): rugosity, fusion by threshold and by
 // face budget, balance, the crack-free surface and the adaptive dome, on fitted
 // synthetic shapes with fixed seeds.
+#include <CGAL/Spherical_wavelet/Multiresolution_model.h>
 #include <CGAL/Spherical_wavelet/internal/platform.h>
 #include <CGAL/Spherical_wavelet/denoise.h>
 #include <CGAL/Spherical_wavelet/fit_geodesic_dome.h>

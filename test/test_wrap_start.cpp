@@ -2,6 +2,7 @@
 // Tests of wrap_start.h and internal/spherical_parameterization.h: the map onto
 // the sphere on meshes with known shape, and fits started from the wrap on
 // shapes whose gaps a dome shrunk from a sphere closes over.
+#include <CGAL/Spherical_wavelet/Multiresolution_model.h>
 #include <CGAL/Spherical_wavelet/fit_geodesic_dome.h>
 #include <CGAL/Spherical_wavelet/fit_report.h>
 #include <CGAL/Spherical_wavelet/hierarchy_meshes.h>

@@ -227,7 +227,7 @@ int run(const std::vector<std::string>& argv) {
 
   if (!quiet) {
     std::printf("wrote %s: levels %d..%d, weighting %s\n", out.c_str(), model.coarsest_level(), model.finest_level(),
-                model.weighting.c_str());
+                model.weighting().c_str());
     std::printf("%-10s %5s %-9s %10s %12s %12s %10s %10s\n", "channel", "level", "filter", "details", "sigma",
                 "threshold", "zeroed", "shrunk");
     for (const auto& ch : report)

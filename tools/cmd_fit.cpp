@@ -5,6 +5,7 @@
 #include "output_checks.h"
 #include "progress.h"
 
+#include <CGAL/Spherical_wavelet/Multiresolution_model.h>
 #include <CGAL/Spherical_wavelet/estimate_genus.h>
 #include <CGAL/Spherical_wavelet/fit_geodesic_dome.h>
 #include <CGAL/Spherical_wavelet/fit_report.h>

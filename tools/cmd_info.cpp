@@ -63,7 +63,7 @@ int run(const std::vector<std::string>& argv) {
               bytes);
   std::printf("levels        %d..%d (finest: %zu facets, surface %zu vertices)\n", m.coarsest_level(),
               m.finest_level(), SW::number_of_facets(m.finest_level()), SW::number_of_vertices(m.finest_level()));
-  std::printf("weighting     %s\n", m.weighting.c_str());
+  std::printf("weighting     %s\n", m.weighting().c_str());
   std::string ch;
   for (const auto& [name, c] : m.channels) {
     (void)c;

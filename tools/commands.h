@@ -5,6 +5,7 @@
 #ifndef SW_TOOLS_COMMANDS_H
 #define SW_TOOLS_COMMANDS_H
 
+#include <CGAL/Spherical_wavelet/Multiresolution_model.h>
 #include <CGAL/Spherical_wavelet/name_tables.h>
 
 #include <cctype>

@@ -47,7 +47,7 @@ void check_same_report(const std::optional<SW::Fit_report>& a, const std::option
 
 void check_same_model(const Model& a, const Model& b) {
   SW_FUZZ_CHECK(a.coarsest_level() == b.coarsest_level() && a.finest_level() == b.finest_level(), "levels differ");
-  SW_FUZZ_CHECK(a.weighting == b.weighting, "weighting differs");
+  SW_FUZZ_CHECK(a.weighting() == b.weighting(), "weighting differs");
   SW_FUZZ_CHECK(a.input_points == b.input_points, "input point count differs");
   for (int i = 0; i < 3; ++i) SW_FUZZ_CHECK(same_bits(a.center[i], b.center[i]), "center differs");
   SW_FUZZ_CHECK(same_bits(a.radius, b.radius), "radius differs");

@@ -7,7 +7,7 @@
 /// input (DESIGN §1: cloud → fitted dome → coefficients → surfaces / filters / labels).
 ///
 /// \code
-///   auto dome  = fit_geodesic_dome(points);                        // fit_geodesic_dome.h
+///   auto dome  = fit_geodesic_dome(points);                        // fit_geodesic_dome.h, Fitted_dome.h
 ///   auto model = make_multiresolution_model(dome, "spherical");
 ///   auto lambda3 = model.level_points(3);                           // λ_3: node positions of level 3
 ///   // many models of level J: the weights built once, shared
@@ -17,8 +17,10 @@
 #ifndef CGAL_SPHERICAL_WAVELET_MULTIRESOLUTION_MODEL_H
 #define CGAL_SPHERICAL_WAVELET_MULTIRESOLUTION_MODEL_H
 
+#include <CGAL/Spherical_wavelet/Fitted_dome.h>
 #include <CGAL/Spherical_wavelet/Icosahedral_hierarchy.h>
 #include <CGAL/Spherical_wavelet/Multiresolution_coefficients.h>
+#include <CGAL/Spherical_wavelet/Transform_weights.h>
 #include <CGAL/Spherical_wavelet/bio_haar_transform.h>
 #include <CGAL/Spherical_wavelet/errors.h>
 #include <CGAL/Spherical_wavelet/internal/geometry.h>
@@ -48,8 +50,16 @@ inline std::shared_ptr<const Transform_weights> model_weights(const std::string&
 }
 } // namespace internal
 
-/// \brief A multiresolution model. Plain data: copyable, comparable, written
-/// and read by `model_io.h`.
+/// \brief A multiresolution model: the coefficients, the weighting they were
+/// computed with, and the input's bounding information. Copyable (copies share
+/// the weights), written and read by `model_io.h`.
+///
+/// The weighting is the `Transform_weights` of a policy (weighting.h), the
+/// model's from `make_multiresolution_model` on. A built-in policy's weights
+/// depend only on its name and the level, so a model read from a file (which
+/// stores the name) builds them on first use; any other policy's weights (a
+/// `Face_area_map`, a policy of one's own) are the model's own, shared, and such
+/// a model lives in memory only: `write_model` refuses it.
 template <class K = CGAL::Simple_cartesian<double>>
 struct Multiresolution_model {
   using Kernel = K;
@@ -57,8 +67,6 @@ struct Multiresolution_model {
 
   /// Coefficients of the node positions (coarsest level 0 .. finest level J).
   Multiresolution_coefficients<Point_3> geometry;
-  /// Weighting policy name: "uniform", "planar", "spherical" or "exact".
-  std::string weighting = "spherical";
   /// Extra channels analysed with the same transform, by name ("color", "normal").
   std::map<std::string, Multiresolution_coefficients<Channel_value>> channels;
   /// Center and radius of the initial enclosing sphere of the fit.
@@ -69,6 +77,16 @@ struct Multiresolution_model {
   /// Number of input points the model was fitted to.
   std::size_t input_points = 0;
 
+  /// An empty model weighted "spherical".
+  Multiresolution_model() = default;
+  /// An empty model with the weights `w` (any policy; see `set_weights`).
+  /// \throws Invalid_input if `w` is null
+  explicit Multiresolution_model(std::shared_ptr<const Transform_weights> w) {
+    if (!w) throw Invalid_input("Multiresolution_model: no weights");
+    weighting_ = w->name();
+    weights_ = std::move(w);
+  }
+
   /// J, the level of the fitted dome (the finest coefficients).
   int finest_level() const { return geometry.finest_level(); }
   /// The coarsest level of the coefficients (0 unless analysed to a coarser stop).
@@ -78,25 +96,49 @@ struct Multiresolution_model {
     return internal::box_diagonal(bbox);
   }
 
-  /// The child weights of the model's policy (built on first use, or given by
-  /// `set_weights`; shared by the model's copies: the areas depend only on the hierarchy).
+  /// The weighting's name, its policy's `name()`: "uniform", "planar", "spherical"
+  /// or "exact" for the built-in ones (`built_in_weightings()`), "user" for a
+  /// `Face_area_map`.
+  const std::string& weighting() const { return weighting_; }
+  /// Whether the weighting is a built-in one, the only ones a model file holds.
+  bool has_built_in_weighting() const { return is_built_in_weighting(weighting_); }
+
+  /// \brief Declares the coefficients computed with the built-in weighting `name`
+  /// (what `read_model` does with the name a file stores); its weights are built on
+  /// first use.
+  /// \throws Invalid_input unless `name` is one of `built_in_weightings()`
+  void set_weighting(const std::string& name) {
+    if (!is_built_in_weighting(name))
+      throw Invalid_input("Multiresolution_model::set_weighting: unknown weighting '" + name + "' (expected " +
+                          internal::built_in_weighting_list() + ")");
+    weighting_ = name;
+    weights_.reset();
+  }
+
+  /// The child weights of the model's weighting, covering its finest level.
+  /// \throws Invalid_input when the model's own weights (a weighting that is not
+  ///         built in) cover fewer levels than its coefficients
   const Transform_weights& weights() const {
-    if (!weights_ || weights_->name() != weighting || weights_->finest_level() < finest_level())
-      weights_ = internal::model_weights(weighting, finest_level());
+    if (weights_ && weights_->finest_level() >= finest_level()) return *weights_;
+    if (!has_built_in_weighting())
+      throw Invalid_input("model weighted '" + weighting_ + "': its weights cover levels to " +
+                          std::to_string(weights_ ? weights_->finest_level() : -1) + ", its coefficients to " +
+                          std::to_string(finest_level()));
+    weights_ = internal::model_weights(weighting_, finest_level()); // a function of (name, J): built once
     return *weights_;
   }
 
-  /// \brief Gives the model precomputed weights of its policy, shared, not copied
-  /// (building them costs a hierarchy and every facet area of level J).
-  /// `w` must be the weights of the built-in policy named `weighting`
-  /// (`make_transform_weights(h, weighting[, L])`, L ≥ J, any hierarchy h deep enough).
+  /// \brief Gives the model precomputed weights of its own weighting, shared, not
+  /// copied (building a built-in policy's costs a hierarchy and every facet area
+  /// of level J): `make_transform_weights(h, weighting()[, L])`, L ≥ J, any
+  /// hierarchy h deep enough.
   /// \throws Invalid_input if `w` is null, has another name or covers fewer levels.
   void set_weights(std::shared_ptr<const Transform_weights> w) {
-    if (!w || w->name() != weighting || w->finest_level() < finest_level())
+    if (!w || w->name() != weighting_ || w->finest_level() < finest_level())
       throw Invalid_input("Multiresolution_model::set_weights: " +
                           (w ? "weights '" + w->name() + "' to level " + std::to_string(w->finest_level())
                              : std::string("no weights")) +
-                          " for a model weighted '" + weighting + "' to level " + std::to_string(finest_level()));
+                          " for a model weighted '" + weighting_ + "' to level " + std::to_string(finest_level()));
     weights_ = std::move(w);
   }
 
@@ -110,6 +152,7 @@ struct Multiresolution_model {
   }
 
 private:
+  std::string weighting_ = "spherical";
   mutable std::shared_ptr<const Transform_weights> weights_;
 };
 
@@ -117,33 +160,30 @@ private:
 /// precomputed child weights shared with the caller: those of a level never change,
 /// so one `Transform_weights` serves every model of that level.
 /// \param nodes F_J node positions
-/// \param weights the weights of a built-in policy ("uniform", "planar", "spherical",
-///        "exact", its `name()` becomes the model's `weighting`) covering level J, e.g.
+/// \param weights the weights of any policy covering level J, e.g.
 ///        `std::make_shared<const Transform_weights>(make_transform_weights(h, "spherical", J))`
+///        or those of a `Face_area_map`; their `name()` becomes the model's `weighting()`
 /// \param channels optional per-node attributes, each F_J values
-/// \throws Invalid_input on a size that is not 20·4^J, null weights, weights of
-///         another policy ("user") or not covering J, or a channel of another size
+/// \throws Invalid_input on a size that is not 20·4^J, null weights or weights not
+///         covering J, or a channel of another size
 template <class K>
 Multiresolution_model<K> make_multiresolution_model(
     const std::vector<typename K::Point_3>& nodes, std::shared_ptr<const Transform_weights> weights,
     const std::map<std::string, std::vector<Channel_value>>& channels = {}) {
   const int J = internal::level_of_size(nodes.size(), "make_multiresolution_model");
-  if (!weights || !is_built_in_weighting(weights->name()) || weights->finest_level() < J)
+  if (!weights || weights->finest_level() < J)
     throw Invalid_input("make_multiresolution_model: " +
                         (weights ? "weights '" + weights->name() + "' to level " +
                                        std::to_string(weights->finest_level())
                                  : std::string("no weights")) +
-                        " for nodes of level " + std::to_string(J) +
-                        " (expected a built-in policy: uniform, planar, spherical or exact)");
+                        " for nodes of level " + std::to_string(J));
   for (const auto& [name, values] : channels)
     if (values.size() != nodes.size())
       throw Invalid_input("make_multiresolution_model: channel '" + name + "' has " + std::to_string(values.size()) +
                           " values for " + std::to_string(nodes.size()) + " nodes");
-  Multiresolution_model<K> m;
-  m.weighting = weights->name();
+  Multiresolution_model<K> m(weights);
   m.geometry = analyze(nodes, *weights);
   for (const auto& [name, values] : channels) m.channels[name] = analyze(values, *weights);
-  m.set_weights(std::move(weights));
   return m;
 }
 
@@ -160,6 +200,23 @@ Multiresolution_model<K> make_multiresolution_model(
     const std::map<std::string, std::vector<Channel_value>>& channels = {}) {
   const int J = internal::level_of_size(nodes.size(), "make_multiresolution_model");
   return make_multiresolution_model<K>(nodes, internal::model_weights(weighting, J), channels);
+}
+
+/// \brief The model of a fitted dome: analysis of its nodes (and channels), plus the
+/// dome's bounding information. `weighting` is a built-in policy's name
+/// (`std::string`, whose weights are built in the call) or precomputed weights
+/// shared with the caller (`std::shared_ptr<const Transform_weights>`), as in the
+/// two overloads above.
+template <class K, class Weighting>
+Multiresolution_model<K> make_multiresolution_model(
+    const Fitted_dome<K>& dome, const Weighting& weighting,
+    const std::map<std::string, std::vector<Channel_value>>& channels = {}) {
+  Multiresolution_model<K> m = make_multiresolution_model<K>(dome.nodes, weighting, channels);
+  m.center = {CGAL::to_double(dome.center.x()), CGAL::to_double(dome.center.y()), CGAL::to_double(dome.center.z())};
+  m.radius = dome.radius;
+  m.bbox = dome.bbox;
+  m.input_points = dome.input_points;
+  return m;
 }
 
 } // namespace Spherical_wavelet

@@ -18,11 +18,11 @@
 #include <CGAL/Spherical_wavelet/Multiresolution_model.h>
 #include <CGAL/Spherical_wavelet/errors.h>
 #include <CGAL/Spherical_wavelet/internal/label_shape_section.h>
+#include <CGAL/Spherical_wavelet/internal/principal_axes.h>
 #include <CGAL/Spherical_wavelet/internal/label_shape_trends.h>
 #include <CGAL/Spherical_wavelet/internal/memory.h>
 #include <CGAL/Spherical_wavelet/parameters.h>
 
-#include <CGAL/Eigen_diagonalize_traits.h>
 #include <CGAL/boost/graph/named_params_helper.h>
 #include <CGAL/number_utils.h>
 
@@ -105,24 +105,9 @@ constexpr double relative_sparsity = 0.2;
 /// Fraction of the points beyond each end of the sliced extent.
 constexpr double extent_quantile = 0.005;
 
-struct Principal_axes {
-  std::array<double, 3> mean{};
-  std::array<double, 3> eigenvalues{}; ///< ascending
-  std::array<double, 9> eigenvectors{}; ///< one after the other, same order
-};
-
 inline Principal_axes principal_axes(const std::vector<std::array<double, 3>>& p) {
   Principal_axes a;
-  for (const auto& q : p)
-    for (int k = 0; k < 3; ++k) a.mean[k] += q[k] / double(p.size());
-  std::array<double, 6> cov{0, 0, 0, 0, 0, 0}; // xx, xy, xz, yy, yz, zz
-  for (const auto& q : p) {
-    const double x = q[0] - a.mean[0], y = q[1] - a.mean[1], z = q[2] - a.mean[2];
-    cov[0] += x * x, cov[1] += x * y, cov[2] += x * z, cov[3] += y * y, cov[4] += y * z, cov[5] += z * z;
-  }
-  for (double& v : cov) v /= double(p.size());
-  if (!CGAL::Eigen_diagonalize_traits<double, 3>::diagonalize_selfadjoint_covariance_matrix(cov, a.eigenvalues,
-                                                                                            a.eigenvectors))
+  if (!internal::principal_axes(p.size(), [&](std::size_t i) { return p[i]; }, a))
     throw Invalid_input("label_shape: principal axes could not be computed");
   return a;
 }

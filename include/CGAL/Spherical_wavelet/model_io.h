@@ -313,7 +313,8 @@ std::array<double, 3> xyz(const P& p) {
 /// \param file  output path (any extension; `.swm` is the convention)
 /// \param model the model; its channels must span the same levels as its geometry
 /// \param report optional fit report stored as an extra section (`info` prints it)
-/// \throws Invalid_input when the model cannot be represented (unknown weighting,
+/// \throws Invalid_input when the model cannot be represented (a weighting that is
+///         not built in, such as a `Face_area_map`'s,
 ///         channel levels differing from the geometry's, bad channel name,
 ///         non-finite coefficient or bounding value): nothing is written
 /// \throws File_error when the file cannot be created or written
@@ -324,8 +325,10 @@ void write_model(const std::string& file, const Multiresolution_model<K>& model,
   const std::size_t n = number_of_facets(J);
   const std::string who = "write_model('" + file + "'): ";
   // Refuse up front what read_model would reject: a file we write always reads back.
-  if (!is_built_in_weighting(model.weighting))
-    throw Invalid_input(who + "unknown weighting '" + model.weighting + "' (expected uniform, planar, spherical or exact)");
+  if (!model.has_built_in_weighting())
+    throw Invalid_input(who + "the model's weighting '" + model.weighting() +
+                        "' is not a built-in one, and a model file holds only those (" +
+                        internal::built_in_weighting_list() + "): its weights live in memory only");
   if (model.geometry.size() != n) throw Invalid_input(who + "geometry has the wrong number of coefficients");
   if (model.channels.size() > io::max_channels)
     throw Invalid_input(who + "too many channels (" + std::to_string(model.channels.size()) + ")");
@@ -372,7 +375,7 @@ void write_model(const std::string& file, const Multiresolution_model<K>& model,
     for (double x : model.center) w.f64(x);
     w.f64(model.radius);
     for (double x : model.bbox) w.f64(x);
-    w.str(model.weighting);
+    w.str(model.weighting());
     w.u32(std::uint32_t(model.channels.size()));
     for (const auto& [name, ch] : model.channels) {
       (void)ch;
@@ -484,7 +487,7 @@ Multiresolution_model<K> read_model(const std::string& file, std::optional<Fit_r
   for (double& x : m.center) x = r.f64("center");
   m.radius = r.f64("radius");
   for (double& x : m.bbox) x = r.f64("bounding box");
-  m.weighting = r.str("weighting name", io::max_name_length);
+  const std::string weighting = r.str("weighting name", io::max_name_length);
   const std::uint32_t nch = r.u32("channel count");
   if (nch > io::max_channels)
     throw corrupt(std::to_string(nch) + " channels (at most " + std::to_string(io::max_channels) + ")");
@@ -585,7 +588,10 @@ Multiresolution_model<K> read_model(const std::string& file, std::optional<Fit_r
     throw corrupt(buf);
   }
 
-  if (!is_built_in_weighting(m.weighting)) defer("unknown weighting '" + io::printable(m.weighting) + "'");
+  if (is_built_in_weighting(weighting))
+    m.set_weighting(weighting);
+  else
+    defer("unknown weighting '" + io::printable(weighting) + "'");
   for (const std::string& name : names)
     if (!io::valid_channel_name(name)) defer("bad channel name '" + io::printable(name) + "'");
   for (double x : m.center)

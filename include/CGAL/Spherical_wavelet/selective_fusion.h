@@ -77,10 +77,8 @@
 /// normal n (the area-weighted normal of the level-J triangles inside the active
 /// facets around v) by half the least-squares offset to those triangles' planes,
 /// capped at a tenth of the region's radius: coarse triangles straddle the
-/// full-resolution surface instead of cutting under it (with F_J/16 faces, the
-/// Hausdorff distance drops by 14–41 %, the mean distance by 40–64 % on curved
-/// shapes; on the box's rounded edges the mean grows by 40 %; see
-/// doc/simplification.md). A vertex whose region is planar does not move, so
+/// full-resolution surface instead of cutting under it (lower distances on curved
+/// shapes, a higher mean on a box's rounded edges: doc/simplification.md). A vertex whose region is planar does not move, so
 /// fused flat areas stay as flat as the full-resolution surface; nor does a
 /// vertex of level-J facets only (nothing fused: the level-J surface itself).
 /// `least_squares` (the default) moves every vertex of a fused facet along the same

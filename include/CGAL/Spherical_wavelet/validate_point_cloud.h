@@ -8,12 +8,12 @@
 #define CGAL_SPHERICAL_WAVELET_VALIDATE_POINT_CLOUD_H
 
 #include <CGAL/Spherical_wavelet/errors.h>
+#include <CGAL/Spherical_wavelet/internal/principal_axes.h>
 #include <CGAL/Spherical_wavelet/internal/geometry.h>
 
 #include <CGAL/Simple_cartesian.h>
 #include <CGAL/number_utils.h>
 
-#include <Eigen/Eigenvalues>
 
 #include <algorithm>
 #include <array>
@@ -67,10 +67,9 @@ inline std::string format_number(double v) {
 ///    1e-4 thick relative to its size passes) and rejects flat data whose thickness
 ///    is rounding noise (~1e-16 relative), with a wide margin over the eigen-solver's
 ///    error (~1e-16·s2² on the eigenvalues, i.e. ~1e-8·s2 on s). The solver is
-///    Eigen's iterative `SelfAdjointEigenSolver::compute`, not
-///    `CGAL::Eigen_diagonalize_traits`: the latter's closed-form 3×3 path
-///    (`computeDirect`) gets small eigenvalues only to ~1e-9 of the largest
-///    (s to ~1e-4·s2), which would make collinear clouds look merely coplanar.
+///    Eigen's iterative `SelfAdjointEigenSolver::compute` (internal/principal_axes.h),
+///    not a closed-form 3×3 one, which gets small eigenvalues only to ~1e-9 of the
+///    largest (s to ~1e-4·s2) and would make collinear clouds look merely coplanar.
 ///
 /// \tparam PointRange a range of CGAL `Point_3` (anything with `x()`, `y()`, `z()`
 ///         accepted by `CGAL::to_double`).
@@ -138,24 +137,10 @@ void validate_point_cloud(const PointRange& points,
     return std::array<double, 3>{(q[0] - center[0]) / diagonal, (q[1] - center[1]) / diagonal,
                                  (q[2] - center[2]) / diagonal};
   };
-  std::array<double, 3> mean = {0, 0, 0};
-  for (const auto& q : xyz) {
-    const auto u = scaled(q);
-    for (int c = 0; c < 3; ++c) mean[c] += u[c];
-  }
-  for (int c = 0; c < 3; ++c) mean[c] /= double(xyz.size());
-  std::array<double, 6> cov = {0, 0, 0, 0, 0, 0}; // xx, xy, xz, yy, yz, zz
-  for (const auto& q : xyz) {
-    const auto u = scaled(q);
-    const double x = u[0] - mean[0], y = u[1] - mean[1], z = u[2] - mean[2];
-    cov[0] += x * x; cov[1] += x * y; cov[2] += x * z;
-    cov[3] += y * y; cov[4] += y * z; cov[5] += z * z;
-  }
-  for (double& v : cov) v /= double(xyz.size());
-  Eigen::Matrix3d m;
-  m << cov[0], cov[1], cov[2], cov[1], cov[3], cov[4], cov[2], cov[4], cov[5];
-  const Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d> solver(m, Eigen::EigenvaluesOnly);
-  const Eigen::Vector3d eigenvalues = solver.eigenvalues(); // ascending
+  internal::Principal_axes axes;
+  if (!internal::principal_axes(xyz.size(), [&](std::size_t i) { return xyz[i]; }, scaled, axes, false))
+    throw Invalid_input("point cloud: its principal axes could not be computed");
+  const std::array<double, 3>& eigenvalues = axes.eigenvalues; // ascending
   const double s2 = std::sqrt((std::max)(eigenvalues[2], 0.0));
   const double s1 = std::sqrt((std::max)(eigenvalues[1], 0.0));
   const double s0 = std::sqrt((std::max)(eigenvalues[0], 0.0));
