@@ -298,6 +298,30 @@ TEST(Model, PrecomputedWeightsThatDoNotFitAreRefused) {
   EXPECT_EQ(m.weighting(), "uniform");
 }
 
+TEST(Model, NodeChannelsTakeTheNearestPointsColorAndUnitNormal) {
+  SW::Point_cloud<K> cloud;
+  cloud.points = {Point(0, 0, 0), Point(1, 0, 0), Point(0, 1, 0)};
+  cloud.normals = {K::Vector_3(0, 0, 2), K::Vector_3(3, 4, 0), K::Vector_3(0, 0, 0)};
+  cloud.colors = {{1, 0, 0}, {0, 1, 0}, {0, 0, 1}};
+  SW::Fitted_dome<K> dome;
+  dome.input_points = 3;
+  dome.nearest = {2, 1, 1, 0};
+  const auto ch = SW::node_channels(dome, cloud);
+  ASSERT_EQ(ch.size(), 2u);
+  const std::vector<SW::Channel_value> color{{0, 0, 1}, {0, 1, 0}, {0, 1, 0}, {1, 0, 0}};
+  const std::vector<SW::Channel_value> normal{{0, 0, 0}, {0.6, 0.8, 0}, {0.6, 0.8, 0}, {0, 0, 1}};
+  EXPECT_EQ(ch.at("color"), color);
+  for (std::size_t k = 0; k < 4; ++k)
+    for (int c = 0; c < 3; ++c) EXPECT_NEAR(ch.at("normal")[k][c], normal[k][c], 1e-15) << k;
+  cloud.colors.clear();
+  EXPECT_EQ(SW::node_channels(dome, cloud).count("color"), 0u);
+  cloud.normals.clear();
+  EXPECT_TRUE(SW::node_channels(dome, cloud).empty());
+  cloud.colors = {{1, 0, 0}, {0, 1, 0}}; // not the dome's cloud
+  cloud.points.pop_back();
+  EXPECT_THROW(SW::node_channels(dome, cloud), SW::Invalid_input);
+}
+
 TEST(Model, AUsersWeightingReachesTheModelButNotAFile) {
   // a Face_area_map: random positive weights on level 3, the model's own
   const SW::Icosahedral_hierarchy h(3);

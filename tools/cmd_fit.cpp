@@ -186,18 +186,7 @@ int run(const std::vector<std::string>& argv) {
   }
 
   bar.update(0.9, "analysing (" + weighting + " weighting)", true);
-  std::map<std::string, std::vector<SW::Channel_value>> channels;
-  if (cloud.has_colors()) channels["color"] = SW::node_attributes(dome, cloud.colors);
-  if (cloud.has_normals()) {
-    // Unit normals, so that the channel's coarse levels average directions, not lengths.
-    std::vector<SW::Channel_value> n;
-    n.reserve(cloud.size());
-    for (const auto& v : cloud.normals) {
-      const double l = std::sqrt(v.squared_length());
-      n.push_back(l > 0 ? SW::Channel_value{v.x() / l, v.y() / l, v.z() / l} : SW::Channel_value{0, 0, 0});
-    }
-    channels["normal"] = SW::node_attributes(dome, n);
-  }
+  const auto channels = SW::node_channels(dome, cloud);
   const auto model = SW::make_multiresolution_model(dome, weighting, channels);
 
   const double fit_seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();

@@ -52,9 +52,7 @@ std::map<std::string, Label_loader>& label_loaders() {
     m["swm"] = [](const std::string& file, const std::optional<int>& level) {
       const SW::Multiresolution_model<K> model = SW::read_model<K>(file);
       const int j = level ? *level : std::min(SW::default_label_level, model.finest_level());
-      if (j < model.coarsest_level() || j > model.finest_level())
-        throw sw_tool::Usage_error("--level " + std::to_string(j) + ": the model has levels " +
-                                   std::to_string(model.coarsest_level()) + ".." + std::to_string(model.finest_level()));
+      sw_tool::check_model_level("--level", j, model);
       Label_input in;
       in.points = model.level_points(j);
       in.what = "level " + std::to_string(j) + " (" + std::to_string(in.points.size()) + " nodes) of " + file;

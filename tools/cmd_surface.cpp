@@ -77,9 +77,7 @@ int run(const std::vector<std::string>& argv) {
   const auto model = SW::read_model<>(model_file);
   if (one) {
     const int level = args.has("--level") ? level_opt : model.finest_level();
-    if (level < model.coarsest_level() || level > model.finest_level())
-      throw Usage_error("--level " + std::to_string(level) + ": the model has levels " +
-                        std::to_string(model.coarsest_level()) + ".." + std::to_string(model.finest_level()));
+    check_model_level("--level", level, model);
     const std::string out = args.get("--output");
     SW::write_level_mesh(out, model, level, opt);
     if (!quiet)

@@ -33,6 +33,14 @@ Value parse_choice(const CGAL::Spherical_wavelet::Name_table<Value>& table, cons
   throw Usage_error(option + " expects " + CGAL::Spherical_wavelet::name_list(table) + ", got '" + s + "'");
 }
 
+/// Usage error unless `level` (given with `option`) is a level of `model`.
+template <class Model>
+void check_model_level(const std::string& option, int level, const Model& model) {
+  if (level < model.coarsest_level() || level > model.finest_level())
+    throw Usage_error(option + " " + std::to_string(level) + ": the model has levels " +
+                      std::to_string(model.coarsest_level()) + ".." + std::to_string(model.finest_level()));
+}
+
 struct Command {
   std::string summary; ///< one line for `spherical_wavelet --help`
   std::string usage;   ///< full help of the sub-command (`spherical_wavelet CMD --help`)

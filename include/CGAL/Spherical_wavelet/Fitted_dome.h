@@ -9,10 +9,12 @@
 #ifndef CGAL_SPHERICAL_WAVELET_FITTED_DOME_H
 #define CGAL_SPHERICAL_WAVELET_FITTED_DOME_H
 
+#include <CGAL/Spherical_wavelet/errors.h>
 #include <CGAL/Spherical_wavelet/name_tables.h>
 
 #include <array>
 #include <cstddef>
+#include <string>
 #include <vector>
 
 namespace CGAL {
@@ -109,6 +111,19 @@ struct Fitted_dome {
   std::vector<Fit_level_report> history; ///< one entry per fitted level, coarse to fine
   static constexpr std::size_t npos = std::size_t(-1);
 };
+
+
+/// \brief Per-node attribute from per-point values (color, normal): the value
+/// of each node's nearest input point.
+template <class K, class T>
+std::vector<T> node_attributes(const Fitted_dome<K>& dome, const std::vector<T>& per_point) {
+  if (per_point.size() != dome.input_points)
+    throw Invalid_input("node_attributes: " + std::to_string(per_point.size()) + " values for " +
+                        std::to_string(dome.input_points) + " input points");
+  std::vector<T> r(dome.nearest.size());
+  for (std::size_t k = 0; k < r.size(); ++k) r[k] = per_point[dome.nearest[k]];
+  return r;
+}
 
 } // namespace Spherical_wavelet
 } // namespace CGAL

@@ -20,6 +20,7 @@
 #include <CGAL/Spherical_wavelet/Fitted_dome.h>
 #include <CGAL/Spherical_wavelet/Icosahedral_hierarchy.h>
 #include <CGAL/Spherical_wavelet/Multiresolution_coefficients.h>
+#include <CGAL/Spherical_wavelet/Point_cloud.h>
 #include <CGAL/Spherical_wavelet/Transform_weights.h>
 #include <CGAL/Spherical_wavelet/bio_haar_transform.h>
 #include <CGAL/Spherical_wavelet/errors.h>
@@ -217,6 +218,29 @@ Multiresolution_model<K> make_multiresolution_model(
   m.bbox = dome.bbox;
   m.input_points = dome.input_points;
   return m;
+}
+
+/// \brief The attribute channels of a dome fitted to `cloud`, each node taking
+/// its nearest input point's value (`node_attributes`): "color" when the cloud
+/// has colors, "normal" when it has normals, made unit length first so that the
+/// coarse levels average directions, not lengths (a zero normal stays zero).
+/// \throws Invalid_input if `cloud` is not the cloud of `dome` (another point count)
+template <class K, class CK>
+std::map<std::string, std::vector<Channel_value>> node_channels(const Fitted_dome<K>& dome,
+                                                                const Point_cloud<CK>& cloud) {
+  std::map<std::string, std::vector<Channel_value>> channels;
+  if (cloud.has_colors()) channels["color"] = node_attributes(dome, cloud.colors);
+  if (cloud.has_normals()) {
+    std::vector<Channel_value> n;
+    n.reserve(cloud.size());
+    for (const auto& v : cloud.normals) {
+      const double x = CGAL::to_double(v.x()), y = CGAL::to_double(v.y()), z = CGAL::to_double(v.z());
+      const double l = std::sqrt(x * x + y * y + z * z);
+      n.push_back(l > 0 ? Channel_value{x / l, y / l, z / l} : Channel_value{0, 0, 0});
+    }
+    channels["normal"] = node_attributes(dome, n);
+  }
+  return channels;
 }
 
 } // namespace Spherical_wavelet

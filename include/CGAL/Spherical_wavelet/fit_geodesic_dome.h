@@ -411,17 +411,6 @@ auto fit_geodesic_dome(const PointRange& points, const NamedParameters& np = par
   return out;
 }
 
-/// \brief Per-node attribute from per-point values (color, normal): the value
-/// of each node's nearest input point.
-template <class K, class T>
-std::vector<T> node_attributes(const Fitted_dome<K>& dome, const std::vector<T>& per_point) {
-  if (per_point.size() != dome.input_points)
-    throw Invalid_input("node_attributes: " + std::to_string(per_point.size()) + " values for " +
-                        std::to_string(dome.input_points) + " input points");
-  std::vector<T> r(dome.nearest.size());
-  for (std::size_t k = 0; k < r.size(); ++k) r[k] = per_point[dome.nearest[k]];
-  return r;
-}
 
 } // namespace Spherical_wavelet
 } // namespace CGAL

@@ -302,6 +302,50 @@ std::array<double, 3> xyz(const P& p) {
   return {CGAL::to_double(p.x()), CGAL::to_double(p.y()), CGAL::to_double(p.z())};
 }
 
+/// The first reason why `model` (with `report`, when given) cannot be stored, or
+/// "": what `write_model` refuses and `read_model` reports as a corrupted file.
+template <class K>
+std::string first_problem(const Multiresolution_model<K>& model, const Fit_report* report) {
+  const int c = model.coarsest_level(), J = model.finest_level();
+  const std::size_t n = number_of_facets(J);
+  if (!model.has_built_in_weighting())
+    return "the model's weighting '" + printable(model.weighting()) +
+           "' is not a built-in one, and a model file holds only those (" + internal::built_in_weighting_list() +
+           "): its weights live in memory only";
+  if (model.geometry.size() != n) return "geometry has the wrong number of coefficients";
+  if (model.channels.size() > max_channels) return "too many channels (" + std::to_string(model.channels.size()) + ")";
+  for (const auto& [name, ch] : model.channels) {
+    if (!valid_channel_name(name))
+      return "channel name '" + printable(name) + "' is not 1-255 printable characters without blanks";
+    if (ch.coarsest_level() != c || ch.finest_level() != J || ch.size() != n)
+      return "channel '" + name + "' spans levels " + std::to_string(ch.coarsest_level()) + ".." +
+             std::to_string(ch.finest_level()) + ", the geometry " + std::to_string(c) + ".." + std::to_string(J);
+  }
+  auto finite = [](double x) { return std::isfinite(x); };
+  for (std::size_t i = 0; i < n; ++i) {
+    const auto p = xyz(model.geometry.data()[i]);
+    if (!finite(p[0]) || !finite(p[1]) || !finite(p[2]))
+      return "geometry coefficient " + std::to_string(i) + " is not finite";
+  }
+  for (const auto& [name, ch] : model.channels)
+    for (std::size_t i = 0; i < n; ++i)
+      for (double x : ch.data()[i])
+        if (!finite(x)) return "channel '" + name + "' coefficient " + std::to_string(i) + " is not finite";
+  for (double x : model.center)
+    if (!finite(x)) return "center is not finite";
+  if (!finite(model.radius) || model.radius < 0) return "radius is negative or not finite";
+  for (int i = 0; i < 3; ++i)
+    if (!finite(model.bbox[i]) || !finite(model.bbox[i + 3]) || model.bbox[i] > model.bbox[i + 3])
+      return "bounding box is not finite or has min > max";
+  if (report) {
+    if (!finite(report->bbox_diagonal)) return "fit report diagonal is not finite";
+    for (const auto& l : report->levels)
+      if (!finite(l.mean) || !finite(l.rms) || !finite(l.p99) || !finite(l.max))
+        return "fit report of level " + std::to_string(l.level) + " is not finite";
+  }
+  return "";
+}
+
 } // namespace model_io
 } // namespace internal
 
@@ -325,43 +369,8 @@ void write_model(const std::string& file, const Multiresolution_model<K>& model,
   const std::size_t n = number_of_facets(J);
   const std::string who = "write_model('" + file + "'): ";
   // Refuse up front what read_model would reject: a file we write always reads back.
-  if (!model.has_built_in_weighting())
-    throw Invalid_input(who + "the model's weighting '" + model.weighting() +
-                        "' is not a built-in one, and a model file holds only those (" +
-                        internal::built_in_weighting_list() + "): its weights live in memory only");
-  if (model.geometry.size() != n) throw Invalid_input(who + "geometry has the wrong number of coefficients");
-  if (model.channels.size() > io::max_channels)
-    throw Invalid_input(who + "too many channels (" + std::to_string(model.channels.size()) + ")");
-  for (const auto& [name, ch] : model.channels) {
-    if (!io::valid_channel_name(name))
-      throw Invalid_input(who + "channel name '" + name + "' is not 1-255 printable characters without blanks");
-    if (ch.coarsest_level() != c || ch.finest_level() != J || ch.size() != n)
-      throw Invalid_input(who + "channel '" + name + "' spans levels " + std::to_string(ch.coarsest_level()) + ".." +
-                          std::to_string(ch.finest_level()) + ", the geometry " + std::to_string(c) + ".." +
-                          std::to_string(J));
-  }
-  auto finite = [](double x) { return std::isfinite(x); };
-  for (std::size_t i = 0; i < n; ++i) {
-    const auto p = io::xyz(model.geometry.data()[i]);
-    if (!finite(p[0]) || !finite(p[1]) || !finite(p[2]))
-      throw Invalid_input(who + "geometry coefficient " + std::to_string(i) + " is not finite");
-  }
-  for (const auto& [name, ch] : model.channels)
-    for (std::size_t i = 0; i < n; ++i)
-      for (double x : ch.data()[i])
-        if (!finite(x)) throw Invalid_input(who + "channel '" + name + "' coefficient " + std::to_string(i) + " is not finite");
-  for (double x : model.center)
-    if (!finite(x)) throw Invalid_input(who + "center is not finite");
-  if (!finite(model.radius) || model.radius < 0) throw Invalid_input(who + "radius is negative or not finite");
-  for (int i = 0; i < 3; ++i)
-    if (!finite(model.bbox[i]) || !finite(model.bbox[i + 3]) || model.bbox[i] > model.bbox[i + 3])
-      throw Invalid_input(who + "bounding box is not finite or has min > max");
-  if (report) {
-    if (!finite(report->bbox_diagonal)) throw Invalid_input(who + "fit report diagonal is not finite");
-    for (const auto& l : report->levels)
-      if (!finite(l.mean) || !finite(l.rms) || !finite(l.p99) || !finite(l.max))
-        throw Invalid_input(who + "fit report of level " + std::to_string(l.level) + " is not finite");
-  }
+  const std::string problem = io::first_problem(model, report);
+  if (!problem.empty()) throw Invalid_input(who + problem);
 
   internal::write_file_atomically(file, [&](std::ostream& os) {
     io::Writer w(os);
@@ -507,32 +516,29 @@ Multiresolution_model<K> read_model(const std::string& file, std::optional<Fit_r
   // Semantic problems are reported after the checksum: a checksum failure is
   // the better diagnosis when both happen.
   std::string deferred;
-  auto defer = [&](const std::string& what) {
+  auto defer = [&](const std::string& what) { // the first problem found ("" is none)
     if (deferred.empty()) deferred = what;
   };
   // Coefficients are read in blocks of doubles, then turned into values.
   constexpr std::size_t block = 4096; // values per block
   std::vector<double> tmp(3 * block);
-  auto read_values = [&](const auto& dst, const std::string& label) {
+  auto read_values = [&](const auto& dst) {
     for (std::size_t i0 = 0; i0 < n; i0 += block) {
       const std::size_t k = std::min<std::size_t>(block, std::size_t(n) - i0);
       r.f64s(tmp.data(), 3 * k, "coefficients");
       for (std::size_t i = 0; i < k; ++i) {
-        const double* v = tmp.data() + 3 * i;
-        if (!std::isfinite(v[0]) || !std::isfinite(v[1]) || !std::isfinite(v[2]))
-          defer(label + " coefficient " + std::to_string(i0 + i) + " is not finite");
-        dst(i0 + i, v);
+        dst(i0 + i, tmp.data() + 3 * i);
       }
     }
   };
   m.geometry = Multiresolution_coefficients<typename K::Point_3>(c, J);
   auto& g = m.geometry.data();
-  read_values([&](std::size_t i, const double* v) { g[i] = typename K::Point_3(v[0], v[1], v[2]); }, "geometry");
+  read_values([&](std::size_t i, const double* v) { g[i] = typename K::Point_3(v[0], v[1], v[2]); });
   for (const std::string& name : names) {
     if (m.channels.count(name)) defer("channel '" + io::printable(name) + "' appears twice");
     Multiresolution_coefficients<Channel_value> ch(c, J);
     auto& d = ch.data();
-    read_values([&](std::size_t i, const double* v) { d[i] = {v[0], v[1], v[2]}; }, "channel '" + io::printable(name) + "'");
+    read_values([&](std::size_t i, const double* v) { d[i] = {v[0], v[1], v[2]}; });
     m.channels[name] = std::move(ch);
   }
 
@@ -549,7 +555,6 @@ Multiresolution_model<K> read_model(const std::string& file, std::optional<Fit_r
       fr.number_of_points = std::size_t(r.u64("fit report"));
       fr.number_of_input_points = fr.number_of_points;
       fr.bbox_diagonal = r.f64("fit report");
-      if (!std::isfinite(fr.bbox_diagonal)) defer("fit report diagonal is not finite");
       const std::uint32_t rows = r.u32("fit report");
       if (std::uint64_t(rows) * io::fit_report_row_bytes != len - 20)
         throw corrupt("fit report section length disagrees with its row count");
@@ -561,8 +566,6 @@ Multiresolution_model<K> read_model(const std::string& file, std::optional<Fit_r
         l.rms = r.f64("fit report");
         l.p99 = r.f64("fit report");
         l.max = r.f64("fit report");
-        if (!std::isfinite(l.mean) || !std::isfinite(l.rms) || !std::isfinite(l.p99) || !std::isfinite(l.max))
-          defer("fit report of level " + std::to_string(l.level) + " is not finite");
         l.set_relative(fr.bbox_diagonal);
         fr.levels.push_back(l);
       }
@@ -592,14 +595,7 @@ Multiresolution_model<K> read_model(const std::string& file, std::optional<Fit_r
     m.set_weighting(weighting);
   else
     defer("unknown weighting '" + io::printable(weighting) + "'");
-  for (const std::string& name : names)
-    if (!io::valid_channel_name(name)) defer("bad channel name '" + io::printable(name) + "'");
-  for (double x : m.center)
-    if (!std::isfinite(x)) defer("center is not finite");
-  if (!std::isfinite(m.radius) || m.radius < 0) defer("radius is negative or not finite");
-  for (int i = 0; i < 3; ++i)
-    if (!std::isfinite(m.bbox[i]) || !std::isfinite(m.bbox[i + 3]) || m.bbox[i] > m.bbox[i + 3])
-      defer("bounding box is not finite or has min > max");
+  defer(io::first_problem(m, rep ? &*rep : nullptr)); // what write_model refuses
   if (!deferred.empty()) throw corrupt(deferred);
   if (report) *report = std::move(rep);
   return m;
