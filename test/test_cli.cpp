@@ -750,3 +750,96 @@ TEST_F(Cli_test, DemoScriptTakesARelativeCloudAndClearsItsStaleOutputs) {
   EXPECT_TRUE(WIFEXITED(st2) && WEXITSTATUS(st2) == 2);
   EXPECT_EQ(slurp(file("demo.err")), "demo.sh: no such file: clouds/none.xyz\n");
 }
+
+// ------------------------------------------------------------ package structure
+
+namespace {
+
+/// The package headers each header of include/CGAL/Spherical_wavelet includes, by
+/// path below include/ ("CGAL/Spherical_wavelet/...").
+std::map<std::string, std::vector<std::string>> package_include_graph(std::vector<std::string>& problems) {
+  namespace fs = std::filesystem;
+  const fs::path root = fs::path(SW_SOURCE_DIR) / "include";
+  std::map<std::string, std::vector<std::string>> g;
+  const std::string key = "#include <CGAL/Spherical_wavelet/";
+  for (const auto& e : fs::recursive_directory_iterator(root / "CGAL" / "Spherical_wavelet")) {
+    if (!e.is_regular_file() || e.path().extension() != ".h") continue;
+    const std::string h = fs::relative(e.path(), root).generic_string();
+    auto& out = g[h];
+    std::ifstream is(e.path());
+    std::string line;
+    bool first = true;
+    while (std::getline(is, line)) {
+      if (first && line.rfind("// SPDX-License-Identifier: GPL-3.0-or-later", 0) != 0)
+        problems.push_back(h + ": no SPDX line first");
+      first = false;
+      if (line.rfind("#include \"", 0) == 0) problems.push_back(h + ": quoted include " + line);
+      if (line.rfind(key, 0) == 0) out.push_back(line.substr(10, line.find('>') - 10));
+    }
+  }
+  for (const auto& [h, inc] : g)
+    for (const auto& i : inc)
+      if (!g.count(i)) problems.push_back(h + " includes " + i + ", which does not exist");
+  return g;
+}
+
+std::set<std::string> include_closure(const std::map<std::string, std::vector<std::string>>& g, const std::string& h) {
+  std::set<std::string> seen;
+  std::vector<std::string> todo{h};
+  while (!todo.empty()) {
+    const std::string x = todo.back();
+    todo.pop_back();
+    const auto it = g.find(x);
+    if (it == g.end()) continue;
+    for (const auto& y : it->second)
+      if (seen.insert(y).second) todo.push_back(y);
+  }
+  return seen;
+}
+
+} // namespace
+
+TEST(Package, IncludeGraphRunsOneWayFromEachFamilysEntryHeader) {
+  std::vector<std::string> problems;
+  const auto g = package_include_graph(problems);
+  ASSERT_GT(g.size(), 40u);
+  for (const auto& p : problems) ADD_FAILURE() << p;
+  const std::string P = "CGAL/Spherical_wavelet/";
+  // no cycle: no header reaches itself
+  for (const auto& [h, inc] : g) EXPECT_EQ(include_closure(g, h).count(h), 0u) << h << " includes itself";
+  // the data flow, cloud -> fitted dome -> coefficients -> surfaces / filters / labels:
+  // no stage includes a later one
+  const std::map<std::string, std::vector<std::string>> never = {
+      {"fit_geodesic_dome.h",
+       {"Multiresolution_model.h", "bio_haar_transform.h", "denoise.h", "selective_fusion.h", "label_shape.h",
+        "model_io.h"}},
+      {"bio_haar_transform.h", {"Multiresolution_model.h", "fit_geodesic_dome.h"}},
+      {"Multiresolution_model.h",
+       {"fit_geodesic_dome.h", "wrap_start.h", "denoise.h", "selective_fusion.h", "label_shape.h", "model_io.h",
+        "write_surfaces.h"}},
+      {"denoise.h", {"fit_geodesic_dome.h", "model_io.h", "selective_fusion.h"}},
+      {"selective_fusion.h", {"fit_geodesic_dome.h", "model_io.h", "denoise.h"}},
+      {"label_shape.h", {"fit_geodesic_dome.h", "model_io.h"}}};
+  for (const auto& [h, later] : never) {
+    ASSERT_TRUE(g.count(P + h)) << h;
+    const auto c = include_closure(g, P + h);
+    for (const auto& l : later) EXPECT_EQ(c.count(P + l), 0u) << h << " includes " << l;
+  }
+  // every header of a family's internal/ and Policies/ folders is reached from its entry header
+  const std::map<std::string, std::string> entry = {{"internal/Selective_fusion/", "selective_fusion.h"},
+                                                    {"Policies/Selective_fusion/", "selective_fusion.h"},
+                                                    {"internal/Fit/", "fit_geodesic_dome.h"},
+                                                    {"internal/Denoise/", "denoise.h"},
+                                                    {"internal/Bio_haar/", "bio_haar_transform.h"},
+                                                    {"Policies/Weighting/", "weighting.h"}};
+  for (const auto& [folder, e] : entry) {
+    const auto c = include_closure(g, P + e);
+    std::size_t n = 0;
+    for (const auto& [h, inc] : g)
+      if (h.rfind(P + folder, 0) == 0) {
+        ++n;
+        EXPECT_EQ(c.count(h), 1u) << h << " is not reached from " << e;
+      }
+    EXPECT_GT(n, 0u) << folder;
+  }
+}

@@ -35,6 +35,25 @@ struct Mpfr_vec3 {
   void set(const Mpfr_vec3& o) { for (int i = 0; i < 3; ++i) mpfr_set(c[i], o.c[i], MPFR_RNDN); }
 };
 
+/// The level-0 icosahedron's vertices as Icosahedral_hierarchy builds them:
+/// (0, ±1, ±φ) and cyclic permutations, coordinate i of vertex v being 0, ±1 or
+/// ±φ for pattern 0, ±1, ±2, before normalisation by √(1 + φ²).
+inline const int (&icosahedron_pattern())[12][3] {
+  static const int pattern[12][3] = {{-1, 2, 0}, {1, 2, 0},  {-1, -2, 0}, {1, -2, 0}, {0, -1, 2},  {0, 1, 2},
+                                     {0, -1, -2}, {0, 1, -2}, {2, 0, -1},  {2, 0, 1},  {-2, 0, -1}, {-2, 0, 1}};
+  return pattern;
+}
+
+/// φ = (1 + √5)/2 and the vertices' norm √(1 + φ²), into initialised `phi` and `norm`.
+inline void golden_ratio_and_norm(mpfr_t phi, mpfr_t norm) {
+  mpfr_sqrt_ui(phi, 5, MPFR_RNDN);
+  mpfr_add_ui(phi, phi, 1, MPFR_RNDN);
+  mpfr_div_ui(phi, phi, 2, MPFR_RNDN);
+  mpfr_sqr(norm, phi, MPFR_RNDN);
+  mpfr_add_ui(norm, norm, 1, MPFR_RNDN);
+  mpfr_sqrt(norm, norm, MPFR_RNDN);
+}
+
 /// Evaluates spherical areas at `prec` bits; reuses its temporaries (no
 /// allocation per call). Not thread-safe: one per thread.
 class Mpfr_spherical_area {
@@ -46,15 +65,8 @@ public:
     // (0, ±1, ±φ) and permutations normalised, but now in multiple precision.
     mpfr_t phi, n;
     mpfr_inits2(prec, phi, n, nullptr);
-    mpfr_sqrt_ui(phi, 5, MPFR_RNDN);
-    mpfr_add_ui(phi, phi, 1, MPFR_RNDN);
-    mpfr_div_ui(phi, phi, 2, MPFR_RNDN);
-    // norm = sqrt(1 + φ²)
-    mpfr_sqr(n, phi, MPFR_RNDN);
-    mpfr_add_ui(n, n, 1, MPFR_RNDN);
-    mpfr_sqrt(n, n, MPFR_RNDN);
-    static const int pattern[12][3] = {{-1, 2, 0}, {1, 2, 0},  {-1, -2, 0}, {1, -2, 0}, {0, -1, 2},  {0, 1, 2},
-                                       {0, -1, -2}, {0, 1, -2}, {2, 0, -1},  {2, 0, 1},  {-2, 0, -1}, {-2, 0, 1}};
+    golden_ratio_and_norm(phi, n);
+    const auto& pattern = icosahedron_pattern();
     base_.reserve(12);
     for (int v = 0; v < 12; ++v) {
       base_.emplace_back(new Mpfr_vec3(prec));
@@ -359,12 +371,7 @@ public:
   Dd_spherical_area() {
     mpfr_t phi, n, x, hi;
     mpfr_inits2(256, phi, n, x, hi, nullptr);
-    mpfr_sqrt_ui(phi, 5, MPFR_RNDN);
-    mpfr_add_ui(phi, phi, 1, MPFR_RNDN);
-    mpfr_div_ui(phi, phi, 2, MPFR_RNDN);
-    mpfr_sqr(n, phi, MPFR_RNDN);
-    mpfr_add_ui(n, n, 1, MPFR_RNDN);
-    mpfr_sqrt(n, n, MPFR_RNDN);
+    golden_ratio_and_norm(phi, n);
     auto split = [&](mpfr_t v) {
       const double h = mpfr_get_d(v, MPFR_RNDN);
       mpfr_sub_d(hi, v, h, MPFR_RNDN);
@@ -424,13 +431,6 @@ public:
     if (!(anum > 2 * dnum)) return {E, HUGE_VAL};
     const double rel = 4 * (dnum / (anum - dnum) + dden / (den.hi - dden) + 20 * delta + 37 * delta);
     return {E, rel * std::abs(E.hi)};
-  }
-
-  static const int (&icosahedron_pattern())[12][3] {
-    // (0, ±1, ±φ) and cyclic permutations, as Icosahedral_hierarchy builds them
-    static const int pattern[12][3] = {{-1, 2, 0}, {1, 2, 0},  {-1, -2, 0}, {1, -2, 0}, {0, -1, 2},  {0, 1, 2},
-                                       {0, -1, -2}, {0, 1, -2}, {2, 0, -1},  {2, 0, 1},  {-2, 0, -1}, {-2, 0, 1}};
-    return pattern;
   }
 
 private:
