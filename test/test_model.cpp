@@ -217,6 +217,14 @@ TEST(ModelIo, RoundTripLevel0NoChannelsAndCoarsestAboveZero) {
 
 namespace {
 /// A policy the model cannot name: its weights are "user".
+/// A policy of one's own under a built-in name: not a built-in weighting.
+struct Impostor_policy {
+  static constexpr bool is_uniform = false;
+  std::string name() const { return "spherical"; }
+  std::vector<double> facet_areas(const SW::Icosahedral_hierarchy&, int level) const {
+    return std::vector<double>(SW::number_of_facets(level), 1.0);
+  }
+};
 struct Unnamed_policy {
   static constexpr bool is_uniform = false;
   std::string name() const { return "user"; }
@@ -355,6 +363,18 @@ TEST(Model, AUsersWeightingReachesTheModelButNotAFile) {
     EXPECT_NE(std::string(e.what()).find("'user' is not a built-in one"), std::string::npos) << e.what();
   }
   EXPECT_FALSE(std::filesystem::exists(f));
+  // a policy of one's own named like a built-in one is not built in: a file would
+  // name the wrong weights, so it is refused too, and a built-in model refuses its weights
+  const auto impostor = std::make_shared<const SW::Transform_weights>(h, Impostor_policy());
+  const Model mi = SW::make_multiresolution_model<K>(nodes, impostor);
+  EXPECT_EQ(mi.weighting(), "spherical");
+  EXPECT_FALSE(mi.has_built_in_weighting());
+  EXPECT_THROW(SW::write_model(f, mi), SW::Invalid_input);
+  Model ms = SW::make_multiresolution_model<K>(nodes, "spherical");
+  EXPECT_TRUE(ms.has_built_in_weighting());
+  EXPECT_THROW(ms.set_weights(impostor), SW::Invalid_input);
+  EXPECT_TRUE(std::make_shared<const SW::Transform_weights>(h, SW::Spherical_area())->is_built_in());
+  EXPECT_FALSE(w->is_built_in());
   // a user weighting with coefficients finer than its weights is an error, not a rebuild
   Model finer = m;
   finer.geometry = SW::Multiresolution_coefficients<Point>(0, 4);

@@ -101,8 +101,12 @@ struct Multiresolution_model {
   /// or "exact" for the built-in ones (`built_in_weightings()`), "user" for a
   /// `Face_area_map`.
   const std::string& weighting() const { return weighting_; }
-  /// Whether the weighting is a built-in one, the only ones a model file holds.
-  bool has_built_in_weighting() const { return is_built_in_weighting(weighting_); }
+  /// Whether the weighting is a built-in one, the only ones a model file holds:
+  /// weights computed from a built-in policy type (`Transform_weights::is_built_in`),
+  /// or none yet under a built-in name.
+  bool has_built_in_weighting() const {
+    return weights_ ? weights_->is_built_in() : is_built_in_weighting(weighting_);
+  }
 
   /// \brief Declares the coefficients computed with the built-in weighting `name`
   /// (what `read_model` does with the name a file stores); its weights are built on
@@ -133,9 +137,11 @@ struct Multiresolution_model {
   /// copied (building a built-in policy's costs a hierarchy and every facet area
   /// of level J): `make_transform_weights(h, weighting()[, L])`, L ≥ J, any
   /// hierarchy h deep enough.
-  /// \throws Invalid_input if `w` is null, has another name or covers fewer levels.
+  /// \throws Invalid_input if `w` is null, has another name or covers fewer levels,
+  ///         or is a policy of one's own for a model of a built-in weighting.
   void set_weights(std::shared_ptr<const Transform_weights> w) {
-    if (!w || w->name() != weighting_ || w->finest_level() < finest_level())
+    if (!w || w->name() != weighting_ || w->finest_level() < finest_level() ||
+        (has_built_in_weighting() && !w->is_built_in()))
       throw Invalid_input("Multiresolution_model::set_weights: " +
                           (w ? "weights '" + w->name() + "' to level " + std::to_string(w->finest_level())
                              : std::string("no weights")) +

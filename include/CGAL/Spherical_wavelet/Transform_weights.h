@@ -30,6 +30,15 @@ struct is_rotation_symmetric<Policy, std::void_t<decltype(Policy::is_rotation_sy
     : std::integral_constant<bool, bool(Policy::is_rotation_symmetric)> {};
 } // namespace internal
 
+namespace internal {
+/// Whether `Policy` is one of the built-in weighting policy types.
+template <class Policy>
+struct is_built_in_policy
+    : std::integral_constant<bool, std::is_same<Policy, Uniform>::value || std::is_same<Policy, Planar_area>::value ||
+                                       std::is_same<Policy, Spherical_area>::value ||
+                                       std::is_same<Policy, Exact_spherical_area>::value> {};
+} // namespace internal
+
 /// \brief Normalised child weights w_l of every parent, for levels 1..J, computed
 /// once from a weighting policy (areas depend only on the hierarchy, DESIGN §3).
 /// Uniform weights store nothing; rotation-symmetric policies one face's subtree.
@@ -45,7 +54,8 @@ public:
   ///         not positive and finite.
   template <class Policy>
   Transform_weights(const Icosahedral_hierarchy& h, const Policy& policy, int finest_level = -1)
-      : finest_(finest_level < 0 ? h.max_level() : finest_level), name_(policy.name()) {
+      : finest_(finest_level < 0 ? h.max_level() : finest_level), name_(policy.name()),
+        built_in_(internal::is_built_in_policy<Policy>::value) {
     if (finest_ > h.max_level())
       throw Invalid_input("Transform_weights: level " + std::to_string(finest_) + " exceeds the hierarchy's " +
                           std::to_string(h.max_level()));
@@ -81,6 +91,10 @@ public:
   bool is_uniform() const { return child_.empty(); }
   /// The policy's `name()`: "uniform", "planar", "spherical", "exact" or "user".
   const std::string& name() const { return name_; }
+  /// True when computed from one of the built-in policy types (`Uniform`,
+  /// `Planar_area`, `Spherical_area`, `Exact_spherical_area`), the weightings a
+  /// model file can name: a policy of one's own is not, whatever its `name()`.
+  bool is_built_in() const { return built_in_; }
   /// w of the 4 children of parent k of level j−1 (nullptr when uniform); the
   /// weights of `contiguous_parents(j, k)` parents from k follow in order.
   const double* child_weights(int child_level, std::size_t parent) const {
@@ -138,6 +152,7 @@ private:
   bool periodic_ = false;
   int finest_ = 0;
   std::string name_ = "uniform";
+  bool built_in_ = true;
   std::vector<std::vector<double>> child_;
   std::vector<std::vector<double>> center_ratios_;
 };

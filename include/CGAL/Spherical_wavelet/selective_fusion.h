@@ -156,6 +156,8 @@
 #include <CGAL/Spherical_wavelet/errors.h>
 #include <CGAL/Spherical_wavelet/hierarchy_meshes.h>
 #include <CGAL/Spherical_wavelet/internal/Selective_fusion/Active_state.h>
+#include <CGAL/Spherical_wavelet/internal/Selective_fusion/dome_cells.h>
+#include <CGAL/Spherical_wavelet/internal/Selective_fusion/fuse.h>
 #include <CGAL/Spherical_wavelet/internal/Selective_fusion/rugosity.h>
 #include <CGAL/Spherical_wavelet/internal/Selective_fusion/triangulate.h>
 #include <CGAL/Spherical_wavelet/internal/Selective_fusion/vertex_placement.h>
@@ -169,11 +171,8 @@
 #include <cmath>
 #include <cstddef>
 #include <cstdint>
-#include <functional>
 #include <limits>
-#include <queue>
 #include <string>
-#include <tuple>
 #include <type_traits>
 #include <unordered_map>
 #include <utility>
@@ -376,43 +375,10 @@ Adaptive_facets selective_fusion(const Icosahedral_hierarchy& h, int J,
 
   Active_state st(h, J);
   bool reached = true;
-  if (!has_target) {
-    for (int j = J - 1; j >= lowest; --j) // one step per level (§6.2)
-      for (std::size_t k = 0; k < number_of_facets(j); ++k)
-        if (rugosities[j][k] < T && st.children_active(j, k) && st.can_fuse(j, k)) st.fuse(j, k);
-  } else {
-    const std::size_t target = std::size_t(target_d);
-    using Entry = std::tuple<double, int, std::uint32_t>; // (rugosity, level, index), smallest first
-    std::priority_queue<Entry, std::vector<Entry>, std::greater<Entry>> pq;
-    std::vector<std::vector<unsigned char>> blocked(std::size_t(J) + 1);
-    for (int j = lowest; j < J; ++j) blocked[j].assign(number_of_facets(j), 0);
-    if (lowest < J)
-      for (std::size_t k = 0; k < number_of_facets(J - 1); ++k) pq.emplace(rugosities[J - 1][k], J - 1, std::uint32_t(k));
-    std::size_t faces = number_of_facets(J);
-    while (faces > target && !pq.empty()) {
-      const auto [r, j, k] = pq.top();
-      if (!(r < T)) break; // the smallest left is not smooth enough
-      pq.pop();
-      if (st.state(j, k) != refined || !st.children_active(j, k)) continue; // stale
-      if (!st.can_fuse(j, k)) {
-        blocked[j][k] = 1;
-        continue;
-      }
-      faces = std::size_t(long(faces) + st.fusion_delta(j, k));
-      st.fuse(j, k);
-      if (j - 1 >= lowest) {
-        const std::size_t p = Icosahedral_hierarchy::parent(k);
-        if (st.children_active(j - 1, p)) pq.emplace(rugosities[j - 1][p], j - 1, std::uint32_t(p));
-        // k was an edge child of p: the level-(j−1) neighbors of p it blocked may go on
-        for (std::uint32_t m : h.neighbors(j - 1, p))
-          if (blocked[j - 1][m]) {
-            blocked[j - 1][m] = 0;
-            pq.emplace(rugosities[j - 1][m], j - 1, m);
-          }
-      }
-    }
-    reached = faces <= target;
-  }
+  if (!has_target)
+    fuse_below_threshold(st, rugosities, lowest, T);
+  else
+    reached = fuse_to_target(st, rugosities, lowest, T, std::size_t(target_d));
   balance(st); // a no-op here (fusion kept the balance); the rule is enforced in one place
   Adaptive_facets a = st.to_facets();
   a.target_reached = reached;
@@ -595,45 +561,7 @@ void adaptive_dome(const Multiresolution_model<K>& model, const Icosahedral_hier
     for (; i < facets.facets.size() && facets.facets[i].level == j; ++i)
       pts[i] = xyz(lam[facets.facets[i].index]);
   }
-  // each active facet as a polygon with its split-edge midpoints, CCW
-  std::unordered_map<std::uint64_t, std::uint32_t> owner; // directed edge (a, b) → facet
-  std::vector<std::vector<std::uint32_t>> poly(facets.facets.size());
-  for (std::size_t i = 0; i < facets.facets.size(); ++i) {
-    const Active_facet& f = facets.facets[i];
-    if (st.violates_balance(f.level, f.index))
-      throw Invalid_input("adaptive dome: active facet (" + std::to_string(f.level) + ", " +
-                          std::to_string(f.index) + ") meets a facet two levels finer (balance it first)");
-    const auto& F = h.facet(f.level, f.index);
-    for (int e = 0; e < 3; ++e) {
-      poly[i].push_back(F[e]);
-      if (f.level < J && st.split(f.level, f.index, e))
-        poly[i].push_back(h.facet(f.level + 1, 4 * std::size_t(f.index) + 1 + std::size_t(e))[1]);
-    }
-    const auto& P = poly[i];
-    for (std::size_t t = 0; t < P.size(); ++t)
-      owner[(std::uint64_t(P[t]) << 32) | P[(t + 1) % P.size()]] = std::uint32_t(i);
-  }
-  // one cell per subdivision vertex: walk the facets around it, CCW from outside:
-  // in polygon (…, y, v, …) the next facet holds the directed edge (v, y)
-  std::vector<char> done(number_of_vertices(J), 0);
-  std::vector<std::vector<std::size_t>> cells;
-  for (std::size_t i = 0; i < poly.size(); ++i)
-    for (std::uint32_t v : poly[i]) {
-      if (done[v]) continue;
-      done[v] = 1;
-      std::vector<std::size_t> cell;
-      std::uint32_t f = std::uint32_t(i);
-      do {
-        cell.push_back(f);
-        const auto& P = poly[f];
-        const std::size_t t = std::size_t(std::find(P.begin(), P.end(), v) - P.begin());
-        const std::uint32_t y = P[(t + P.size() - 1) % P.size()];
-        const auto it = owner.find((std::uint64_t(v) << 32) | y);
-        if (it == owner.end()) throw Error("adaptive dome: open subdivision around vertex " + std::to_string(v));
-        f = it->second;
-      } while (f != i && cell.size() <= poly.size());
-      cells.push_back(std::move(cell));
-    }
+  const std::vector<std::vector<std::size_t>> cells = dome_cells(st, facets);
   const auto added = internal::add_polygons(g, pts, cells);
   const auto colors = parameters::get_parameter(np, CGAL::internal_np::vertex_color_map);
   if constexpr (!std::is_same<std::decay_t<decltype(colors)>, CGAL::internal_np::Param_not_found>::value) {
