@@ -216,7 +216,6 @@ TEST(ModelIo, RoundTripLevel0NoChannelsAndCoarsestAboveZero) {
 }
 
 namespace {
-/// A policy the model cannot name: its weights are "user".
 /// A policy of one's own under a built-in name: not a built-in weighting.
 struct Impostor_policy {
   static constexpr bool is_uniform = false;
@@ -225,6 +224,7 @@ struct Impostor_policy {
     return std::vector<double>(SW::number_of_facets(level), 1.0);
   }
 };
+/// A policy the model cannot name: its weights are "user".
 struct Unnamed_policy {
   static constexpr bool is_uniform = false;
   std::string name() const { return "user"; }
@@ -360,7 +360,8 @@ TEST(Model, AUsersWeightingReachesTheModelButNotAFile) {
     SW::write_model(f, m);
     ADD_FAILURE() << "a user weighting was written";
   } catch (const SW::Invalid_input& e) {
-    EXPECT_NE(std::string(e.what()).find("'user' is not a built-in one"), std::string::npos) << e.what();
+    EXPECT_NE(std::string(e.what()).find("weights ('user') come from a policy of the caller's"), std::string::npos)
+        << e.what();
   }
   EXPECT_FALSE(std::filesystem::exists(f));
   // a policy of one's own named like a built-in one is not built in: a file would
@@ -379,9 +380,23 @@ TEST(Model, AUsersWeightingReachesTheModelButNotAFile) {
   Model finer = m;
   finer.geometry = SW::Multiresolution_coefficients<Point>(0, 4);
   EXPECT_THROW(finer.weights(), SW::Invalid_input);
-  // another user policy's weights cannot replace them under another name
+  // a model of a policy of one's own keeps its weights: neither a built-in policy's
+  // nor another Face_area_map's (also named "user") replace them
   EXPECT_THROW(finer.set_weights(std::make_shared<const SW::Transform_weights>(h, SW::Spherical_area())),
                SW::Invalid_input);
+  Model same = m;
+  EXPECT_THROW(same.set_weights(std::make_shared<const SW::Transform_weights>(h, SW::make_face_area_map(map, 3))),
+               SW::Invalid_input);
+  same.set_weights(w); // its own weights again
+  EXPECT_EQ(&same.weights(), w.get());
+  // an impostor model does not take the genuine weights of the name it bears
+  Model mi2 = mi;
+  EXPECT_THROW(mi2.set_weights(std::make_shared<const SW::Transform_weights>(h, SW::Spherical_area())),
+               SW::Invalid_input);
+  EXPECT_FALSE(mi2.has_built_in_weighting());
+  // Exact_spherical_area at another precision than a file's 128 bits is not built in
+  EXPECT_FALSE(SW::Transform_weights(SW::Icosahedral_hierarchy(1), SW::Exact_spherical_area(256)).is_built_in());
+  EXPECT_TRUE(SW::Transform_weights(SW::Icosahedral_hierarchy(1), SW::Exact_spherical_area()).is_built_in());
 }
 
 TEST(ModelIo, FitReportSectionRoundTrip) {

@@ -5,7 +5,6 @@
 #ifndef SW_TOOLS_COMMANDS_H
 #define SW_TOOLS_COMMANDS_H
 
-#include <CGAL/Spherical_wavelet/Multiresolution_model.h>
 #include <CGAL/Spherical_wavelet/name_tables.h>
 
 #include <cctype>
@@ -136,7 +135,8 @@ inline std::string cli_message(std::string m, const std::vector<std::pair<std::s
       "adaptive dome", "adaptive facets", "adaptive surface", "analyze", "compute_fit_report", "denoise",
       "dome_to_face_graph", "estimate_detail_noise", "Exact_spherical_area", "Face_area_map", "fit_geodesic_dome",
       "fusion_edge_collapse", "Icosahedral_hierarchy", "label_shape", "make_multiresolution_model",
-      "Multiresolution_coefficients", "node_attributes", "rugosity", "rugosity_levels", "selective_fusion",
+      "Multiresolution_coefficients", "Multiresolution_model::set_weighting", "Multiresolution_model::set_weights",
+      "node_attributes", "node_channels", "Offset_placement", "rugosity", "rugosity_levels", "selective_fusion",
       "surface_from_facet_values", "synthesize", "threshold_details", "Transform_weights", "write_model",
       "zero_detail_levels"};
   for (bool again = true; again;) {

@@ -138,10 +138,11 @@ struct Multiresolution_model {
   /// of level J): `make_transform_weights(h, weighting()[, L])`, L ≥ J, any
   /// hierarchy h deep enough.
   /// \throws Invalid_input if `w` is null, has another name or covers fewer levels,
-  ///         or is a policy of one's own for a model of a built-in weighting.
+  ///         or comes from a policy of one's own (such a model keeps the weights it
+  ///         was made with) or is given to a model of such a policy.
   void set_weights(std::shared_ptr<const Transform_weights> w) {
     if (!w || w->name() != weighting_ || w->finest_level() < finest_level() ||
-        (has_built_in_weighting() && !w->is_built_in()))
+        w->is_built_in() != has_built_in_weighting() || (!w->is_built_in() && w != weights_))
       throw Invalid_input("Multiresolution_model::set_weights: " +
                           (w ? "weights '" + w->name() + "' to level " + std::to_string(w->finest_level())
                              : std::string("no weights")) +
@@ -234,6 +235,9 @@ Multiresolution_model<K> make_multiresolution_model(
 template <class K, class CK>
 std::map<std::string, std::vector<Channel_value>> node_channels(const Fitted_dome<K>& dome,
                                                                 const Point_cloud<CK>& cloud) {
+  if (cloud.size() != dome.input_points)
+    throw Invalid_input("node_channels: a cloud of " + std::to_string(cloud.size()) + " points for a dome fitted to " +
+                        std::to_string(dome.input_points));
   std::map<std::string, std::vector<Channel_value>> channels;
   if (cloud.has_colors()) channels["color"] = node_attributes(dome, cloud.colors);
   if (cloud.has_normals()) {

@@ -31,12 +31,16 @@ struct is_rotation_symmetric<Policy, std::void_t<decltype(Policy::is_rotation_sy
 } // namespace internal
 
 namespace internal {
-/// Whether `Policy` is one of the built-in weighting policy types.
+/// Whether `policy` is what a model file's weighting name stands for: one of the
+/// built-in policy types, `Exact_spherical_area` at its default 128 bits.
 template <class Policy>
-struct is_built_in_policy
-    : std::integral_constant<bool, std::is_same<Policy, Uniform>::value || std::is_same<Policy, Planar_area>::value ||
-                                       std::is_same<Policy, Spherical_area>::value ||
-                                       std::is_same<Policy, Exact_spherical_area>::value> {};
+bool is_built_in_policy(const Policy& policy) {
+  if constexpr (std::is_same<Policy, Exact_spherical_area>::value)
+    return policy.precision == Exact_spherical_area().precision;
+  else
+    return std::is_same<Policy, Uniform>::value || std::is_same<Policy, Planar_area>::value ||
+           std::is_same<Policy, Spherical_area>::value;
+}
 } // namespace internal
 
 /// \brief Normalised child weights w_l of every parent, for levels 1..J, computed
@@ -55,7 +59,7 @@ public:
   template <class Policy>
   Transform_weights(const Icosahedral_hierarchy& h, const Policy& policy, int finest_level = -1)
       : finest_(finest_level < 0 ? h.max_level() : finest_level), name_(policy.name()),
-        built_in_(internal::is_built_in_policy<Policy>::value) {
+        built_in_(internal::is_built_in_policy(policy)) {
     if (finest_ > h.max_level())
       throw Invalid_input("Transform_weights: level " + std::to_string(finest_) + " exceeds the hierarchy's " +
                           std::to_string(h.max_level()));
@@ -92,8 +96,9 @@ public:
   /// The policy's `name()`: "uniform", "planar", "spherical", "exact" or "user".
   const std::string& name() const { return name_; }
   /// True when computed from one of the built-in policy types (`Uniform`,
-  /// `Planar_area`, `Spherical_area`, `Exact_spherical_area`), the weightings a
-  /// model file can name: a policy of one's own is not, whatever its `name()`.
+  /// `Planar_area`, `Spherical_area`, `Exact_spherical_area` at 128 bits), the
+  /// weightings a model file can name: a policy of one's own is not, whatever its
+  /// `name()`.
   bool is_built_in() const { return built_in_; }
   /// w of the 4 children of parent k of level j−1 (nullptr when uniform); the
   /// weights of `contiguous_parents(j, k)` parents from k follow in order.
@@ -128,9 +133,9 @@ public:
 private:
   /// A rotation-symmetric policy (weighting.h) gives the 20 subtrees of the
   /// icosahedron's faces the same areas in exact arithmetic (the exact policy:
-  /// bitwise; the double ones: to their own rounding, ≈ 1e-13 relative at level 8),
+  /// bitwise; the double ones: to their own rounding),
   /// so one subtree's weights serve all 20. Storing 1/20 of the table lets it stay
-  /// in cache at fine levels (level 10: 8 MiB instead of 168 MiB), and the
+  /// in cache at fine levels, and the
   /// transform then reads little more than its data (benchmark/README.md §Core).
   /// A policy derived from a built-in one inherits the flag: the 20 subtrees are
   /// checked to agree to 1e-9 (relative) first, and kept whole otherwise.
@@ -165,7 +170,7 @@ Transform_weights make_transform_weights(const Icosahedral_hierarchy& h, const P
 
 /// \brief The names of the built-in weighting policies, the `name()` of
 /// `Uniform`, `Planar_area`, `Spherical_area` and `Exact_spherical_area`: what
-/// `make_transform_weights`, a model's `weighting` and a model file accept.
+/// `make_transform_weights`, a model's `set_weighting` and a model file accept.
 inline const std::vector<std::string>& built_in_weightings() {
   static const std::vector<std::string> names{Uniform().name(), Planar_area().name(), Spherical_area().name(),
                                               Exact_spherical_area().name()};

@@ -47,8 +47,8 @@
 #ifndef CGAL_SPHERICAL_WAVELET_FIT_GEODESIC_DOME_H
 #define CGAL_SPHERICAL_WAVELET_FIT_GEODESIC_DOME_H
 
-#include <CGAL/Spherical_wavelet/Icosahedral_hierarchy.h>
 #include <CGAL/Spherical_wavelet/Fitted_dome.h>
+#include <CGAL/Spherical_wavelet/Icosahedral_hierarchy.h>
 #include <CGAL/Spherical_wavelet/errors.h>
 #include <CGAL/Spherical_wavelet/hierarchy_meshes.h>
 #include <CGAL/Spherical_wavelet/internal/Fit/deformable_model.h>
@@ -56,29 +56,16 @@
 #include <CGAL/Spherical_wavelet/internal/Fit/untangle.h>
 #include <CGAL/Spherical_wavelet/internal/cloud_searcher.h>
 #include <CGAL/Spherical_wavelet/internal/concurrency.h>
-#include <CGAL/Spherical_wavelet/internal/directional_distance.h>
-#include <CGAL/Spherical_wavelet/internal/dome_embedding.h>
 #include <CGAL/Spherical_wavelet/internal/geometry.h>
-#include <CGAL/Spherical_wavelet/internal/nearest_surface_pull.h>
 #include <CGAL/Spherical_wavelet/name_tables.h>
 #include <CGAL/Spherical_wavelet/parameters.h>
 #include <CGAL/Spherical_wavelet/validate_point_cloud.h>
 
-#include <CGAL/Kd_tree.h>
-#include <CGAL/K_neighbor_search.h>
 #include <CGAL/Kernel_traits.h>
-#include <CGAL/Orthogonal_k_neighbor_search.h>
-#include <CGAL/Search_traits_3.h>
-#include <CGAL/Search_traits_adapter.h>
 #include <CGAL/Simple_cartesian.h>
 #include <CGAL/property_map.h>
 #include <CGAL/boost/graph/named_params_helper.h>
 #include <CGAL/tags.h>
-
-#ifdef CGAL_LINKED_WITH_TBB
-#include <tbb/blocked_range.h>
-#include <tbb/parallel_for.h>
-#endif
 
 #include <algorithm>
 #include <array>
@@ -89,8 +76,8 @@
 #include <random>
 #include <string>
 #include <type_traits>
-#include <utility>
 #include <memory>
+#include <utility>
 #include <vector>
 
 namespace CGAL {
@@ -112,7 +99,7 @@ struct Fit_visitor_base {
 constexpr int coarse_points_per_node = 16;
 
 /// Points-per-node ratio r of the automatic level with the paper's deformable
-/// model (nodes ≈ points / r): best measured on noisy and irregular clouds.
+/// model (nodes ≈ points / r), chosen on noisy and irregular clouds (doc/fitting.md).
 constexpr double default_points_per_node = 4.0;
 
 /// Points-per-node ratio of the automatic level with surface attraction, and the

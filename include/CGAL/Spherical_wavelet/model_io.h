@@ -62,7 +62,7 @@ constexpr std::size_t fit_report_row_bytes = 4 + 8 + 4 * 8;
 /// CRC-32 (ISO-HDLC: zlib's, PNG's; reflected polynomial 0xEDB88320), slicing
 /// by 8 so that the checksum costs little beside the disk. Boost's
 /// `crc_32_type` gives the same values (test `ModelIo.Crc32MatchesBoost`) a byte
-/// at a time, several times slower (benchmark/README.md, bench_core `BM_crc32`).
+/// at a time (benchmark/README.md, bench_core `BM_crc32`, compares the two).
 class Crc32 {
 public:
   void update(const unsigned char* p, std::size_t n) {
@@ -309,9 +309,9 @@ std::string first_problem(const Multiresolution_model<K>& model, const Fit_repor
   const int c = model.coarsest_level(), J = model.finest_level();
   const std::size_t n = number_of_facets(J);
   if (!model.has_built_in_weighting())
-    return "the model's weighting '" + printable(model.weighting()) +
-           "' is not a built-in one, and a model file holds only those (" + internal::built_in_weighting_list() +
-           "): its weights live in memory only";
+    return "the model's weights ('" + printable(model.weighting()) +
+           "') come from a policy of the caller's, and a model file holds only the built-in weightings (" +
+           internal::built_in_weighting_list() + " at 128 bits): such a model lives in memory only";
   if (model.geometry.size() != n) return "geometry has the wrong number of coefficients";
   if (model.channels.size() > max_channels) return "too many channels (" + std::to_string(model.channels.size()) + ")";
   for (const auto& [name, ch] : model.channels) {

@@ -3,8 +3,8 @@
 /// \file name_tables.h
 /// \brief Run-time names of the package's choices (what a command line or a
 /// configuration file gives as text), one table per choice, next to the choice
-/// itself (`fitting_method_names()` in fit_geodesic_dome.h, `matching_names()`,
-/// `level_scaling_names()` in denoise.h, `vertex_placement_names()` and
+/// itself (`fitting_method_names()` and `matching_names()` in Fitted_dome.h,
+/// `level_scaling_names()` in Denoise_report.h, `vertex_placement_names()` and
 /// `rugosity_measure_names()` in selective_fusion.h), and the two lookups every
 /// reader of such text needs.
 ///

@@ -443,7 +443,8 @@ inline bool is_balanced(const Icosahedral_hierarchy& h, const Adaptive_facets& f
 }
 
 /// \brief Vertex positions of the adaptive surface, for every hierarchy vertex
-/// used by it (`result[v]`, size V_J; unused entries are NaN).
+/// used by it (`result[v]`, size V_J; an unused entry is what the placement gives
+/// it: the level-J position, or NaN for `Coarsest_active_level_placement`).
 /// \param model     the model
 /// \param h         a hierarchy with `h.max_level() ≥` the model's finest level
 /// \param facets    an active set of the model's finest level

@@ -320,8 +320,7 @@ private:
 /// (F is homogeneous: the surface point on the ray through u is u·F(u)^(-e1/2)),
 /// kept with probability proportional to the area factor r²/(n·u); its maximum is
 /// estimated on a 200×400 grid of directions ×1.25, so sampling is area-uniform
-/// unless the factor somewhere exceeds that estimate (never seen in 200 000 samples
-/// for each pair e1 ∈ {0.1, 0.2, 0.5, 1, 1.5, 1.9}, e2 ∈ {0.1, 1, 1.9}).
+/// unless the factor somewhere exceeds that estimate.
 ///
 /// Distance: |p − x| for the surface point x found by a descent from the radial
 /// projection of p (Newton steps in the tangent plane with the shape operator from

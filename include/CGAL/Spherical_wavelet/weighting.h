@@ -20,13 +20,15 @@
 /// them all. `make_transform_weights(h, name)` (Transform_weights.h) is their
 /// run-time table.
 ///
-/// | policy                  | α(T)                                         | cost (level 10) |
-/// |-------------------------|----------------------------------------------|-----------------|
-/// | `Uniform`               | 1 (eq. 13 / 17)                              | none            |
-/// | `Planar_area`           | flat triangle area                           | 1×              |
-/// | `Spherical_area`        | spherical excess in doubles, edge form       | 1×              |
-/// | `Exact_spherical_area`  | spherical excess at `precision` bits, rounded once | ≈ 1× (certified double-double, MPFR fallback) |
-/// | `Face_area_map<PMap>`   | user values on the finest level, summed upwards | —            |
+/// | policy                  | α(T)                                                 |
+/// |-------------------------|------------------------------------------------------|
+/// | `Uniform`               | 1 (eq. 13 / 17): no areas computed                   |
+/// | `Planar_area`           | flat triangle area                                   |
+/// | `Spherical_area`        | spherical excess in doubles, edge form               |
+/// | `Exact_spherical_area`  | spherical excess at `precision` bits, rounded once (certified double-double, MPFR fallback) |
+/// | `Face_area_map<PMap>`   | user values on the finest level, summed upwards      |
+///
+/// benchmark/README.md (§Core) times their precomputation.
 #ifndef CGAL_SPHERICAL_WAVELET_WEIGHTING_H
 #define CGAL_SPHERICAL_WAVELET_WEIGHTING_H
 

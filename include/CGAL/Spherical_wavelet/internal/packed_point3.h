@@ -4,7 +4,7 @@
 /// \brief The transform's kernels for `CGAL::Point_3` of doubles on raw
 /// coordinates, in SSE2 (x86-64's baseline) and, where the compiler can choose
 /// an encoding at run time (GCC, Clang), AVX. Compiled only where `__SSE2__` is
-/// defined; elsewhere (MSVC, ARM) the generic kernels of bio_haar_transform.h run,
+/// defined; elsewhere (MSVC, ARM) the generic kernels of internal/Bio_haar/ run,
 /// with the same results bitwise.
 #ifndef CGAL_SPHERICAL_WAVELET_INTERNAL_PACKED_POINT3_H
 #define CGAL_SPHERICAL_WAVELET_INTERNAL_PACKED_POINT3_H

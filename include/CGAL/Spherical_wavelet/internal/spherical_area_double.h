@@ -16,9 +16,9 @@ namespace internal {
 /// Spherical excess of the triangle (a, b, c) of unit vectors, Van Oosterom–Strackee:
 /// tan(E/2) = a·(b×c) / (1 + a·b + b·c + c·a), with the numerator in its edge form
 /// a·((b−a)×(c−a)): equal in exact arithmetic, but the differences are exact-ish for
-/// close points, so the triple product does not cancel (doc/DESIGN.md §3, on the same
-/// vertices at level 10: 2e-14 median / 1e-13 max relative error, against 3e-12 / 3e-11;
-/// the double vertices' own rounding adds ≈ 2^j·2^-52: weighting.h, Spherical_area).
+/// close points, so the triple product does not cancel (doc/DESIGN.md §3 compares the two
+/// forms; the double vertices' own rounding adds ≈ 2^j·2^-52:
+/// Policies/Weighting/Spherical_area.h).
 inline double spherical_triangle_area(const V3& a, const V3& b, const V3& c) {
   const double num = dot(a, cross(sub(b, a), sub(c, a)));
   const double den = 1.0 + dot(a, b) + dot(b, c) + dot(c, a);

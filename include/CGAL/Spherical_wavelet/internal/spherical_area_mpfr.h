@@ -220,7 +220,7 @@ inline double mpfr_relative_error_bound(int prec, int level) { return std::ldexp
 // double-double (≈ 106 bits) with a rigorous bound on the error, rounded to double only
 // when the bound proves that the correctly rounded area — and the MPFR value, within β
 // of it — round to the same double. Otherwise the facet is evaluated with MPFR. So the
-// result is bitwise that of the MPFR evaluation, ~100× faster.
+// result is bitwise that of the MPFR evaluation, at a fraction of its cost.
 //
 // Error-free transformations and double-word algorithms with their proven bounds, from
 // M. Joldes, J.-M. Muller, V. Popescu, "Tight and rigorous error bounds for basic

@@ -13,15 +13,13 @@
 #include <CGAL/Spherical_wavelet/errors.h>
 #include <CGAL/Spherical_wavelet/internal/Selective_fusion/vertex_placement.h>
 
-#include <cmath>
-
 namespace CGAL {
 namespace Spherical_wavelet {
 
 /// Each vertex on its own, part of the way to the planes of the triangles around it.
 struct Offset_placement {
-  /// Of the least-squares offset, the part applied; 0.5 by default, the value the
-  /// simplification chapter (doc/simplification.md) measures against 0.3..0.6.
+  /// Of the least-squares offset, the part applied; 0.5 by default
+  /// (doc/simplification.md).
   double fraction = 0.5;
   /// Half of the least-squares offset.
   Offset_placement() = default;

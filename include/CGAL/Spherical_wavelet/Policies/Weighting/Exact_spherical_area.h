@@ -33,11 +33,11 @@ namespace Spherical_wavelet {
 /// bound ρ on the error, ρ/α ≤ 4(Δnum/num + Δden/den + 57·2^-106) where, with the
 /// vertex error e_j ≤ (8 + 80j)·2^-106 and L the facet's chord perimeter,
 /// Δnum ≤ e(1+e)(L + 6e) + 3e² + 54·2^-106·|b−a||c−a| and Δden ≤ 6e + 3e² + 78·2^-106
-/// (about 2^-83 relative at level 10, 2^-79 at level 13). When every value within
+/// (of order 2^-80 relative at levels 10..13). When every value within
 /// ρ + βα of the double-double result rounds to the same double, that double is both
 /// the correctly rounded area and the rounding of the MPFR value, and is returned;
-/// otherwise (never seen at levels 0..13 with 128 bits; always when β ≥ 1 ulp, e.g. at
-/// 64 bits) the facet is evaluated in MPFR, which is many times slower.
+/// otherwise (rare with 128 bits; always when β ≥ 1 ulp, e.g. at 64 bits) the facet
+/// is evaluated in MPFR, at a far higher cost.
 /// The certificate is checked against `facet_area` (pure MPFR) on every facet of
 /// levels 0..6 and random facets of levels 7..13 (test_core, `FastPaths`).
 ///

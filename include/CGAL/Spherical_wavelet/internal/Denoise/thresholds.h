@@ -278,10 +278,9 @@ constexpr int lowest_automatic_level = 3;
 namespace internal {
 namespace denoise {
 
-/// Bias above which a level is taken as signal (shape), not noise: on 15 fitted
-/// noisy shapes (doc/denoising.md) the noise-dominated levels showed ≤ 0.07 and
-/// the first signal-dominated level of the convex ones ≥ 0.08; saddle-rich
-/// shapes can hide it (the kitten's level 2: 0.03), hence also the level floor.
+/// Bias above which a level is taken as signal (shape), not noise: the value that
+/// separates the noise-dominated levels from the first signal-dominated one in
+/// doc/denoising.md; saddle-rich shapes can hide the bias, hence also the level floor.
 constexpr double signal_bias = 0.1;
 
 /// σ̂ and bias of the normal components of levels `lowest`..`highest` (one

@@ -84,7 +84,7 @@ struct Fit_settings {
   int untangle_rounds = 50;       // surface attraction: smoothing rounds allowed to untangle a level
   double normal_smoothing = 0.3;   // fraction of F_c's normal component kept (1: the paper)
   Matching matching = Matching::Directional;
-  double directional_weight = 0.2; // eq. 11; 1.0 covers tips better, is worse on noise (doc/fitting.md §3)
+  double directional_weight = 0.2; // eq. 11 (doc/fitting.md §3)
   double a = 0.5;                  // approximation force
   double c = 0.2;                  // curvature force
   double d = 0.3;                  // damping (momentum)

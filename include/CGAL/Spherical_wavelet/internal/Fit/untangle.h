@@ -8,19 +8,10 @@
 
 #include <CGAL/Spherical_wavelet/Fitted_dome.h>
 #include <CGAL/Spherical_wavelet/Icosahedral_hierarchy.h>
-#include <CGAL/Spherical_wavelet/errors.h>
-#include <CGAL/Spherical_wavelet/hierarchy_meshes.h>
 #include <CGAL/Spherical_wavelet/internal/cloud_searcher.h>
-#include <CGAL/Spherical_wavelet/internal/concurrency.h>
-#include <CGAL/Spherical_wavelet/internal/directional_distance.h>
 #include <CGAL/Spherical_wavelet/internal/dome_embedding.h>
 #include <CGAL/Spherical_wavelet/internal/geometry.h>
 #include <CGAL/Spherical_wavelet/internal/Fit/deformable_model.h>
-
-#ifdef CGAL_LINKED_WITH_TBB
-#include <tbb/blocked_range.h>
-#include <tbb/parallel_for.h>
-#endif
 
 #include <algorithm>
 #include <array>
