@@ -2,7 +2,7 @@
 // Teaching example 2: analysis and synthesis of a function on the sphere with
 // the bio-Haar transform (paper eqs 12, 14, 15, 16) and spherical-area weights.
 //
-//   transform_function [J]      (default J = 6, 81920 facets)
+//   02_transform [J]      (J in 1..9, default 6: 81920 facets)
 //
 // f is sampled once per facet of level J, at the facet's direction. Analysis
 // gives 20 coarse values and 3 details per parent; synthesis to level j < J gives
@@ -32,16 +32,23 @@ std::vector<double> sample(const SW::Icosahedral_hierarchy& h, int j) {
 }
 
 int main(int argc, char** argv) {
+  char* end = nullptr;
+  const long arg = argc == 2 ? std::strtol(argv[1], &end, 10) : 6;
+  if (argc > 2 || (argc == 2 && (end == argv[1] || *end || arg < 1 || arg > 9)))
+    return std::fprintf(stderr, "usage: 02_transform [J], J an integer in 1..9\n"), 2;
+  const int J = int(arg);
   try {
-    const int J = argc > 1 ? std::atoi(argv[1]) : 6;
-    SW::Icosahedral_hierarchy h(J);
+    //! [fragment]
+    const SW::Icosahedral_hierarchy h(J);
     // Weights depend only on the hierarchy: compute them once, reuse for any data.
     const SW::Transform_weights w = SW::make_transform_weights(h, SW::Spherical_area());
 
-    const std::vector<double> fJ = sample(h, J);
-    const SW::Multiresolution_coefficients<double> m = SW::analyze(fJ, w); // J → 0
-    std::printf("J = %d, %zu values -> %zu coefficients (critically sampled), weighting '%s'\n\n", J, fJ.size(),
-                m.size(), w.name().c_str());
+    const std::vector<double> fJ = sample(h, J);                           // one value per facet of level J
+    const SW::Multiresolution_coefficients<double> m = SW::analyze(fJ, w); // J -> 0: λ_0 and every γ_j
+    const std::vector<double> l2 = SW::synthesize(m, 2, w);                // 0 -> 2: λ_2, 320 values
+    //! [fragment]
+    std::printf("J = %d, %zu values -> %zu coefficients (critically sampled), weighting '%s'; lambda_2: %zu values\n\n",
+                J, fJ.size(), m.size(), w.name().c_str(), l2.size());
 
     // Per level j: the RMS of the details γ_j (what level j+1 adds to level j;
     // for a smooth f it halves a level, like the gradient times the facet size),
@@ -65,7 +72,7 @@ int main(int argc, char** argv) {
     }
     return 0;
   } catch (const std::exception& e) {
-    std::fprintf(stderr, "transform_function: %s\n", e.what());
+    std::fprintf(stderr, "02_transform: %s\n", e.what());
     return 1;
   }
 }
