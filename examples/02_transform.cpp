@@ -46,16 +46,18 @@ int main(int argc, char** argv) {
     const std::vector<double> fJ = sample(h, J);                           // one value per facet of level J
     const SW::Multiresolution_coefficients<double> m = SW::analyze(fJ, w); // J -> 0: λ_0 and every γ_j
     const std::vector<double> l2 = SW::synthesize(m, 2, w);                // 0 -> 2: λ_2, 320 values
-    //! [fragment]
-    std::printf("J = %d, %zu values -> %zu coefficients (critically sampled), weighting '%s'; lambda_2: %zu values\n\n",
+    std::printf("J = %d, %zu values -> %zu coefficients (critically sampled), weighting '%s'; lambda_2: %zu values\n",
                 J, fJ.size(), m.size(), w.name().c_str(), l2.size());
+    // Coefficient access: γ_j(k, l), detail l = 1..3 of parent k of level j (eq. 15).
+    std::printf("details of facet 0 of level 0: %.6f %.6f %.6f\n\n", m.detail(0, 0, 1), m.detail(0, 0, 2),
+                m.detail(0, 0, 3));
+    //! [fragment]
 
-    // Per level j: the RMS of the details γ_j (what level j+1 adds to level j;
-    // for a smooth f it halves a level, like the gradient times the facet size),
-    // and how far λ_j (a local area-weighted mean) is from f sampled at level j's
-    // facet directions. That gap is the smoothing of the coarse level, not a
-    // transform error: it shrinks about 4x a level (second order in the facet
-    // size) and is 0 to rounding at j = J.
+    // Per level j: the RMS of the details γ_j (what level j+1 adds to level j; for a
+    // smooth f it halves a level, like the gradient times the facet size), and how far
+    // λ_j (a local area-weighted mean) is from f sampled at level j's facet directions:
+    // the smoothing of the coarse level, not a transform error, it shrinks about 4x a
+    // level (second order in the facet size) and is 0 to rounding at j = J.
     std::printf("%5s %10s %14s %20s\n", "level", "facets", "RMS details", "max|lambda_j - f_j|");
     for (int j = 0; j <= J; ++j) {
       double rms = 0;

@@ -30,8 +30,7 @@ namespace SMS = CGAL::Surface_mesh_simplification;
 using K = CGAL::Simple_cartesian<double>;
 using Mesh = CGAL::Surface_mesh<K::Point_3>;
 
-// Mean distance from the vertices of `from` to the surface `to`.
-double mean_distance(const Mesh& from, const Mesh& to) {
+double mean_distance(const Mesh& from, const Mesh& to) { // from the vertices of `from` to the surface `to`
   CGAL::AABB_tree<CGAL::AABB_traits<K, CGAL::AABB_face_graph_triangle_primitive<Mesh>>> tree(faces(to).first, faces(to).second, to);
   double sum = 0;
   for (auto v : from.vertices()) sum += std::sqrt(tree.squared_distance(from.point(v)));
