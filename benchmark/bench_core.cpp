@@ -42,7 +42,6 @@
 #include <CGAL/Simple_cartesian.h>
 
 #include <benchmark/benchmark.h>
-#include <boost/crc.hpp>
 
 #include "bench_support.h"
 
@@ -267,11 +266,13 @@ void BM_synthesis_alloc(benchmark::State& state) {
 
 /// `make_multiresolution_model` of level-j values (no channels); arg `weights` =
 /// 0: "uniform"; 1: spherical, the level's weights precomputed and passed in;
-/// 2: "spherical" by name, so that the call builds a hierarchy and the weights.
+/// 2: "spherical" by name, so that the call builds a hierarchy and the weights;
+/// arg `tbb`: CGAL::Parallel_if_available_tag.
 void BM_model(benchmark::State& state) {
   using K = CGAL::Simple_cartesian<double>;
   const int level = int(state.range(0));
   const int mode = int(state.range(1));
+  const bool parallel = state.range(2) != 0;
   const std::vector<Point>& f = values(level);
   const std::size_t bytes = f.size() * sizeof(Point);
   std::shared_ptr<const SW::Transform_weights> w;
@@ -282,12 +283,17 @@ void BM_model(benchmark::State& state) {
     SW::Multiresolution_model<K> m;
     time_value_returning(state, t, f.data(), bytes, [&] {
       return timed([&] {
-        m = mode == 1 ? SW::make_multiresolution_model<K>(f, w)
-                      : SW::make_multiresolution_model<K>(f, mode == 0 ? "uniform" : "spherical");
+        if (parallel)
+          m = mode == 1 ? SW::make_multiresolution_model<K, CGAL::Parallel_if_available_tag>(f, w)
+                        : SW::make_multiresolution_model<K, CGAL::Parallel_if_available_tag>(
+                              f, mode == 0 ? "uniform" : "spherical");
+        else
+          m = mode == 1 ? SW::make_multiresolution_model<K>(f, w)
+                        : SW::make_multiresolution_model<K>(f, mode == 0 ? "uniform" : "spherical");
       });
     });
   }
-  t.report(state, bytes, false);
+  t.report(state, bytes, parallel);
 }
 
 void transform_args(benchmark::internal::Benchmark* b) {
@@ -303,8 +309,8 @@ BENCHMARK(BM_synthesis)->Apply(transform_args);
 BENCHMARK(BM_analysis_alloc)->Apply(transform_args);
 BENCHMARK(BM_synthesis_alloc)->Apply(transform_args);
 BENCHMARK(BM_model)
-    ->ArgNames({"level", "weights"})
-    ->ArgsProduct({{6, 7, 8, 9, 10}, {0, 1, 2}})
+    ->ArgNames({"level", "weights", "tbb"})
+    ->ArgsProduct({{6, 7, 8, 9, 10}, {0, 1, 2}, {0, 1}})
     ->UseManualTime()
     ->Unit(benchmark::kMillisecond);
 
@@ -402,28 +408,29 @@ void BM_area_precompute_mpfr(benchmark::State& state) {
 }
 BENCHMARK(BM_area_precompute_mpfr)->ArgName("level")->DenseRange(6, 8)->UseManualTime()->Unit(benchmark::kMillisecond);
 
-// The model file's CRC-32 (slicing by 8) against Boost's byte-wise crc_32_type
-// on the same 64 MiB, both timed in each iteration.
+// The model file's CRC-32 (Boost's crc_32_type) against a memcpy of the same
+// 64 MiB, both timed in each iteration.
 void BM_crc32(benchmark::State& state) {
-  std::vector<unsigned char> buf(std::size_t(64) << 20);
+  std::vector<unsigned char> buf(std::size_t(64) << 20), dst(buf.size());
   std::mt19937 g(3);
   for (auto& c : buf) c = (unsigned char)(g() & 0xff);
-  double own = 0, boost_s = 0;
+  std::memcpy(dst.data(), buf.data(), buf.size()); // touch the destination once
+  double crc_s = 0, copy_s = 0;
   for (auto _ : state) {
     const auto t0 = std::chrono::steady_clock::now();
     benchmark::DoNotOptimize(SW::internal::model_io::crc32(buf.data(), buf.size()));
     const auto t1 = std::chrono::steady_clock::now();
-    boost::crc_32_type b;
-    b.process_bytes(buf.data(), buf.size());
-    benchmark::DoNotOptimize(b.checksum());
+    std::memcpy(dst.data(), buf.data(), buf.size());
+    benchmark::DoNotOptimize(dst.data());
+    benchmark::ClobberMemory();
     const auto t2 = std::chrono::steady_clock::now();
-    own += std::chrono::duration<double>(t1 - t0).count();
-    boost_s += std::chrono::duration<double>(t2 - t1).count();
+    crc_s += std::chrono::duration<double>(t1 - t0).count();
+    copy_s += std::chrono::duration<double>(t2 - t1).count();
     state.SetIterationTime(std::chrono::duration<double>(t1 - t0).count());
   }
-  state.counters["own_MBps"] = double(buf.size()) * double(state.iterations()) / own / 1e6;
-  state.counters["boost_MBps"] = double(buf.size()) * double(state.iterations()) / boost_s / 1e6;
-  state.counters["boost_over_own"] = boost_s / own;
+  state.counters["crc_MBps"] = double(buf.size()) * double(state.iterations()) / crc_s / 1e6;
+  state.counters["memcpy_MBps"] = double(buf.size()) * double(state.iterations()) / copy_s / 1e6;
+  state.counters["crc_over_memcpy"] = crc_s / copy_s;
 }
 BENCHMARK(BM_crc32)->UseManualTime()->Unit(benchmark::kMillisecond);
 

@@ -113,14 +113,18 @@ def section(runs, pattern, title, first, names, cell):
 
 def models(runs):
     rows, levels = section(
-        runs, r"BM_model/level:(?P<level>\d+)/weights:(?P<row>\d)",
+        runs, r"BM_model/level:(?P<level>\d+)/weights:(?P<row>\d/tbb:\d)",
         "`make_multiresolution_model` (geometry) / a fresh copy of the same bytes; in brackets, / the copy "
         "into huge pages; in braces, / a memcpy into memory already touched:", "weights",
-        [("0", "uniform"), ("1", "spherical, precomputed and passed in"), ("2", "spherical, named (built in the call)")],
+        [(f"{w}/tbb:{t}", f"{name}, {'TBB' if t else '1 thread'}")
+         for w, name in (("0", "uniform"), ("1", "spherical, precomputed and passed in"),
+                         ("2", "spherical, named (built in the call)"))
+         for t in (0, 1)],
         cell3)
     if levels:
-        print("| spherical, named: ms per call | "
-              + " | ".join(f"{rows[('2', l)]['real_time']:.3g}" if ("2", l) in rows else "–" for l in levels) + " |")
+        print("| spherical, named, 1 thread: ms per call | "
+              + " | ".join(f"{rows[('2/tbb:0', l)]['real_time']:.3g}" if ("2/tbb:0", l) in rows else "–"
+                           for l in levels) + " |")
         baseline_rows(rows, levels, 1)
         print()
 

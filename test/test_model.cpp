@@ -16,9 +16,9 @@
 #include <CGAL/boost/graph/IO/polygon_mesh_io.h>
 #include <CGAL/boost/graph/helpers.h>
 
-#include <boost/crc.hpp>
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <cstring>
 #include <filesystem>
@@ -145,36 +145,13 @@ void expect_corrupt(const std::string& file, const std::string& part = "") {
 // ---------------------------------------------------------------- model_io
 
 TEST(ModelIo, Crc32CheckValue) {
-  // The standard check value of CRC-32/ISO-HDLC (zlib.crc32(b"123456789")).
+  // The standard check value of CRC-32/ISO-HDLC (zlib.crc32(b"123456789")), also
+  // when the bytes arrive in pieces as the buffered writer and reader feed them.
   EXPECT_EQ(SW::internal::model_io::crc32("123456789", 9), 0xCBF43926u);
-  // Slicing-by-8 agrees with the byte-wise path on every length and alignment.
-  std::vector<unsigned char> v(100);
-  for (std::size_t i = 0; i < v.size(); ++i) v[i] = (unsigned char)(i * 37 + 11);
-  for (std::size_t n = 0; n < 40; ++n) {
-    SW::internal::model_io::Crc32 a;
-    for (std::size_t i = 0; i < n; ++i) a.update(&v[3 + i], 1);
-    EXPECT_EQ(a.value(), SW::internal::model_io::crc32(&v[3], n)) << n;
-  }
-}
-
-TEST(ModelIo, Crc32MatchesBoost) {
-  // Boost's CRC-32 (byte-wise) as the reference, on lengths and alignments
-  // around the 8-byte slices and on a buffer fed in uneven pieces.
-  std::mt19937 g(5);
-  std::vector<unsigned char> v(5000);
-  for (auto& c : v) c = (unsigned char)(g() & 0xff);
-  for (std::size_t off = 0; off < 8; ++off)
-    for (std::size_t n : {0u, 1u, 7u, 8u, 9u, 63u, 64u, 65u, 1000u, 4991u}) {
-      boost::crc_32_type b;
-      b.process_bytes(&v[off], n);
-      EXPECT_EQ(SW::internal::model_io::crc32(&v[off], n), b.checksum()) << off << " " << n;
-    }
   SW::internal::model_io::Crc32 a;
-  for (std::size_t i = 0, step = 1; i < v.size(); i += step, step = step % 13 + 1)
-    a.update(&v[i], std::min(step, v.size() - i));
-  boost::crc_32_type b;
-  b.process_bytes(v.data(), v.size());
-  EXPECT_EQ(a.value(), b.checksum());
+  a.process_bytes("1234", 4);
+  a.process_bytes("56789", 5);
+  EXPECT_EQ(a.checksum(), 0xCBF43926u);
 }
 
 TEST(ModelIo, RoundTripBitIdenticalEveryWeighting) {
@@ -454,6 +431,34 @@ TEST(ModelIo, UnknownSectionIsSkipped) {
   put32(SW::internal::model_io::crc32(b.data(), b.size()));
   write_bytes(d.file("x.swm"), b);
   expect_bit_identical(m, SW::read_model<K>(d.file("x.swm")));
+}
+
+TEST(ModelIo, NonFiniteCoefficientInAFileRejected) {
+  // A file whose checksum is right but whose geometry or channel holds a NaN or an
+  // infinity: read_model checks each value as it arrives and names it.
+  Temp_dir d;
+  const Model m = random_model(1, "uniform");
+  SW::write_model(d.file("m.swm"), m);
+  const std::vector<unsigned char> b = read_bytes(d.file("m.swm"));
+  struct Case {
+    double value;
+    double bad;
+    const char* what;
+  };
+  for (const Case& c : {Case{m.geometry.data()[7].y(), std::nan(""), "geometry coefficient 7 is not finite"},
+                        Case{m.channels.at("color").data()[3][2], HUGE_VAL, "channel 'color' coefficient 3 is not finite"}}) {
+    unsigned char pattern[8], bad[8];
+    std::memcpy(pattern, &c.value, 8); // the file is little-endian, as this host
+    std::memcpy(bad, &c.bad, 8);
+    std::vector<unsigned char> x(b.begin(), b.end() - 4);
+    const auto at = std::search(x.begin(), x.end(), std::begin(pattern), std::end(pattern));
+    ASSERT_NE(at, x.end());
+    std::copy(std::begin(bad), std::end(bad), at);
+    const std::uint32_t crc = SW::internal::model_io::crc32(x.data(), x.size());
+    for (int i = 0; i < 4; ++i) x.push_back((unsigned char)(crc >> (8 * i)));
+    write_bytes(d.file("x.swm"), x);
+    expect_corrupt(d.file("x.swm"), c.what);
+  }
 }
 
 TEST(ModelIo, TruncatedFileRejectedAtEveryLength) {

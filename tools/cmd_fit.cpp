@@ -185,7 +185,7 @@ int run(const std::vector<std::string>& argv) {
 
   bar.update(0.9, "analysing (" + weighting + " weighting)", true);
   const auto channels = SW::node_channels(dome, cloud);
-  const auto model = SW::make_multiresolution_model(dome, weighting, channels);
+  const auto model = SW::make_multiresolution_model<CGAL::Parallel_if_available_tag>(dome, weighting, channels);
 
   const double fit_seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   std::optional<SW::Fit_report> report;

@@ -10,7 +10,6 @@
 
 #include "commands.h"
 
-#include <CGAL/Spherical_wavelet/internal/platform.h>
 #include <CGAL/Spherical_wavelet/read_point_cloud.h>
 
 #include <algorithm>
@@ -20,6 +19,7 @@
 #include <cstdio>
 #include <cstring>
 #include <filesystem>
+#include <random>
 #include <stdexcept>
 #include <string>
 #include <vector>
@@ -94,14 +94,13 @@ inline void check_writable_directory(const std::string& dir, const std::string& 
   if ((st.permissions() & w) == fs::perms::none)
     throw Output_error("cannot write '" + out + "': directory '" + dir + "' is read-only");
 #endif
-  // a probe file created exclusively (another name if one is left there), removed at once
-  static unsigned counter = 0;
+  // a probe file created exclusively (another random name if one is there), removed at once
+  std::random_device random;
   std::string probe;
   std::FILE* f = nullptr;
   for (int attempt = 0; attempt < 100 && !f; ++attempt) {
-    probe = (fs::path(dir) / (".spherical_wavelet.tmpcheck_" +
-                              std::to_string(CGAL::Spherical_wavelet::internal::process_id()) + "_" +
-                              std::to_string(counter++)))
+    probe = (fs::path(dir) / (".spherical_wavelet.tmpcheck_" + std::to_string(random()) + "_" +
+                              std::to_string(attempt)))
                 .string();
     errno = 0;
     f = std::fopen(probe.c_str(), "wbx");

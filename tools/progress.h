@@ -5,19 +5,35 @@
 #ifndef SW_TOOLS_PROGRESS_H
 #define SW_TOOLS_PROGRESS_H
 
-#include <CGAL/Spherical_wavelet/internal/platform.h>
-
 #include <algorithm>
 #include <chrono>
 #include <cstdio>
 #include <string>
 
+#if defined(_WIN32)
+#include <io.h>
+#elif defined(__unix__) || defined(__APPLE__)
+#include <unistd.h>
+#endif
+
 namespace sw_tool {
+
+/// Whether the standard stream `fd` (0, 1, 2) is a terminal (false where unknown).
+inline bool is_terminal(int fd) {
+#if defined(_WIN32)
+  return _isatty(fd) != 0;
+#elif defined(__unix__) || defined(__APPLE__)
+  return ::isatty(fd) == 1;
+#else
+  (void)fd;
+  return false;
+#endif
+}
 
 class Progress_bar {
 public:
   /// `enabled`: draw at all (false for --quiet); a non-terminal stderr disables it too.
-  explicit Progress_bar(bool enabled) : on_(enabled && CGAL::Spherical_wavelet::internal::is_terminal(2)) {}
+  explicit Progress_bar(bool enabled) : on_(enabled && is_terminal(2)) {}
   ~Progress_bar() { clear(); }
   Progress_bar(const Progress_bar&) = delete;
   Progress_bar& operator=(const Progress_bar&) = delete;

@@ -98,6 +98,7 @@ struct Fit_level_report {
 /// scaling coefficients λ_J,k) and what is needed to go on.
 template <class K>
 struct Fitted_dome {
+  using Kernel = K;
   using Point_3 = typename K::Point_3;
   int level = 0;
   std::vector<Point_3> nodes;        ///< F_J node positions, hierarchical order

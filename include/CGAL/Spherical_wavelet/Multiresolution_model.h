@@ -33,6 +33,7 @@
 #include <map>
 #include <memory>
 #include <string>
+#include <type_traits>
 #include <utility>
 #include <vector>
 
@@ -172,9 +173,12 @@ private:
 ///        `std::make_shared<const Transform_weights>(make_transform_weights(h, "spherical", J))`
 ///        or those of a `Face_area_map`; their `name()` becomes the model's `weighting()`
 /// \param channels optional per-node attributes, each F_J values
+/// \tparam ConcurrencyTag `CGAL::Sequential_tag` (default), `CGAL::Parallel_tag` or
+///         `CGAL::Parallel_if_available_tag`, for the analysis (`analyze`); the
+///         model is the same bitwise
 /// \throws Invalid_input on a size that is not 20·4^J, null weights or weights not
 ///         covering J, or a channel of another size
-template <class K>
+template <class K, class ConcurrencyTag = CGAL::Sequential_tag>
 Multiresolution_model<K> make_multiresolution_model(
     const std::vector<typename K::Point_3>& nodes, std::shared_ptr<const Transform_weights> weights,
     const std::map<std::string, std::vector<Channel_value>>& channels = {}) {
@@ -190,8 +194,8 @@ Multiresolution_model<K> make_multiresolution_model(
       throw Invalid_input("make_multiresolution_model: channel '" + name + "' has " + std::to_string(values.size()) +
                           " values for " + std::to_string(nodes.size()) + " nodes");
   Multiresolution_model<K> m(weights);
-  m.geometry = analyze(nodes, *weights);
-  for (const auto& [name, values] : channels) m.channels[name] = analyze(values, *weights);
+  m.geometry = analyze<ConcurrencyTag>(nodes, *weights);
+  for (const auto& [name, values] : channels) m.channels[name] = analyze<ConcurrencyTag>(values, *weights);
   return m;
 }
 
@@ -202,24 +206,29 @@ Multiresolution_model<K> make_multiresolution_model(
 ///        hierarchy and every facet area of level J, benchmark/README.md §Core; the
 ///        overload above takes them precomputed)
 /// \param channels optional per-node attributes, each F_J values
-template <class K>
+/// \tparam ConcurrencyTag as above
+template <class K, class ConcurrencyTag = CGAL::Sequential_tag>
 Multiresolution_model<K> make_multiresolution_model(
     const std::vector<typename K::Point_3>& nodes, const std::string& weighting,
     const std::map<std::string, std::vector<Channel_value>>& channels = {}) {
   const int J = internal::level_of_size(nodes.size(), "make_multiresolution_model");
-  return make_multiresolution_model<K>(nodes, internal::model_weights(weighting, J), channels);
+  return make_multiresolution_model<K, ConcurrencyTag>(nodes, internal::model_weights(weighting, J), channels);
 }
 
 /// \brief The model of a fitted dome: analysis of its nodes (and channels), plus the
 /// dome's bounding information. `weighting` is a built-in policy's name
 /// (`std::string`, whose weights are built in the call) or precomputed weights
 /// shared with the caller (`std::shared_ptr<const Transform_weights>`), as in the
-/// two overloads above.
-template <class K, class Weighting>
-Multiresolution_model<K> make_multiresolution_model(
-    const Fitted_dome<K>& dome, const Weighting& weighting,
-    const std::map<std::string, std::vector<Channel_value>>& channels = {}) {
-  Multiresolution_model<K> m = make_multiresolution_model<K>(dome.nodes, weighting, channels);
+/// two overloads above. `ConcurrencyTag` as above, the only template argument a
+/// caller gives: `make_multiresolution_model<CGAL::Parallel_if_available_tag>(dome, "spherical")`.
+template <class ConcurrencyTag = CGAL::Sequential_tag, class Dome, class Weighting,
+          class = std::enable_if_t<std::is_same<Dome, Fitted_dome<typename Dome::Kernel>>::value>>
+Multiresolution_model<typename Dome::Kernel> make_multiresolution_model(
+    const Dome& dome, const Weighting& weighting, const std::map<std::string, std::vector<Channel_value>>& channels = {}) {
+  // `Dome` rather than `Fitted_dome<K>`: a call with nodes and explicit <K, ConcurrencyTag>
+  // must not instantiate Fitted_dome<ConcurrencyTag> while overloads are compared
+  using K = typename Dome::Kernel;
+  Multiresolution_model<K> m = make_multiresolution_model<K, ConcurrencyTag>(dome.nodes, weighting, channels);
   m.center = {CGAL::to_double(dome.center.x()), CGAL::to_double(dome.center.y()), CGAL::to_double(dome.center.z())};
   m.radius = dome.radius;
   m.bbox = dome.bbox;

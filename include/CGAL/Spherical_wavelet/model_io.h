@@ -24,6 +24,8 @@
 
 #include <CGAL/number_utils.h>
 
+#include <boost/crc.hpp>
+
 #include <array>
 #include <cerrno>
 #include <cmath>
@@ -59,54 +61,14 @@ constexpr std::uint32_t fit_report_tag = 0x52544946u; // bytes "FITR"
 constexpr std::uint32_t fit_report_sample_tag = 0x53525246u; // bytes "FRRS"
 constexpr std::size_t fit_report_row_bytes = 4 + 8 + 4 * 8;
 
-/// CRC-32 (ISO-HDLC: zlib's, PNG's; reflected polynomial 0xEDB88320), slicing
-/// by 8 so that the checksum costs little beside the disk. Boost's
-/// `crc_32_type` gives the same values (test `ModelIo.Crc32MatchesBoost`) a byte
-/// at a time (benchmark/README.md, bench_core `BM_crc32`, compares the two).
-class Crc32 {
-public:
-  void update(const unsigned char* p, std::size_t n) {
-    const auto& T = tables();
-    std::uint32_t c = state_;
-    while (n >= 8) {
-      const std::uint32_t a = c ^ (std::uint32_t(p[0]) | std::uint32_t(p[1]) << 8 | std::uint32_t(p[2]) << 16 |
-                                   std::uint32_t(p[3]) << 24);
-      const std::uint32_t b =
-          std::uint32_t(p[4]) | std::uint32_t(p[5]) << 8 | std::uint32_t(p[6]) << 16 | std::uint32_t(p[7]) << 24;
-      c = T[7][a & 0xff] ^ T[6][(a >> 8) & 0xff] ^ T[5][(a >> 16) & 0xff] ^ T[4][a >> 24] ^ T[3][b & 0xff] ^
-          T[2][(b >> 8) & 0xff] ^ T[1][(b >> 16) & 0xff] ^ T[0][b >> 24];
-      p += 8;
-      n -= 8;
-    }
-    while (n--) c = T[0][(c ^ *p++) & 0xff] ^ (c >> 8);
-    state_ = c;
-  }
-  std::uint32_t value() const { return state_ ^ 0xFFFFFFFFu; }
-
-private:
-  using Tables = std::array<std::array<std::uint32_t, 256>, 8>;
-  static const Tables& tables() {
-    static const Tables t = [] {
-      Tables r{};
-      for (std::uint32_t i = 0; i < 256; ++i) {
-        std::uint32_t c = i;
-        for (int k = 0; k < 8; ++k) c = (c & 1) ? 0xEDB88320u ^ (c >> 1) : c >> 1;
-        r[0][i] = c;
-      }
-      for (int s = 1; s < 8; ++s)
-        for (std::uint32_t i = 0; i < 256; ++i) r[s][i] = (r[s - 1][i] >> 8) ^ r[0][r[s - 1][i] & 0xff];
-      return r;
-    }();
-    return t;
-  }
-  std::uint32_t state_ = 0xFFFFFFFFu;
-};
+/// CRC-32 (ISO-HDLC: zlib's, PNG's; reflected polynomial 0xEDB88320), Boost's.
+using Crc32 = boost::crc_32_type;
 
 /// CRC-32 of a buffer (used by the tests and by anyone checking a file by hand).
 inline std::uint32_t crc32(const void* data, std::size_t n) {
   Crc32 c;
-  c.update(static_cast<const unsigned char*>(data), n);
-  return c.value();
+  c.process_bytes(data, n);
+  return c.checksum();
 }
 
 inline bool host_is_little_endian() {
@@ -155,7 +117,7 @@ public:
   /// Flushes, then appends the CRC-32 of everything written so far (not itself checksummed).
   void finish() {
     flush();
-    const std::uint32_t c = crc_.value();
+    const std::uint32_t c = crc_.checksum();
     unsigned char b[4] = {(unsigned char)c, (unsigned char)(c >> 8), (unsigned char)(c >> 16),
                           (unsigned char)(c >> 24)};
     os_.write(reinterpret_cast<const char*>(b), 4);
@@ -163,7 +125,7 @@ public:
 
 private:
   void flush() {
-    crc_.update(buf_.data(), pos_);
+    crc_.process_bytes(buf_.data(), pos_);
     os_.write(reinterpret_cast<const char*>(buf_.data()), std::streamsize(pos_));
     pos_ = 0;
   }
@@ -260,7 +222,7 @@ public:
     require(n, what);
     for (std::uint64_t i = 0; i < n; ++i) u8(what);
   }
-  std::uint32_t crc() const { return crc_.value(); }
+  std::uint32_t crc() const { return crc_.checksum(); }
 
 private:
   void refill() {
@@ -269,7 +231,7 @@ private:
     is_.read(reinterpret_cast<char*>(buf_.data()), std::streamsize(want));
     if (std::size_t(is_.gcount()) != want)
       throw File_error("cannot read model file '" + file_ + "': read error at offset " + std::to_string(offset_));
-    crc_.update(buf_.data(), want);
+    crc_.process_bytes(buf_.data(), want);
     pos_ = 0;
     len_ = want;
   }
@@ -304,8 +266,11 @@ std::array<double, 3> xyz(const P& p) {
 
 /// The first reason why `model` (with `report`, when given) cannot be stored, or
 /// "": what `write_model` refuses and `read_model` reports as a corrupted file.
+/// `check_coefficients` false skips the pass over every coefficient (`read_model`
+/// checks them as they arrive).
 template <class K>
-std::string first_problem(const Multiresolution_model<K>& model, const Fit_report* report) {
+std::string first_problem(const Multiresolution_model<K>& model, const Fit_report* report,
+                          bool check_coefficients = true) {
   const int c = model.coarsest_level(), J = model.finest_level();
   const std::size_t n = number_of_facets(J);
   if (!model.has_built_in_weighting())
@@ -322,13 +287,13 @@ std::string first_problem(const Multiresolution_model<K>& model, const Fit_repor
              std::to_string(ch.finest_level()) + ", the geometry " + std::to_string(c) + ".." + std::to_string(J);
   }
   auto finite = [](double x) { return std::isfinite(x); };
-  for (std::size_t i = 0; i < n; ++i) {
+  for (std::size_t i = 0; i < n && check_coefficients; ++i) {
     const auto p = xyz(model.geometry.data()[i]);
     if (!finite(p[0]) || !finite(p[1]) || !finite(p[2]))
       return "geometry coefficient " + std::to_string(i) + " is not finite";
   }
   for (const auto& [name, ch] : model.channels)
-    for (std::size_t i = 0; i < n; ++i)
+    for (std::size_t i = 0; i < n && check_coefficients; ++i)
       for (double x : ch.data()[i])
         if (!finite(x)) return "channel '" + name + "' coefficient " + std::to_string(i) + " is not finite";
   for (double x : model.center)
@@ -522,23 +487,27 @@ Multiresolution_model<K> read_model(const std::string& file, std::optional<Fit_r
   // Coefficients are read in blocks of doubles, then turned into values.
   constexpr std::size_t block = 4096; // values per block
   std::vector<double> tmp(3 * block);
-  auto read_values = [&](const auto& dst) {
+  // finiteness checked as the values arrive (first_problem below skips that pass)
+  auto read_values = [&](const std::string& what, const auto& dst) {
     for (std::size_t i0 = 0; i0 < n; i0 += block) {
       const std::size_t k = std::min<std::size_t>(block, std::size_t(n) - i0);
       r.f64s(tmp.data(), 3 * k, "coefficients");
       for (std::size_t i = 0; i < k; ++i) {
-        dst(i0 + i, tmp.data() + 3 * i);
+        const double* v = tmp.data() + 3 * i;
+        if (deferred.empty() && !(std::isfinite(v[0]) && std::isfinite(v[1]) && std::isfinite(v[2])))
+          defer(what + " coefficient " + std::to_string(i0 + i) + " is not finite");
+        dst(i0 + i, v);
       }
     }
   };
   m.geometry = Multiresolution_coefficients<typename K::Point_3>(c, J);
   auto& g = m.geometry.data();
-  read_values([&](std::size_t i, const double* v) { g[i] = typename K::Point_3(v[0], v[1], v[2]); });
+  read_values("geometry", [&](std::size_t i, const double* v) { g[i] = typename K::Point_3(v[0], v[1], v[2]); });
   for (const std::string& name : names) {
     if (m.channels.count(name)) defer("channel '" + io::printable(name) + "' appears twice");
     Multiresolution_coefficients<Channel_value> ch(c, J);
     auto& d = ch.data();
-    read_values([&](std::size_t i, const double* v) { d[i] = {v[0], v[1], v[2]}; });
+    read_values("channel '" + io::printable(name) + "'", [&](std::size_t i, const double* v) { d[i] = {v[0], v[1], v[2]}; });
     m.channels[name] = std::move(ch);
   }
 
@@ -595,7 +564,7 @@ Multiresolution_model<K> read_model(const std::string& file, std::optional<Fit_r
     m.set_weighting(weighting);
   else
     defer("unknown weighting '" + io::printable(weighting) + "'");
-  defer(io::first_problem(m, rep ? &*rep : nullptr)); // what write_model refuses
+  defer(io::first_problem(m, rep ? &*rep : nullptr, false)); // what write_model refuses
   if (!deferred.empty()) throw corrupt(deferred);
   if (report) *report = std::move(rep);
   return m;

@@ -3,8 +3,8 @@
 /// \file internal/platform.h
 /// \brief The package's only operating-system code, each function with a
 /// portable fallback: the memory the machine can give (for the memory guards),
-/// a huge-page hint for large result buffers, the process id that makes
-/// temporary file names unique, and whether a stream is a terminal. POSIX (Linux, macOS) and Windows; elsewhere the
+/// a huge-page hint for large result buffers and the process id that makes
+/// temporary file names unique. POSIX (Linux, macOS) and Windows; elsewhere the
 /// fallbacks apply (no memory guard, no hint, id 0).
 #ifndef CGAL_SPHERICAL_WAVELET_INTERNAL_PLATFORM_H
 #define CGAL_SPHERICAL_WAVELET_INTERNAL_PLATFORM_H
@@ -25,7 +25,6 @@
 #ifndef WIN32_LEAN_AND_MEAN
 #define WIN32_LEAN_AND_MEAN
 #endif
-#include <io.h>
 #include <process.h>
 #include <windows.h>
 #elif defined(__unix__) || defined(__APPLE__)
@@ -101,18 +100,6 @@ inline unsigned long process_id() {
   return static_cast<unsigned long>(::getpid());
 #else
   return 0;
-#endif
-}
-
-/// Whether the standard stream `fd` (0, 1, 2) is a terminal (false where unknown).
-inline bool is_terminal(int fd) {
-#if defined(_WIN32)
-  return _isatty(fd) != 0;
-#elif defined(__unix__) || defined(__APPLE__)
-  return ::isatty(fd) == 1;
-#else
-  (void)fd;
-  return false;
 #endif
 }
 

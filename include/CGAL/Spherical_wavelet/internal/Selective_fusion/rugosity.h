@@ -62,14 +62,15 @@ std::vector<double> detail_rugosity(const Icosahedral_hierarchy& h, int level, c
   return r;
 }
 
-/// The object's size D: the model's bounding-box diagonal, or that of λ_J for a
-/// model made from nodes alone (1 when all nodes coincide: every rugosity is 0 then).
+/// The object's size D: the model's bounding-box diagonal, or that of λ_J
+/// (`finest`, already synthesized by the caller) for a model made from nodes alone
+/// (1 when all nodes coincide: every rugosity is 0 then).
 template <class K>
-double object_size(const Multiresolution_model<K>& model) {
+double object_size(const Multiresolution_model<K>& model, const std::vector<typename K::Point_3>& finest) {
   double D = model.bbox_diagonal();
   if (D > 0) return D;
   std::array<double, 6> b{{1e300, 1e300, 1e300, -1e300, -1e300, -1e300}};
-  for (const auto& p : model.level_points(model.finest_level()))
+  for (const auto& p : finest)
     for (int i = 0; i < 3; ++i) {
       b[i] = std::min(b[i], CGAL::to_double(p[i]));
       b[3 + i] = std::max(b[3 + i], CGAL::to_double(p[i]));
@@ -84,8 +85,8 @@ std::vector<std::vector<double>> detail_rugosity_levels(const Multiresolution_mo
                                                         const Icosahedral_hierarchy& h, int c, Detail_measure m) {
   const int J = model.finest_level();
   std::vector<std::vector<double>> r(std::size_t(std::max(J, 0)));
-  const double D = object_size(model);
   auto fine = model.level_points(J);
+  const double D = object_size(model, fine);
   for (int j = J - 1; j >= c; --j) {
     auto coarse = model.level_points(j);
     r[j] = detail_rugosity(h, j, coarse, fine, m, D);
@@ -102,12 +103,13 @@ std::vector<std::vector<double>> patch_rugosity_levels(const Multiresolution_mod
                                                        const Icosahedral_hierarchy& h, int c, bool by_area) {
   const int J = model.finest_level();
   std::vector<std::vector<double>> r(std::size_t(std::max(J, 0)));
-  const double D = object_size(model);
+  const auto finest = model.level_points(J);
+  const double D = object_size(model, finest);
   // The level-J surface inside parent (j, k) is the range of level-J facets
   // [k·4^(J−j), (k+1)·4^(J−j)); both measures compare it with the plane through the
   // parent's corners (at their level-J positions, where the adaptive surface puts
   // them before the offset): replacing that patch by one triangle.
-  const auto P = surface_vertices_from_facet_values(h, J, model.level_points(J));
+  const auto P = surface_vertices_from_facet_values(h, J, finest);
   const auto& FJ = h.facets(J);
   std::vector<double> area; // of the level-J triangles (area_error)
   if (by_area) {

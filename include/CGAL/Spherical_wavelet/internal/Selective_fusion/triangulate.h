@@ -7,6 +7,9 @@
 
 #include <CGAL/Spherical_wavelet/internal/Selective_fusion/Active_state.h>
 
+#include <Eigen/IterativeLinearSolvers>
+#include <Eigen/SparseCore>
+
 #include <algorithm>
 #include <array>
 #include <cmath>
@@ -90,7 +93,7 @@ std::vector<std::array<std::uint32_t, 3>> triangulate(const Active_state& st, co
 /// b its barycentric coordinates there (the central projection of p's direction on
 /// the sphere onto the plane of the triangle's directions: exact on the shared
 /// edges, so neighboring triangles agree), n_p and w_p the level-J normal and
-/// area at p. Linear least squares (normal equations by Jacobi-preconditioned
+/// area at p. Linear least squares (normal equations by Eigen's Jacobi-preconditioned
 /// conjugate gradients); each t_v is then clamped to ±cap[v]. `tris` is the
 /// output of `triangulate` (per active facet, in order, `st.triangles` each).
 inline std::vector<double> least_squares_offsets(const Active_state& st, const Adaptive_facets& a,
@@ -124,8 +127,11 @@ inline std::vector<double> least_squares_offsets(const Active_state& st, const A
     double c;                // n_p · (Σ b_i P[v_i] − P[p])
     double w;
   };
-  // at most one sample per vertex, plus the solver's vectors: fail up front if that cannot fit
-  check_memory(std::uint64_t(nv) * (sizeof(Sample) + 8 * sizeof(double) + sizeof(std::uint32_t) + 1), 0,
+  // at most one sample per vertex, its nine matrix entries, the matrix and the
+  // solver's vectors: fail up front if that cannot fit
+  check_memory(std::uint64_t(nv) * (sizeof(Sample) + 9 * sizeof(Eigen::Triplet<double>) + 10 * (sizeof(double) + sizeof(int)) +
+                                    8 * sizeof(double) + sizeof(std::uint32_t) + 1),
+               0,
                "least-squares vertex placement at level " + std::to_string(J));
   std::vector<Sample> S;
   std::vector<char> seen(nv, 0);
@@ -174,57 +180,38 @@ inline std::vector<double> least_squares_offsets(const Active_state& st, const A
     if (moves[v]) idx[v] = std::uint32_t(n++);
   std::vector<double> t(nv, 0.0);
   if (n == 0) return t;
-  // A x = Σ w a (aᵀ x) over the samples (fixed vertices contribute nothing: t = 0)
-  auto apply = [&](const std::vector<double>& x, std::vector<double>& y) {
-    std::fill(y.begin(), y.end(), 0.0);
-    for (const Sample& q : S) {
-      double s = 0;
-      for (int i = 0; i < 3; ++i)
-        if (idx[q.v[i]] != std::uint32_t(-1)) s += q.a[i] * x[idx[q.v[i]]];
-      s *= q.w;
-      for (int i = 0; i < 3; ++i)
-        if (idx[q.v[i]] != std::uint32_t(-1)) y[idx[q.v[i]]] += q.a[i] * s;
-    }
-  };
-  std::vector<double> rhs(n, 0.0), diag(n, 0.0);
-  double scale = 0;
+  // normal equations A x = b, A = Σ w a aᵀ over the samples (fixed vertices
+  // contribute nothing: t = 0), b = −Σ w a c
+  std::vector<Eigen::Triplet<double>> entries;
+  entries.reserve(9 * S.size() + n);
+  Eigen::VectorXd rhs = Eigen::VectorXd::Zero(Eigen::Index(n));
+  std::vector<double> diag(n, 0.0);
   for (const Sample& q : S)
-    for (int i = 0; i < 3; ++i)
-      if (idx[q.v[i]] != std::uint32_t(-1)) {
-        rhs[idx[q.v[i]]] -= q.w * q.a[i] * q.c;
-        diag[idx[q.v[i]]] += q.w * q.a[i] * q.a[i];
-        scale = std::max(scale, diag[idx[q.v[i]]]);
-      }
-  // a vertex no sample sees stays (a tiny ridge keeps the system definite)
-  const double ridge = 1e-12 * (scale > 0 ? scale : 1.0);
-  for (double& d : diag) d += ridge;
-  std::vector<double> x(n, 0.0), r = rhs, z(n), pdir(n), Ap(n);
-  for (std::size_t i = 0; i < n; ++i) z[i] = r[i] / diag[i];
-  pdir = z;
-  double rz = 0, r0 = 0;
-  for (std::size_t i = 0; i < n; ++i) rz += r[i] * z[i], r0 += r[i] * r[i];
-  for (int it = 0; it < 200 && r0 > 0; ++it) {
-    apply(pdir, Ap);
-    double pAp = 0;
-    for (std::size_t i = 0; i < n; ++i) Ap[i] += ridge * pdir[i], pAp += pdir[i] * Ap[i];
-    if (!(pAp > 0)) break;
-    const double alpha = rz / pAp;
-    double rr = 0;
-    for (std::size_t i = 0; i < n; ++i) {
-      x[i] += alpha * pdir[i];
-      r[i] -= alpha * Ap[i];
-      rr += r[i] * r[i];
+    for (int i = 0; i < 3; ++i) {
+      const std::uint32_t r = idx[q.v[i]];
+      if (r == std::uint32_t(-1)) continue;
+      rhs[Eigen::Index(r)] -= q.w * q.a[i] * q.c;
+      diag[r] += q.w * q.a[i] * q.a[i];
+      for (int j = 0; j < 3; ++j)
+        if (idx[q.v[j]] != std::uint32_t(-1))
+          entries.emplace_back(int(r), int(idx[q.v[j]]), q.w * q.a[i] * q.a[j]);
     }
-    if (rr <= 1e-20 * r0) break;
-    double rz2 = 0;
-    for (std::size_t i = 0; i < n; ++i) z[i] = r[i] / diag[i], rz2 += r[i] * z[i];
-    const double beta = rz2 / rz;
-    rz = rz2;
-    for (std::size_t i = 0; i < n; ++i) pdir[i] = z[i] + beta * pdir[i];
-  }
+  // a vertex no sample sees stays (a tiny ridge keeps the system definite)
+  const double scale = n ? *std::max_element(diag.begin(), diag.end()) : 0.0;
+  const double ridge = 1e-12 * (scale > 0 ? scale : 1.0);
+  for (std::size_t i = 0; i < n; ++i) entries.emplace_back(int(i), int(i), ridge);
+  Eigen::SparseMatrix<double> A(static_cast<Eigen::Index>(n), static_cast<Eigen::Index>(n));
+  A.setFromTriplets(entries.begin(), entries.end());
+  std::vector<Eigen::Triplet<double>>().swap(entries);
+  // Jacobi-preconditioned conjugate gradients, stopped at ‖r‖ ≤ 1e-10 ‖b‖
+  Eigen::ConjugateGradient<Eigen::SparseMatrix<double>, Eigen::Lower | Eigen::Upper> solver;
+  solver.setMaxIterations(200);
+  solver.setTolerance(1e-10);
+  solver.compute(A);
+  const Eigen::VectorXd x = rhs.squaredNorm() > 0 ? Eigen::VectorXd(solver.solve(rhs)) : Eigen::VectorXd(rhs);
   for (std::size_t v = 0; v < nv; ++v)
     if (idx[v] != std::uint32_t(-1)) {
-      const double y = x[idx[v]];
+      const double y = x[Eigen::Index(idx[v])];
       t[v] = std::isfinite(y) ? std::max(-cap[v], std::min(cap[v], y)) : 0.0;
     }
   return t;
