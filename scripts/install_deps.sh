@@ -2,10 +2,11 @@
 # SPDX-License-Identifier: GPL-3.0-or-later
 # Installs the Debian packages Spherical_wavelet needs, only when missing.
 # Idempotent: a second run with everything present does nothing.
-# Usage: scripts/install_deps.sh [--demo] [--bench] [--study]
+# Usage: scripts/install_deps.sh [--demo] [--bench] [--study] [--doc]
 #   --demo  adds CGAL's data set and a renderer (f3d under xvfb)
 #   --bench adds CGAL's data set and Open3D, the peer of benchmark/bench_fit_suite
 #   --study adds CGAL's data set and gnuplot, for scripts/weighting_study.sh
+#   --doc   adds doxygen and graphviz, for scripts/doc.sh
 set -euo pipefail
 
 # clang, llvm (llvm-symbolizer) and libclang-rt-dev (libFuzzer and clang's
@@ -14,8 +15,8 @@ pkgs=(build-essential cmake ccache libcgal-dev libeigen3-dev libboost-dev libgmp
       libmpfr-dev libgtest-dev libbenchmark-dev libtbb-dev clang llvm libclang-rt-dev)
 for arg in "$@"; do
   case "$arg" in
-    --demo|--bench|--study) ;;
-    *) echo "install_deps.sh: unknown option '$arg' (expected --demo, --bench or --study)" >&2; exit 2 ;;
+    --demo|--bench|--study|--doc) ;;
+    *) echo "install_deps.sh: unknown option '$arg' (expected --demo, --bench, --study or --doc)" >&2; exit 2 ;;
   esac
 done
 if [[ " $* " == *" --bench "* ]]; then
@@ -23,6 +24,9 @@ if [[ " $* " == *" --bench "* ]]; then
 fi
 if [[ " $* " == *" --study "* ]]; then
   pkgs+=(libcgal-demo gnuplot-nox)
+fi
+if [[ " $* " == *" --doc "* ]]; then
+  pkgs+=(doxygen graphviz)
 fi
 if [[ " $* " == *" --demo "* ]]; then
   pkgs+=(libcgal-demo)
