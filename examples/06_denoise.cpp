@@ -6,8 +6,8 @@
 //
 // A vase with known truth is sampled, noise is added, the dome is fitted and the
 // model built. Each filter works on a copy of the model and is judged by the
-// distance from the level-J closed surface to the true vase. Writes noisy.off
-// (the unfiltered level J) and denoised.off (after the automatic threshold).
+// distance from the level-J closed surface to the true vase. Writes the level-J
+// surface unfiltered (noisy.off), with levels 3, 4 zeroed (zeroed.off), thresholded (thresholded.off).
 #include <CGAL/Spherical_wavelet/denoise.h>
 #include <CGAL/Spherical_wavelet/fit_geodesic_dome.h>
 #include <CGAL/Spherical_wavelet/synthetic_shapes.h>
@@ -39,25 +39,27 @@ int main(int argc, char**) {
       for (const auto& v : vertices) s += vase.distance(K::Point_3(v[0], v[1], v[2]));
       return s / double(vertices.size()) / vase.bounding_radius();
     };
-    auto show = [&](const char* what, const std::function<void(Model&)>& filter, int j = J) {
+    auto show = [&](const char* what, const std::function<void(Model&)>& filter, int j = J, const char* file = "") {
       Model m = noisy; // the filters work in place: keep the original
       filter(m);
       std::printf("  %-44s level %d  %.3e  %+4.0f %%\n", what, j, error(m, j), 100 * (error(m, j) / error(noisy, j) - 1));
+      if (*file) SW::write_level_mesh(file, m, j);
     };
     std::printf("vase, 50000 points, noise 0.5 %% of the diagonal, level %d model\n", J);
     std::printf("  filter, level shown, mean distance to the truth (of the vase's radius), change vs unfiltered:\n");
-    show("unfiltered", [](Model&) {});
+    show("unfiltered", [](Model&) {}, J, "noisy.off");
 
     //! [fragment]
     // (a) The paper: zero the details of chosen levels (level j's details are what
     // level j+1 adds: zeroing level J-1 makes every node of level J its parent's).
     show("zero level 4 (paper Fig. 10c)", [](Model& m) { SW::zero_detail_levels(m, {4}); });
-    show("zero levels 3, 4 (paper Fig. 11c)", [](Model& m) { SW::zero_detail_levels(m, {3, 4}); });
+    show("zero levels 3, 4 (paper Fig. 11c)", [](Model& m) { SW::zero_detail_levels(m, {3, 4}); }, J, "zeroed.off");
     show("zero levels 2, 3, 4: too far, the shape goes", [](Model& m) { SW::zero_detail_levels(m, {2, 3, 4}); });
     // (b) Beyond the paper: threshold the details' component along the normal with
     // the universal threshold sigma*sqrt(2 ln n) (sigma: robust, per level), on the
     // levels chosen automatically.
-    show("threshold auto, hard", [](Model& m) { SW::denoise(m, SWP::threshold(SW::Universal_threshold())); });
+    show("threshold auto, hard", [](Model& m) { SW::denoise(m, SWP::threshold(SW::Universal_threshold())); }, J,
+         "thresholded.off");
     show("threshold auto, soft", [](Model& m) {
       SW::denoise(m, SWP::threshold(SW::Universal_threshold()).soft_threshold(true));
     });
@@ -70,8 +72,6 @@ int main(int argc, char**) {
     show("unfiltered, seen at level 4 (Fig. 10d)", [](Model&) {}, 4);
     show("threshold auto, hard, seen at level 4",
          [](Model& mm) { SW::denoise(mm, SWP::threshold(SW::Universal_threshold())); }, 4);
-    SW::write_level_mesh("noisy.off", noisy, J);
-    SW::write_level_mesh("denoised.off", m, J);
     return 0;
   } catch (const std::exception& e) { // Memory_limit_exceeded, File_error
     std::fprintf(stderr, "06_denoise: %s\n", e.what());
