@@ -1,6 +1,7 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 // Copyright (c) 2026 Spherical_wavelet developers.
 /// \file Adaptive_facets.h
+/// \ingroup PkgSphericalWaveletFusion
 /// \brief The adaptive set of active facets that selective fusion produces
 /// (selective_fusion.h) and the adaptive surface and dome are built from.
 #ifndef CGAL_SPHERICAL_WAVELET_ADAPTIVE_FACETS_H
@@ -13,6 +14,8 @@
 
 namespace CGAL {
 namespace Spherical_wavelet {
+/** \addtogroup PkgSphericalWaveletFusion
+ *  @{ */
 
 /// One active facet: facet `index` of level `level`.
 struct Active_facet {
@@ -43,6 +46,7 @@ struct Adaptive_facets {
   }
 };
 
+/** @} */
 } // namespace Spherical_wavelet
 } // namespace CGAL
 

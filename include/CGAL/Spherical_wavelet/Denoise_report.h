@@ -1,6 +1,7 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 // Copyright (c) 2026 Spherical_wavelet developers.
 /// \file Denoise_report.h
+/// \ingroup PkgSphericalWaveletDenoising
 /// \brief The choices and the report of the detail filters (denoise.h): how σ_j
 /// is obtained, which part of a geometric detail is thresholded, the universal
 /// threshold, and what filtering did to each level of each channel.
@@ -15,6 +16,8 @@
 
 namespace CGAL {
 namespace Spherical_wavelet {
+/** \addtogroup PkgSphericalWaveletDenoising
+ *  @{ */
 
 /// How the noise level σ_j of level j is obtained (named parameter `level_scaling`).
 enum class Level_scaling {
@@ -65,6 +68,7 @@ struct Channel_filter_report {
 /// What `denoise()` did, the geometry first, then the channels by name.
 using Denoise_report = std::vector<Channel_filter_report>;
 
+/** @} */
 } // namespace Spherical_wavelet
 } // namespace CGAL
 

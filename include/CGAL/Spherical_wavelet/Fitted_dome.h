@@ -1,6 +1,7 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 // Copyright (c) 2026 Spherical_wavelet developers.
 /// \file Fitted_dome.h
+/// \ingroup PkgSphericalWaveletFitting
 /// \brief The choices of `fit_geodesic_dome` (fit_geodesic_dome.h: fitting
 /// method, matching, data attraction, with their run-time names) and what it
 /// returns and the model is made from (`make_multiresolution_model`,
@@ -19,6 +20,8 @@
 
 namespace CGAL {
 namespace Spherical_wavelet {
+/** \addtogroup PkgSphericalWaveletFitting
+ *  @{ */
 
 /// How a node chooses its point (DESIGN §6).
 enum class Matching {
@@ -86,6 +89,7 @@ struct Fit_level_report {
   int iterations = 0;    ///< iterations run at this level
   double mean_error = 0;  ///< mean node-to-match distance / bbox diagonal, last iteration
   std::size_t unmatched = 0; ///< nodes without a point in range (directional matching)
+  /// why the level stopped
   Stop_reason reason = Stop_reason::Max_iterations;
   /// Faces of this level's surface and of the coarser ones (as the analysis
   /// averages them) that cross another face of their level when the level
@@ -98,18 +102,23 @@ struct Fit_level_report {
 /// scaling coefficients λ_J,k) and what is needed to go on.
 template <class K>
 struct Fitted_dome {
+  /// the kernel of the node positions
   using Kernel = K;
+  /// the kernel's point type
   using Point_3 = typename K::Point_3;
+  /// the level J of the dome
   int level = 0;
   std::vector<Point_3> nodes;        ///< F_J node positions, hierarchical order
   std::vector<std::size_t> matches;  ///< matched point per node (npos: none in range)
   std::vector<std::size_t> nearest;  ///< nearest input point per node (attributes)
   Point_3 center;                    ///< center of mass of the cloud
   double radius = 0;                 ///< radius of the initial enclosing sphere
+  /// bounding box of the cloud (xmin, ymin, zmin, xmax, ymax, zmax)
   std::array<double, 6> bbox{{0, 0, 0, 0, 0, 0}};
   std::size_t input_points = 0;      ///< points given, repeats included
   std::size_t repeated_points = 0;   ///< points at a position an earlier point has (fitted once)
   std::vector<Fit_level_report> history; ///< one entry per fitted level, coarse to fine
+  /// the value of `matches[k]` when node k matched no point
   static constexpr std::size_t npos = std::size_t(-1);
 };
 
@@ -126,6 +135,7 @@ std::vector<T> node_attributes(const Fitted_dome<K>& dome, const std::vector<T>&
   return r;
 }
 
+/** @} */
 } // namespace Spherical_wavelet
 } // namespace CGAL
 

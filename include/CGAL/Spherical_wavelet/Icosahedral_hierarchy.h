@@ -1,6 +1,7 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 // Copyright (c) 2026 Spherical_wavelet developers.
 /// \file Icosahedral_hierarchy.h
+/// \ingroup PkgSphericalWaveletHierarchy
 /// \brief The subdivided icosahedron with subdivision connectivity (paper §3.2,
 /// Figs 1–2; DESIGN §2): levels 0..J stored as flat arrays.
 ///
@@ -31,6 +32,8 @@
 
 namespace CGAL {
 namespace Spherical_wavelet {
+/** \addtogroup PkgSphericalWaveletHierarchy
+ *  @{ */
 
 /// Largest level the 32-bit facet indices can address (20·4^13 < 2^32).
 constexpr int maximum_supported_level = 13;
@@ -88,8 +91,15 @@ public:
 
   /// Builds levels 0..`max_level`.
   /// \param max_level J, in [0, `maximum_supported_level`]
-  /// \param np optional `memory_limit(bytes)` (default 0 = the memory the
-  ///        machine has available now)
+  /// \param np an optional sequence of named parameters among the ones listed below
+  ///
+  /// \cgalNamedParamsBegin
+  ///   \cgalParamNBegin{memory_limit}
+  ///     \cgalParamDescription{bytes the levels may take at most}
+  ///     \cgalParamType{`std::uint64_t`}
+  ///     \cgalParamDefault{0: the memory the machine has available now}
+  ///   \cgalParamNEnd
+  /// \cgalNamedParamsEnd
   /// \throws Invalid_input if J is out of range; Memory_limit_exceeded if the
   ///        levels would not fit.
   template <class NamedParameters = parameters::Default_named_parameters>
@@ -291,6 +301,7 @@ private:
   std::vector<std::vector<Neighbors>> neighbors_;
 };
 
+/** @} */
 } // namespace Spherical_wavelet
 } // namespace CGAL
 

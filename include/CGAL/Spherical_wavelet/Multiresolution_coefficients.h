@@ -1,6 +1,7 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 // Copyright (c) 2026 Spherical_wavelet developers.
 /// \file Multiresolution_coefficients.h
+/// \ingroup PkgSphericalWaveletTransform
 /// \brief The critically sampled bio-Haar representation of a function on the
 /// facets of level J: the F_c scaling coefficients of a coarsest level c (20 for
 /// c = 0) and 3 details per parent for every level c..J−1 (eqs 14–15).
@@ -27,6 +28,8 @@
 
 namespace CGAL {
 namespace Spherical_wavelet {
+/** \addtogroup PkgSphericalWaveletTransform
+ *  @{ */
 
 namespace internal {
 /// \brief Gives `v` n values that the caller overwrites, every one, before reading
@@ -174,6 +177,7 @@ struct Coefficients_access {
 };
 } // namespace internal
 
+/** @} */
 } // namespace Spherical_wavelet
 } // namespace CGAL
 

@@ -1,6 +1,7 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 // Copyright (c) 2026 Spherical_wavelet developers.
 /// \file Multiresolution_model.h
+/// \ingroup PkgSphericalWaveletModel
 /// \brief The multiresolution model of an object: the bio-Haar coefficients of
 /// the fitted node positions (and of optional per-node attribute channels such
 /// as color or normal), the weighting used, and the bounding information of the
@@ -39,6 +40,8 @@
 
 namespace CGAL {
 namespace Spherical_wavelet {
+/** \addtogroup PkgSphericalWaveletModel
+ *  @{ */
 
 /// Per-node attribute values (color in [0,1]³, unit normal, ...).
 using Channel_value = std::array<double, 3>;
@@ -64,7 +67,9 @@ inline std::shared_ptr<const Transform_weights> model_weights(const std::string&
 /// a model lives in memory only: `write_model` refuses it.
 template <class K = CGAL::Simple_cartesian<double>>
 struct Multiresolution_model {
+  /// the kernel of the geometry
   using Kernel = K;
+  /// the kernel's point type, the geometry's value type
   using Point_3 = typename K::Point_3;
 
   /// Coefficients of the node positions (coarsest level 0 .. finest level J).
@@ -73,6 +78,7 @@ struct Multiresolution_model {
   std::map<std::string, Multiresolution_coefficients<Channel_value>> channels;
   /// Center and radius of the initial enclosing sphere of the fit.
   std::array<double, 3> center{{0, 0, 0}};
+  /// radius of the initial enclosing sphere of the fit
   double radius = 1;
   /// Bounding box of the input cloud (xmin, ymin, zmin, xmax, ymax, zmax).
   std::array<double, 6> bbox{{0, 0, 0, 0, 0, 0}};
@@ -262,6 +268,7 @@ std::map<std::string, std::vector<Channel_value>> node_channels(const Fitted_dom
   return channels;
 }
 
+/** @} */
 } // namespace Spherical_wavelet
 } // namespace CGAL
 

@@ -1,6 +1,7 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 // Copyright (c) 2026 Spherical_wavelet developers.
 /// \file Point_cloud.h
+/// \ingroup PkgSphericalWaveletInput
 /// \brief The plain point cloud the package reads, generates and fits.
 ///
 /// Kept apart from `read_point_cloud.h` so that code using clouds does not
@@ -16,6 +17,8 @@
 
 namespace CGAL {
 namespace Spherical_wavelet {
+/** \addtogroup PkgSphericalWaveletInput
+ *  @{ */
 
 /// \brief Points with optional per-point normals and colors.
 ///
@@ -54,6 +57,7 @@ struct Point_cloud {
   }
 };
 
+/** @} */
 } // namespace Spherical_wavelet
 } // namespace CGAL
 

@@ -1,6 +1,7 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 // Copyright (c) 2026 Spherical_wavelet developers.
 /// \file Transform_weights.h
+/// \ingroup PkgSphericalWaveletTransform
 /// \brief The normalised child weights w_l of eqs 12 and 16, computed once from a
 /// weighting policy (weighting.h), and the run-time table of the built-in policies.
 #ifndef CGAL_SPHERICAL_WAVELET_TRANSFORM_WEIGHTS_H
@@ -20,6 +21,8 @@
 
 namespace CGAL {
 namespace Spherical_wavelet {
+/** \addtogroup PkgSphericalWaveletTransform
+ *  @{ */
 
 namespace internal {
 /// `Policy::is_rotation_symmetric`, false when the policy does not say.
@@ -205,6 +208,7 @@ inline Transform_weights make_transform_weights(const Icosahedral_hierarchy& h, 
   throw Invalid_input("unknown weighting '" + name + "' (expected " + internal::built_in_weighting_list() + ")");
 }
 
+/** @} */
 } // namespace Spherical_wavelet
 } // namespace CGAL
 

@@ -1,6 +1,7 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 // Copyright (c) 2026 Spherical_wavelet developers.
 /// \file Value_traits.h
+/// \ingroup PkgSphericalWaveletTransform
 /// \brief How the transform does arithmetic on the values it carries.
 ///
 /// The transform needs a vector space: `add(a, b)`, `sub(a, b)`, `scale(s, a)`
@@ -24,6 +25,8 @@
 
 namespace CGAL {
 namespace Spherical_wavelet {
+/** \addtogroup PkgSphericalWaveletTransform
+ *  @{ */
 
 namespace internal {
 /// Fixed-size Eigen vectors and matrices: `T::Zero()` with no size argument.
@@ -117,6 +120,7 @@ struct Value_traits<CGAL::Point_3<K>> {
   static T scale(double s, const T& a) { return T(s * a.x(), s * a.y(), s * a.z()); }
 };
 
+/** @} */
 } // namespace Spherical_wavelet
 } // namespace CGAL
 

@@ -1,6 +1,7 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 // Copyright (c) 2026 Spherical_wavelet developers.
 /// \file bio_haar_transform.h
+/// \ingroup PkgSphericalWaveletTransform
 /// \brief The facet-based spherical (bio-Haar) wavelet transform (paper eqs 5–7,
 /// 12–17; DESIGN §4): analysis and synthesis between any two levels.
 ///
@@ -45,6 +46,8 @@
 
 namespace CGAL {
 namespace Spherical_wavelet {
+/** \addtogroup PkgSphericalWaveletTransform
+ *  @{ */
 
 /// \brief Analysis from level J down to level `coarsest` (default 0).
 /// \tparam ConcurrencyTag `CGAL::Sequential_tag` (default), `CGAL::Parallel_tag` or
@@ -125,6 +128,7 @@ std::vector<T> synthesize(const Multiresolution_coefficients<T>& m, const Transf
   return synthesize<ConcurrencyTag>(m, m.finest_level(), w);
 }
 
+/** @} */
 } // namespace Spherical_wavelet
 } // namespace CGAL
 

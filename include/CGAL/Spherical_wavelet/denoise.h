@@ -1,6 +1,7 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 // Copyright (c) 2026 Spherical_wavelet developers.
 /// \file denoise.h
+/// \ingroup PkgSphericalWaveletDenoising
 /// \brief Acquisition-noise filtering in the wavelet domain (paper §6.1,
 /// Figs 10–12; DESIGN §7): change the detail coefficients γ_j of chosen levels,
 /// then synthesise to level J (or stop at a coarser level).
@@ -70,6 +71,8 @@
 
 namespace CGAL {
 namespace Spherical_wavelet {
+/** \addtogroup PkgSphericalWaveletDenoising
+ *  @{ */
 
 /// The finest-first automatic choice of `threshold_details` and `denoise` never
 /// thresholds a detail level below this one (level 2 carries the object's shape).
@@ -124,17 +127,41 @@ double estimate_detail_noise(const Multiresolution_coefficients<T>& m, int level
 ///        (`geometry_details`) applies, any other type is thresholded on its norm
 /// \param w the weights `m` was analysed with (used to synthesise λ_j for the
 ///        normals of the geometric rule)
-/// \param np named parameters:
-///  - `threshold(t)`: t ≥ 0 in the values' units, or `Universal_threshold(f)`
-///    (default: `Universal_threshold(1)`)
-///  - `soft_threshold(bool)`: shrink the kept details by t (default false: hard)
-///  - `threshold_levels(std::vector<int>)`: detail levels to threshold (default:
-///    automatic, see the file's documentation)
-///  - `level_scaling(Level_scaling)`: σ_j rule (default `Per_level`); a fixed t is
-///    the threshold of the reference level r (J−1, or the finest level not zeroed)
-///    and is scaled to level j by σ_j/σ_r, 2^{j−r} or 1
-///  - `geometry_details(Geometry_details)`: `Normal_component` (default) or `Vector`
-///  - `memory_limit(bytes)`: for the hierarchy the normals need
+/// \param np an optional sequence of named parameters among the ones listed below
+///
+/// \cgalNamedParamsBegin
+///   \cgalParamNBegin{threshold}
+///     \cgalParamDescription{t ≥ 0 in the values' units, or the universal rule}
+///     \cgalParamType{`double` or `Universal_threshold`}
+///     \cgalParamDefault{`Universal_threshold(1)`}
+///   \cgalParamNEnd
+///   \cgalParamNBegin{soft_threshold}
+///     \cgalParamDescription{shrink the kept details by t (soft thresholding) instead of keeping them (hard)}
+///     \cgalParamType{`bool`}
+///     \cgalParamDefault{`false`}
+///   \cgalParamNEnd
+///   \cgalParamNBegin{threshold_levels}
+///     \cgalParamDescription{the detail levels to threshold}
+///     \cgalParamType{`std::vector<int>`}
+///     \cgalParamDefault{automatic (see the file's documentation)}
+///   \cgalParamNEnd
+///   \cgalParamNBegin{level_scaling}
+///     \cgalParamDescription{the σ_j rule; a fixed t is the threshold of the reference level r
+///       (J−1, or the finest level not zeroed), scaled to level j by σ_j/σ_r, 2^{j−r} or 1}
+///     \cgalParamType{`Level_scaling`}
+///     \cgalParamDefault{`Level_scaling::Per_level`}
+///   \cgalParamNEnd
+///   \cgalParamNBegin{geometry_details}
+///     \cgalParamDescription{which part of a geometric detail is thresholded}
+///     \cgalParamType{`Geometry_details`}
+///     \cgalParamDefault{`Geometry_details::Normal_component`}
+///   \cgalParamNEnd
+///   \cgalParamNBegin{memory_limit}
+///     \cgalParamDescription{bytes the hierarchy the normals need may take}
+///     \cgalParamType{`std::uint64_t`}
+///     \cgalParamDefault{0: the memory the machine has available now}
+///   \cgalParamNEnd
+/// \cgalNamedParamsEnd
 /// \returns one report per thresholded level, coarse to fine
 /// \throws Invalid_input on a level without details, a negative or non-finite
 ///         threshold, a non-positive factor (nothing is changed then)
@@ -150,17 +177,59 @@ std::vector<Level_filter_report> threshold_details(Multiresolution_coefficients<
 /// the `threshold_levels` not zeroed are thresholded. Then synthesise with
 /// `model.level_points(J)` (or a coarser level, Figs 10d, 11b/d).
 ///
-/// \param np named parameters (package names from `parameters.h`):
-///  - `zero_levels(std::vector<int>)`: detail levels to zero (default none)
-///  - `threshold(t | Universal_threshold(f))`: threshold the geometry with t in
-///    the model's units, or with the universal rule (no threshold: no thresholding)
-///  - `soft_threshold`, `threshold_levels`, `level_scaling`, `geometry_details`,
-///    `memory_limit`: as for `threshold_details()`
-///  - `channel_threshold(t | Universal_threshold(f))`: for the attribute channels,
-///    in their own units (color in [0,1]); default: the geometry's choice when it
-///    is universal; when the geometry's is a fixed value the channels are not
-///    thresholded unless this is given (a length means nothing for a color)
-///  - `filter_channels(bool)`: filter the attribute channels too (default true)
+/// \param model the model, changed in place
+/// \param np an optional sequence of named parameters among the ones listed below
+///
+/// \cgalNamedParamsBegin
+///   \cgalParamNBegin{zero_levels}
+///     \cgalParamDescription{the detail levels to zero}
+///     \cgalParamType{`std::vector<int>`}
+///     \cgalParamDefault{none}
+///   \cgalParamNEnd
+///   \cgalParamNBegin{threshold}
+///     \cgalParamDescription{threshold the geometry with t in the model's units, or with the universal rule}
+///     \cgalParamType{`double` or `Universal_threshold`}
+///     \cgalParamDefault{none: no thresholding}
+///   \cgalParamNEnd
+///   \cgalParamNBegin{soft_threshold}
+///     \cgalParamDescription{shrink the kept details by t (soft thresholding) instead of keeping them (hard)}
+///     \cgalParamType{`bool`}
+///     \cgalParamDefault{`false`}
+///   \cgalParamNEnd
+///   \cgalParamNBegin{threshold_levels}
+///     \cgalParamDescription{the detail levels to threshold}
+///     \cgalParamType{`std::vector<int>`}
+///     \cgalParamDefault{automatic (see the file's documentation)}
+///   \cgalParamNEnd
+///   \cgalParamNBegin{level_scaling}
+///     \cgalParamDescription{the σ_j rule; a fixed t is the threshold of the reference level r
+///       (J−1, or the finest level not zeroed), scaled to level j by σ_j/σ_r, 2^{j−r} or 1}
+///     \cgalParamType{`Level_scaling`}
+///     \cgalParamDefault{`Level_scaling::Per_level`}
+///   \cgalParamNEnd
+///   \cgalParamNBegin{geometry_details}
+///     \cgalParamDescription{which part of a geometric detail is thresholded}
+///     \cgalParamType{`Geometry_details`}
+///     \cgalParamDefault{`Geometry_details::Normal_component`}
+///   \cgalParamNEnd
+///   \cgalParamNBegin{memory_limit}
+///     \cgalParamDescription{bytes the hierarchy the normals need may take}
+///     \cgalParamType{`std::uint64_t`}
+///     \cgalParamDefault{0: the memory the machine has available now}
+///   \cgalParamNEnd
+///   \cgalParamNBegin{channel_threshold}
+///     \cgalParamDescription{the threshold of the attribute channels, in their own units (color in
+///       [0,1]); when the geometry's is a fixed value the channels are not thresholded unless
+///       this is given (a length means nothing for a color)}
+///     \cgalParamType{`double` or `Universal_threshold`}
+///     \cgalParamDefault{the geometry's choice when it is universal}
+///   \cgalParamNEnd
+///   \cgalParamNBegin{filter_channels}
+///     \cgalParamDescription{filter the attribute channels too}
+///     \cgalParamType{`bool`}
+///     \cgalParamDefault{`true`}
+///   \cgalParamNEnd
+/// \cgalNamedParamsEnd
 /// \returns what was done, per channel ("geometry" first) and level
 /// \throws Invalid_input on a bad level or threshold, before anything changes
 template <class K, class NamedParameters = parameters::Default_named_parameters>
@@ -224,6 +293,7 @@ Denoise_report denoise(Multiresolution_model<K>& model, const NamedParameters& n
   return report;
 }
 
+/** @} */
 } // namespace Spherical_wavelet
 } // namespace CGAL
 

@@ -1,6 +1,7 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 // Copyright (c) 2026 Spherical_wavelet developers.
 /// \file errors.h
+/// \ingroup PkgSphericalWaveletErrors
 /// \brief Exception types thrown by every public entry point of the package.
 ///
 /// All exceptions derive from `CGAL::Spherical_wavelet::Error`, itself a
@@ -14,6 +15,8 @@
 
 namespace CGAL {
 namespace Spherical_wavelet {
+/** \addtogroup PkgSphericalWaveletErrors
+ *  @{ */
 
 /// Base of all errors of the package.
 class Error : public std::runtime_error {
@@ -58,6 +61,7 @@ public:
   explicit Cancelled(const std::string& what) : Error(what) {}
 };
 
+/** @} */
 } // namespace Spherical_wavelet
 } // namespace CGAL
 

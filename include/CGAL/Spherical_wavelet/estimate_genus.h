@@ -1,6 +1,7 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 // Copyright (c) 2026 Spherical_wavelet developers.
 /// \file estimate_genus.h
+/// \ingroup PkgSphericalWaveletFitting
 /// \brief The genus of the surface a point cloud samples, read from voxels:
 /// the handles a genus-0 dome must span (doc/fitting.md §4).
 ///
@@ -47,6 +48,8 @@
 
 namespace CGAL {
 namespace Spherical_wavelet {
+/** \addtogroup PkgSphericalWaveletFitting
+ *  @{ */
 
 /// Default of `estimate_genus()`'s `maximum_grid_cells`.
 constexpr int default_genus_grid_cells = 128;
@@ -273,10 +276,17 @@ inline void squared_distance_transform(std::vector<float>& g, int nx, int ny, in
 ///
 /// \tparam PointRange a range of CGAL `Point_3`.
 /// \param points the cloud: as `validate_point_cloud()` accepts it (repeats allowed).
-/// \param np `maximum_grid_cells(n)`: cells of the grid along the bounding box's
-///           longest side, at most, 16..256 (default `default_genus_grid_cells` = 128;
-///           9 bytes a cell with a margin of up to 16 cells a side: at most 220 MB
-///           at 256, 38 MB at 128).
+/// \param np an optional sequence of named parameters among the ones listed below
+///
+/// \cgalNamedParamsBegin
+///   \cgalParamNBegin{maximum_grid_cells}
+///     \cgalParamDescription{cells of the grid along the bounding box's longest side, at most,
+///       in 16..256 (9 bytes a cell with a margin of up to 16 cells a side: at most 220 MB
+///       at 256, 38 MB at 128)}
+///     \cgalParamType{`int`}
+///     \cgalParamDefault{`default_genus_grid_cells` (128)}
+///   \cgalParamNEnd
+/// \cgalNamedParamsEnd
 /// \returns the genus (≥ 0) and the radius, or genus −1 when no radius gave a closed
 ///          shell or the first one was ambiguous.
 /// \throws Invalid_input on a cloud `validate_point_cloud()` refuses, or
@@ -347,6 +357,7 @@ Genus_estimate estimate_genus(const PointRange& points,
   return r;
 }
 
+/** @} */
 } // namespace Spherical_wavelet
 } // namespace CGAL
 

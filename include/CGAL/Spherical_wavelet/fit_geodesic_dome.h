@@ -1,6 +1,7 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 // Copyright (c) 2026 Spherical_wavelet developers.
 /// \file fit_geodesic_dome.h
+/// \ingroup PkgSphericalWaveletFitting
 /// \brief Deformable fitting of the geodesic dome to a point cloud (paper §4,
 /// DESIGN §6): the first stage of the pipeline, cloud → fitted dome.
 ///
@@ -82,6 +83,8 @@
 
 namespace CGAL {
 namespace Spherical_wavelet {
+/** \addtogroup PkgSphericalWaveletFitting
+ *  @{ */
 
 /// \brief Progress and cancellation, in the style of
 /// `Surface_mesh_simplification`'s visitor: derive and override what you need.
@@ -107,7 +110,9 @@ constexpr double default_points_per_node = 4.0;
 /// finer domes fit real shapes better even with fewer points than nodes
 /// (benchmark/README.md, fitting suite).
 constexpr double attraction_points_per_node = 2.0;
+/// the lowest automatic level of a dense cloud (surface attraction)
 constexpr int attraction_minimum_level = 4;
+/// points from which a cloud counts as dense
 constexpr std::size_t dense_cloud_points = 250;
 
 /// \brief The level chosen automatically for n points: the J whose F_J = 20·4^J is
@@ -153,29 +158,106 @@ inline std::uint64_t fit_memory_needed(int level, std::size_t points) {
 /// \tparam ConcurrencyTag `CGAL::Sequential_tag`, `CGAL::Parallel_tag` or
 ///         `CGAL::Parallel_if_available_tag` (TBB); results are identical.
 /// \param points a range of points (any CGAL kernel), read through `point_map`
-/// \param np optional named parameters (package names from `parameters.h` first):
-///  - `level(J)`: dome level (default: `automatic_fit_level(n, method, points_per_node)`)
-///  - `points_per_node(r)`: ratio for the automatic level (default 2 with surface
-///    attraction, 4 with the paper's model; see `automatic_fit_level`)
-///  - `fitting_method(Fitting_method)`: `Surface_attraction` (default) or
-///    `Deformable_model` (the paper's); the next four apply to the paper's model only
-///  - `data_attraction(Data_attraction)`: surface attraction only: `Nearest_surface_point`
-///    (default) or `Nearest_node` (a Lloyd step)
-///  - `matching(Matching)`: `Directional` (default) or `Euclidean`
-///  - `directional_weight(w)`: weight of |l| in eq. 11 (default 0.2)
-///  - `approximation_force(a)` (default 0.5; both methods), `curvature_force(c)` (0.2),
-///    `damping(d)` (0.3)
-///  - `max_iterations(n)` per level (default 150), `tolerance(t)` (default 1e-3,
-///    relative to the bounding-box diagonal)
-///  - `coarse_to_fine(bool)` (default true), `coarse_level(j)`: where coarse to fine
-///    starts (default 0 with surface attraction, min(J, 3) with the paper's model)
-///  - `initial_nodes(range)`: the F_j0 node positions (points of any kernel) of
-///    level j0 = `coarse_level` to start from instead of the enclosing sphere, e.g.
-///    `compute_wrap_start(points, j0).nodes` (wrap_start.h, whose
-///    `fit_geodesic_dome_from_wrap` does both steps)
-///  - `visitor(v)`: a `Fit_visitor_base`-like object (by reference: wrap in std::ref)
-///  - `memory_limit(bytes)`: for the whole fit, `fit_memory_needed` (default: what the machine has)
-///  - CGAL's `point_map(pm)`
+/// \param np an optional sequence of named parameters among the ones listed below
+///        (the package's names from `parameters.h` first, CGAL's after them)
+///
+/// \cgalNamedParamsBegin
+///   \cgalParamNBegin{level}
+///     \cgalParamDescription{the dome level J}
+///     \cgalParamType{`int`, in [0, `maximum_supported_level`]}
+///     \cgalParamDefault{`automatic_fit_level(n, method, points_per_node)`}
+///   \cgalParamNEnd
+///   \cgalParamNBegin{points_per_node}
+///     \cgalParamDescription{the ratio r of the automatic level (see `automatic_fit_level()`)}
+///     \cgalParamType{`double`, positive}
+///     \cgalParamDefault{2 with surface attraction, 4 with the paper's model}
+///   \cgalParamNEnd
+///   \cgalParamNBegin{fitting_method}
+///     \cgalParamDescription{surface attraction or the paper's deformable model (§3)}
+///     \cgalParamType{`Fitting_method`}
+///     \cgalParamDefault{`Fitting_method::Surface_attraction`}
+///   \cgalParamNEnd
+///   \cgalParamNBegin{data_attraction}
+///     \cgalParamDescription{surface attraction only: the nearest surface point or the nearest
+///       node (a Lloyd step) as each node's target}
+///     \cgalParamType{`Data_attraction`}
+///     \cgalParamDefault{`Data_attraction::Nearest_surface_point`}
+///   \cgalParamNEnd
+///   \cgalParamNBegin{matching}
+///     \cgalParamDescription{the paper's model only: how a node finds its point (paper's Fig. 4)}
+///     \cgalParamType{`Matching`}
+///     \cgalParamDefault{`Matching::Directional`}
+///   \cgalParamNEnd
+///   \cgalParamNBegin{directional_weight}
+///     \cgalParamDescription{the paper's model only: the weight of |l| in eq. 11}
+///     \cgalParamType{`double`}
+///     \cgalParamDefault{0.2}
+///   \cgalParamNEnd
+///   \cgalParamNBegin{approximation_force}
+///     \cgalParamDescription{the weight a of the data force (eq. 8), both methods}
+///     \cgalParamType{`double`}
+///     \cgalParamDefault{0.5}
+///   \cgalParamNEnd
+///   \cgalParamNBegin{curvature_force}
+///     \cgalParamDescription{the paper's model only: the weight c of the smoothing force (eq. 8)}
+///     \cgalParamType{`double`}
+///     \cgalParamDefault{0.2}
+///   \cgalParamNEnd
+///   \cgalParamNBegin{damping}
+///     \cgalParamDescription{the paper's model only: the damping d of eq. 8}
+///     \cgalParamType{`double`}
+///     \cgalParamDefault{0.3}
+///   \cgalParamNEnd
+///   \cgalParamNBegin{normal_smoothing}
+///     \cgalParamDescription{the paper's model only: the fraction of the curvature force's normal
+///       component kept (1: the paper's Laplacian, which also shrinks tips)}
+///     \cgalParamType{`double`}
+///     \cgalParamDefault{0.3}
+///   \cgalParamNEnd
+///   \cgalParamNBegin{max_iterations}
+///     \cgalParamDescription{iterations per level, at most}
+///     \cgalParamType{`int`}
+///     \cgalParamDefault{150}
+///   \cgalParamNEnd
+///   \cgalParamNBegin{tolerance}
+///     \cgalParamDescription{the paper's model only: a level stops when every node is matched and
+///       the mean node-to-match distance falls below t, relative to the bounding-box diagonal}
+///     \cgalParamType{`double`}
+///     \cgalParamDefault{1e-3}
+///   \cgalParamNEnd
+///   \cgalParamNBegin{coarse_to_fine}
+///     \cgalParamDescription{fit the levels from `coarse_level` up to J, each starting from the one below}
+///     \cgalParamType{`bool`}
+///     \cgalParamDefault{`true`}
+///   \cgalParamNEnd
+///   \cgalParamNBegin{coarse_level}
+///     \cgalParamDescription{the level j0 where coarse to fine starts}
+///     \cgalParamType{`int`}
+///     \cgalParamDefault{0 with surface attraction, min(J, 3) with the paper's model}
+///   \cgalParamNEnd
+///   \cgalParamNBegin{initial_nodes}
+///     \cgalParamDescription{the F_j0 node positions of level j0 = `coarse_level` to start from
+///       instead of the enclosing sphere, e.g. `compute_wrap_start(points, j0).nodes`
+///       (`fit_geodesic_dome_from_wrap()` does both steps)}
+///     \cgalParamType{a range of points of any kernel}
+///     \cgalParamDefault{the enclosing sphere}
+///   \cgalParamNEnd
+///   \cgalParamNBegin{visitor}
+///     \cgalParamDescription{progress and cancellation, taken by reference (wrap it in `std::ref`)}
+///     \cgalParamType{a class with the member functions of `Fit_visitor_base`}
+///     \cgalParamDefault{a `Fit_visitor_base`, which does nothing}
+///   \cgalParamNEnd
+///   \cgalParamNBegin{memory_limit}
+///     \cgalParamDescription{bytes the whole fit may take (`fit_memory_needed()`)}
+///     \cgalParamType{`std::uint64_t`}
+///     \cgalParamDefault{0: the memory the machine has available now}
+///   \cgalParamNEnd
+///   \cgalParamNBegin{point_map}
+///     \cgalParamDescription{CGAL's: the point of each element of `points`}
+///     \cgalParamType{a model of `ReadablePropertyMap` whose value type is a `Point_3`}
+///     \cgalParamDefault{`CGAL::Identity_property_map`}
+///   \cgalParamNEnd
+/// \cgalNamedParamsEnd
 /// \returns the fitted dome of level J
 /// \throws Invalid_input on a bad cloud (empty, non-finite, < 4 distinct points,
 ///  coincident, collinear, coplanar) or bad parameters; Memory_limit_exceeded if
@@ -399,6 +481,7 @@ auto fit_geodesic_dome(const PointRange& points, const NamedParameters& np = par
 }
 
 
+/** @} */
 } // namespace Spherical_wavelet
 } // namespace CGAL
 

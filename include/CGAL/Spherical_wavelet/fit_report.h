@@ -1,6 +1,7 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 // Copyright (c) 2026 Spherical_wavelet developers.
 /// \file fit_report.h
+/// \ingroup PkgSphericalWaveletLevels
 /// \brief How well each level of a model approximates the cloud it was fitted
 /// to: per level j, the distance from every input point to the closed surface
 /// of level j (DESIGN §5), summarised as mean, RMS, 99th percentile and max,
@@ -63,6 +64,8 @@
 
 namespace CGAL {
 namespace Spherical_wavelet {
+/** \addtogroup PkgSphericalWaveletLevels
+ *  @{ */
 
 /// Points measured by `compute_fit_report` unless `maximum_points` says otherwise.
 constexpr std::size_t default_report_points = 100000;
@@ -135,12 +138,31 @@ inline std::vector<double> distances_to_mesh(const std::vector<Report_kernel::Po
 /// \param model  the model
 /// \param points the input cloud (a range of points with `x()`, `y()`, `z()`
 ///               or, with `CGAL::parameters::point_map(pm)`, of anything `pm` maps to a point)
-/// \param np     optional: `point_map` (CGAL's), `level(j)`: measure only levels
-///               ≤ j (default: all); the package's `number_of_threads(1)` runs
-///               on one thread (default: in parallel with TBB when available;
-///               cap the threads with `tbb::global_control`);
-///               `maximum_points(n)`: measure at most n points, an even sample
-///               of the cloud beyond (default `default_report_points`; 0: all)
+/// \param np     an optional sequence of named parameters among the ones listed below
+///
+/// \cgalNamedParamsBegin
+///   \cgalParamNBegin{point_map}
+///     \cgalParamDescription{CGAL's: the point of each element of `points`}
+///     \cgalParamType{a model of `ReadablePropertyMap` whose value type is a `Point_3`}
+///     \cgalParamDefault{`CGAL::Identity_property_map`}
+///   \cgalParamNEnd
+///   \cgalParamNBegin{level}
+///     \cgalParamDescription{measure only the levels ≤ j}
+///     \cgalParamType{`int`}
+///     \cgalParamDefault{the model's finest level: all levels}
+///   \cgalParamNEnd
+///   \cgalParamNBegin{number_of_threads}
+///     \cgalParamDescription{1 runs on one thread; any other value runs in parallel with TBB when
+///       available (cap the threads with `tbb::global_control`)}
+///     \cgalParamType{`int`}
+///     \cgalParamDefault{-1: in parallel when TBB is available}
+///   \cgalParamNEnd
+///   \cgalParamNBegin{maximum_points}
+///     \cgalParamDescription{measure at most n points, an even sample of the cloud beyond; 0: all}
+///     \cgalParamType{`std::size_t`}
+///     \cgalParamDefault{`default_report_points`}
+///   \cgalParamNEnd
+/// \cgalNamedParamsEnd
 /// \returns one row per level, coarsest first; the diagonal is the points' bounding box's
 /// \throws Invalid_input when `points` is empty or holds a non-finite coordinate
 /// \throws Memory_limit_exceeded when the model's hierarchy does not fit in memory
@@ -221,8 +243,25 @@ Fit_report compute_fit_report(const Multiresolution_model<K>& model, const Point
 ///
 /// \param model  the model
 /// \param points the input cloud (as in `compute_fit_report`)
-/// \param np     optional: `point_map` (CGAL's), `level(j)` (default the finest),
-///               `number_of_threads(1)` to stay on one thread
+/// \param np     an optional sequence of named parameters among the ones listed below
+///
+/// \cgalNamedParamsBegin
+///   \cgalParamNBegin{point_map}
+///     \cgalParamDescription{CGAL's: the point of each element of `points`}
+///     \cgalParamType{a model of `ReadablePropertyMap` whose value type is a `Point_3`}
+///     \cgalParamDefault{`CGAL::Identity_property_map`}
+///   \cgalParamNEnd
+///   \cgalParamNBegin{level}
+///     \cgalParamDescription{the level j whose surface is measured}
+///     \cgalParamType{`int`}
+///     \cgalParamDefault{the model's finest level}
+///   \cgalParamNEnd
+///   \cgalParamNBegin{number_of_threads}
+///     \cgalParamDescription{1 stays on one thread; any other value runs in parallel with TBB when available}
+///     \cgalParamType{`int`}
+///     \cgalParamDefault{-1: in parallel when TBB is available}
+///   \cgalParamNEnd
+/// \cgalNamedParamsEnd
 /// \returns area-weighted mean, 99th percentile and max, relative to the points'
 ///          bounding-box diagonal too, and the share of the area farther than
 ///          `far_distance` from every point: 2 % of that diagonal, or 3 point
@@ -340,6 +379,7 @@ Surface_to_cloud_distance compute_surface_to_cloud_distance(const Multiresolutio
   return r;
 }
 
+/** @} */
 } // namespace Spherical_wavelet
 } // namespace CGAL
 

@@ -1,6 +1,7 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 // Copyright (c) 2026 Spherical_wavelet developers.
 /// \file fit_report_table.h
+/// \ingroup PkgSphericalWaveletLevels
 /// \brief The fit report as plain data, and its text table.
 ///
 /// Kept apart from `fit_report.h` (which computes the report with an AABB tree
@@ -17,6 +18,8 @@
 
 namespace CGAL {
 namespace Spherical_wavelet {
+/** \addtogroup PkgSphericalWaveletLevels
+ *  @{ */
 
 /// \brief Distance from the input points to the closed surface of one level
 /// (DESIGN §5). Absolute values are in the cloud's units; the `relative_*`
@@ -28,7 +31,10 @@ struct Level_fit_error {
   double rms = 0;         ///< root mean square distance
   double p99 = 0;         ///< 99th percentile (nearest rank: the ⌈0.99·n⌉-th smallest)
   double max = 0;         ///< largest distance (one-sided Hausdorff, cloud → surface)
+  /// The absolute values above divided by the bounding-box diagonal (`set_relative()`).
+  ///@{
   double relative_mean = 0, relative_rms = 0, relative_p99 = 0, relative_max = 0;
+  ///@}
 
   /// Fills the `relative_*` fields from the absolute ones (0 when `diagonal` ≤ 0).
   void set_relative(double diagonal) {
@@ -62,7 +68,10 @@ struct Surface_to_cloud_distance {
   double mean = 0;              ///< area-weighted mean distance to the nearest input point
   double p99 = 0;               ///< area-weighted 99th percentile
   double max = 0;               ///< largest distance (one-sided Hausdorff, surface → cloud, on the samples)
+  /// `mean`, `p99` and `max` divided by the bounding-box diagonal.
+  ///@{
   double relative_mean = 0, relative_p99 = 0, relative_max = 0; ///< the same / bbox diagonal
+  ///@}
   double far_distance = 0;      ///< the threshold of `far_area_fraction`: 2 % of the bbox diagonal, or 3 point spacings if more
   double relative_far_distance = 0; ///< `far_distance` / bbox diagonal
   double far_area_fraction = 0; ///< share of the surface's area farther than `far_distance` from every point
@@ -84,6 +93,7 @@ inline void print_surface_to_cloud_distance(std::ostream& os, const Surface_to_c
 /// \brief Prints `report` as a fixed-width table, one row per level, with a
 /// one-line heading naming the point count and the diagonal.
 /// \param os output stream (not modified beyond the text written)
+/// \param report the report to print
 inline void print_fit_report(std::ostream& os, const Fit_report& report) {
   char line[256];
   if (report.number_of_input_points > report.number_of_points)
@@ -106,6 +116,7 @@ inline void print_fit_report(std::ostream& os, const Fit_report& report) {
   }
 }
 
+/** @} */
 } // namespace Spherical_wavelet
 } // namespace CGAL
 

@@ -1,6 +1,7 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 // Copyright (c) 2026 Spherical_wavelet developers.
 /// \file fusion_edge_collapse.h
+/// \ingroup PkgSphericalWaveletFusion
 /// \brief Beyond the paper: selective fusion (§6.2, selective_fusion.h) as a fast
 /// first stage, then CGAL's Lindstrom–Turk edge collapse for the last factor of the
 /// face budget.
@@ -70,6 +71,8 @@
 
 namespace CGAL {
 namespace Spherical_wavelet {
+/** \addtogroup PkgSphericalWaveletFusion
+ *  @{ */
 
 /// What `fusion_edge_collapse` did.
 struct Fusion_collapse_result {
@@ -97,12 +100,26 @@ void collect_garbage_if_any(CGAL::Surface_mesh<P>& m) { m.collect_garbage(); }
 /// \param h            a hierarchy with `h.max_level() ≥ J`
 /// \param target_faces N ≥ 4 (a closed triangle surface has at least 4)
 /// \param out          output; must be empty
-/// \param np           named parameters:
-///  - `prefusion_factor(k)`: k ≥ 1, fusion stops at k N triangles (default 16;
-///    1 is fusion alone, followed by a collapse only if fusion missed N);
-///  - `fusion_steps(K)`: as in `selective_fusion` (coarsest fused level J − K);
-///  - `bounded_normal_change(b)`: refuse collapses that flip a triangle
-///    (default true).
+/// \param np           an optional sequence of named parameters among the ones listed below
+///
+/// \cgalNamedParamsBegin
+///   \cgalParamNBegin{prefusion_factor}
+///     \cgalParamDescription{k ≥ 1: fusion stops at k N triangles (1 is fusion alone, followed by
+///       a collapse only if fusion missed N)}
+///     \cgalParamType{`double`}
+///     \cgalParamDefault{16}
+///   \cgalParamNEnd
+///   \cgalParamNBegin{fusion_steps}
+///     \cgalParamDescription{K ≥ 0, as in `selective_fusion()`: the coarsest fused level is J − K}
+///     \cgalParamType{`int`}
+///     \cgalParamDefault{J}
+///   \cgalParamNEnd
+///   \cgalParamNBegin{bounded_normal_change}
+///     \cgalParamDescription{refuse the collapses that flip a triangle}
+///     \cgalParamType{`bool`}
+///     \cgalParamDefault{`true`}
+///   \cgalParamNEnd
+/// \cgalNamedParamsEnd
 /// \returns the fusion's active set and the counts of both stages
 /// \throws Invalid_input if `out` is not empty, N < 4, k < 1 or not finite,
 ///         `fusion_steps` < 0, or the hierarchy is coarser than the model
@@ -160,6 +177,7 @@ Fusion_collapse_result fusion_edge_collapse(const Multiresolution_model<K>& mode
   return r;
 }
 
+/** @} */
 } // namespace Spherical_wavelet
 } // namespace CGAL
 

@@ -1,6 +1,7 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 // Copyright (c) 2026 Spherical_wavelet developers.
 /// \file hierarchy_meshes.h
+/// \ingroup PkgSphericalWaveletHierarchy
 /// \brief Level j of the hierarchy as a polygon mesh (any `MutableFaceGraph`,
 /// e.g. `CGAL::Surface_mesh`), and its dual, the geodesic dome (DESIGN §2, §5).
 ///
@@ -31,6 +32,8 @@
 
 namespace CGAL {
 namespace Spherical_wavelet {
+/** \addtogroup PkgSphericalWaveletHierarchy
+ *  @{ */
 
 namespace internal {
 inline void check_level(const Icosahedral_hierarchy& h, int level, const char* who) {
@@ -108,6 +111,8 @@ std::vector<std::array<double, 3>> surface_vertices_from_facet_values(const Vert
 
 /// \brief Vertex positions of the closed surface of level j: vertex v is the mean
 /// of the values of its 5 or 6 incident facets (DESIGN §5).
+/// \param h      a hierarchy with `h.max_level() ≥ level`
+/// \param level  the level j
 /// \param values F_j facet values with `operator[]` for x, y, z (e.g. `Point_3`)
 template <class PointRange>
 std::vector<std::array<double, 3>> surface_vertices_from_facet_values(const Icosahedral_hierarchy& h, int level,
@@ -155,6 +160,7 @@ void dome_to_face_graph(const Icosahedral_hierarchy& h, int level, FaceGraph& g)
   dome_to_face_graph(h, level, pts, g);
 }
 
+/** @} */
 } // namespace Spherical_wavelet
 } // namespace CGAL
 

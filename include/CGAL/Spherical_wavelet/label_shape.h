@@ -1,6 +1,7 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 // Copyright (c) 2026 Spherical_wavelet developers.
 /// \file label_shape.h
+/// \ingroup PkgSphericalWaveletLabels
 /// \brief Global shape label of a point cloud or of one level of a model
 /// (paper §6.3, Fig. 14, its ref. 53): realign on the maximum elongation axis
 /// (MEA), cut into slices, tag each slice in 2-D, group the slices into runs by
@@ -39,6 +40,8 @@
 
 namespace CGAL {
 namespace Spherical_wavelet {
+/** \addtogroup PkgSphericalWaveletLabels
+ *  @{ */
 
 /// Default `trend_tolerance` of `label_shape()`.
 constexpr double default_trend_tolerance = 0.25;
@@ -54,7 +57,9 @@ struct Shape_label {
   std::array<double, 3> axis{};         ///< the MEA, unit, oriented as in doc/labelling.md
   std::array<double, 3> eigenvalues{};  ///< covariance eigenvalues of the points, ascending
   double axis_start = 0;                ///< position of the first slice's start along the axis
+  /// length of every slice along the axis
   double slice_thickness = 0;
+  /// points labelled
   std::size_t number_of_points = 0;
   std::vector<Slice_label> slices;      ///< along the axis
   /// Descriptions from finest (runs after noise absorption) to coarsest (after
@@ -284,15 +289,42 @@ inline Shape_label label_points(const std::vector<std::array<double, 3>>& p, std
 /// \tparam PointRange a range of points; with the default point map its value
 ///         type is a CGAL `Point_3`.
 /// \param points the cloud: any sampling of an object's surface (or volume).
-/// \param np optional named parameters:
-///   - `number_of_slices(std::size_t)`: slices along the axis, >= 3; default 0 =
-///     adaptive: round(sqrt(n/2)) clamped to [8, 256], at most n / (2 x min_points_per_slice);
-///   - `trend_tolerance(double)`: slope, in largest slice size per axis length,
-///     that starts a trend; default 0.25;
-///   - `min_points_per_slice(std::size_t)`: fewer points make a slice `sparse`; default 10;
-///   - `reference_direction(Vector_3)`: the axis is oriented with a positive dot
-///     product with it; default: +z, else +y, else +x (doc/labelling.md);
-///   - `point_map`, `geom_traits`: CGAL's, after the package's names.
+/// \param np an optional sequence of named parameters among the ones listed below
+///        (the package's names first, CGAL's after them)
+///
+/// \cgalNamedParamsBegin
+///   \cgalParamNBegin{number_of_slices}
+///     \cgalParamDescription{slices along the axis, at least 3; 0: adaptive, round(sqrt(n/2))
+///       clamped to [8, 256], at most n / (2 × `min_points_per_slice`)}
+///     \cgalParamType{`std::size_t`}
+///     \cgalParamDefault{0}
+///   \cgalParamNEnd
+///   \cgalParamNBegin{trend_tolerance}
+///     \cgalParamDescription{the slope, in largest slice size per axis length, that starts a trend}
+///     \cgalParamType{`double`}
+///     \cgalParamDefault{`default_trend_tolerance` (0.25)}
+///   \cgalParamNEnd
+///   \cgalParamNBegin{min_points_per_slice}
+///     \cgalParamDescription{a slice with fewer points is `Section_shape::sparse`}
+///     \cgalParamType{`std::size_t`}
+///     \cgalParamDefault{`default_min_points_per_slice` (10)}
+///   \cgalParamNEnd
+///   \cgalParamNBegin{reference_direction}
+///     \cgalParamDescription{the axis is oriented with a positive dot product with it}
+///     \cgalParamType{the traits' `Vector_3`}
+///     \cgalParamDefault{+z, else +y, else +x (doc/labelling.md)}
+///   \cgalParamNEnd
+///   \cgalParamNBegin{point_map}
+///     \cgalParamDescription{CGAL's: the point of each element of `points`}
+///     \cgalParamType{a model of `ReadablePropertyMap` whose value type is a `Point_3`}
+///     \cgalParamDefault{`CGAL::Identity_property_map`}
+///   \cgalParamNEnd
+///   \cgalParamNBegin{geom_traits}
+///     \cgalParamDescription{CGAL's: the kernel of the points}
+///     \cgalParamType{a CGAL kernel}
+///     \cgalParamDefault{the kernel of the point map's value type}
+///   \cgalParamNEnd
+/// \cgalNamedParamsEnd
 /// \return the label, its coverage, the runs at every description level, the
 ///         slices and the axis.
 /// \throws Invalid_input if the cloud is empty, has a non-finite coordinate, has
@@ -331,8 +363,17 @@ Shape_label label_shape(const PointRange& points, const NamedParameters& np = pa
 constexpr int default_label_level = 4;
 
 /// \brief Global shape label of the points λ_j of one level of a model.
-/// \param np `level(int)` (default `min(default_label_level, finest level)`) and
-///        the parameters of the point-cloud overload.
+/// \param model the model whose level-j node positions are labelled
+/// \param np an optional sequence of named parameters: `level` and those of the
+///        point-cloud overload of `label_shape()` but `point_map` and `geom_traits`
+///
+/// \cgalNamedParamsBegin
+///   \cgalParamNBegin{level}
+///     \cgalParamDescription{the level j whose points λ_j are labelled}
+///     \cgalParamType{`int`}
+///     \cgalParamDefault{min(`default_label_level`, the model's finest level)}
+///   \cgalParamNEnd
+/// \cgalNamedParamsEnd
 /// \throws Invalid_input if the level is outside the model's levels, and as the
 ///         point-cloud overload.
 template <class K, class NamedParameters = parameters::Default_named_parameters>
@@ -348,6 +389,7 @@ Shape_label label_shape(const Multiresolution_model<K>& model,
   return label_shape(model.level_points(j), np);
 }
 
+/** @} */
 } // namespace Spherical_wavelet
 } // namespace CGAL
 

@@ -1,6 +1,7 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 // Copyright (c) 2026 Spherical_wavelet developers.
 /// \file model_io.h
+/// \ingroup PkgSphericalWaveletModel
 /// \brief Reading and writing a `Multiresolution_model` as a versioned,
 /// checksummed binary file (format: `doc/model_format.md`).
 ///
@@ -41,6 +42,8 @@
 
 namespace CGAL {
 namespace Spherical_wavelet {
+/** \addtogroup PkgSphericalWaveletModel
+ *  @{ */
 
 /// Version of the model file format written by `write_model` (the only one
 /// `read_model` accepts).
@@ -570,6 +573,7 @@ Multiresolution_model<K> read_model(const std::string& file, std::optional<Fit_r
   return m;
 }
 
+/** @} */
 } // namespace Spherical_wavelet
 } // namespace CGAL
 

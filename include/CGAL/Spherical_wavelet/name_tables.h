@@ -1,6 +1,7 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 // Copyright (c) 2026 Spherical_wavelet developers.
 /// \file name_tables.h
+/// \ingroup PkgSphericalWaveletModel
 /// \brief Run-time names of the package's choices (what a command line or a
 /// configuration file gives as text), one table per choice, next to the choice
 /// itself (`fitting_method_names()` and `matching_names()` in Fitted_dome.h,
@@ -23,6 +24,8 @@
 
 namespace CGAL {
 namespace Spherical_wavelet {
+/** \addtogroup PkgSphericalWaveletModel
+ *  @{ */
 
 /// The names of a choice's values, in the order a message lists them (the
 /// default first).
@@ -54,6 +57,7 @@ std::string name_list(const Name_table<Value>& table) {
   return s;
 }
 
+/** @} */
 } // namespace Spherical_wavelet
 } // namespace CGAL
 

@@ -1,6 +1,7 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 // Copyright (c) 2026 Spherical_wavelet developers.
 /// \file parameters.h
+/// \ingroup PkgSphericalWaveletNamedParameters
 /// \brief Named parameters of the package, chainable in the CGAL way.
 ///
 /// \code
@@ -19,6 +20,8 @@
 
 namespace CGAL {
 namespace Spherical_wavelet {
+/** \addtogroup PkgSphericalWaveletNamedParameters
+ *  @{ */
 
 namespace internal_np {
 /// One tag per name of internal/parameters_interface.h.
@@ -67,6 +70,7 @@ using CGAL::parameters::is_default_parameter;
 #undef CGAL_SW_add_named_parameter
 
 } // namespace parameters
+/** @} */
 } // namespace Spherical_wavelet
 } // namespace CGAL
 

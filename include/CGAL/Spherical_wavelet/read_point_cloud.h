@@ -1,6 +1,7 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 // Copyright (c) 2026 Spherical_wavelet developers.
 /// \file read_point_cloud.h
+/// \ingroup PkgSphericalWaveletInput
 /// \brief Reads a point cloud (`.xyz`, `.pwn`, `.ply`, `.off`), keeping normals
 /// and colors when the file has them, and validates it.
 ///
@@ -29,6 +30,8 @@
 
 namespace CGAL {
 namespace Spherical_wavelet {
+/** \addtogroup PkgSphericalWaveletInput
+ *  @{ */
 
 /// The extension of `filename` in lower case, without the dot (`std::filesystem`'s
 /// rule: "a/b.PLY" gives "ply"; "a/.ply" and "a/b" give ""): what the readers
@@ -150,6 +153,7 @@ Point_cloud<K> read_point_cloud(std::istream& in, std::string format, const std:
   return internal::parse_point_cloud<K>(bytes.data(), bytes.data() + bytes.size(), format, name);
 }
 
+/** @} */
 } // namespace Spherical_wavelet
 } // namespace CGAL
 

@@ -1,6 +1,7 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 // Copyright (c) 2026 Spherical_wavelet developers.
 /// \file selective_fusion.h
+/// \ingroup PkgSphericalWaveletFusion
 /// \brief Selective fusion simplification (paper §6.2, Fig. 13; DESIGN §7):
 /// a rugosity measure per parent facet from its detail coefficients, fusion of
 /// smooth parents into an adaptive set of active facets across levels, and two
@@ -180,6 +181,8 @@
 
 namespace CGAL {
 namespace Spherical_wavelet {
+/** \addtogroup PkgSphericalWaveletFusion
+ *  @{ */
 
 /// The built-in rugosity measures by run-time name (see the file comment): each value
 /// stands for the policy of its name, e.g. `relative` for `Relative_rugosity`.
@@ -327,12 +330,27 @@ std::vector<std::vector<double>> rugosity_levels(const Multiresolution_model<K>&
 /// \param J          the finest level, where fusion starts (all level-J facets active)
 /// \param rugosities `rugosities[j][k]` for parent k of level j, for every level
 ///                   J − steps ≤ j < J (size J; the lower entries may be empty)
-/// \param np         named parameters:
-///  - `threshold(T)`: fuse parents with rugosity < T;
-///  - `target_faces(N)`: fuse the smoothest candidates first until the crack-free
-///    surface has ≤ N triangles (with `threshold` too: also stop at rugosity ≥ T);
-///  - `fusion_steps(K)`: the coarsest level is J − K (default: J, i.e. level 0;
-///    clamped to the levels with rugosities).
+/// \param np         a sequence of named parameters among the ones listed below;
+///                   `threshold` or `target_faces` (or both) must be given
+///
+/// \cgalNamedParamsBegin
+///   \cgalParamNBegin{threshold}
+///     \cgalParamDescription{T: fuse the parents with rugosity < T}
+///     \cgalParamType{`double`}
+///     \cgalParamDefault{none (+∞ with `target_faces`)}
+///   \cgalParamNEnd
+///   \cgalParamNBegin{target_faces}
+///     \cgalParamDescription{N: fuse the smoothest candidates first until the crack-free surface
+///       has ≤ N triangles (with `threshold` too: also stop at rugosity ≥ T)}
+///     \cgalParamType{an integer type}
+///     \cgalParamDefault{none: fusion by threshold alone}
+///   \cgalParamNEnd
+///   \cgalParamNBegin{fusion_steps}
+///     \cgalParamDescription{K: the coarsest fused level is J − K, clamped to the levels with rugosities}
+///     \cgalParamType{`int`}
+///     \cgalParamDefault{J, i.e. down to level 0}
+///   \cgalParamNEnd
+/// \cgalNamedParamsEnd
 ///
 /// Without `target_faces`, step s = 1..K fuses at level J − s every parent whose
 /// 4 children are active, whose rugosity is below T and whose fusion keeps the
@@ -388,6 +406,35 @@ Adaptive_facets selective_fusion(const Icosahedral_hierarchy& h, int J,
 /// \brief Selective fusion of a model; parameters as in the overload above, and
 /// `rugosity_measure(M)`: a `RugosityMeasure` policy (or a `Rugosity_measure`
 /// naming one) ranking the parents.
+///
+/// \param model the model (its level J is where fusion starts)
+/// \param h     a hierarchy with `h.max_level() ≥ J`
+/// \param np    a sequence of named parameters among the ones listed below;
+///              `threshold` or `target_faces` (or both) must be given
+///
+/// \cgalNamedParamsBegin
+///   \cgalParamNBegin{threshold}
+///     \cgalParamDescription{T: fuse the parents with rugosity < T}
+///     \cgalParamType{`double`}
+///     \cgalParamDefault{none (+∞ with `target_faces`)}
+///   \cgalParamNEnd
+///   \cgalParamNBegin{target_faces}
+///     \cgalParamDescription{N: fuse the smoothest candidates first until the crack-free surface
+///       has ≤ N triangles}
+///     \cgalParamType{an integer type}
+///     \cgalParamDefault{none: fusion by threshold alone}
+///   \cgalParamNEnd
+///   \cgalParamNBegin{fusion_steps}
+///     \cgalParamDescription{K: the coarsest fused level is J − K}
+///     \cgalParamType{`int`}
+///     \cgalParamDefault{J, i.e. down to level 0}
+///   \cgalParamNEnd
+///   \cgalParamNBegin{rugosity_measure}
+///     \cgalParamDescription{what ranks the parents}
+///     \cgalParamType{a model of `RugosityMeasure`, or a `Rugosity_measure` naming one}
+///     \cgalParamDefault{`Relative_rugosity` for a threshold alone, `Deviation_rugosity` with `target_faces`}
+///   \cgalParamNEnd
+/// \cgalNamedParamsEnd
 ///
 /// The default rugosity is `Relative_rugosity` for a threshold alone (the
 /// paper's scale-free flatness test), and `Deviation_rugosity` with
@@ -467,14 +514,26 @@ std::vector<std::array<double, 3>> adaptive_surface_vertices(const Multiresoluti
 /// \param facets    a balanced active set of the model's finest level (call
 ///                  `balance_active_facets` first on a set of your own)
 /// \param g         output, any `MutableFaceGraph` with a point property
-/// \param np        optional named parameters:
-///   - `vertex_placement(P)`: where the vertices go, an `AdaptiveVertexPlacement`
-///     policy or a `Vertex_placement` naming one (see the file comment); default
-///     `Least_squares_placement`
-///   - `vertex_ids(std::vector<std::uint32_t>*)`: receives the hierarchy vertex of
-///     each vertex added to `g`, in the order they were added (e.g. to attach
-///     per-vertex attributes); default none
-///   - `vertex_color_map(m)`: receives the vertices' colors (see the file comment)
+/// \param np        an optional sequence of named parameters among the ones listed below
+///
+/// \cgalNamedParamsBegin
+///   \cgalParamNBegin{vertex_placement}
+///     \cgalParamDescription{where the vertices go (see the file comment)}
+///     \cgalParamType{a model of `AdaptiveVertexPlacement`, or a `Vertex_placement` naming one}
+///     \cgalParamDefault{`Least_squares_placement`}
+///   \cgalParamNEnd
+///   \cgalParamNBegin{vertex_ids}
+///     \cgalParamDescription{receives the hierarchy vertex of each vertex added to `g`, in the
+///       order they were added (e.g. to attach per-vertex attributes)}
+///     \cgalParamType{`std::vector<std::uint32_t>*`}
+///     \cgalParamDefault{none}
+///   \cgalParamNEnd
+///   \cgalParamNBegin{vertex_color_map}
+///     \cgalParamDescription{CGAL's: receives the vertices' colors (see the file comment)}
+///     \cgalParamType{a model of `WritablePropertyMap` from `g`'s vertex descriptor to `CGAL::IO::Color` or `std::array<double, 3>`}
+///     \cgalParamDefault{no colors}
+///   \cgalParamNEnd
+/// \cgalNamedParamsEnd
 /// \returns the number of triangles written
 /// \throws Invalid_input if `facets` is not a balanced partition of the sphere
 template <class K, class FaceGraph, class NamedParameters = parameters::Default_named_parameters>
@@ -541,8 +600,15 @@ std::size_t adaptive_surface(const Multiresolution_model<K>& model, const Icosah
 /// \param h      a hierarchy with `h.max_level() ≥` the model's finest level
 /// \param facets a balanced active set of the model's finest level
 /// \param g      output, any `MutableFaceGraph` with a point property (should be empty)
-/// \param np     optional `vertex_color_map(m)`: receives the nodes' colors (see the
-///               file comment)
+/// \param np     an optional sequence of named parameters among the ones listed below
+///
+/// \cgalNamedParamsBegin
+///   \cgalParamNBegin{vertex_color_map}
+///     \cgalParamDescription{CGAL's: receives the nodes' colors (see the file comment)}
+///     \cgalParamType{a model of `WritablePropertyMap` from `g`'s vertex descriptor to `CGAL::IO::Color` or `std::array<double, 3>`}
+///     \cgalParamDefault{no colors}
+///   \cgalParamNEnd
+/// \cgalNamedParamsEnd
 /// \throws Invalid_input if `facets` is not a balanced partition of the sphere
 template <class K, class FaceGraph, class NamedParameters = parameters::Default_named_parameters>
 void adaptive_dome(const Multiresolution_model<K>& model, const Icosahedral_hierarchy& h,
@@ -582,6 +648,48 @@ void adaptive_dome(const Multiresolution_model<K>& model, const Icosahedral_hier
 /// \brief One call: hierarchy, selective fusion of `model` with `np` (as
 /// `selective_fusion`), and its crack-free surface into `g` (`vertex_placement`,
 /// `vertex_ids` and `vertex_color_map` as in `adaptive_surface`).
+/// \param model the model (its level J is where fusion starts)
+/// \param g     output, any `MutableFaceGraph` with a point property (should be empty)
+/// \param np    the named parameters of `selective_fusion()` (model overload) and of
+///              `adaptive_surface()`
+///
+/// \cgalNamedParamsBegin
+///   \cgalParamNBegin{threshold}
+///     \cgalParamDescription{as in `selective_fusion()`}
+///     \cgalParamType{`double`}
+///     \cgalParamDefault{none}
+///   \cgalParamNEnd
+///   \cgalParamNBegin{target_faces}
+///     \cgalParamDescription{as in `selective_fusion()`}
+///     \cgalParamType{an integer type}
+///     \cgalParamDefault{none}
+///   \cgalParamNEnd
+///   \cgalParamNBegin{fusion_steps}
+///     \cgalParamDescription{as in `selective_fusion()`}
+///     \cgalParamType{`int`}
+///     \cgalParamDefault{J}
+///   \cgalParamNEnd
+///   \cgalParamNBegin{rugosity_measure}
+///     \cgalParamDescription{as in `selective_fusion()`}
+///     \cgalParamType{a model of `RugosityMeasure`, or a `Rugosity_measure`}
+///     \cgalParamDefault{`Relative_rugosity`, or `Deviation_rugosity` with `target_faces`}
+///   \cgalParamNEnd
+///   \cgalParamNBegin{vertex_placement}
+///     \cgalParamDescription{as in `adaptive_surface()`}
+///     \cgalParamType{a model of `AdaptiveVertexPlacement`, or a `Vertex_placement`}
+///     \cgalParamDefault{`Least_squares_placement`}
+///   \cgalParamNEnd
+///   \cgalParamNBegin{vertex_ids}
+///     \cgalParamDescription{as in `adaptive_surface()`}
+///     \cgalParamType{`std::vector<std::uint32_t>*`}
+///     \cgalParamDefault{none}
+///   \cgalParamNEnd
+///   \cgalParamNBegin{vertex_color_map}
+///     \cgalParamDescription{as in `adaptive_surface()`}
+///     \cgalParamType{a model of `WritablePropertyMap`}
+///     \cgalParamDefault{no colors}
+///   \cgalParamNEnd
+/// \cgalNamedParamsEnd
 /// \returns the active set
 template <class K, class FaceGraph, class NamedParameters = parameters::Default_named_parameters>
 Adaptive_facets simplify_model(const Multiresolution_model<K>& model, FaceGraph& g,
@@ -592,6 +700,7 @@ Adaptive_facets simplify_model(const Multiresolution_model<K>& model, FaceGraph&
   return a;
 }
 
+/** @} */
 } // namespace Spherical_wavelet
 } // namespace CGAL
 

@@ -1,6 +1,7 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 // Copyright (c) 2026 Spherical_wavelet developers.
 /// \file synthetic_shapes.h
+/// \ingroup PkgSphericalWaveletInput
 /// \brief Synthetic point clouds with known truth, for tests and benchmarks.
 ///
 /// Shapes (all centerd at the origin; move them with `apply_random_similarity()`):
@@ -47,6 +48,8 @@
 
 namespace CGAL {
 namespace Spherical_wavelet {
+/** \addtogroup PkgSphericalWaveletInput
+ *  @{ */
 namespace synthetic {
 
 /// \brief Random numbers identical across standard libraries.
@@ -55,6 +58,7 @@ namespace synthetic {
 /// implementation-defined; these transforms of `std::mt19937_64` are not.
 class Random {
 public:
+  /// The generator seeded with `seed`.
   explicit Random(std::uint64_t seed) : m_engine(seed) {}
   /// Uniform in [0, 1), 53 random bits.
   double uniform() { return double(m_engine() >> 11) * 0x1.0p-53; }
@@ -78,6 +82,7 @@ public:
     m_has_spare = true;
     return r * std::cos(a);
   }
+  /// π to double precision.
   static constexpr double pi = 3.14159265358979323846;
 
 private:
@@ -247,19 +252,24 @@ template <class PointRange> V3 bounding_box_center(const PointRange& points) {
 template <class K = CGAL::Simple_cartesian<double>>
 class Sphere {
 public:
+  /// the kernel's point type
   using Point_3 = typename K::Point_3;
   /// \throws Invalid_input if `radius` is not positive and finite.
   explicit Sphere(double radius = 1.0) : m_r(radius) {
     internal::require(radius > 0 && std::isfinite(radius), "sphere radius must be positive");
   }
+  /// n points on the surface with their true unit outward normals, the same for the same `seed`
   Point_cloud<K> sample(std::size_t n, std::uint64_t seed) const {
     return internal::sample_cloud<K>(n, seed, [&](Random& rng) {
       const internal::V3 u = internal::random_direction(rng);
       return std::make_pair(internal::mul(m_r, u), u);
     });
   }
+  /// Unsigned distance from `p` to the surface (see the class's description).
   double distance(const Point_3& p) const { return std::abs(internal::norm(internal::to_v3(p)) - m_r); }
+  /// Radius of a ball centered at the origin enclosing the surface.
   double bounding_radius() const { return m_r; }
+  /// The shape's name.
   std::string name() const { return "sphere"; }
 
 private:
@@ -274,12 +284,14 @@ private:
 template <class K = CGAL::Simple_cartesian<double>>
 class Ellipsoid {
 public:
+  /// the kernel's point type
   using Point_3 = typename K::Point_3;
   /// \throws Invalid_input if a semi-axis is not positive and finite.
   Ellipsoid(double a = 1.0, double b = 0.7, double c = 0.5) : m_e{a, b, c} {
     for (double e : m_e)
       internal::require(e > 0 && std::isfinite(e), "ellipsoid semi-axes must be positive");
   }
+  /// n points on the surface with their true unit outward normals, the same for the same `seed`
   Point_cloud<K> sample(std::size_t n, std::uint64_t seed) const {
     const double emin = (std::min)({m_e[0], m_e[1], m_e[2]});
     return internal::sample_cloud<K>(n, seed, [&](Random& rng) {
@@ -294,6 +306,7 @@ public:
       }
     });
   }
+  /// Unsigned distance from `p` to the surface (see the class's description).
   double distance(const Point_3& p) const {
     const internal::V3 q = internal::to_v3(p);
     std::array<int, 3> order = {0, 1, 2}; // semi-axes decreasing
@@ -305,7 +318,9 @@ public:
     }
     return internal::ellipsoid_distance(e, y);
   }
+  /// Radius of a ball centered at the origin enclosing the surface.
   double bounding_radius() const { return (std::max)({m_e[0], m_e[1], m_e[2]}); }
+  /// The shape's name.
   std::string name() const { return "ellipsoid"; }
 
 private:
@@ -335,6 +350,7 @@ private:
 template <class K = CGAL::Simple_cartesian<double>>
 class Superquadric {
 public:
+  /// the kernel's point type
   using Point_3 = typename K::Point_3;
   /// \throws Invalid_input if a semi-axis is not positive or an exponent is outside [0.1, 1.9].
   Superquadric(double a = 1.0, double b = 0.8, double c = 0.6, double e1 = 0.5, double e2 = 0.5)
@@ -353,6 +369,7 @@ public:
     m_max_factor *= 1.25;
   }
 
+  /// n points on the surface with their true unit outward normals, the same for the same `seed`
   Point_cloud<K> sample(std::size_t n, std::uint64_t seed) const {
     return internal::sample_cloud<K>(n, seed, [&](Random& rng) {
       for (;;) {
@@ -365,6 +382,7 @@ public:
     });
   }
 
+  /// Unsigned distance from `p` to the surface (see the class's description).
   double distance(const Point_3& p) const {
     using namespace internal;
     const V3 q = to_v3(p);
@@ -379,10 +397,12 @@ public:
               best = (std::min)(best, descend(q, radial(V3{double(i), double(j), double(k)})));
     return best;
   }
+  /// Radius of a ball centered at the origin enclosing the surface.
   double bounding_radius() const {
     // |x| ≤ |(a,b,c)| componentwise bound; tight for the boxiest shapes.
     return internal::norm(m_e);
   }
+  /// The shape's name.
   std::string name() const { return "superquadric"; }
 
 private:
@@ -480,11 +500,14 @@ private:
 template <class K = CGAL::Simple_cartesian<double>>
 class Surface_of_revolution {
 public:
+  /// the kernel's point type
   using Point_3 = typename K::Point_3;
+  /// the profile ρ(s), s in [−1, 1]
   using Profile = std::function<double(double)>;
 
   /// \param radius ρ(s) on [−1, 1], zero at both ends, positive and smooth inside.
   /// \param half_height h.
+  /// \param name the shape's name, returned by `name()`.
   /// \throws Invalid_input if `half_height` is not positive or ρ is negative or not finite.
   Surface_of_revolution(Profile radius, double half_height, std::string name = "revolution")
       : m_rho(std::move(radius)), m_h(half_height), m_name(std::move(name)) {
@@ -545,6 +568,7 @@ public:
         1.5, "amphora");
   }
 
+  /// n points on the surface with their true unit outward normals, the same for the same `seed`
   Point_cloud<K> sample(std::size_t n, std::uint64_t seed) const {
     return internal::sample_cloud<K>(n, seed, [&](Random& rng) {
       const double target = rng.uniform() * m_cumulative_area.back();
@@ -568,6 +592,7 @@ public:
     });
   }
 
+  /// Unsigned distance from `p` to the surface (see the class's description).
   double distance(const Point_3& p) const {
     const internal::V3 q = internal::to_v3(p);
     const double qr = std::hypot(q[0], q[1]), qz = q[2];
@@ -590,10 +615,13 @@ public:
       best = (std::min)(best, refine(qr, qz, m_chord_s[order[k]], m_chord_s[order[k] + 1]));
     return best;
   }
+  /// Radius of a ball centered at the origin enclosing the surface.
   double bounding_radius() const { return m_bounding_radius; }
+  /// The shape's name.
   std::string name() const { return m_name; }
   /// The profile radius ρ(s), and the height of the profile point: z = h·s.
   double rho(double s) const { return m_rho(s); }
+  /// The half height h.
   double half_height() const { return m_h; }
 
 private:
@@ -642,11 +670,13 @@ private:
 template <class K = CGAL::Simple_cartesian<double>>
 class Torus {
 public:
+  /// the kernel's point type
   using Point_3 = typename K::Point_3;
   /// \throws Invalid_input unless 0 < r < R.
   Torus(double R = 1.0, double r = 0.35) : m_R(R), m_r(r) {
     internal::require(r > 0 && R > r && std::isfinite(R), "torus radii must satisfy 0 < r < R");
   }
+  /// n points on the surface with their true unit outward normals, the same for the same `seed`
   Point_cloud<K> sample(std::size_t n, std::uint64_t seed) const {
     return internal::sample_cloud<K>(n, seed, [&](Random& rng) {
       for (;;) {
@@ -659,11 +689,14 @@ public:
       }
     });
   }
+  /// Unsigned distance from `p` to the surface (see the class's description).
   double distance(const Point_3& p) const {
     const internal::V3 q = internal::to_v3(p);
     return std::abs(std::hypot(std::hypot(q[0], q[1]) - m_R, q[2]) - m_r);
   }
+  /// Radius of a ball centered at the origin enclosing the surface.
   double bounding_radius() const { return m_R + m_r; }
+  /// The shape's name.
   std::string name() const { return "torus"; }
 
 private:
@@ -677,12 +710,14 @@ private:
 template <class K = CGAL::Simple_cartesian<double>>
 class Arrow_tip {
 public:
+  /// the kernel's point type
   using Point_3 = typename K::Point_3;
   /// \throws Invalid_input if R or H is not positive.
   Arrow_tip(double R = 0.5, double H = 2.0) : m_R(R), m_H(H), m_apex(0.75 * H), m_base(-0.25 * H) {
     internal::require(R > 0 && H > 0 && std::isfinite(R) && std::isfinite(H),
                       "arrow tip radius and height must be positive");
   }
+  /// n points on the surface with their true unit outward normals, the same for the same `seed`
   Point_cloud<K> sample(std::size_t n, std::uint64_t seed) const {
     const double slant = std::hypot(m_R, m_H);
     const double lateral = m_R * slant, base = m_R * m_R; // areas / π
@@ -696,13 +731,16 @@ public:
       return std::make_pair(internal::V3{t * m_R * c, t * m_R * s, m_base}, internal::V3{0, 0, -1});
     });
   }
+  /// Unsigned distance from `p` to the surface (see the class's description).
   double distance(const Point_3& p) const {
     const internal::V3 q = internal::to_v3(p);
     const double qr = std::hypot(q[0], q[1]);
     return (std::min)(internal::segment_distance_2(qr, q[2], 0, m_apex, m_R, m_base),
                       internal::segment_distance_2(qr, q[2], m_R, m_base, 0, m_base));
   }
+  /// Radius of a ball centered at the origin enclosing the surface.
   double bounding_radius() const { return (std::max)(m_apex, std::hypot(m_R, m_base)); }
+  /// The shape's name.
   std::string name() const { return "arrow_tip"; }
   /// The apex, (0, 0, 3H/4).
   Point_3 apex() const { return Point_3(0, 0, m_apex); }
@@ -716,11 +754,13 @@ private:
 template <class K = CGAL::Simple_cartesian<double>>
 class Box {
 public:
+  /// the kernel's point type
   using Point_3 = typename K::Point_3;
   /// \throws Invalid_input if a half-extent is not positive.
   Box(double a = 1.0, double b = 0.6, double c = 0.4) : m_e{a, b, c} {
     for (double e : m_e) internal::require(e > 0 && std::isfinite(e), "box half-extents must be positive");
   }
+  /// n points on the surface with their true unit outward normals, the same for the same `seed`
   Point_cloud<K> sample(std::size_t n, std::uint64_t seed) const {
     const internal::V3 area = {m_e[1] * m_e[2], m_e[0] * m_e[2], m_e[0] * m_e[1]}; // face pair ∝
     return internal::sample_cloud<K>(n, seed, [&](Random& rng) {
@@ -734,6 +774,7 @@ public:
       return std::make_pair(p, n);
     });
   }
+  /// Unsigned distance from `p` to the surface (see the class's description).
   double distance(const Point_3& p) const {
     const internal::V3 q = internal::to_v3(p);
     internal::V3 outside;
@@ -745,7 +786,9 @@ public:
     const double out = internal::norm(outside);
     return out > 0 ? out : inside;
   }
+  /// Radius of a ball centered at the origin enclosing the surface.
   double bounding_radius() const { return internal::norm(m_e); }
+  /// The shape's name.
   std::string name() const { return "box"; }
 
 private:
@@ -761,10 +804,15 @@ private:
 template <class K = CGAL::Simple_cartesian<double>>
 class Capsule_union {
 public:
+  /// the kernel's point type
   using Point_3 = typename K::Point_3;
   /// One capsule: segment (a, b) (a = b gives a ball) and radius r.
   struct Capsule {
+    /// the segment's ends (a = b gives a ball)
+    ///@{
     internal::V3 a, b;
+    ///@}
+    /// the radius
     double r;
   };
   /// \throws Invalid_input if there is no capsule or a radius is not positive.
@@ -772,6 +820,7 @@ public:
     internal::require(!m_c.empty(), "a capsule union needs a capsule");
     for (const Capsule& k : m_c) internal::require(k.r > 0 && std::isfinite(k.r), "capsule radii must be positive");
   }
+  /// n points on the surface with their true unit outward normals, the same for the same `seed`
   Point_cloud<K> sample(std::size_t n, std::uint64_t seed) const {
     std::vector<double> area;
     double total = 0;
@@ -808,17 +857,20 @@ public:
       }
     });
   }
+  /// Unsigned distance from `p` to the surface (see the class's description).
   double distance(const Point_3& p) const {
     const internal::V3 q = internal::to_v3(p);
     double f = std::numeric_limits<double>::infinity();
     for (const Capsule& k : m_c) f = (std::min)(f, segment_distance(q, k) - k.r);
     return std::abs(f);
   }
+  /// Radius of a ball centered at the origin enclosing the surface.
   double bounding_radius() const {
     double r = 0;
     for (const Capsule& k : m_c) r = (std::max)(r, (std::max)(internal::norm(k.a), internal::norm(k.b)) + k.r);
     return r;
   }
+  /// The shape's name.
   std::string name() const { return m_name; }
 
   /// Two capsules along an L (a bent limb): (−0.8, −0.6, 0)–(−0.8, 0.6, 0) and on to (0.8, 0.6, 0), radius 0.22.
@@ -958,12 +1010,17 @@ std::size_t cut_hole(Point_cloud<K>& cloud, const typename K::Vector_3& directio
 /// \brief A similarity x ↦ s·R·x + t (R a rotation, s > 0).
 template <class K = CGAL::Simple_cartesian<double>>
 struct Similarity {
+  /// the kernel's point type
   using Point_3 = typename K::Point_3;
+  /// the kernel's vector type
   using Vector_3 = typename K::Vector_3;
   std::array<std::array<double, 3>, 3> rotation; ///< row-major, orthonormal, det +1
+  /// t
   std::array<double, 3> translation;
+  /// s > 0
   double scale;
 
+  /// R·v.
   internal::V3 rotate(const internal::V3& v) const {
     return {internal::dot(rotation[0], v), internal::dot(rotation[1], v), internal::dot(rotation[2], v)};
   }
@@ -1021,6 +1078,7 @@ Similarity<K> apply_random_similarity(Point_cloud<K>& cloud, std::uint64_t seed,
 }
 
 } // namespace synthetic
+/** @} */
 } // namespace Spherical_wavelet
 } // namespace CGAL
 

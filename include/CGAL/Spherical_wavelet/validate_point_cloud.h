@@ -1,6 +1,7 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 // Copyright (c) 2026 Spherical_wavelet developers.
 /// \file validate_point_cloud.h
+/// \ingroup PkgSphericalWaveletInput
 /// \brief Rejects point clouds the fitting cannot use, with one clear line.
 ///
 /// Light on purpose (no IO): included by the fitting code.
@@ -26,6 +27,8 @@
 
 namespace CGAL {
 namespace Spherical_wavelet {
+/** \addtogroup PkgSphericalWaveletInput
+ *  @{ */
 
 /// Default of `validate_point_cloud()`'s `flatness_tolerance`.
 constexpr double default_flatness_tolerance = 1e-6;
@@ -173,6 +176,7 @@ std::vector<std::array<double, 3>> validated_points(const PointRange& points, co
 }
 } // namespace internal
 
+/** @} */
 } // namespace Spherical_wavelet
 } // namespace CGAL
 

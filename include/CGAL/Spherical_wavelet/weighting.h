@@ -1,6 +1,7 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 // Copyright (c) 2026 Spherical_wavelet developers.
 /// \file weighting.h
+/// \ingroup PkgSphericalWaveletWeighting
 /// \brief Weighting policies of the bio-Haar transform: the facet measure α
 /// of eqs 12/16 (DESIGN §3).
 ///

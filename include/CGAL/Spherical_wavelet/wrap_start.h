@@ -1,6 +1,7 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 // Copyright (c) 2026 Spherical_wavelet developers.
 /// \file wrap_start.h
+/// \ingroup PkgSphericalWaveletFitting
 /// \brief A start for the fit that already has the object's parts: the cloud's
 /// alpha wrap (CGAL's `alpha_wrap_3`), mapped onto the sphere and resampled at
 /// the facet directions of the icosahedral hierarchy.
@@ -68,6 +69,8 @@
 
 namespace CGAL {
 namespace Spherical_wavelet {
+/** \addtogroup PkgSphericalWaveletFitting
+ *  @{ */
 
 /// \brief The nodes of a start at one level, and the wrap they come from.
 template <class K>
@@ -220,7 +223,15 @@ Wrap_start<K> wrap_start_of_validated(const std::vector<Fit_point>& validated, i
 /// \param points the cloud (any range; `point_map` names its points)
 /// \param level the level of the start, 0..`maximum_supported_level`; pass it to
 ///   the fit as `coarse_level`
-/// \param np `point_map`
+/// \param np an optional sequence of named parameters among the ones listed below
+///
+/// \cgalNamedParamsBegin
+///   \cgalParamNBegin{point_map}
+///     \cgalParamDescription{CGAL's: the point of each element of `points`}
+///     \cgalParamType{a model of `ReadablePropertyMap` whose value type is a `Point_3`}
+///     \cgalParamDefault{`CGAL::Identity_property_map`}
+///   \cgalParamNEnd
+/// \cgalNamedParamsEnd
 /// \returns the start's nodes (pass them as `initial_nodes`) and its wrap
 /// \throws Invalid_input for a cloud `validate_point_cloud` refuses, a level out
 ///   of range, when no alpha up to 3/100 × 1.5⁴ of the diagonal gives a genus-0
@@ -277,11 +288,46 @@ struct Wrap_fit {
 ///
 /// \tparam ConcurrencyTag as for `fit_geodesic_dome`, and for `compute_wrap_start`
 /// \param points the cloud, read through `point_map`
-/// \param np the named parameters of `fit_geodesic_dome`, but for `initial_nodes`;
-///   `fitting_method` must be `Surface_attraction` (the default); `coarse_level(j)`
-///   sets the wrap start's level (default `wrap_start_level(J)`; J itself with
-///   `coarse_to_fine(false)`), not the sphere's, which starts at level 0; the
-///   visitor sees the levels of both fits when both are run
+/// \param np the named parameters of `fit_geodesic_dome()`, but for `initial_nodes`;
+///   the visitor sees the levels of both fits when both are run. Those read here:
+///
+/// \cgalNamedParamsBegin
+///   \cgalParamNBegin{fitting_method}
+///     \cgalParamDescription{must be `Fitting_method::Surface_attraction`}
+///     \cgalParamType{`Fitting_method`}
+///     \cgalParamDefault{`Fitting_method::Surface_attraction`}
+///   \cgalParamNEnd
+///   \cgalParamNBegin{level}
+///     \cgalParamDescription{the dome level J}
+///     \cgalParamType{`int`}
+///     \cgalParamDefault{`automatic_fit_level(n, Surface_attraction, points_per_node)`}
+///   \cgalParamNEnd
+///   \cgalParamNBegin{points_per_node}
+///     \cgalParamDescription{the ratio of the automatic level}
+///     \cgalParamType{`double`, positive}
+///     \cgalParamDefault{2}
+///   \cgalParamNEnd
+///   \cgalParamNBegin{coarse_to_fine}
+///     \cgalParamDescription{`false` starts the wrap at level J itself}
+///     \cgalParamType{`bool`}
+///     \cgalParamDefault{`true`}
+///   \cgalParamNEnd
+///   \cgalParamNBegin{coarse_level}
+///     \cgalParamDescription{the wrap start's level (not the sphere's, which starts at level 0)}
+///     \cgalParamType{`int`}
+///     \cgalParamDefault{`wrap_start_level(J)`}
+///   \cgalParamNEnd
+///   \cgalParamNBegin{memory_limit}
+///     \cgalParamDescription{bytes the whole fit may take, checked before any wrap is computed}
+///     \cgalParamType{`std::uint64_t`}
+///     \cgalParamDefault{0: the memory the machine has available now}
+///   \cgalParamNEnd
+///   \cgalParamNBegin{point_map}
+///     \cgalParamDescription{CGAL's: the point of each element of `points`}
+///     \cgalParamType{a model of `ReadablePropertyMap` whose value type is a `Point_3`}
+///     \cgalParamDefault{`CGAL::Identity_property_map`}
+///   \cgalParamNEnd
+/// \cgalNamedParamsEnd
 /// \returns the dome, its start, the wrap start and, for the sphere, why
 /// \throws what `fit_geodesic_dome` throws (Invalid_input on a bad cloud or bad
 ///   parameters, also for `Deformable_model`; Memory_limit_exceeded before any
@@ -377,6 +423,7 @@ auto fit_geodesic_dome_from_wrap(const PointRange& points, const NamedParameters
   return out;
 }
 
+/** @} */
 } // namespace Spherical_wavelet
 } // namespace CGAL
 

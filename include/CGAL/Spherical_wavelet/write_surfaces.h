@@ -1,6 +1,7 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 // Copyright (c) 2026 Spherical_wavelet developers.
 /// \file write_surfaces.h
+/// \ingroup PkgSphericalWaveletLevels
 /// \brief Writing the geometry of a model at any level j: the closed triangle
 /// surface (DESIGN §5, paper Figs 5, 7) or the wireframe dome (Figs 6, 8), as
 /// OFF, PLY or OBJ with CGAL's mesh writers (`CGAL::IO::write_OFF`, `write_PLY`, `write_OBJ`).
@@ -59,6 +60,8 @@
 
 namespace CGAL {
 namespace Spherical_wavelet {
+/** \addtogroup PkgSphericalWaveletLevels
+ *  @{ */
 
 /// What to build at a level.
 enum class Level_mesh_kind {
@@ -121,7 +124,20 @@ Level_mesh_settings level_mesh_settings(const NamedParameters& np) {
 /// \param h     a hierarchy with `h.max_level() ≥ level` (reuse one for many levels)
 /// \param mesh  output; with colors, a vertex property "v:color" (`CGAL::IO::Color`)
 ///              that CGAL's OFF and PLY writers pick up
-/// \param np    `mesh_kind`, `use_colors` (see the file comment)
+/// \param np    an optional sequence of named parameters among the ones listed below
+///
+/// \cgalNamedParamsBegin
+///   \cgalParamNBegin{mesh_kind}
+///     \cgalParamDescription{the closed surface or the wireframe dome}
+///     \cgalParamType{`Level_mesh_kind`}
+///     \cgalParamDefault{`Level_mesh_kind::surface`}
+///   \cgalParamNEnd
+///   \cgalParamNBegin{use_colors}
+///     \cgalParamDescription{vertex colors from the "color" channel when the model has one}
+///     \cgalParamType{`bool`}
+///     \cgalParamDefault{`true`}
+///   \cgalParamNEnd
+/// \cgalNamedParamsEnd
 /// \throws Invalid_input when `level` is out of range
 /// \throws Memory_limit_exceeded when the mesh would not fit in the memory available
 template <class K, class NamedParameters = parameters::Default_named_parameters>
@@ -156,9 +172,19 @@ void make_level_mesh(const Multiresolution_model<K>& model, int level, const Ico
 /// \brief Writes `mesh` (a `Surface_mesh`, with its "v:color" property if any) to
 /// `file` atomically, in the format of its extension: `.off`, `.ply` or `.obj` (any
 /// case), text with 17 significant digits.
-/// \param np optional `use_binary_mode(bool)` (CGAL's name): PLY in binary (default
-///           true) or ASCII; no other parameter is read (the writers get 17 digits and,
-///           for a `Surface_mesh`, its "v:color" property)
+/// \param file the output path
+/// \param mesh the mesh to write
+/// \param np an optional sequence of named parameters; no other than the one listed
+///           below is read (the writers get 17 digits and, for a `Surface_mesh`, its
+///           "v:color" property)
+///
+/// \cgalNamedParamsBegin
+///   \cgalParamNBegin{use_binary_mode}
+///     \cgalParamDescription{CGAL's: PLY in binary, else ASCII}
+///     \cgalParamType{`bool`}
+///     \cgalParamDefault{`true`}
+///   \cgalParamNEnd
+/// \cgalNamedParamsEnd
 /// \throws File_error for an unknown extension (nothing is created), or when the file
 /// cannot be created or written (the target is left untouched and no temporary file
 /// remains)
@@ -202,7 +228,25 @@ void write_mesh(const std::string& file, const Mesh& mesh, const NamedParameters
 /// \param model   the model
 /// \param level   j in the model's levels
 /// \param h       a hierarchy with `h.max_level() ≥ level`
-/// \param np      `mesh_kind`, `use_colors`, `use_binary_mode` (see the file comment)
+/// \param np      an optional sequence of named parameters among the ones listed below
+///
+/// \cgalNamedParamsBegin
+///   \cgalParamNBegin{mesh_kind}
+///     \cgalParamDescription{the closed surface or the wireframe dome}
+///     \cgalParamType{`Level_mesh_kind`}
+///     \cgalParamDefault{`Level_mesh_kind::surface`}
+///   \cgalParamNEnd
+///   \cgalParamNBegin{use_colors}
+///     \cgalParamDescription{vertex colors from the "color" channel when the model has one}
+///     \cgalParamType{`bool`}
+///     \cgalParamDefault{`true`}
+///   \cgalParamNEnd
+///   \cgalParamNBegin{use_binary_mode}
+///     \cgalParamDescription{CGAL's: PLY in binary, else ASCII}
+///     \cgalParamType{`bool`}
+///     \cgalParamDefault{`true`}
+///   \cgalParamNEnd
+/// \cgalNamedParamsEnd
 /// \throws File_error for an unknown extension (the message lists the accepted
 ///         ones; nothing is created), or when writing fails (the target is left
 ///         untouched and no temporary file remains)
@@ -227,11 +271,30 @@ void write_level_mesh(const std::string& file, const Multiresolution_model<K>& m
 }
 
 /// \brief Writes every level of `model`, coarsest to finest, into `directory`
-/// (created if missing) as `level_<j>.<extension>` (`dome_<j>.<extension>` for domes).
+/// (created if missing) as `level_j.ext` (`dome_j.ext` for domes), j the level and
+/// ext the `extension`.
 /// \param directory  output directory
 /// \param model      the model
 /// \param extension  "off", "ply" or "obj"
-/// \param np         `mesh_kind`, `use_colors`, `use_binary_mode` (see the file comment)
+/// \param np         an optional sequence of named parameters among the ones listed below
+///
+/// \cgalNamedParamsBegin
+///   \cgalParamNBegin{mesh_kind}
+///     \cgalParamDescription{the closed surface or the wireframe dome}
+///     \cgalParamType{`Level_mesh_kind`}
+///     \cgalParamDefault{`Level_mesh_kind::surface`}
+///   \cgalParamNEnd
+///   \cgalParamNBegin{use_colors}
+///     \cgalParamDescription{vertex colors from the "color" channel when the model has one}
+///     \cgalParamType{`bool`}
+///     \cgalParamDefault{`true`}
+///   \cgalParamNEnd
+///   \cgalParamNBegin{use_binary_mode}
+///     \cgalParamDescription{CGAL's: PLY in binary, else ASCII}
+///     \cgalParamType{`bool`}
+///     \cgalParamDefault{`true`}
+///   \cgalParamNEnd
+/// \cgalNamedParamsEnd
 /// \returns the paths written, coarsest level first
 /// \throws File_error for an unknown extension, a directory that cannot be
 ///         created, or a file that cannot be written (the files already
@@ -263,6 +326,7 @@ std::vector<std::string> write_all_levels(const std::string& directory, const Mu
   return written;
 }
 
+/** @} */
 } // namespace Spherical_wavelet
 } // namespace CGAL
 

@@ -1,6 +1,7 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 // Copyright (c) 2026 Spherical_wavelet developers.
 /// \file Absolute_rugosity.h
+/// \ingroup PkgSphericalWaveletRugosity
 /// \brief Σ|n·γ_l| / (4 D): the normal details over the object's size D (the model's bounding-box
 /// diagonal, or that of λ_J when the model has none): a deviation relative to the object.
 ///
@@ -14,6 +15,8 @@
 
 namespace CGAL {
 namespace Spherical_wavelet {
+/** \addtogroup PkgSphericalWaveletRugosity
+ *  @{ */
 
 /// Σ|n·γ_l| / (4 D): the normal details over the object's size D (the model's bounding-box
 /// diagonal, or that of λ_J when the model has none): a deviation relative to the object.
@@ -27,6 +30,7 @@ struct Absolute_rugosity {
   }
 };
 
+/** @} */
 } // namespace Spherical_wavelet
 } // namespace CGAL
 

@@ -1,6 +1,7 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 // Copyright (c) 2026 Spherical_wavelet developers.
 /// \file Adaptive_surface_input.h
+/// \ingroup PkgSphericalWaveletPlacement
 /// \brief What a vertex placement (a model of `AdaptiveVertexPlacement`,
 /// selective_fusion.h) sees of an adaptive surface: the model, the hierarchy, the
 /// active set, the level-J surface's vertices and the crack-free triangles.
@@ -19,6 +20,8 @@
 
 namespace CGAL {
 namespace Spherical_wavelet {
+/** \addtogroup PkgSphericalWaveletPlacement
+ *  @{ */
 
 /// \brief The adaptive surface of `facets` being built, as its vertex placement
 /// sees it. The state of the active set and the triangles are computed on first
@@ -77,6 +80,7 @@ private:
   mutable std::optional<Triangles> triangles_;
 };
 
+/** @} */
 } // namespace Spherical_wavelet
 } // namespace CGAL
 

@@ -1,6 +1,7 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 // Copyright (c) 2026 Spherical_wavelet developers.
 /// \file Area_error_rugosity.h
+/// \ingroup PkgSphericalWaveletRugosity
 /// \brief The increase of the area-integrated distance of the level-J surface to the active triangles'
 /// planes when the parent replaces its 4 children, over D³: the greedy choice for the mean
 /// distance.
@@ -15,6 +16,8 @@
 
 namespace CGAL {
 namespace Spherical_wavelet {
+/** \addtogroup PkgSphericalWaveletRugosity
+ *  @{ */
 
 /// The increase of the area-integrated distance of the level-J surface to the active triangles'
 /// planes when the parent replaces its 4 children, over D³: the greedy choice for the mean
@@ -29,6 +32,7 @@ struct Area_error_rugosity {
   }
 };
 
+/** @} */
 } // namespace Spherical_wavelet
 } // namespace CGAL
 

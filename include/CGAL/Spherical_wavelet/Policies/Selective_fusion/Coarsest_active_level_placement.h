@@ -1,6 +1,7 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 // Copyright (c) 2026 Spherical_wavelet developers.
 /// \file Coarsest_active_level_placement.h
+/// \ingroup PkgSphericalWaveletPlacement
 /// \brief Every vertex of the adaptive surface at the level-L surface position, L
 /// the coarsest level of an active facet with it as a corner: the wavelet
 /// approximation of level L, which shrinks curved parts. A model of
@@ -13,6 +14,8 @@
 
 namespace CGAL {
 namespace Spherical_wavelet {
+/** \addtogroup PkgSphericalWaveletPlacement
+ *  @{ */
 
 /// The level-L surface positions, L the coarsest active level around the vertex.
 struct Coarsest_active_level_placement {
@@ -24,6 +27,7 @@ struct Coarsest_active_level_placement {
   }
 };
 
+/** @} */
 } // namespace Spherical_wavelet
 } // namespace CGAL
 

@@ -1,6 +1,7 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 // Copyright (c) 2026 Spherical_wavelet developers.
 /// \file Deviation_rugosity.h
+/// \ingroup PkgSphericalWaveletRugosity
 /// \brief The largest distance of the level-J surface's vertices inside the parent to the plane of the
 /// parent's corners, over the object's size D: the geometric error of fusing it (the default
 /// ranking of `target_faces`).
@@ -15,6 +16,8 @@
 
 namespace CGAL {
 namespace Spherical_wavelet {
+/** \addtogroup PkgSphericalWaveletRugosity
+ *  @{ */
 
 /// The largest distance of the level-J surface's vertices inside the parent to the plane of the
 /// parent's corners, over the object's size D: the geometric error of fusing it (the default
@@ -29,6 +32,7 @@ struct Deviation_rugosity {
   }
 };
 
+/** @} */
 } // namespace Spherical_wavelet
 } // namespace CGAL
 

@@ -1,6 +1,7 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 // Copyright (c) 2026 Spherical_wavelet developers.
 /// \file Finest_level_placement.h
+/// \ingroup PkgSphericalWaveletPlacement
 /// \brief Every vertex of the adaptive surface where the level-J surface puts it:
 /// the output is a sub-triangulation of the full-resolution surface, whose coarse
 /// triangles are chords. A model of `AdaptiveVertexPlacement` (selective_fusion.h).
@@ -11,6 +12,8 @@
 
 namespace CGAL {
 namespace Spherical_wavelet {
+/** \addtogroup PkgSphericalWaveletPlacement
+ *  @{ */
 
 /// The level-J surface positions (DESIGN §5 at level J).
 struct Finest_level_placement {
@@ -21,6 +24,7 @@ struct Finest_level_placement {
   }
 };
 
+/** @} */
 } // namespace Spherical_wavelet
 } // namespace CGAL
 

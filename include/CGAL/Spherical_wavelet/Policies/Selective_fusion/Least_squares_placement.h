@@ -1,6 +1,7 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 // Copyright (c) 2026 Spherical_wavelet developers.
 /// \file Least_squares_placement.h
+/// \ingroup PkgSphericalWaveletPlacement
 /// \brief Every vertex of a fused facet moved along its normal by the offsets,
 /// found all at once, that minimise Σ_p w_p (n_p·(S(p) − p))² over the level-J
 /// vertices p (normal n_p, area w_p), S(p) the point of the adaptive surface at p's
@@ -15,6 +16,8 @@
 
 namespace CGAL {
 namespace Spherical_wavelet {
+/** \addtogroup PkgSphericalWaveletPlacement
+ *  @{ */
 
 /// All vertices at once, so that the triangles straddle the full-resolution surface.
 struct Least_squares_placement {
@@ -26,6 +29,7 @@ struct Least_squares_placement {
   }
 };
 
+/** @} */
 } // namespace Spherical_wavelet
 } // namespace CGAL
 

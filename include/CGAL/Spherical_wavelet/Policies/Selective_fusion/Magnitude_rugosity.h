@@ -1,6 +1,7 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 // Copyright (c) 2026 Spherical_wavelet developers.
 /// \file Magnitude_rugosity.h
+/// \ingroup PkgSphericalWaveletRugosity
 /// \brief Σ|γ_l| / (4 s): the whole details, tangential part included, over the parent's size (for
 /// comparison with `Relative_rugosity`).
 ///
@@ -14,6 +15,8 @@
 
 namespace CGAL {
 namespace Spherical_wavelet {
+/** \addtogroup PkgSphericalWaveletRugosity
+ *  @{ */
 
 /// Σ|γ_l| / (4 s): the whole details, tangential part included, over the parent's size (for
 /// comparison with `Relative_rugosity`).
@@ -27,6 +30,7 @@ struct Magnitude_rugosity {
   }
 };
 
+/** @} */
 } // namespace Spherical_wavelet
 } // namespace CGAL
 

@@ -1,6 +1,7 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 // Copyright (c) 2026 Spherical_wavelet developers.
 /// \file Offset_placement.h
+/// \ingroup PkgSphericalWaveletPlacement
 /// \brief Every vertex of a fused facet moved along its normal (the area-weighted
 /// normal of the level-J triangles inside the active facets around it) by a
 /// `fraction` of the least-squares offset to those triangles' planes, capped at a
@@ -15,6 +16,8 @@
 
 namespace CGAL {
 namespace Spherical_wavelet {
+/** \addtogroup PkgSphericalWaveletPlacement
+ *  @{ */
 
 /// Each vertex on its own, part of the way to the planes of the triangles around it.
 struct Offset_placement {
@@ -35,6 +38,7 @@ struct Offset_placement {
   }
 };
 
+/** @} */
 } // namespace Spherical_wavelet
 } // namespace CGAL
 

@@ -1,6 +1,7 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 // Copyright (c) 2026 Spherical_wavelet developers.
 /// \file Relative_rugosity.h
+/// \ingroup PkgSphericalWaveletRugosity
 /// \brief Σ|n·γ_l| / (4 s): the parent's details normal to the plane of its neighbors, over the parent's
 /// size s (the paper's scale-free flatness, the default of a threshold).
 ///
@@ -14,6 +15,8 @@
 
 namespace CGAL {
 namespace Spherical_wavelet {
+/** \addtogroup PkgSphericalWaveletRugosity
+ *  @{ */
 
 /// Σ|n·γ_l| / (4 s): the parent's details normal to the plane of its neighbors, over the parent's
 /// size s (the paper's scale-free flatness, the default of a threshold).
@@ -27,6 +30,7 @@ struct Relative_rugosity {
   }
 };
 
+/** @} */
 } // namespace Spherical_wavelet
 } // namespace CGAL
 

@@ -1,6 +1,7 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 // Copyright (c) 2026 Spherical_wavelet developers.
 /// \file Exact_spherical_area.h
+/// \ingroup PkgSphericalWaveletWeighting
 /// \brief A `WeightingPolicy` (weighting.h): α = the spherical excess of the facet evaluated in MPFR, rounded once.
 #ifndef CGAL_SPHERICAL_WAVELET_POLICIES_WEIGHTING_EXACT_SPHERICAL_AREA_H
 #define CGAL_SPHERICAL_WAVELET_POLICIES_WEIGHTING_EXACT_SPHERICAL_AREA_H
@@ -16,6 +17,8 @@
 
 namespace CGAL {
 namespace Spherical_wavelet {
+/** \addtogroup PkgSphericalWaveletWeighting
+ *  @{ */
 
 /// \brief Spherical excess with the vertices and the area evaluated in MPFR at
 /// `precision` bits (default 128), rounded once to the nearest double.
@@ -84,6 +87,7 @@ struct Exact_spherical_area {
   }
 };
 
+/** @} */
 } // namespace Spherical_wavelet
 } // namespace CGAL
 

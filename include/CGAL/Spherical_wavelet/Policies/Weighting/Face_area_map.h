@@ -1,6 +1,7 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 // Copyright (c) 2026 Spherical_wavelet developers.
 /// \file Face_area_map.h
+/// \ingroup PkgSphericalWaveletWeighting
 /// \brief A `WeightingPolicy` (weighting.h): α = a user's positive values on the finest level, summed upwards.
 #ifndef CGAL_SPHERICAL_WAVELET_POLICIES_WEIGHTING_FACE_AREA_MAP_H
 #define CGAL_SPHERICAL_WAVELET_POLICIES_WEIGHTING_FACE_AREA_MAP_H
@@ -16,6 +17,8 @@
 
 namespace CGAL {
 namespace Spherical_wavelet {
+/** \addtogroup PkgSphericalWaveletWeighting
+ *  @{ */
 
 /// \brief User-supplied measure: a readable property map from the hierarchical
 /// facet index (`std::size_t`, or a `Surface_mesh::Face_index` of the finest-level
@@ -59,6 +62,7 @@ Face_area_map<FaceAreaMap> make_face_area_map(FaceAreaMap m, int finest_level) {
   return Face_area_map<FaceAreaMap>(m, finest_level);
 }
 
+/** @} */
 } // namespace Spherical_wavelet
 } // namespace CGAL
 

@@ -1,6 +1,7 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 // Copyright (c) 2026 Spherical_wavelet developers.
 /// \file Planar_area.h
+/// \ingroup PkgSphericalWaveletWeighting
 /// \brief A `WeightingPolicy` (weighting.h): α = the area of the flat triangle through the facet's vertices.
 #ifndef CGAL_SPHERICAL_WAVELET_POLICIES_WEIGHTING_PLANAR_AREA_H
 #define CGAL_SPHERICAL_WAVELET_POLICIES_WEIGHTING_PLANAR_AREA_H
@@ -14,6 +15,8 @@
 
 namespace CGAL {
 namespace Spherical_wavelet {
+/** \addtogroup PkgSphericalWaveletWeighting
+ *  @{ */
 
 /// Area of the flat triangle through the facet's 3 vertices. An approximation:
 /// the 4 children's flat areas do not sum to the parent's (the gap shrinks about
@@ -34,6 +37,7 @@ struct Planar_area {
   }
 };
 
+/** @} */
 } // namespace Spherical_wavelet
 } // namespace CGAL
 

@@ -1,6 +1,7 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 // Copyright (c) 2026 Spherical_wavelet developers.
 /// \file Spherical_area.h
+/// \ingroup PkgSphericalWaveletWeighting
 /// \brief A `WeightingPolicy` (weighting.h): α = the spherical excess of the facet, in doubles.
 #ifndef CGAL_SPHERICAL_WAVELET_POLICIES_WEIGHTING_SPHERICAL_AREA_H
 #define CGAL_SPHERICAL_WAVELET_POLICIES_WEIGHTING_SPHERICAL_AREA_H
@@ -14,6 +15,8 @@
 
 namespace CGAL {
 namespace Spherical_wavelet {
+/** \addtogroup PkgSphericalWaveletWeighting
+ *  @{ */
 
 /// Spherical excess in doubles (eq. 12/16 with the closed formula of
 /// Van Oosterom–Strackee, edge form of the numerator) of the hierarchy's double
@@ -39,6 +42,7 @@ struct Spherical_area {
   }
 };
 
+/** @} */
 } // namespace Spherical_wavelet
 } // namespace CGAL
 

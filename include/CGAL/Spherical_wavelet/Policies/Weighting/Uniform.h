@@ -1,6 +1,7 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 // Copyright (c) 2026 Spherical_wavelet developers.
 /// \file Uniform.h
+/// \ingroup PkgSphericalWaveletWeighting
 /// \brief A `WeightingPolicy` (weighting.h): uniform child weights 1/4 (eqs 13 and 17).
 #ifndef CGAL_SPHERICAL_WAVELET_POLICIES_WEIGHTING_UNIFORM_H
 #define CGAL_SPHERICAL_WAVELET_POLICIES_WEIGHTING_UNIFORM_H
@@ -12,6 +13,8 @@
 
 namespace CGAL {
 namespace Spherical_wavelet {
+/** \addtogroup PkgSphericalWaveletWeighting
+ *  @{ */
 
 /// Uniform weights 1/4 (eqs 13 and 17 of the paper).
 struct Uniform {
@@ -24,6 +27,7 @@ struct Uniform {
   }
 };
 
+/** @} */
 } // namespace Spherical_wavelet
 } // namespace CGAL
 
