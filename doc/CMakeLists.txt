@@ -19,6 +19,9 @@ if(NOT DOXYGEN_FOUND OR NOT TARGET Doxygen::dot)
   return()
 endif()
 
+# The manual links to the repository's Markdown pages (doc/*.md,
+# benchmark/README.md) by a path relative to the HTML pages.
+file(RELATIVE_PATH SW_DOC_SOURCE_FROM_HTML ${CMAKE_CURRENT_BINARY_DIR}/html ${PROJECT_SOURCE_DIR})
 get_filename_component(SW_DOT_DIR "${DOXYGEN_DOT_EXECUTABLE}" DIRECTORY)
 set(SW_DOXYFILE ${CMAKE_CURRENT_BINARY_DIR}/Doxyfile)
 configure_file(${PROJECT_SOURCE_DIR}/doc/Spherical_wavelet/Doxyfile.in ${SW_DOXYFILE} @ONLY)

@@ -194,17 +194,17 @@ inline std::uint64_t fit_memory_needed(int level, std::size_t points) {
 ///     \cgalParamDefault{0.2}
 ///   \cgalParamNEnd
 ///   \cgalParamNBegin{approximation_force}
-///     \cgalParamDescription{the weight a of the data force (eq. 8), both methods}
+///     \cgalParamDescription{the weight a of the approximation force F_a (paper §4), both methods}
 ///     \cgalParamType{`double`}
 ///     \cgalParamDefault{0.5}
 ///   \cgalParamNEnd
 ///   \cgalParamNBegin{curvature_force}
-///     \cgalParamDescription{the paper's model only: the weight c of the smoothing force (eq. 8)}
+///     \cgalParamDescription{the paper's model only: the weight c of the curvature force F_c (paper §4)}
 ///     \cgalParamType{`double`}
 ///     \cgalParamDefault{0.2}
 ///   \cgalParamNEnd
 ///   \cgalParamNBegin{damping}
-///     \cgalParamDescription{the paper's model only: the damping d of eq. 8}
+///     \cgalParamDescription{the paper's model only: the damping d of the node update (paper §4)}
 ///     \cgalParamType{`double`}
 ///     \cgalParamDefault{0.3}
 ///   \cgalParamNEnd
