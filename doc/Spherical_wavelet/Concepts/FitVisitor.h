@@ -1,5 +1,6 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 /*!
+\class FitVisitor CGAL/Spherical_wavelet/fit_geodesic_dome.h
 \ingroup PkgSphericalWaveletConcepts
 \cgalConcept
 

@@ -1,5 +1,6 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 /*!
+\class RugosityMeasure CGAL/Spherical_wavelet/selective_fusion.h
 \ingroup PkgSphericalWaveletConcepts
 \cgalConcept
 

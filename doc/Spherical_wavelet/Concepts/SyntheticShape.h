@@ -1,5 +1,6 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 /*!
+\class SyntheticShape CGAL/Spherical_wavelet/synthetic_shapes.h
 \ingroup PkgSphericalWaveletConcepts
 \cgalConcept
 

@@ -1,5 +1,6 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 /*!
+\class ValueTraits CGAL/Spherical_wavelet/Value_traits.h
 \ingroup PkgSphericalWaveletConcepts
 \cgalConcept
 
@@ -11,7 +12,7 @@ affine combinations of the values of a parent's 4 children, whose weights sum
 to 1, so points may be treated as their vectors from the origin.
 
 \cgalHasModelsBegin
-\cgalHasModels{CGAL::Spherical_wavelet::Value_traits<T>, for any T with +, − and double · T}
+\cgalHasModels{CGAL::Spherical_wavelet::Value_traits (any T with +\, − and double · T)}
 \cgalHasModels{CGAL::Spherical_wavelet::Value_traits<double>}
 \cgalHasModels{CGAL::Spherical_wavelet::Value_traits<std::array<FT\,N>>}
 \cgalHasModels{CGAL::Spherical_wavelet::Value_traits<CGAL::Point_3<K>>}

@@ -1,5 +1,6 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 /*!
+\class WeightingPolicy CGAL/Spherical_wavelet/weighting.h
 \ingroup PkgSphericalWaveletConcepts
 \cgalConcept
 

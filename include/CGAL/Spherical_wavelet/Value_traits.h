@@ -42,6 +42,7 @@ struct is_cgal_vector_3<CGAL::Vector_3<K>> : std::true_type {};
 } // namespace internal
 
 /// Generic case: `T` has `+`, `-` and `double * T`.
+/// \cgalModels{ValueTraits}
 template <class T>
 struct Value_traits {
   /// The additive identity: `T(0)` for arithmetic types, `T::Zero()` for
@@ -64,6 +65,7 @@ struct Value_traits {
 };
 
 /// `double`: plain arithmetic.
+/// \cgalModels{ValueTraits}
 template <>
 struct Value_traits<double> {
   /// The additive identity.
@@ -77,6 +79,7 @@ struct Value_traits<double> {
 };
 
 /// `std::array<FT, N>`: component-wise.
+/// \cgalModels{ValueTraits}
 template <class FT, std::size_t N>
 struct Value_traits<std::array<FT, N>> {
   using T = std::array<FT, N>; ///< the value type
@@ -107,6 +110,7 @@ struct Value_traits<std::array<FT, N>> {
 };
 
 /// `CGAL::Point_3<K>`: coordinates treated as the vector from the origin.
+/// \cgalModels{ValueTraits}
 template <class K>
 struct Value_traits<CGAL::Point_3<K>> {
   using T = CGAL::Point_3<K>; ///< the value type

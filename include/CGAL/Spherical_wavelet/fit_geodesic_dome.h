@@ -89,6 +89,7 @@ namespace Spherical_wavelet {
 /// \brief Progress and cancellation, in the style of
 /// `Surface_mesh_simplification`'s visitor: derive and override what you need.
 /// Returning false from `on_iteration` cancels the fit (it throws `Cancelled`).
+/// \cgalModels{FitVisitor}
 struct Fit_visitor_base {
   /// Before the first iteration of a level.
   void on_level_started(int /*level*/, std::size_t /*nodes*/) {}

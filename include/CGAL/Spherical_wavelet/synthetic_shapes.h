@@ -249,6 +249,7 @@ template <class PointRange> V3 bounding_box_center(const PointRange& points) {
 // =====================================================================================
 
 /// \brief Sphere of radius r. Sampling exactly area-uniform; distance exact.
+/// \cgalModels{SyntheticShape}
 template <class K = CGAL::Simple_cartesian<double>>
 class Sphere {
 public:
@@ -281,6 +282,7 @@ private:
 /// Sampling: exactly area-uniform (uniform sphere directions mapped by diag(a,b,c),
 /// kept with probability proportional to the map's area factor).
 /// Distance: exact to rounding (Eberly's bisection on the foot point's parameter).
+/// \cgalModels{SyntheticShape}
 template <class K = CGAL::Simple_cartesian<double>>
 class Ellipsoid {
 public:
@@ -347,6 +349,7 @@ private:
 /// Deep inside (beyond a quarter of the smallest semi-axis) the descent restarts
 /// from the 6 axis and 8 diagonal directions too; a local minimum missed by all of them
 /// would give an overestimate.
+/// \cgalModels{SyntheticShape}
 template <class K = CGAL::Simple_cartesian<double>>
 class Superquadric {
 public:
@@ -497,6 +500,7 @@ private:
 /// Distance: the 2-D distance from (√(x²+y²), z) to the profile curve, exact up
 /// to the minimiser's convergence (≈1e-12 of the size): 256 chords with certified
 /// deviation bounds select the candidate pieces, golden-section search refines them.
+/// \cgalModels{SyntheticShape}
 template <class K = CGAL::Simple_cartesian<double>>
 class Surface_of_revolution {
 public:
@@ -667,6 +671,7 @@ private:
 
 /// \brief Torus (genus 1) about the z axis: tube radius r around the circle of
 /// radius R in the xy plane. Sampling exactly area-uniform; distance exact.
+/// \cgalModels{SyntheticShape}
 template <class K = CGAL::Simple_cartesian<double>>
 class Torus {
 public:
@@ -707,6 +712,7 @@ private:
 /// a sharp apex on +z, closed by its base disk; the origin is at the solid's
 /// centroid (H/4 above the base). Sampling exactly area-uniform; distance exact
 /// (2-D distance to the two profile segments).
+/// \cgalModels{SyntheticShape}
 template <class K = CGAL::Simple_cartesian<double>>
 class Arrow_tip {
 public:
@@ -751,6 +757,7 @@ private:
 
 /// \brief Axis-aligned box with half-extents (a, b, c): flat faces, sharp edges.
 /// Sampling exactly area-uniform; distance exact.
+/// \cgalModels{SyntheticShape}
 template <class K = CGAL::Simple_cartesian<double>>
 class Box {
 public:
@@ -801,6 +808,7 @@ private:
 /// another capsule rejected (the density is uniform on the union's surface).
 /// Distance: |min_i (d(p, segment_i) − r_i)|, exact outside the union, a lower
 /// bound inside it.
+/// \cgalModels{SyntheticShape}
 template <class K = CGAL::Simple_cartesian<double>>
 class Capsule_union {
 public:

@@ -20,6 +20,7 @@ namespace Spherical_wavelet {
 
 /// Σ|n·γ_l| / (4 D): the normal details over the object's size D (the model's bounding-box
 /// diagonal, or that of λ_J when the model has none): a deviation relative to the object.
+/// \cgalModels{RugosityMeasure}
 struct Absolute_rugosity {
   /// Rugosity of every parent of the levels `coarsest`..J−1 of `model` (`result[j]`,
   /// size J, empty below `coarsest`); `h` reaches level J and `coarsest` < J.

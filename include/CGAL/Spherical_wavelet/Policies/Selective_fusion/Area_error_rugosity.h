@@ -22,6 +22,7 @@ namespace Spherical_wavelet {
 /// The increase of the area-integrated distance of the level-J surface to the active triangles'
 /// planes when the parent replaces its 4 children, over D³: the greedy choice for the mean
 /// distance.
+/// \cgalModels{RugosityMeasure}
 struct Area_error_rugosity {
   /// Rugosity of every parent of the levels `coarsest`..J−1 of `model` (`result[j]`,
   /// size J, empty below `coarsest`); `h` reaches level J and `coarsest` < J.

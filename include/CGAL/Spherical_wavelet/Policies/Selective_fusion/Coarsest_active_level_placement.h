@@ -18,6 +18,7 @@ namespace Spherical_wavelet {
  *  @{ */
 
 /// The level-L surface positions, L the coarsest active level around the vertex.
+/// \cgalModels{AdaptiveVertexPlacement}
 struct Coarsest_active_level_placement {
   /// Positions of every hierarchy vertex of level J (NaN for those of no active facet).
   /// \throws Invalid_input if an active facet lies below the model's coarsest level

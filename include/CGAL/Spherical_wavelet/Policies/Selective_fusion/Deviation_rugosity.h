@@ -22,6 +22,7 @@ namespace Spherical_wavelet {
 /// The largest distance of the level-J surface's vertices inside the parent to the plane of the
 /// parent's corners, over the object's size D: the geometric error of fusing it (the default
 /// ranking of `target_faces`).
+/// \cgalModels{RugosityMeasure}
 struct Deviation_rugosity {
   /// Rugosity of every parent of the levels `coarsest`..J−1 of `model` (`result[j]`,
   /// size J, empty below `coarsest`); `h` reaches level J and `coarsest` < J.

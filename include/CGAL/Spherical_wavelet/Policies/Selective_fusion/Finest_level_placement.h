@@ -16,6 +16,7 @@ namespace Spherical_wavelet {
  *  @{ */
 
 /// The level-J surface positions (DESIGN §5 at level J).
+/// \cgalModels{AdaptiveVertexPlacement}
 struct Finest_level_placement {
   /// `in.finest_positions()`.
   template <class K>

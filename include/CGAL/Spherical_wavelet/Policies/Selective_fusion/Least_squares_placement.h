@@ -20,6 +20,7 @@ namespace Spherical_wavelet {
  *  @{ */
 
 /// All vertices at once, so that the triangles straddle the full-resolution surface.
+/// \cgalModels{AdaptiveVertexPlacement}
 struct Least_squares_placement {
   /// Positions of every hierarchy vertex of level J.
   template <class K>

@@ -20,6 +20,7 @@ namespace Spherical_wavelet {
 
 /// Σ|γ_l| / (4 s): the whole details, tangential part included, over the parent's size (for
 /// comparison with `Relative_rugosity`).
+/// \cgalModels{RugosityMeasure}
 struct Magnitude_rugosity {
   /// Rugosity of every parent of the levels `coarsest`..J−1 of `model` (`result[j]`,
   /// size J, empty below `coarsest`); `h` reaches level J and `coarsest` < J.

@@ -20,6 +20,7 @@ namespace Spherical_wavelet {
  *  @{ */
 
 /// Each vertex on its own, part of the way to the planes of the triangles around it.
+/// \cgalModels{AdaptiveVertexPlacement}
 struct Offset_placement {
   /// Of the least-squares offset, the part applied; 0.5 by default
   /// (doc/simplification.md).

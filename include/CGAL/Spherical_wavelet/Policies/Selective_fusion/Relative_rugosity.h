@@ -20,6 +20,7 @@ namespace Spherical_wavelet {
 
 /// Σ|n·γ_l| / (4 s): the parent's details normal to the plane of its neighbors, over the parent's
 /// size s (the paper's scale-free flatness, the default of a threshold).
+/// \cgalModels{RugosityMeasure}
 struct Relative_rugosity {
   /// Rugosity of every parent of the levels `coarsest`..J−1 of `model` (`result[j]`,
   /// size J, empty below `coarsest`); `h` reaches level J and `coarsest` < J.

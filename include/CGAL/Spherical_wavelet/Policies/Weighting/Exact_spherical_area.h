@@ -50,6 +50,7 @@ namespace Spherical_wavelet {
 /// facet `i` of root facet 0. Only F_j/20 facets are evaluated, by a depth-first walk
 /// that computes each node's midpoints once. A level costs about what
 /// `Spherical_area` costs (benchmark/README.md §Core, `BM_area_precompute`).
+/// \cgalModels{WeightingPolicy}
 struct Exact_spherical_area {
   static constexpr bool is_uniform = false;            ///< areas, not eq. 13's constant weights
   static constexpr bool is_rotation_symmetric = true; ///< a function of the facet's shape only

@@ -25,6 +25,7 @@ namespace Spherical_wavelet {
 /// mesh, whose index equals it) of level `finest_level` to a positive `double`.
 /// Coarser levels get the sums of their children, so the measure is additive
 /// like an area.
+/// \cgalModels{WeightingPolicy}
 template <class FaceAreaMap>
 struct Face_area_map {
   static constexpr bool is_uniform = false; ///< needs areas

@@ -21,6 +21,7 @@ namespace Spherical_wavelet {
 /// Area of the flat triangle through the facet's 3 vertices. An approximation:
 /// the 4 children's flat areas do not sum to the parent's (the gap shrinks about
 /// 4× a level).
+/// \cgalModels{WeightingPolicy}
 struct Planar_area {
   static constexpr bool is_uniform = false; ///< needs areas
   static constexpr bool is_rotation_symmetric = true; ///< a function of the facet's shape only

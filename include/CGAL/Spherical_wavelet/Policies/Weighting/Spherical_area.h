@@ -26,6 +26,7 @@ namespace Spherical_wavelet {
 /// doc/weighting_study.md gives the measured values). Nearly all of it is the
 /// rounding of the vertices seen through edges of length ≈ 2^-j, not the formula
 /// (doc/DESIGN.md §3).
+/// \cgalModels{WeightingPolicy}
 struct Spherical_area {
   static constexpr bool is_uniform = false; ///< needs areas
   static constexpr bool is_rotation_symmetric = true; ///< a function of the facet's shape only

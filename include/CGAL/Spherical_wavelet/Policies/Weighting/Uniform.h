@@ -17,6 +17,7 @@ namespace Spherical_wavelet {
  *  @{ */
 
 /// Uniform weights 1/4 (eqs 13 and 17 of the paper).
+/// \cgalModels{WeightingPolicy}
 struct Uniform {
   static constexpr bool is_uniform = true; ///< the transform skips the areas
   /// "uniform"
