@@ -27,15 +27,18 @@ set(SW_DOXYFILE ${CMAKE_CURRENT_BINARY_DIR}/Doxyfile)
 configure_file(${PROJECT_SOURCE_DIR}/doc/Spherical_wavelet/Doxyfile.in ${SW_DOXYFILE} @ONLY)
 
 # Runs Doxygen, prints its warnings and fails when there is any: the exit
-# status (WARN_AS_ERROR = FAIL_ON_WARNINGS) and an empty log are both required.
+# status (WARN_AS_ERROR = FAIL_ON_WARNINGS), an empty log and an empty stderr
+# (where the configuration's own warnings go) are all required.
 file(CONFIGURE OUTPUT ${CMAKE_CURRENT_BINARY_DIR}/run_doxygen.cmake CONTENT [==[
 file(REMOVE "@SW_DOC_WARN_LOG@")
 execute_process(COMMAND "@DOXYGEN_EXECUTABLE@" "@SW_DOXYFILE@"
                 WORKING_DIRECTORY "@CMAKE_CURRENT_BINARY_DIR@"
-                RESULT_VARIABLE rc)
-set(log "")
+                RESULT_VARIABLE rc
+                ERROR_VARIABLE err)
+set(log "${err}")
 if(EXISTS "@SW_DOC_WARN_LOG@")
-  file(READ "@SW_DOC_WARN_LOG@" log)
+  file(READ "@SW_DOC_WARN_LOG@" warnings)
+  string(APPEND log "${warnings}")
 endif()
 if(NOT rc EQUAL 0 OR NOT log STREQUAL "")
   string(REGEX MATCHALL "\n" lines "${log}")
