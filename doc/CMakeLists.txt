@@ -22,6 +22,13 @@ endif()
 # The manual links to the repository's Markdown pages (doc/*.md,
 # benchmark/README.md) by a path relative to the HTML pages.
 file(RELATIVE_PATH SW_DOC_SOURCE_FROM_HTML ${CMAKE_CURRENT_BINARY_DIR}/html ${PROJECT_SOURCE_DIR})
+# The input filter (brief_filter.py) needs Python 3; without it, briefs may end
+# at an abbreviation's dot, nothing else changes.
+find_package(Python3 COMPONENTS Interpreter)
+set(SW_DOC_INPUT_FILTER "")
+if(Python3_Interpreter_FOUND)
+  set(SW_DOC_INPUT_FILTER "\"${Python3_EXECUTABLE} ${PROJECT_SOURCE_DIR}/doc/Spherical_wavelet/brief_filter.py\"")
+endif()
 get_filename_component(SW_DOT_DIR "${DOXYGEN_DOT_EXECUTABLE}" DIRECTORY)
 set(SW_DOXYFILE ${CMAKE_CURRENT_BINARY_DIR}/Doxyfile)
 configure_file(${PROJECT_SOURCE_DIR}/doc/Spherical_wavelet/Doxyfile.in ${SW_DOXYFILE} @ONLY)
