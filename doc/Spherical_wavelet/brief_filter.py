@@ -3,7 +3,8 @@
 """Doxygen INPUT_FILTER: in documentation comments, writes the dot of an
 abbreviation ("eq. 12", "Fig. 4", "e.g. ", "i.e. ", "ref. 53") as Doxygen's
 ".\\ ", so that the automatic brief description does not end there. Code
-(outside comments, inside \\code blocks and `backtick` spans) is left alone;
+(outside comments, inside \\code blocks and `backtick` spans) and image
+captions are left alone;
 line numbers are kept."""
 import re
 import sys
@@ -40,8 +41,8 @@ def main(path):
         if doc:
             if re.search(r"\\code\b", line):
                 in_code = True
-            if not in_code:
-                line = fix(line)
+            if not in_code and not re.match(r"\s*(///\s*|\*\s*)?\\image\b", line):
+                line = fix(line)  # not in an image's caption, printed verbatim
             if re.search(r"\\endcode\b", line):
                 in_code = False
         out.append(line)
