@@ -33,6 +33,8 @@ namespace internal_np {
 /// A CGAL named-parameter pack that also offers the package's own names as
 /// member functions. It *is a* `CGAL::Named_function_parameters`, so
 /// `CGAL::parameters::get_parameter()` reads it and CGAL's names chain after it.
+/// The names, their types and the functions that read them are listed on
+/// \ref SWNamedParameters.
 template <typename T, typename Tag, typename Base = CGAL::internal_np::No_property>
 struct Named_parameters : CGAL::Named_function_parameters<T, Tag, Base> {
   using Cgal_base = CGAL::Named_function_parameters<T, Tag, Base>; ///< the CGAL pack it extends

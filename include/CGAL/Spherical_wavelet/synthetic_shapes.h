@@ -51,6 +51,8 @@ namespace Spherical_wavelet {
 /** \addtogroup PkgSphericalWaveletInput
  *  @{ */
 namespace synthetic {
+/** \addtogroup PkgSphericalWaveletInput
+ *  @{ */
 
 /// \brief Random numbers identical across standard libraries.
 ///
@@ -1085,6 +1087,7 @@ Similarity<K> apply_random_similarity(Point_cloud<K>& cloud, std::uint64_t seed,
   return T;
 }
 
+/** @} */
 } // namespace synthetic
 /** @} */
 } // namespace Spherical_wavelet
