@@ -261,6 +261,31 @@ void write_level_mesh(const std::string& file, const Multiresolution_model<K>& m
 }
 
 /// \brief As above, building the hierarchy of the model's finest level.
+/// \param file  output path
+/// \param model the model
+/// \param level j in the model's levels
+/// \param np    an optional sequence of named parameters among the ones listed below
+///
+/// \cgalNamedParamsBegin
+///   \cgalParamNBegin{mesh_kind}
+///     \cgalParamDescription{the closed surface or the wireframe dome}
+///     \cgalParamType{`Level_mesh_kind`}
+///     \cgalParamDefault{`Level_mesh_kind::surface`}
+///   \cgalParamNEnd
+///   \cgalParamNBegin{use_colors}
+///     \cgalParamDescription{vertex colors from the "color" channel when the model has one}
+///     \cgalParamType{`bool`}
+///     \cgalParamDefault{`true`}
+///   \cgalParamNEnd
+///   \cgalParamNBegin{use_binary_mode}
+///     \cgalParamDescription{CGAL's: PLY in binary, else ASCII}
+///     \cgalParamType{`bool`}
+///     \cgalParamDefault{`true`}
+///   \cgalParamNEnd
+/// \cgalNamedParamsEnd
+/// \throws File_error for an unknown extension (checked before the hierarchy is
+///         built), or when writing fails
+/// \throws Invalid_input when `level` is out of range
 template <class K, class NamedParameters = parameters::Default_named_parameters,
           std::enable_if_t<!std::is_same<NamedParameters, Icosahedral_hierarchy>::value, int> = 0>
 void write_level_mesh(const std::string& file, const Multiresolution_model<K>& model, int level,
