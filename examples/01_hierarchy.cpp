@@ -5,15 +5,15 @@
 //
 // Builds levels 0..j and prints the children of one facet. Writes level j (level_j.off), its
 // dome (dome_j.off: one pentagon or hexagon per vertex of level j) and, for
-// i = 0..j, numbering_i.ply: facet 7 of level 0 and its descendants colored by
+// i = 0..min(j, 2), numbering_i.ply: facet 7 of level 0 and its descendants colored by
 // their child number at level 1 (shaded by the next one), other facets gray by index.
 #include <CGAL/Spherical_wavelet/Icosahedral_hierarchy.h>
 #include <CGAL/Spherical_wavelet/hierarchy_meshes.h>
 #include <CGAL/Spherical_wavelet/write_surfaces.h>
-
 #include <CGAL/Simple_cartesian.h>
 #include <CGAL/Surface_mesh.h>
 
+#include <algorithm>
 #include <cstdio>
 #include <cstdlib>
 #include <string>
@@ -51,7 +51,7 @@ int main(int argc, char** argv) {
     SW::write_mesh("dome_" + std::to_string(j) + ".off", dome);
     //! [fragment]
 
-    for (int i = 0; i <= j; ++i) { // the numbering as face colors
+    for (int i = 0; i <= std::min(j, 2); ++i) { // the numbering as face colors
       Mesh m;
       SW::level_to_face_graph(h, i, m);
       auto color = m.add_property_map<Mesh::Face_index, CGAL::IO::Color>("f:color").first;
@@ -71,7 +71,7 @@ int main(int argc, char** argv) {
                 j, std::size_t(num_vertices(level)), std::size_t(num_edges(level)), std::size_t(num_faces(level)));
     std::printf("dome  %d: %zu nodes, %zu cells (%zu pentagons, the others hexagons)\n", j,
                 std::size_t(num_vertices(dome)), std::size_t(num_faces(dome)), pentagons);
-    std::printf("wrote level_%d.off, dome_%d.off and numbering_0..%d.ply\n", j, j, j);
+    std::printf("wrote level_%d.off, dome_%d.off and numbering_0..%d.ply\n", j, j, std::min(j, 2));
     return 0;
   } catch (const std::exception& e) { // every error of the package is a std::runtime_error
     std::fprintf(stderr, "01_hierarchy: %s\n", e.what());

@@ -162,8 +162,8 @@ compose fitted_levels 1000 600 2 3 "CGAL's bull.off (its vertices) and the level
 # --- matching.png: the paper's deformable model on a cone's tip (paper Fig. 4),
 # directional (eq. 11) against Euclidean matching, by the tool
 mkdir -p "$tmp/m"
-# 8000 points on a cone of radius 0.5 and height 2 closed by its base disk, area-uniform
-# (Park-Miller's generator: the same cloud with every awk)
+# 8000 points, area-uniform, on a cone of radius 0.5 and height 2 closed by its base
+# disk (synthetic_shapes.h's Arrow_tip; Park-Miller's generator: the same cloud with every awk)
 awk 'BEGIN { s = 12345; M = 2147483647; pi = 3.141592653589793; R = 0.5; H = 2
              lat = pi * R * sqrt(R * R + H * H); base = pi * R * R
              for (i = 0; i < 8000; i++) {
@@ -182,8 +182,8 @@ points "$tmp/m/cone.off" "$tmp/m/cloud.ply"
 render "$tmp/m/cloud.ply" "$tmp/m/cloud.png" 400 500 --up=+Z --point-size=2 --color=0.2,0.3,0.6 --camera-elevation-angle=10 \
   --camera-view-angle=24
 compose matching 1000 450 1 3 "the paper's deformable model at level 4 on a cone's cloud (spherical_wavelet fit --method paper; paper Fig. 4)" \
-  "the cloud: 8000 points" "$tmp/m/cloud.png" "--matching directional (eq. 11)" "$tmp/m/directional.png" \
-  "--matching euclidean (nearest point)" "$tmp/m/euclidean.png"
+  "the cloud: 8000 points" "$tmp/m/cloud.png" "--matching euclidean (nearest point)" "$tmp/m/euclidean.png" \
+  "--matching directional (eq. 11)" "$tmp/m/directional.png"
 
 # --- denoise.png: 06_denoise's noisy vase, and after zeroing and thresholding
 run d "$(exe 06_denoise)"
