@@ -17,6 +17,7 @@
 #define CGAL_SPHERICAL_WAVELET_LABEL_SHAPE_H
 
 #include <CGAL/Spherical_wavelet/Multiresolution_model.h>
+#include <CGAL/Spherical_wavelet/Shape_label.h>
 #include <CGAL/Spherical_wavelet/errors.h>
 #include <CGAL/Spherical_wavelet/internal/label_shape_section.h>
 #include <CGAL/Spherical_wavelet/internal/principal_axes.h>
@@ -47,51 +48,6 @@ namespace Spherical_wavelet {
 constexpr double default_trend_tolerance = 0.25;
 /// Default `min_points_per_slice` of `label_shape()`.
 constexpr std::size_t default_min_points_per_slice = 10;
-
-/// Result of `label_shape()`. Computed in double precision whatever the kernel.
-struct Shape_label {
-  Trend label = Trend::constant;        ///< the trend covering most of the axis (coarsest level)
-  double coverage = 0;                  ///< fraction of the slices covered by that trend
-  Section_shape shape = Section_shape::sparse; ///< most frequent 2-D tag of the slices of that trend
-  std::array<double, 3> axis_point{};   ///< the MEA passes here; positions along it are from here
-  std::array<double, 3> axis{};         ///< the MEA, unit, oriented as in doc/labelling.md
-  std::array<double, 3> eigenvalues{};  ///< covariance eigenvalues of the points, ascending
-  double axis_start = 0;                ///< position of the first slice's start along the axis
-  /// length of every slice along the axis
-  double slice_thickness = 0;
-  /// points labelled
-  std::size_t number_of_points = 0;
-  std::vector<Slice_label> slices;      ///< along the axis
-  /// Descriptions from finest (runs after noise absorption) to coarsest (after
-  /// the last merge); never empty.
-  std::vector<std::vector<Shape_run>> levels;
-  /// The final description: the coarsest entry of `levels`.
-  const std::vector<Shape_run>& runs() const { return levels.back(); }
-};
-
-/// The trend's name as the label prints it ("constant", "increasing", ...).
-inline const char* to_string(Trend t) {
-  switch (t) {
-  case Trend::constant: return "constant";
-  case Trend::increasing: return "increasing";
-  case Trend::decreasing: return "decreasing";
-  case Trend::convex: return "convex";
-  case Trend::concave: return "concave";
-  }
-  return "?";
-}
-
-/// The section shape's name as the label prints it ("circle", "ellipse", ...).
-inline const char* to_string(Section_shape s) {
-  switch (s) {
-  case Section_shape::sparse: return "sparse";
-  case Section_shape::circle: return "circle";
-  case Section_shape::ellipse: return "ellipse";
-  case Section_shape::polygon: return "polygon";
-  case Section_shape::irregular: return "irregular";
-  }
-  return "?";
-}
 
 namespace internal {
 

@@ -7,6 +7,8 @@
 #ifndef CGAL_SPHERICAL_WAVELET_INTERNAL_LABEL_SHAPE_SECTION_H
 #define CGAL_SPHERICAL_WAVELET_INTERNAL_LABEL_SHAPE_SECTION_H
 
+#include <CGAL/Spherical_wavelet/Shape_label.h>
+
 #include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
 #include <CGAL/convex_hull_2.h>
 #include <CGAL/number_type_config.h>
@@ -22,40 +24,6 @@
 
 namespace CGAL {
 namespace Spherical_wavelet {
-
-/// 2-D shape tag of one slice.
-enum class Section_shape {
-  sparse,   ///< fewer points than `min_points_per_slice`, or collinear: not classified
-  circle,   ///< an ellipse with axis ratio >= `Section_rules::circle_ratio`
-  ellipse,  ///< an ellipse flatter than that (see `Slice_label::axis_ratio`)
-  polygon,  ///< a convex outline with at most `Section_rules::max_polygon_sides` corners
-  irregular ///< none of the above, or its points leave a deep bay under their hull (concave outline)
-};
-
-/// The fixed thresholds of the 2-D classification (doc/labelling.md, "2-D tags").
-/// Lengths are in units of the slice's equivalent ellipse mapped to the unit circle.
-struct Section_rules {
-  static constexpr double ellipse_tolerance = 0.05; ///< max RMS radial deviation of an ellipse
-  static constexpr double circle_ratio = 0.9;       ///< min minor/major axis ratio of a circle
-  static constexpr double polygon_tolerance = 0.2;  ///< corner-finding tolerance (Douglas–Peucker)
-  static constexpr double max_gap = 0.3;            ///< deepest point-free bay under a hull edge
-  static constexpr int max_polygon_sides = 6;
-  static constexpr int radial_samples = 64;         ///< directions of the radial deviation
-};
-
-/// What the 2-D step says of one slice. Lengths are in the units of the input.
-struct Slice_label {
-  double position = 0;            ///< center of the slice along the axis, from `Shape_label::axis_point`
-  std::size_t number_of_points = 0;
-  Section_shape shape = Section_shape::sparse;
-  double area = 0;                ///< area of the convex hull of the projected points
-  double perimeter = 0;           ///< perimeter of that hull
-  double radius = 0;              ///< equivalent radius sqrt(area / pi): the size used for trends
-  double axis_ratio = 0;          ///< minor / major axis of the hull's inertia ellipse, in (0, 1]
-  int sides = 0;                  ///< corners of the polygon (polygon only, else 0)
-  double fit_error = 0;           ///< RMS deviation from the fitted primitive, relative to its size
-  std::array<double, 3> center{}; ///< centroid of the hull (on the slice's plane)
-};
 
 namespace internal {
 

@@ -7,6 +7,7 @@
 #ifndef CGAL_SPHERICAL_WAVELET_INTERNAL_LABEL_SHAPE_TRENDS_H
 #define CGAL_SPHERICAL_WAVELET_INTERNAL_LABEL_SHAPE_TRENDS_H
 
+#include <CGAL/Spherical_wavelet/Shape_label.h>
 #include <CGAL/Spherical_wavelet/internal/label_shape_section.h>
 
 #include <algorithm>
@@ -16,36 +17,6 @@
 
 namespace CGAL {
 namespace Spherical_wavelet {
-
-/// How the size of the slices varies along (the oriented) axis.
-enum class Trend {
-  constant,   ///< no trend
-  increasing, ///< grows along the axis
-  decreasing, ///< shrinks along the axis
-  convex,     ///< grows then shrinks (possibly with a constant part between)
-  concave     ///< shrinks then grows (possibly with a constant part between)
-};
-
-/// The fixed rules of the grouping (doc/labelling.md, "Runs").
-struct Trend_rules {
-  static constexpr double min_fit_tolerance = 0.02; ///< least polyline tolerance, fraction of the largest size
-  static constexpr double release = 0.5;        ///< a trend ends below release x trend_tolerance
-  static constexpr double min_run = 0.08;       ///< shorter runs are absorbed, fraction of the slices
-  static constexpr double balance = 0.25;       ///< min length share of the shorter side of a convex / concave run
-  static constexpr double amplitude_balance = 1.0 / 3; ///< min amplitude ratio of its two sides
-};
-
-/// Consecutive slices `first_slice`..`last_slice` (inclusive) described by one trend.
-struct Shape_run {
-  std::size_t first_slice = 0;
-  std::size_t last_slice = 0;
-  Trend trend = Trend::constant;
-  Section_shape shape = Section_shape::sparse; ///< most frequent tag of its slices (not sparse if any)
-  double coverage = 0;                         ///< length / number of slices of the axis
-  /// max - min size of its slices and of the next run's first, / the largest size
-  double amplitude = 0;
-  std::size_t length() const { return last_slice - first_slice + 1; }
-};
 
 namespace internal {
 
