@@ -39,9 +39,9 @@ int main(int argc, char** argv) {
     std::printf("w_0..w_3: weights of the children 4k+l of parent k (l = 0 the central child)\n");
     for (const SW::Transform_weights& w : weights)
       for (const int j : {1, J}) { // children of facet 7 of level 0, of facet 7*4^(J-1) of level J-1
-        const double* c = w.is_uniform() ? nullptr : w.child_weights(j, std::size_t(7) << (2 * (j - 1)));
-        std::printf("%-9s children at level %d: %.15f %.15f %.15f %.15f\n", w.name().c_str(), j, c ? c[0] : 0.25,
-                    c ? c[1] : 0.25, c ? c[2] : 0.25, c ? c[3] : 0.25);
+        const std::size_t c = std::size_t(4 * 7) << (2 * (j - 1)); // the first child
+        std::printf("%-9s children at level %d: %.15f %.15f %.15f %.15f\n", w.name().c_str(), j, w.child_weight(j, c),
+                    w.child_weight(j, c + 1), w.child_weight(j, c + 2), w.child_weight(j, c + 3));
       }
     //! [fragment]
     for (const SW::Transform_weights& w : weights) { // level 1, facet 7's children colored by weight
@@ -49,7 +49,7 @@ int main(int argc, char** argv) {
       SW::level_to_face_graph(h, 1, m);
       auto color = m.add_property_map<SW::Level_surface_mesh::Face_index, CGAL::IO::Color>("f:color").first;
       for (auto f : faces(m)) { // x: -1 blue, 0 white, 1 red
-        const double x = std::clamp(((w.is_uniform() ? 0.25 : w.child_weights(1, 7)[f % 4]) - 0.25) / 0.04, -1.0, 1.0);
+        const double x = std::clamp((w.child_weight(1, f) - 0.25) / 0.04, -1.0, 1.0);
         color[f] = f / 4 != 7 ? CGAL::IO::Color(90, 90, 90)    
                               : CGAL::IO::Color(255 * std::min(1.0, 1 + x), 255 * (1 - std::abs(x)), 255 * std::min(1.0, 1 - x));
       }

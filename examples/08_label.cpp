@@ -15,7 +15,6 @@
 #include <CGAL/Spherical_wavelet/synthetic_shapes.h>
 #include <CGAL/Spherical_wavelet/write_surfaces.h>
 #include <CGAL/Simple_cartesian.h>
-#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <exception>
@@ -59,9 +58,7 @@ int main(int argc, char** argv) {
     auto color = mesh.add_property_map<SW::Level_surface_mesh::Vertex_index, CGAL::IO::Color>("v:color").first;
     for (auto v : mesh.vertices()) {
       const auto& p = mesh.point(v);
-      double t = -label.axis_start;
-      for (int i = 0; i < 3; ++i) t += (p[i] - label.axis_point[i]) * label.axis[i];
-      const std::size_t s = std::size_t(std::clamp(t / label.slice_thickness, 0.0, double(label.slices.size() - 1)));
+      const std::size_t s = label.slice_of({p.x(), p.y(), p.z()});
       std::size_t r = 0;
       while (r + 1 < runs.size() && runs[r].last_slice < s) ++r;
       const unsigned char* c = hue[int(runs[r].trend)];

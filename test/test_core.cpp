@@ -423,6 +423,23 @@ TEST(Weighting, BuiltInNamesAreOneTable) {
   }
 }
 
+TEST(Weighting, ChildWeightOfEveryFacet) {
+  // child_weight(j, c) is entry c % 4 of parent c / 4's weights, 1/4 when uniform,
+  // on every facet of every level (the periodic storage included).
+  const SW::Icosahedral_hierarchy h(3);
+  for (const std::string& name : SW::built_in_weightings()) {
+    const SW::Transform_weights w = SW::make_transform_weights(h, name);
+    for (int j = 1; j <= 3; ++j)
+      for (std::size_t c = 0; c < SW::number_of_facets(j); ++c) {
+        const double* p = w.child_weights(j, c / 4);
+        ASSERT_EQ(w.child_weight(j, c), p ? p[c % 4] : 0.25) << name << " " << j << " " << c;
+      }
+    EXPECT_THROW(w.child_weight(0, 0), SW::Invalid_input);
+    EXPECT_THROW(w.child_weight(4, 0), SW::Invalid_input);
+    EXPECT_THROW(w.child_weight(1, SW::number_of_facets(1)), SW::Invalid_input);
+  }
+}
+
 TEST(Weighting, UserFaceAreaMapIsSummedUpwards) {
   const auto& h = hier6();
   Mesh m;

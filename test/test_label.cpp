@@ -564,3 +564,23 @@ TEST(LabelShape, ExplicitSliceCountAndSparseSlicesAreMarked) {
   // runs tile the slices between the first and the last non-sparse one
   for (std::size_t i = 1; i < r.runs().size(); ++i) EXPECT_EQ(r.runs()[i].first_slice, r.runs()[i - 1].last_slice + 1);
 }
+
+TEST(LabelShape, SliceOfPutsEveryPointInTheSliceThatCountedIt) {
+  // Shape_label::slice_of reproduces the cut: counting the points by it gives every
+  // slice's number_of_points, the points beyond the sliced extent included.
+  std::mt19937 g(53);
+  const Pose pose(g);
+  const std::vector<Point> pts = sample(cone(), 3000, pose, g);
+  const SW::Shape_label r = SW::label_shape(pts, SWP::number_of_slices(25));
+  std::vector<std::size_t> count(r.slices.size(), 0);
+  for (const Point& p : pts) {
+    const std::size_t s = r.slice_of({p.x(), p.y(), p.z()});
+    ASSERT_LT(s, r.slices.size());
+    ++count[s];
+  }
+  for (std::size_t k = 0; k < r.slices.size(); ++k) EXPECT_EQ(count[k], r.slices[k].number_of_points) << k;
+  // far beyond either end: the end slices
+  const std::array<double, 3> a = r.axis, o = r.axis_point;
+  EXPECT_EQ(r.slice_of({o[0] - 1e3 * a[0], o[1] - 1e3 * a[1], o[2] - 1e3 * a[2]}), 0u);
+  EXPECT_EQ(r.slice_of({o[0] + 1e3 * a[0], o[1] + 1e3 * a[1], o[2] + 1e3 * a[2]}), r.slices.size() - 1);
+}

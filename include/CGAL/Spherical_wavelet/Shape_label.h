@@ -8,12 +8,23 @@
 #ifndef CGAL_SPHERICAL_WAVELET_SHAPE_LABEL_H
 #define CGAL_SPHERICAL_WAVELET_SHAPE_LABEL_H
 
+#include <algorithm>
 #include <array>
 #include <cstddef>
 #include <vector>
 
 namespace CGAL {
 namespace Spherical_wavelet {
+namespace internal {
+/// The slice of position `t` along the axis: slices of `thickness` from `start`,
+/// the positions beyond them in the end slices (`count` ≥ 1).
+inline std::size_t slice_index(double t, double start, double thickness, std::size_t count) {
+  if (count == 0) return 0;
+  const double k = thickness > 0 ? (t - start) / thickness : 0.0;
+  return std::min(count - 1, std::size_t(std::max(0.0, k)));
+}
+} // namespace internal
+
 /** \addtogroup PkgSphericalWaveletLabels
  *  @{ */
 
@@ -101,6 +112,14 @@ struct Shape_label {
   std::vector<std::vector<Shape_run>> levels;
   /// The final description: the coarsest entry of `levels`.
   const std::vector<Shape_run>& runs() const { return levels.back(); }
+  /// The index in `slices` of the slice that point `p` falls in, as `label_shape()`
+  /// cut them: by its position along the axis, a point beyond the sliced extent
+  /// in the end slice on its side.
+  std::size_t slice_of(const std::array<double, 3>& p) const {
+    double t = 0;
+    for (int i = 0; i < 3; ++i) t += (p[std::size_t(i)] - axis_point[std::size_t(i)]) * axis[std::size_t(i)];
+    return internal::slice_index(t, axis_start, slice_thickness, slices.size());
+  }
 };
 
 /// The trend's name as the label prints it ("constant", "increasing", ...).

@@ -111,6 +111,18 @@ public:
     return child_[child_level].data() + 4 * parent;
   }
 
+  /// w of facet `child` of level `child_level` (1..`finest_level()`): its entry
+  /// `child % 4` among the weights of its parent `child / 4` (children 4k+l), 1/4
+  /// when uniform.
+  /// \throws Invalid_input for a level or facet out of range
+  double child_weight(int child_level, std::size_t child) const {
+    if (child_level < 1 || child_level > finest_ || child >= number_of_facets(child_level))
+      throw Invalid_input("Transform_weights::child_weight: facet " + std::to_string(child) + " of level " +
+                          std::to_string(child_level) + " (weights of levels 1.." + std::to_string(finest_) + ")");
+    const double* w = child_weights(child_level, child / 4);
+    return w ? w[child % 4] : 0.25;
+  }
+
   /// w_1/w_0, w_2/w_0, w_3/w_0 of parent k of level j−1 (3 values per parent) and
   /// the following ones, in the order of `child_weights` (nullptr when uniform):
   /// eq. 16 as λ_c0 = λ − Σ_{l≥1} (w_l/w_0) γ_l, computed once.

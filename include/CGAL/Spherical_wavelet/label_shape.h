@@ -122,7 +122,7 @@ inline void slice_and_tag(const std::vector<std::array<double, 3>>& p, const std
   const double h = (tmax - tmin) / double(N);
   std::vector<std::vector<Point_2d>> bins(N);
   for (std::size_t i = 0; i < n; ++i) {
-    const std::size_t k = std::min(N - 1, std::size_t(std::max(0.0, (t[i] - tmin) / h)));
+    const std::size_t k = slice_index(t[i], tmin, h, N);
     const double x = p[i][0] - origin[0], y = p[i][1] - origin[1], z = p[i][2] - origin[2];
     // orthographic projection on the slice plane
     bins[k].push_back({x * e1[0] + y * e1[1] + z * e1[2], x * e2[0] + y * e2[1] + z * e2[2]});
