@@ -284,12 +284,12 @@ void BM_model(benchmark::State& state) {
     time_value_returning(state, t, f.data(), bytes, [&] {
       return timed([&] {
         if (parallel)
-          m = mode == 1 ? SW::make_multiresolution_model<K, CGAL::Parallel_if_available_tag>(f, w)
-                        : SW::make_multiresolution_model<K, CGAL::Parallel_if_available_tag>(
+          m = mode == 1 ? SW::make_multiresolution_model<CGAL::Parallel_if_available_tag>(f, w)
+                        : SW::make_multiresolution_model<CGAL::Parallel_if_available_tag>(
                               f, mode == 0 ? "uniform" : "spherical");
         else
-          m = mode == 1 ? SW::make_multiresolution_model<K>(f, w)
-                        : SW::make_multiresolution_model<K>(f, mode == 0 ? "uniform" : "spherical");
+          m = mode == 1 ? SW::make_multiresolution_model(f, w)
+                        : SW::make_multiresolution_model(f, mode == 0 ? "uniform" : "spherical");
       });
     });
   }

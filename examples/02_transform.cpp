@@ -2,7 +2,7 @@
 // Teaching example 2: analysis and synthesis of a function on the sphere with
 // the bio-Haar transform (paper eqs 12, 14, 15, 16) and spherical-area weights.
 //
-//   02_transform [J]      (J in 1..9, default 6: 81920 facets)
+//   02_transform [J]      (J in 2..9, default 6: 81920 facets)
 //
 // f is sampled once per facet of level J, at the facet's direction. Analysis
 // gives 20 coarse values and 3 details per parent; synthesis to level j < J gives
@@ -34,8 +34,8 @@ std::vector<double> sample(const SW::Icosahedral_hierarchy& h, int j) {
 int main(int argc, char** argv) {
   char* end = nullptr;
   const long arg = argc == 2 ? std::strtol(argv[1], &end, 10) : 6;
-  if (argc > 2 || (argc == 2 && (end == argv[1] || *end || arg < 1 || arg > 9)))
-    return std::fprintf(stderr, "usage: 02_transform [J], J an integer in 1..9\n"), 2;
+  if (argc > 2 || (argc == 2 && (end == argv[1] || *end || arg < 2 || arg > 9)))
+    return std::fprintf(stderr, "usage: 02_transform [J], J an integer in 2..9 (it synthesizes level 2)\n"), 2;
   const int J = int(arg);
   try {
     //! [fragment]

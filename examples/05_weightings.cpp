@@ -50,7 +50,7 @@ int main(int argc, char** argv) {
       auto color = m.add_property_map<SW::Level_surface_mesh::Face_index, CGAL::IO::Color>("f:color").first;
       for (auto f : faces(m)) { // x: -1 blue, 0 white, 1 red
         const double x = std::clamp((w.child_weight(1, f) - 0.25) / 0.04, -1.0, 1.0);
-        color[f] = f / 4 != 7 ? CGAL::IO::Color(90, 90, 90)    
+        color[f] = f / 4 != 7 ? CGAL::IO::Color(90, 90, 90)
                               : CGAL::IO::Color(255 * std::min(1.0, 1 + x), 255 * (1 - std::abs(x)), 255 * std::min(1.0, 1 - x));
       }
       SW::write_mesh("weights_" + w.name() + ".ply", m, CGAL::parameters::use_binary_mode(false));

@@ -8,5 +8,7 @@ foreach(src ${SW_EXAMPLES})
   add_executable(${name} ${src})
   target_link_libraries(${name} PRIVATE sw_project_options)
   target_compile_definitions(${name} PRIVATE SW_EXAMPLE_DATA_DIR="${PROJECT_BINARY_DIR}/data/data")
-  add_test(NAME example.${name} COMMAND ${name} WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR})
+  # each in its own directory: the files one writes do not meet another's under ctest -j
+  file(MAKE_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR}/run/${name})
+  add_test(NAME example.${name} COMMAND ${name} WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR}/run/${name})
 endforeach()

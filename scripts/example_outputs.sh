@@ -20,13 +20,30 @@ tmp=$(mktemp -d)
 trap 'rm -rf "$tmp"' EXIT
 
 archive=/usr/share/doc/libcgal-dev/data.tar.gz
-if [ -z "${SW_DATA_DIR:-}" ] && [ -f "$archive" ]; then
+if [ -n "${SW_DATA_DIR:-}" ]; then
+  # absolute: the examples run in temporary directories
+  SW_DATA_DIR=$(cd "$SW_DATA_DIR" && pwd) || { echo "example_outputs.sh: no directory SW_DATA_DIR='$SW_DATA_DIR'" >&2; exit 1; }
+  export SW_DATA_DIR
+elif [ -f "$archive" ]; then
   for m in bunny00 bull; do
     [ -f "$build/data/data/meshes/$m.off" ] && continue
-    mkdir -p "$build/data"
-    tar xzf "$archive" -C "$build/data" "data/meshes/$m.off"
+    # unpacked aside, then moved: an interrupted run leaves no truncated mesh
+    mkdir -p "$build/data/data/meshes"
+    part=$(mktemp -d "$build/data/.unpack.XXXXXX")
+    tar xzf "$archive" -C "$part" "data/meshes/$m.off"
+    mv -f "$part/data/meshes/$m.off" "$build/data/data/meshes/$m.off"
+    rm -rf "$part"
   done
 fi
+# The committed outputs are of CGAL's meshes: without them the examples would
+# print their generated shapes' outputs instead, so nothing is replaced.
+data=${SW_DATA_DIR:-$build/data/data}
+for m in bunny00 bull; do
+  if [ ! -f "$data/meshes/$m.off" ]; then
+    echo "example_outputs.sh: $data/meshes/$m.off not found: install CGAL's data set (scripts/install_deps.sh --demo) or set SW_DATA_DIR" >&2
+    exit 1
+  fi
+done
 
 names=()
 for src in "$root"/examples/*.cpp; do
@@ -46,7 +63,7 @@ for src in "$root"/examples/*.cpp; do
 done
 # every example ran: now replace the outputs
 for name in "${names[@]}"; do
-  cp "$tmp/$name.txt" "$out/.$name.txt.tmp"
+  cp "$tmp/$name.txt" "$out/.$name.txt.tmp" || { rm -f "$out/.$name.txt.tmp"; exit 1; }
   mv -f "$out/.$name.txt.tmp" "$out/$name.txt"
   echo "example_outputs.sh: wrote doc/Spherical_wavelet/output/$name.txt"
 done

@@ -6,7 +6,7 @@
 #   --demo  adds CGAL's data set and a renderer (f3d under xvfb)
 #   --bench adds CGAL's data set and Open3D, the peer of benchmark/bench_fit_suite
 #   --study adds CGAL's data set and gnuplot, for scripts/weighting_study.sh
-#   --doc   adds doxygen and graphviz, for scripts/doc.sh
+#   --doc   adds doxygen, graphviz and python3 (the manual's input filter), for scripts/doc.sh
 set -euo pipefail
 
 # clang, llvm (llvm-symbolizer) and libclang-rt-dev (libFuzzer and clang's
@@ -26,7 +26,7 @@ if [[ " $* " == *" --study "* ]]; then
   pkgs+=(libcgal-demo gnuplot-nox)
 fi
 if [[ " $* " == *" --doc "* ]]; then
-  pkgs+=(doxygen graphviz)
+  pkgs+=(doxygen graphviz python3)
 fi
 if [[ " $* " == *" --demo "* ]]; then
   pkgs+=(libcgal-demo)

@@ -37,12 +37,22 @@ exe() { # the path of a built program of BUILD_DIR, or a message and exit
 cli=$(exe spherical_wavelet)
 for e in 01_hierarchy 04_levels 05_weightings 06_denoise 07_simplify 08_label; do exe "$e" >/dev/null; done
 
+if [ -n "${SW_DATA_DIR:-}" ]; then
+  # absolute: the examples run in temporary directories
+  SW_DATA_DIR=$(cd "$SW_DATA_DIR" && pwd) || { echo "make_figures.sh: no directory SW_DATA_DIR='$SW_DATA_DIR'" >&2; exit 1; }
+  export SW_DATA_DIR
+fi
 data=${SW_DATA_DIR:-$build/data/data}
 archive=/usr/share/doc/libcgal-dev/data.tar.gz
 for m in bunny00 bull; do
   [ -f "$data/meshes/$m.off" ] && continue
   if [ -z "${SW_DATA_DIR:-}" ] && [ -f "$archive" ]; then
-    mkdir -p "$build/data" && tar xzf "$archive" -C "$build/data" "data/meshes/$m.off"
+    # unpacked aside, then moved: an interrupted run leaves no truncated mesh
+    mkdir -p "$build/data/data/meshes"
+    part=$(mktemp -d "$build/data/.unpack.XXXXXX")
+    tar xzf "$archive" -C "$part" "data/meshes/$m.off"
+    mv -f "$part/data/meshes/$m.off" "$build/data/data/meshes/$m.off"
+    rm -rf "$part"
   else
     echo "make_figures.sh: CGAL's $data/meshes/$m.off is missing (scripts/install_deps.sh --demo)" >&2
     exit 1
@@ -103,7 +113,7 @@ compose() {
     echo "unset multiplot"
   } > "$tmp/$name.gp"
   gnuplot "$tmp/$name.gp"
-  cp "$tmp/$name.png" "$fig/.$name.png.tmp"
+  cp "$tmp/$name.png" "$fig/.$name.png.tmp" || { rm -f "$fig/.$name.png.tmp"; exit 1; }
   mv -f "$fig/.$name.png.tmp" "$fig/$name.png"
   echo "make_figures.sh: wrote doc/Spherical_wavelet/fig/$name.png ($(($(wc -c < "$fig/$name.png") / 1024)) KB)"
 }

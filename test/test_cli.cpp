@@ -112,7 +112,7 @@ protected:
       nodes.emplace_back(2 * d[0], 2 * d[1], 2 * d[2]);
       ch["color"].push_back({0.5 + 0.5 * d[0], 0.5, 0.25});
     }
-    auto m = SW::make_multiresolution_model<K>(nodes, "spherical", ch);
+    auto m = SW::make_multiresolution_model(nodes, "spherical", ch);
     m.bbox = {-2, -2, -2, 2, 2, 2};
     m.input_points = 777;
     m.radius = 2.1;

@@ -424,20 +424,39 @@ TEST(Weighting, BuiltInNamesAreOneTable) {
 }
 
 TEST(Weighting, ChildWeightOfEveryFacet) {
-  // child_weight(j, c) is entry c % 4 of parent c / 4's weights, 1/4 when uniform,
-  // on every facet of every level (the periodic storage included).
+  // child_weight(j, c) on every facet of every level (the periodic storage
+  // included): 1/4 for uniform; for the area policies the facet's share of its
+  // parent's 4 children's areas, computed here from the policy's areas; the 4 of
+  // a parent sum to 1.
   const SW::Icosahedral_hierarchy h(3);
-  for (const std::string& name : SW::built_in_weightings()) {
-    const SW::Transform_weights w = SW::make_transform_weights(h, name);
-    for (int j = 1; j <= 3; ++j)
-      for (std::size_t c = 0; c < SW::number_of_facets(j); ++c) {
-        const double* p = w.child_weights(j, c / 4);
-        ASSERT_EQ(w.child_weight(j, c), p ? p[c % 4] : 0.25) << name << " " << j << " " << c;
+  const auto check = [&](const auto& policy) {
+    const SW::Transform_weights w = SW::make_transform_weights(h, policy);
+    for (int j = 1; j <= 3; ++j) {
+      std::vector<double> a;
+      if (!w.is_uniform()) a = policy.facet_areas(h, j);
+      for (std::size_t k = 0; k < SW::number_of_facets(j - 1); ++k) {
+        double sum = 0;
+        for (std::size_t l = 0; l < 4; ++l) {
+          const double x = w.child_weight(j, 4 * k + l);
+          sum += x;
+          if (w.is_uniform()) {
+            ASSERT_EQ(x, 0.25);
+          } else {
+            const double share = a[4 * k + l] / (a[4 * k] + a[4 * k + 1] + a[4 * k + 2] + a[4 * k + 3]);
+            ASSERT_NEAR(x, share, 1e-15) << w.name() << " " << j << " " << 4 * k + l;
+          }
+        }
+        ASSERT_NEAR(sum, 1.0, 1e-15) << w.name() << " " << j << " " << k;
       }
+    }
     EXPECT_THROW(w.child_weight(0, 0), SW::Invalid_input);
     EXPECT_THROW(w.child_weight(4, 0), SW::Invalid_input);
     EXPECT_THROW(w.child_weight(1, SW::number_of_facets(1)), SW::Invalid_input);
-  }
+  };
+  check(SW::Uniform());
+  check(SW::Planar_area());
+  check(SW::Spherical_area());
+  check(SW::Exact_spherical_area());
 }
 
 TEST(Weighting, UserFaceAreaMapIsSummedUpwards) {

@@ -157,7 +157,7 @@ bool same_bits(const Point& a, const Point& b) {
 
 TEST(DenoiseExact, ZeroingNoLevelsIsTheIdentity) {
   SW::Icosahedral_hierarchy h(4);
-  Model m = SW::make_multiresolution_model<K>(synthetic_nodes(h, 4, 0.01, 1), "spherical",
+  Model m = SW::make_multiresolution_model(synthetic_nodes(h, 4, 0.01, 1), "spherical",
                                              {{"color", std::vector<SW::Channel_value>(SW::number_of_facets(4),
                                                                                        {0.25, 0.5, 0.75})}});
   const Model before = m;
@@ -498,7 +498,7 @@ TEST(DenoiseGain, LevelScalingRules) {
 
 TEST(DenoiseErrors, BadLevelsAndThresholds) {
   SW::Icosahedral_hierarchy h(3);
-  Model m = SW::make_multiresolution_model<K>(synthetic_nodes(h, 3, 0.01, 5), "uniform");
+  Model m = SW::make_multiresolution_model(synthetic_nodes(h, 3, 0.01, 5), "uniform");
   const Model before = m;
   EXPECT_THROW(SW::zero_detail_levels(m, {3}), SW::Invalid_input);   // J has no details
   EXPECT_THROW(SW::zero_detail_levels(m, {-1}), SW::Invalid_input);
@@ -520,7 +520,7 @@ TEST(DenoiseErrors, BadLevelsAndThresholds) {
     EXPECT_NE(w.find("level 4"), std::string::npos) << w;
     EXPECT_NE(w.find("0..2"), std::string::npos) << w;
   }
-  Model m0 = SW::make_multiresolution_model<K>(synthetic_nodes(h, 0, 0.01, 5), "uniform");
+  Model m0 = SW::make_multiresolution_model(synthetic_nodes(h, 0, 0.01, 5), "uniform");
   EXPECT_THROW(SW::zero_detail_levels(m0, {0}), SW::Invalid_input);
   EXPECT_NO_THROW(SW::denoise(m0, SWP::threshold(SW::Universal_threshold()))); // no detail level: nothing to do
   // the automatic levels never go below level 3: a level-3 model is left alone,
@@ -574,7 +574,7 @@ TEST(DenoiseCli, SameAsTheApiAndOneLineErrors) {
   fs::create_directories(dir);
   const std::string d = dir.string(), in = d + "/in.swm", out = d + "/out.swm";
   SW::Icosahedral_hierarchy h(4);
-  const Model m = SW::make_multiresolution_model<K>(
+  const Model m = SW::make_multiresolution_model(
       synthetic_nodes(h, 4, 0.01, 7), "spherical",
       {{"color", std::vector<SW::Channel_value>(SW::number_of_facets(4), {0.25, 0.5, 0.75})}});
   SW::write_model(in, m);

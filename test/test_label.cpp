@@ -347,7 +347,7 @@ TEST(LabelShape, StableAcrossModelLevels) {
   std::mt19937 g(24);
   for (const Expectation& e : cases) {
     const Pose pose(g);
-    const auto model = SW::make_multiresolution_model<K>(dome_nodes(e.make(), 5, pose, g), "uniform");
+    const auto model = SW::make_multiresolution_model(dome_nodes(e.make(), 5, pose, g), "uniform");
     // the default level
     EXPECT_EQ(SW::label_shape(model, SWP::reference_direction(pose.axis())).number_of_points,
               SW::number_of_facets(SW::default_label_level));
@@ -538,7 +538,7 @@ TEST(LabelShape, RejectsBadInput) {
   EXPECT_THROW(SW::label_shape(good, SWP::min_points_per_slice(-1)), SW::Invalid_input);
   EXPECT_THROW(SW::label_shape(good, SWP::number_of_slices(-5)), SW::Invalid_input);
   EXPECT_THROW(SW::label_shape(good, SWP::reference_direction(Vector(0, std::nan(""), 1))), SW::Invalid_input);
-  const auto model = SW::make_multiresolution_model<K>(dome_nodes(cylinder(), 3, pose, g), "uniform");
+  const auto model = SW::make_multiresolution_model(dome_nodes(cylinder(), 3, pose, g), "uniform");
   EXPECT_THROW(SW::label_shape(model, SWP::level(4)), SW::Invalid_input);
   EXPECT_NO_THROW(SW::label_shape(good));
   try {
@@ -583,4 +583,10 @@ TEST(LabelShape, SliceOfPutsEveryPointInTheSliceThatCountedIt) {
   const std::array<double, 3> a = r.axis, o = r.axis_point;
   EXPECT_EQ(r.slice_of({o[0] - 1e3 * a[0], o[1] - 1e3 * a[1], o[2] - 1e3 * a[2]}), 0u);
   EXPECT_EQ(r.slice_of({o[0] + 1e3 * a[0], o[1] + 1e3 * a[1], o[2] + 1e3 * a[2]}), r.slices.size() - 1);
+  // positions no slice index can hold, and no position at all: the end slices, no overflow
+  const double big = 1e300, nan = std::nan("");
+  EXPECT_EQ(r.slice_of({o[0] + big * a[0], o[1] + big * a[1], o[2] + big * a[2]}), r.slices.size() - 1);
+  EXPECT_EQ(r.slice_of({o[0] - big * a[0], o[1] - big * a[1], o[2] - big * a[2]}), 0u);
+  EXPECT_EQ(r.slice_of({nan, 0, 0}), 0u);
+  EXPECT_THROW(SW::Shape_label().slice_of({0, 0, 0}), SW::Invalid_input);
 }

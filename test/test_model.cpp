@@ -24,6 +24,7 @@
 #include <filesystem>
 #include <fstream>
 #include <iterator>
+#include <map>
 #include <memory>
 #include <random>
 #include <set>
@@ -92,7 +93,7 @@ Model random_model(int J, const std::string& weighting, unsigned seed = 7, bool 
     for (std::size_t i = 0; i < n; ++i) ch["color"].push_back({c01(rng), c01(rng), c01(rng)});
     for (std::size_t i = 0; i < n; ++i) ch["normal"].push_back({u(rng), u(rng), u(rng)});
   }
-  Model m = SW::make_multiresolution_model<K>(nodes, weighting, ch);
+  Model m = SW::make_multiresolution_model(nodes, weighting, ch);
   m.center = {0.125, -0.5, 1.0 / 3.0};
   m.radius = 3.75;
   m.bbox = {-2, -2, -2, 2, 2, 2};
@@ -143,6 +144,29 @@ void expect_corrupt(const std::string& file, const std::string& part = "") {
 } // namespace
 
 // ---------------------------------------------------------------- model_io
+
+TEST(Model, ParallelTagGivesTheSameModelBitwise) {
+  // make_multiresolution_model<Parallel_if_available_tag> from nodes and from a dome,
+  // at a level large enough for the analysis to split its work, equals the sequential one.
+  std::mt19937 rng(11);
+  std::uniform_real_distribution<double> u(-2, 2);
+  SW::Fitted_dome<K> dome;
+  dome.level = 7;
+  std::map<std::string, std::vector<SW::Channel_value>> ch;
+  for (std::size_t i = 0; i < SW::number_of_facets(7); ++i) {
+    dome.nodes.emplace_back(u(rng), u(rng), u(rng));
+    ch["color"].push_back({u(rng), u(rng), u(rng)});
+  }
+  for (const char* w : {"uniform", "spherical"}) {
+    const Model seq = SW::make_multiresolution_model(dome.nodes, w, ch);
+    expect_bit_identical(seq, SW::make_multiresolution_model<CGAL::Parallel_if_available_tag>(dome.nodes, w, ch));
+    const Model from_dome = SW::make_multiresolution_model<CGAL::Parallel_if_available_tag>(dome, w, ch);
+    ASSERT_EQ(from_dome.geometry.size(), seq.geometry.size());
+    EXPECT_EQ(0, std::memcmp(from_dome.geometry.data().data(), seq.geometry.data().data(),
+                             seq.geometry.size() * sizeof(Point)))
+        << w;
+  }
+}
 
 TEST(ModelIo, Crc32CheckValue) {
   // The standard check value of CRC-32/ISO-HDLC (zlib.crc32(b"123456789")), also
@@ -223,10 +247,10 @@ TEST(Model, PrecomputedWeightsGiveTheSameModelAndFileBitwise) {
       const std::vector<Point> nodes = a.level_points(J);
       std::map<std::string, std::vector<SW::Channel_value>> ch;
       for (const auto& [name, c] : a.channels) ch[name] = a.level_channel(name, J);
-      const Model named = SW::make_multiresolution_model<K>(nodes, w, ch);
+      const Model named = SW::make_multiresolution_model(nodes, w, ch);
       for (int L : {J, 4}) {
         const auto weights = std::make_shared<const SW::Transform_weights>(SW::make_transform_weights(h, w, L));
-        const Model b = SW::make_multiresolution_model<K>(nodes, weights, ch);
+        const Model b = SW::make_multiresolution_model(nodes, weights, ch);
         expect_bit_identical(named, b);
         EXPECT_EQ(&b.weights(), weights.get()) << "shared, not copied or rebuilt";
         const Model copy = b;
@@ -262,13 +286,13 @@ TEST(Model, PrecomputedWeightsThatDoNotFitAreRefused) {
   const SW::Icosahedral_hierarchy h(3);
   auto spherical2 = std::make_shared<const SW::Transform_weights>(SW::make_transform_weights(h, "spherical", 2));
   auto uniform2 = std::make_shared<const SW::Transform_weights>(2);
-  EXPECT_THROW(SW::make_multiresolution_model<K>(nodes, std::shared_ptr<const SW::Transform_weights>()),
+  EXPECT_THROW(SW::make_multiresolution_model(nodes, std::shared_ptr<const SW::Transform_weights>()),
                SW::Invalid_input);
-  EXPECT_THROW(SW::make_multiresolution_model<K>(nodes, spherical2), SW::Invalid_input); // to level 2 only
-  EXPECT_THROW(SW::make_multiresolution_model<K>(nodes, uniform2), SW::Invalid_input);
+  EXPECT_THROW(SW::make_multiresolution_model(nodes, spherical2), SW::Invalid_input); // to level 2 only
+  EXPECT_THROW(SW::make_multiresolution_model(nodes, uniform2), SW::Invalid_input);
   const std::map<std::string, std::vector<SW::Channel_value>> short_channel{{"color", {{0, 0, 0}}}};
   auto spherical3 = std::make_shared<const SW::Transform_weights>(SW::make_transform_weights(h, "spherical"));
-  EXPECT_THROW(SW::make_multiresolution_model<K>(nodes, spherical3, short_channel), SW::Invalid_input);
+  EXPECT_THROW(SW::make_multiresolution_model(nodes, spherical3, short_channel), SW::Invalid_input);
   // set_weights: the model's own policy, covering its level
   Model m = a;
   EXPECT_THROW(m.set_weights(nullptr), SW::Invalid_input);
@@ -318,7 +342,7 @@ TEST(Model, AUsersWeightingReachesTheModelButNotAFile) {
   const auto w = std::make_shared<const SW::Transform_weights>(h, SW::make_face_area_map(map, 3));
   const Model a = random_model(3, "spherical");
   const std::vector<Point> nodes = a.level_points(3);
-  const Model m = SW::make_multiresolution_model<K>(nodes, w);
+  const Model m = SW::make_multiresolution_model(nodes, w);
   EXPECT_EQ(m.weighting(), "user");
   EXPECT_FALSE(m.has_built_in_weighting());
   EXPECT_EQ(&m.weights(), w.get());
@@ -344,11 +368,11 @@ TEST(Model, AUsersWeightingReachesTheModelButNotAFile) {
   // a policy of one's own named like a built-in one is not built in: a file would
   // name the wrong weights, so it is refused too, and a built-in model refuses its weights
   const auto impostor = std::make_shared<const SW::Transform_weights>(h, Impostor_policy());
-  const Model mi = SW::make_multiresolution_model<K>(nodes, impostor);
+  const Model mi = SW::make_multiresolution_model(nodes, impostor);
   EXPECT_EQ(mi.weighting(), "spherical");
   EXPECT_FALSE(mi.has_built_in_weighting());
   EXPECT_THROW(SW::write_model(f, mi), SW::Invalid_input);
-  Model ms = SW::make_multiresolution_model<K>(nodes, "spherical");
+  Model ms = SW::make_multiresolution_model(nodes, "spherical");
   EXPECT_TRUE(ms.has_built_in_weighting());
   EXPECT_THROW(ms.set_weights(impostor), SW::Invalid_input);
   EXPECT_TRUE(std::make_shared<const SW::Transform_weights>(h, SW::Spherical_area())->is_built_in());
@@ -560,7 +584,7 @@ TEST(ModelIo, WriteRefusesBadModelsAndLeavesTargetUntouched) {
   const auto before = read_bytes(f);
 
   Model bad = random_model(1, "uniform", 9);
-  bad = SW::make_multiresolution_model<K>(bad.level_points(1), std::make_shared<const SW::Transform_weights>(
+  bad = SW::make_multiresolution_model(bad.level_points(1), std::make_shared<const SW::Transform_weights>(
                                                                    SW::Icosahedral_hierarchy(1), Unnamed_policy()));
   EXPECT_THROW(SW::write_model(f, bad), SW::Invalid_input);
   bad = random_model(1, "uniform", 9);
@@ -593,7 +617,7 @@ Model sphere_model(int J, double R, const Point& c, const std::string& weighting
     const auto d = h.facet_direction(J, k);
     nodes.emplace_back(c.x() + R * d[0], c.y() + R * d[1], c.z() + R * d[2]);
   }
-  return SW::make_multiresolution_model<K>(nodes, weighting);
+  return SW::make_multiresolution_model(nodes, weighting);
 }
 
 std::vector<Point> sphere_points(std::size_t n, double R, const Point& c, unsigned seed = 1) {

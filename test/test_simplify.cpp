@@ -235,7 +235,7 @@ TEST(Rugosity, ZeroOnFlatPartsAndInvariantUnderSimilarities) {
   const double c = std::cos(0.7), s = std::sin(0.7);
   auto level_J = f.model.level_points(kLevel);
   for (auto& p : level_J) p = K::Point_3(7 * (c * p.x() - s * p.y()) + 3, 7 * (s * p.x() + c * p.y()) - 1, 7 * p.z() + 2);
-  g = SW::make_multiresolution_model<K>(level_J, "spherical");
+  g = SW::make_multiresolution_model(level_J, "spherical");
   const auto r2 = SW::rugosity_levels(g, *f.h);
   double dev = 0;
   for (int j = 0; j < kLevel; ++j)
@@ -252,7 +252,7 @@ TEST(Rugosity, SphereScalesWithFacetSize) {
     const auto d = h.facet_direction(6, k);
     nodes[k] = K::Point_3(2 * d[0], 2 * d[1], 2 * d[2]);
   }
-  const auto m = SW::make_multiresolution_model<K>(nodes, "spherical");
+  const auto m = SW::make_multiresolution_model(nodes, "spherical");
   const auto r = SW::rugosity_levels(m, h);
   double mean[6];
   for (int j = 1; j < 6; ++j) {

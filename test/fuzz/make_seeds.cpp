@@ -108,7 +108,7 @@ Model model(int J, const std::string& weighting, bool color) {
     nodes.emplace_back(std::cos(6.3 * t), std::sin(6.3 * t), 2 * t - 1);
     if (color) ch["color"].push_back({t, 1 - t, 0.5});
   }
-  Model m = SW::make_multiresolution_model<K>(nodes, weighting, ch);
+  Model m = SW::make_multiresolution_model(nodes, weighting, ch);
   m.center = {0, 0, 0};
   m.radius = 1.5;
   m.bbox = {-1, -1, -1, 1, 1, 1};

@@ -27,6 +27,7 @@
 #include <CGAL/Spherical_wavelet/errors.h>
 #include <CGAL/Spherical_wavelet/internal/geometry.h>
 
+#include <CGAL/Kernel_traits.h>
 #include <CGAL/Simple_cartesian.h>
 
 #include <array>
@@ -184,10 +185,11 @@ private:
 ///         model is the same bitwise
 /// \throws Invalid_input on a size that is not 20·4^J, null weights or weights not
 ///         covering J, or a channel of another size
-template <class K, class ConcurrencyTag = CGAL::Sequential_tag>
-Multiresolution_model<K> make_multiresolution_model(
-    const std::vector<typename K::Point_3>& nodes, std::shared_ptr<const Transform_weights> weights,
+template <class ConcurrencyTag = CGAL::Sequential_tag, class Point>
+Multiresolution_model<typename CGAL::Kernel_traits<Point>::Kernel> make_multiresolution_model(
+    const std::vector<Point>& nodes, std::shared_ptr<const Transform_weights> weights,
     const std::map<std::string, std::vector<Channel_value>>& channels = {}) {
+  using K = typename CGAL::Kernel_traits<Point>::Kernel;
   const int J = internal::level_of_size(nodes.size(), "make_multiresolution_model");
   if (!weights || weights->finest_level() < J)
     throw Invalid_input("make_multiresolution_model: " +
@@ -213,28 +215,29 @@ Multiresolution_model<K> make_multiresolution_model(
 ///        overload above takes them precomputed)
 /// \param channels optional per-node attributes, each F_J values
 /// \tparam ConcurrencyTag as above
-template <class K, class ConcurrencyTag = CGAL::Sequential_tag>
-Multiresolution_model<K> make_multiresolution_model(
-    const std::vector<typename K::Point_3>& nodes, const std::string& weighting,
+template <class ConcurrencyTag = CGAL::Sequential_tag, class Point>
+Multiresolution_model<typename CGAL::Kernel_traits<Point>::Kernel> make_multiresolution_model(
+    const std::vector<Point>& nodes, const std::string& weighting,
     const std::map<std::string, std::vector<Channel_value>>& channels = {}) {
   const int J = internal::level_of_size(nodes.size(), "make_multiresolution_model");
-  return make_multiresolution_model<K, ConcurrencyTag>(nodes, internal::model_weights(weighting, J), channels);
+  return make_multiresolution_model<ConcurrencyTag>(nodes, internal::model_weights(weighting, J), channels);
 }
 
 /// \brief The model of a fitted dome: analysis of its nodes (and channels), plus the
 /// dome's bounding information. `weighting` is a built-in policy's name
 /// (`std::string`, whose weights are built in the call) or precomputed weights
 /// shared with the caller (`std::shared_ptr<const Transform_weights>`), as in the
-/// two overloads above. `ConcurrencyTag` as above, the only template argument a
-/// caller gives: `make_multiresolution_model<CGAL::Parallel_if_available_tag>(dome, "spherical")`.
+/// two overloads above. `ConcurrencyTag` as above; in all three overloads it is
+/// the only template argument a caller gives, the kernel being the points' or the
+/// dome's: `make_multiresolution_model<CGAL::Parallel_if_available_tag>(dome, "spherical")`.
 template <class ConcurrencyTag = CGAL::Sequential_tag, class Dome, class Weighting,
           class = std::enable_if_t<std::is_same<Dome, Fitted_dome<typename Dome::Kernel>>::value>>
 Multiresolution_model<typename Dome::Kernel> make_multiresolution_model(
     const Dome& dome, const Weighting& weighting, const std::map<std::string, std::vector<Channel_value>>& channels = {}) {
-  // `Dome` rather than `Fitted_dome<K>`: a call with nodes and explicit <K, ConcurrencyTag>
-  // must not instantiate Fitted_dome<ConcurrencyTag> while overloads are compared
+  // `Dome` rather than `Fitted_dome<K>`, so that a call with nodes does not
+  // instantiate Fitted_dome of their point type while overloads are compared
   using K = typename Dome::Kernel;
-  Multiresolution_model<K> m = make_multiresolution_model<K, ConcurrencyTag>(dome.nodes, weighting, channels);
+  Multiresolution_model<K> m = make_multiresolution_model<ConcurrencyTag>(dome.nodes, weighting, channels);
   m.center = {CGAL::to_double(dome.center.x()), CGAL::to_double(dome.center.y()), CGAL::to_double(dome.center.z())};
   m.radius = dome.radius;
   m.bbox = dome.bbox;

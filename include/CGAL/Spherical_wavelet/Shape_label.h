@@ -8,6 +8,8 @@
 #ifndef CGAL_SPHERICAL_WAVELET_SHAPE_LABEL_H
 #define CGAL_SPHERICAL_WAVELET_SHAPE_LABEL_H
 
+#include <CGAL/Spherical_wavelet/errors.h>
+
 #include <algorithm>
 #include <array>
 #include <cstddef>
@@ -16,12 +18,13 @@
 namespace CGAL {
 namespace Spherical_wavelet {
 namespace internal {
-/// The slice of position `t` along the axis: slices of `thickness` from `start`,
-/// the positions beyond them in the end slices (`count` ≥ 1).
+/// The slice of position `t` along the axis: `count` ≥ 1 slices of `thickness`
+/// from `start`, the positions beyond them (and a NaN) in the end slices.
 inline std::size_t slice_index(double t, double start, double thickness, std::size_t count) {
-  if (count == 0) return 0;
   const double k = thickness > 0 ? (t - start) / thickness : 0.0;
-  return std::min(count - 1, std::size_t(std::max(0.0, k)));
+  if (!(k > 0)) return 0; // below the first slice, or NaN
+  if (!(k < double(count - 1))) return count - 1; // compared in double: no overflowing cast
+  return std::size_t(k);
 }
 } // namespace internal
 
@@ -114,8 +117,10 @@ struct Shape_label {
   const std::vector<Shape_run>& runs() const { return levels.back(); }
   /// The index in `slices` of the slice that point `p` falls in, as `label_shape()`
   /// cut them: by its position along the axis, a point beyond the sliced extent
-  /// in the end slice on its side.
+  /// in the end slice on its side. A label from `label_shape()` has at least 3 slices.
+  /// \throws Invalid_input on a label without slices (a default-constructed one)
   std::size_t slice_of(const std::array<double, 3>& p) const {
+    if (slices.empty()) throw Invalid_input("Shape_label::slice_of: the label has no slices");
     double t = 0;
     for (int i = 0; i < 3; ++i) t += (p[std::size_t(i)] - axis_point[std::size_t(i)]) * axis[std::size_t(i)];
     return internal::slice_index(t, axis_start, slice_thickness, slices.size());

@@ -104,8 +104,9 @@ void collect_garbage_if_any(CGAL::Surface_mesh<P>& m) { m.collect_garbage(); }
 ///
 /// \cgalNamedParamsBegin
 ///   \cgalParamNBegin{prefusion_factor}
-///     \cgalParamDescription{k ≥ 1: fusion stops at k N triangles (1 is fusion alone, followed by
-///       a collapse only if fusion missed N)}
+///     \cgalParamDescription{k ≥ 1: fusion stops at min(k N, (N + F)/2) triangles, F the
+///       level-J facets (at F when N ≥ F); 1 is fusion alone, followed by a collapse only if
+///       fusion missed N}
 ///     \cgalParamType{`double`}
 ///     \cgalParamDefault{16}
 ///   \cgalParamNEnd

@@ -127,10 +127,13 @@ inline std::vector<double> least_squares_offsets(const Active_state& st, const A
     double c;                // n_p · (Σ b_i P[v_i] − P[p])
     double w;
   };
-  // at most one sample per vertex, its nine matrix entries, the matrix and the
-  // solver's vectors: fail up front if that cannot fit
-  check_memory(std::uint64_t(nv) * (sizeof(Sample) + 9 * sizeof(Eigen::Triplet<double>) + 10 * (sizeof(double) + sizeof(int)) +
-                                    8 * sizeof(double) + sizeof(std::uint32_t) + 1),
+  // at most one sample per vertex; its nine triplets, which setFromTriplets copies
+  // once more into a transposed matrix before the final one (at most 10 entries a
+  // row: the ridge and the 3 × 3 blocks summed); the solver's vectors: fail up front
+  // if that cannot fit
+  check_memory(std::uint64_t(nv) * (sizeof(Sample) + 9 * sizeof(Eigen::Triplet<double>) +
+                                    (9 + 10) * (sizeof(double) + sizeof(int)) + 8 * sizeof(double) +
+                                    sizeof(std::uint32_t) + 1),
                0,
                "least-squares vertex placement at level " + std::to_string(J));
   std::vector<Sample> S;
