@@ -283,13 +283,12 @@ void BM_model(benchmark::State& state) {
     SW::Multiresolution_model<K> m;
     time_value_returning(state, t, f.data(), bytes, [&] {
       return timed([&] {
-        if (parallel)
-          m = mode == 1 ? SW::make_multiresolution_model<CGAL::Parallel_if_available_tag>(f, w)
-                        : SW::make_multiresolution_model<CGAL::Parallel_if_available_tag>(
-                              f, mode == 0 ? "uniform" : "spherical");
-        else
-          m = mode == 1 ? SW::make_multiresolution_model(f, w)
-                        : SW::make_multiresolution_model(f, mode == 0 ? "uniform" : "spherical");
+        auto make = [&](auto tag) {
+          using Tag = decltype(tag);
+          return mode == 1 ? SW::make_multiresolution_model<Tag>(f, w)
+                           : SW::make_multiresolution_model<Tag>(f, mode == 0 ? "uniform" : "spherical");
+        };
+        m = parallel ? make(CGAL::Parallel_if_available_tag()) : make(CGAL::Sequential_tag());
       });
     });
   }

@@ -16,26 +16,15 @@
 
 #include <CGAL/Simple_cartesian.h>
 
+#include "cgal_data.h"
+
 #include <cstdio>
-#include <cstdlib>
 #include <exception>
-#include <fstream>
 #include <iostream>
 #include <string>
 
-#ifndef SW_EXAMPLE_DATA_DIR
-#define SW_EXAMPLE_DATA_DIR ""
-#endif
-
 namespace SW = CGAL::Spherical_wavelet;
 using K = CGAL::Simple_cartesian<double>;
-
-// A file of CGAL's data set, "" when it is not on this machine.
-std::string cgal_data(const std::string& name) {
-  for (const char* dir : {static_cast<const char*>(std::getenv("SW_DATA_DIR")), SW_EXAMPLE_DATA_DIR})
-    if (dir && *dir && std::ifstream(std::string(dir) + "/" + name)) return std::string(dir) + "/" + name;
-  return "";
-}
 
 int main(int argc, char** argv) {
   if (argc > 2) return std::fprintf(stderr, "usage: 03_read_and_fit [CLOUD]\n"), 2;

@@ -18,25 +18,14 @@
 #include <CGAL/Polygon_mesh_processing/measure.h>
 #include <CGAL/Simple_cartesian.h>
 
-#include <cstdio>
-#include <cstdlib>
-#include <exception>
-#include <fstream>
-#include <string>
+#include "cgal_data.h"
 
-#ifndef SW_EXAMPLE_DATA_DIR
-#define SW_EXAMPLE_DATA_DIR ""
-#endif
+#include <cstdio>
+#include <exception>
+#include <string>
 
 namespace SW = CGAL::Spherical_wavelet;
 using K = CGAL::Simple_cartesian<double>;
-
-// A file of CGAL's data set ($SW_DATA_DIR, then the build tree's), "" when absent.
-std::string cgal_data(const std::string& name) {
-  for (const char* dir : {static_cast<const char*>(std::getenv("SW_DATA_DIR")), SW_EXAMPLE_DATA_DIR})
-    if (dir && *dir && std::ifstream(std::string(dir) + "/" + name)) return std::string(dir) + "/" + name;
-  return "";
-}
 
 int main(int argc, char** argv) {
   if (argc > 2) return std::fprintf(stderr, "usage: 04_levels [CLOUD]\n"), 2;
