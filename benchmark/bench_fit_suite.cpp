@@ -6,7 +6,10 @@
 /// per row, times (wall clock, shared machine) are indicative only; nothing is asserted.
 ///
 /// Each shape's cloud is its mesh's vertices (no normals), clean and with Gaussian
-/// noise σ = 0.5 % of the bounding-box diagonal (fixed seed). Methods:
+/// noise σ = 0.5 % of the bounding-box diagonal (fixed seed); with `--variants`, also
+/// `outliers`: the clean vertices and 0.2 % more points (at least 8), stray returns
+/// drawn uniformly in the bounding box widened by a quarter of its size on each
+/// side (fixed seed; CGAL's Poisson is not run on it, as they have no normal). Methods:
 /// - ours, `Surface_attraction` (default) and `Deformable_model` (the paper's), each
 ///   at the automatic level and at level 4; the surface is level J of the
 ///   multiresolution model ("spherical" weights) through `surface_from_facet_values`;
@@ -37,7 +40,7 @@
 /// (`PMP::self_intersections`); for ours also the worst over every level 0..J.
 /// cc and χ = V − E + F are counted on the result's vertex indices.
 ///
-/// `bench_fit_suite [--data DIR] [--shapes a,b] [--threads N] [--write-dir DIR]`;
+/// `bench_fit_suite [--data DIR] [--shapes a,b] [--variants clean,noisy,outliers] [--threads N] [--write-dir DIR]`;
 /// DIR holds `meshes/*.off` (or `data/meshes`, or the .off files); default
 /// `$SW_DATA_DIR`, else `data/` in the build directory. Exits 0 ("skipped")
 /// when the data set is not found.
@@ -479,10 +482,12 @@ std::string meshes_dir(const std::string& root, const std::string& probe) {
 }
 
 void usage() {
-  std::printf("usage: bench_fit_suite [--data DIR] [--shapes a,b,c] [--rows t1,t2] [--threads N] [--write-dir DIR]\n"
+  std::printf("usage: bench_fit_suite [--data DIR] [--shapes a,b,c] [--rows t1,t2] [--variants v1,v2] [--threads N]\n"
+              "                       [--write-dir DIR]\n"
               "  --rows: only the rows of these tokens (ours_sa_auto, ours_sa_l4, ours_dm_auto, ours_dm_l4,\n"
               "          ours_nn_l4, ours_wr_auto, ours_wr_l4, cgal_poisson, open3d_poisson,\n"
-              "          open3d_poisson_auto); default all\n");
+              "          open3d_poisson_auto); default all\n"
+              "  --variants: clouds among clean, noisy and outliers; default clean,noisy\n");
 }
 
 } // namespace
@@ -491,6 +496,7 @@ int main(int argc, char** argv) {
   std::string data, write_dir;
   std::vector<std::string> shapes(std::begin(default_shapes), std::end(default_shapes));
   std::vector<std::string> only; // row tokens; empty: all
+  std::vector<std::string> variants{"clean", "noisy"};
   int threads = 0;
   for (int i = 1; i < argc; ++i) {
     const std::string a = argv[i];
@@ -504,6 +510,7 @@ int main(int argc, char** argv) {
     if (a == "--data") data = value();
     else if (a == "--shapes") shapes = split(value());
     else if (a == "--rows") only = split(value());
+    else if (a == "--variants") variants = split(value());
     else if (a == "--threads") threads = std::atoi(value().c_str());
     else if (a == "--write-dir") write_dir = value();
     else if (a == "-h" || a == "--help") return usage(), 0;
@@ -513,7 +520,13 @@ int main(int argc, char** argv) {
       return 2;
     }
   }
-  if (shapes.empty()) return usage(), 2;
+  if (shapes.empty() || variants.empty()) return usage(), 2;
+  for (const auto& v : variants)
+    if (v != "clean" && v != "noisy" && v != "outliers") {
+      std::fprintf(stderr, "bench_fit_suite: unknown variant %s\n", v.c_str());
+      usage();
+      return 2;
+    }
   for (const auto& t : only) {
     static const char* const tokens[] = {"ours_sa_auto", "ours_sa_l4", "ours_dm_auto", "ours_dm_l4", "ours_nn_l4",
                                          "ours_wr_auto", "ours_wr_l4", "cgal_poisson", "open3d_poisson",
@@ -602,8 +615,23 @@ int main(int argc, char** argv) {
         p = Point(p.x() + dx, p.y() + dy, p.z() + dz);
       }
     }
-    for (const char* variant : {"clean", "noisy"}) {
-      const std::vector<Point>& cloud = std::string(variant) == "clean" ? clean : noisy;
+    // stray returns: 0.2 % more points, at least 8, uniform in the box widened by
+    // a quarter of its size on each side
+    std::vector<Point> strays = clean;
+    {
+      const CGAL::Bbox_3 b = CGAL::bbox_3(clean.begin(), clean.end());
+      std::mt19937 rng(20261224);
+      std::uniform_real_distribution<double> u(-0.25, 1.25);
+      const std::size_t extra = std::max<std::size_t>(8, clean.size() / 500);
+      for (std::size_t i = 0; i < extra; ++i) {
+        const double fx = u(rng), fy = u(rng), fz = u(rng); // in this order
+        strays.emplace_back(b.xmin() + fx * (b.xmax() - b.xmin()), b.ymin() + fy * (b.ymax() - b.ymin()),
+                            b.zmin() + fz * (b.zmax() - b.zmin()));
+      }
+    }
+    for (const std::string& vs : variants) {
+      const char* variant = vs.c_str();
+      const std::vector<Point>& cloud = vs == "clean" ? clean : vs == "noisy" ? noisy : strays;
       Summary s{in.name, variant, {}};
       const std::string stem = in.name + "_" + variant + "_";
       auto keep = [&](Row r, const Mesh* m) {
@@ -633,7 +661,7 @@ int main(int argc, char** argv) {
         Mesh m;
         keep(run_ours(in, cloud, SW::Fitting_method::Surface_attraction, level, m, false, true), &m);
       }
-      if (wanted("cgal_poisson")) {
+      if (wanted("cgal_poisson") && vs != "outliers") { // the mesh's normals: none for the strays
         Mesh m;
         std::string note;
         Row r = run_cgal_poisson(in, cloud, m, note);
@@ -693,7 +721,7 @@ int main(int argc, char** argv) {
                 cell(ratio(s.rows, "ours_sa_l4", "cgal_poisson", &Row::back_mean)).c_str(),
                 cell(ratio(s.rows, "ours_sa_l4", "open3d_poisson", &Row::back_p99)).c_str(),
                 cell(ratio(s.rows, "ours_sa_l4", "open3d_poisson", &Row::seconds)).c_str(),
-                s.variant == std::string("clean") ? fmt("%.1f", run_s).c_str() : "");
+                s.variant == variants.front() ? fmt("%.1f", run_s).c_str() : "");
   }
 
   // Geometric means over the suite, for each of our four runs.

@@ -266,6 +266,80 @@ TEST(WrapStart, RepeatedPointsAreWrappedOnce) {
   EXPECT_EQ(fit.dome.repeated_points, 39999u);
 }
 
+// A scan's stray returns: 8 points scattered around the U, up to a third of its
+// size away, and a tight cluster of 30 beside it. Each gets a wrap component of
+// its own, which is left out: the wrap of the U holds at the first steps of the
+// ladder, as without them (refused, the ladder climbed to its top and the fit
+// fell back on the sphere, with its web between the arms).
+TEST(WrapStart, StrayPointsApartFromTheObjectAreLeftOut) {
+  const auto u = SY::Capsule_union<K>::u_shape();
+  const auto clean = u.sample(20000, 5).points;
+  auto pts = clean;
+  double lo[3], hi[3];
+  for (int c = 0; c < 3; ++c) lo[c] = hi[c] = clean[0][c];
+  for (const auto& p : clean)
+    for (int c = 0; c < 3; ++c) lo[c] = std::min(lo[c], p[c]), hi[c] = std::max(hi[c], p[c]);
+  const double corner[8][3] = {{-0.3, -0.3, -0.3}, {1.3, -0.2, 0.5}, {0.5, 1.3, -0.3}, {-0.2, 0.5, 1.3},
+                               {1.3, 1.3, 1.3},    {0.5, -0.3, 1.2}, {1.2, 0.5, -0.3}, {-0.3, 1.2, 0.5}};
+  for (const auto& f : corner)
+    pts.emplace_back(lo[0] + f[0] * (hi[0] - lo[0]), lo[1] + f[1] * (hi[1] - lo[1]), lo[2] + f[2] * (hi[2] - lo[2]));
+  for (int i = 0; i < 30; ++i) // a cluster 1 % of the box wide, a fifth of the box beyond its top
+    pts.emplace_back(lo[0] + (0.5 + 0.01 * (i % 3)) * (hi[0] - lo[0]), lo[1] + (0.5 + 0.01 * (i / 3 % 3)) * (hi[1] - lo[1]),
+                     hi[2] + (0.2 + 0.01 * (i / 9)) * (hi[2] - lo[2]));
+  const auto start_clean = SW::compute_wrap_start(clean, 4);
+  const auto start = SW::compute_wrap_start(pts, 4);
+  // the same absolute alpha as the clean cloud's, or the next step's (the stray
+  // points widen the box the ladder is relative to)
+  EXPECT_LE(start.alpha, 1.5 * start_clean.alpha + 1e-12);
+  EXPECT_LE(start.attempts, 2);
+  const auto fit = SW::fit_geodesic_dome_from_wrap(pts, SWP::level(4));
+  EXPECT_EQ(fit.start, SW::Fit_start::Wrap) << fit.sphere_reason;
+  EXPECT_EQ(fit.dome.history.back().crossing_faces, 0);
+  // the arms reached, as from the clean cloud (UShapeIsReachedWithoutAWebAndEmbedded)
+  SW::Icosahedral_hierarchy h(4);
+  const auto model = SW::make_multiresolution_model(fit.dome, "spherical");
+  EXPECT_EQ(self_intersections_at(h, model, 4), 0u);
+  Mesh m;
+  SW::surface_from_facet_values(h, 4, model.level_points(4), m);
+  using Tree = CGAL::AABB_tree<CGAL::AABB_traits<K, CGAL::AABB_face_graph_triangle_primitive<Mesh>>>;
+  Tree tree(faces(m).first, faces(m).second, m);
+  double reach = 0;
+  for (const auto& p : u.sample(20000, 99).points) reach = std::max(reach, std::sqrt(tree.squared_distance(p)) / u.bounding_radius());
+  std::printf("stray points: alpha %.4f (clean %.4f), %d attempts, truth -> surface max %.3f R\n", start.alpha,
+              start_clean.alpha, start.attempts, reach);
+  EXPECT_LT(reach, 0.06);
+}
+
+// The components of a mesh with their areas, and one of them alone: what the
+// wrap start keeps of a wrap.
+TEST(WrapStart, MeshComponentsAndTheirAreas) {
+  SW::internal::Closed_mesh tet;
+  tet.points = {{0, 0, 0}, {1, 0, 0}, {0, 1, 0}, {0, 0, 1}};
+  tet.faces = {{0, 2, 1}, {0, 1, 3}, {0, 3, 2}, {1, 2, 3}};
+  const auto one = SW::internal::mesh_components(tet);
+  ASSERT_EQ(one.first_vertex.size(), 1u);
+  EXPECT_NEAR(one.area[0], 1.5 + std::sqrt(3.0) / 2, 1e-14);
+  // the tetrahedron, then an octahedron of 8 faces (√3/2 each) beside it
+  auto two = tet;
+  const std::array<std::array<double, 3>, 6> oct = {{{5, 0, 0}, {7, 0, 0}, {6, 1, 0}, {6, -1, 0}, {6, 0, 1}, {6, 0, -1}}};
+  for (const auto& p : oct) two.points.push_back(p);
+  const std::size_t o = 4;
+  for (std::size_t a : {2, 3})
+    for (std::size_t b : {4, 5}) {
+      two.faces.push_back({o + 0, o + a, o + b});
+      two.faces.push_back({o + 1, o + b, o + a});
+    }
+  const auto c = SW::internal::mesh_components(two);
+  ASSERT_EQ(c.first_vertex.size(), 2u);
+  EXPECT_EQ(c.first_vertex[1], 4u);
+  EXPECT_NEAR(c.area[1], 4 * std::sqrt(3.0), 1e-13);
+  const auto big = SW::internal::mesh_component(two, c, 1);
+  EXPECT_EQ(big.points.size(), 6u);
+  EXPECT_EQ(big.faces.size(), 8u);
+  EXPECT_EQ(big.points[0], oct[0]);
+  EXPECT_FALSE(SW::internal::connected(two));
+}
+
 // coarse_level sets the wrap's level only; coarse_to_fine(false) wraps at J itself.
 TEST(FitFromWrap, CoarseLevelAndCoarseToFineApplyToTheWrap) {
   const auto u = SY::Capsule_union<K>::u_shape();

@@ -24,10 +24,13 @@
 /// without folds and with its area spread evenly (internal/spherical_parameterization.h),
 /// so that a limb gets its share of the nodes. The fit then pulls these nodes
 /// onto the points. The wrap's alpha is taken from the ladder 3/100 × 1.5^i of the
-/// bounding-box diagonal (i = 0..4), from the largest value not above 2/3 of the
-/// cloud's spacing (`Wrap_start::relative_spacing`) upwards, until the wrap is one closed
-/// genus-0 surface: a smaller alpha slips between the points of a sparse cloud and
-/// opens handles into it, and costs the most to compute.
+/// bounding-box diagonal (i = 0..4; the box of the points the fit keeps, without
+/// its isolated outliers), from the largest value not above 2/3 of the cloud's
+/// spacing (`Wrap_start::relative_spacing`) upwards, until the wrap's largest
+/// component is a closed genus-0 surface with at least 95 % of the wrap's area: a
+/// smaller alpha slips between the points of a sparse cloud and opens handles into
+/// it, and costs the most to compute. A stray point or a small cluster apart from
+/// the object gets a small component of its own, left out.
 ///
 /// The wraps (one to five of them; two at a time with `CGAL::Parallel_tag` and more
 /// than one thread) and the descent (sequential) cost about as much as the fit
@@ -92,6 +95,11 @@ constexpr int last_ladder_step = 4;
 /// suite's sparser clouds opened handles (the costliest wraps, thrown away), and
 /// where they held the fits from them were about as close to the points (doc/fitting.md §0).
 inline double ladder_alpha(int i) { return 0.03 * std::pow(1.5, i); }
+/// The share of a wrap's area that its largest component must have to serve as
+/// the start: a cluster apart from the object has a small wrap of its own, while
+/// two parts of comparable size are not one object the dome could take the shape
+/// of (nor is an inner shell beside the object's own: its void is not fitted).
+constexpr double min_wrap_share = 0.95;
 
 /// The first step of `first`..`last` for which `holds(step, result)` is true
 /// (its result in `result`), or -1. With `parallel` and more than one thread
@@ -133,7 +141,17 @@ Wrap_start<K> wrap_start_of_validated(const std::vector<Fit_point>& validated, i
   for (int c = 0; c < 3; ++c) lo[c] = hi[c] = search.point(0)[c];
   for (std::size_t i = 0; i < search.size(); ++i)
     for (int c = 0; c < 3; ++c) lo[c] = std::min(lo[c], search.point(i)[c]), hi[c] = std::max(hi[c], search.point(i)[c]);
-  const double diag = box_diagonal(lo, hi);
+  // The alphas are relative to the diagonal of the box of the points the fit
+  // pulls with (`inliers`): stray points far from the object would widen the
+  // box, and every alpha of the ladder with it.
+  const double diag = [&] {
+    const std::vector<std::size_t> in = inliers<parallel>(validated, Fit_settings().outlier_ratio);
+    double a[3], b[3];
+    for (int c = 0; c < 3; ++c) a[c] = b[c] = validated[in[0]][std::size_t(c)];
+    for (std::size_t i : in)
+      for (int c = 0; c < 3; ++c) a[c] = std::min(a[c], validated[i][std::size_t(c)]), b[c] = std::max(b[c], validated[i][std::size_t(c)]);
+    return box_diagonal(a, b);
+  }();
   // One point per cell of a grid of diag / 200, a sixth of the smallest alpha
   // tried: the wrap moves by less than a cell, the fit then pulls it onto every
   // point, and the wrap's cost and memory stay bounded on millions of points.
@@ -142,7 +160,7 @@ Wrap_start<K> wrap_start_of_validated(const std::vector<Fit_point>& validated, i
     const double cell = diag / 200;
     std::vector<std::pair<std::array<std::int64_t, 3>, std::size_t>> keyed(search.size());
     for (std::size_t i = 0; i < search.size(); ++i) {
-      for (int c = 0; c < 3; ++c) keyed[i].first[std::size_t(c)] = std::int64_t((search.point(i)[c] - lo[c]) / cell);
+      for (int c = 0; c < 3; ++c) keyed[i].first[std::size_t(c)] = std::int64_t(std::floor((search.point(i)[c] - lo[c]) / cell));
       keyed[i].second = i;
     }
     std::sort(keyed.begin(), keyed.end());
@@ -171,7 +189,11 @@ Wrap_start<K> wrap_start_of_validated(const std::vector<Fit_point>& validated, i
     std::nth_element(d.begin(), d.begin() + std::ptrdiff_t(q), d.end());
     out.relative_spacing = d[q] / diag;
   }
-  // The wrap at a relative alpha, kept when it is one closed genus-0 surface.
+  // The wrap at a relative alpha, kept when its largest component is a closed
+  // genus-0 surface with at least `min_wrap_share` of its area: the others wrap
+  // stray points or small clusters apart from the object (a scanner's stray
+  // returns), each in a small component of its own; were they refused, the
+  // ladder would climb to an alpha that swallows them with the object's detail.
   const auto genus0_wrap = [&](int step, Closed_mesh& wrap) {
     wrap = Closed_mesh();
     CGAL::Surface_mesh<EK::Point_3> w;
@@ -179,22 +201,28 @@ Wrap_start<K> wrap_start_of_validated(const std::vector<Fit_point>& validated, i
     // offset alpha / 15, twice the manual's alpha / 30: fewer refinement steps, and
     // the fit pulls the nodes onto the points anyway
     CGAL::alpha_wrap_3(cloud, alpha, alpha / 15, w);
-    const long chi = long(w.number_of_vertices()) - long(w.number_of_edges()) + long(w.number_of_faces());
-    if (chi != 2 || w.is_empty() || !CGAL::is_closed(w) || !CGAL::is_triangle_mesh(w)) return false;
+    if (w.is_empty() || !CGAL::is_closed(w) || !CGAL::is_triangle_mesh(w)) return false;
+    Closed_mesh all;
     std::vector<std::size_t> index(w.number_of_vertices() + w.number_of_removed_vertices());
     for (auto v : w.vertices()) {
-      index[v] = wrap.points.size();
+      index[v] = all.points.size();
       const auto& p = w.point(v);
-      wrap.points.push_back({p.x(), p.y(), p.z()});
+      all.points.push_back({p.x(), p.y(), p.z()});
     }
     for (auto f : w.faces()) {
       std::array<std::size_t, 3> t{};
       std::size_t i = 0;
       for (auto v : CGAL::vertices_around_face(w.halfedge(f), w)) t[i++] = index[v];
-      wrap.faces.push_back(t);
+      all.faces.push_back(t);
     }
-    // one component: χ = 2 of the whole could also be two spheres and a torus
-    return connected(wrap);
+    const Mesh_components cc = mesh_components(all);
+    const std::size_t big = std::size_t(std::max_element(cc.area.begin(), cc.area.end()) - cc.area.begin());
+    wrap = mesh_component(all, cc, big);
+    // χ = V − E + F with E = 3F/2 on a closed triangle mesh
+    if (long(wrap.points.size()) - long(wrap.faces.size() / 2) != 2) return false;
+    double total = 0;
+    for (double a : cc.area) total += a;
+    return cc.area[big] >= min_wrap_share * total;
   };
   int first = 0;
   while (first < last_ladder_step && ladder_alpha(first + 1) <= out.relative_spacing / 1.5) ++first;

@@ -75,8 +75,14 @@ inline std::vector<std::array<std::size_t, 3>> closed_genus0_adjacency(const Clo
   return across;
 }
 
-/// True when the mesh is one connected component.
-inline bool connected(const Closed_mesh& m) {
+/// The connected components of a mesh (vertices joined by its faces).
+struct Mesh_components {
+  std::vector<std::size_t> of_vertex;    ///< component of each vertex, 0, 1, … in the order of their first vertex
+  std::vector<std::size_t> first_vertex; ///< the first vertex of each component
+  std::vector<double> area;              ///< the area of each component's faces
+};
+
+inline Mesh_components mesh_components(const Closed_mesh& m) {
   std::vector<std::size_t> parent(m.points.size());
   for (std::size_t i = 0; i < parent.size(); ++i) parent[i] = i;
   const auto root = [&](std::size_t x) {
@@ -85,9 +91,32 @@ inline bool connected(const Closed_mesh& m) {
   };
   for (const auto& f : m.faces)
     for (int i = 1; i < 3; ++i) parent[root(f[std::size_t(i)])] = root(f[0]);
-  std::size_t roots = 0;
-  for (std::size_t i = 0; i < parent.size(); ++i) roots += root(i) == i;
-  return roots == 1;
+  constexpr std::size_t none = std::size_t(-1);
+  std::vector<std::size_t> id(parent.size(), none);
+  Mesh_components c;
+  c.of_vertex.assign(parent.size(), 0);
+  for (std::size_t i = 0; i < parent.size(); ++i) {
+    std::size_t& r = id[root(i)];
+    if (r == none) r = c.first_vertex.size(), c.first_vertex.push_back(i);
+    c.of_vertex[i] = r;
+  }
+  c.area.assign(c.first_vertex.size(), 0.0);
+  for (const auto& f : m.faces) c.area[c.of_vertex[f[0]]] += triangle_area(m.points[f[0]], m.points[f[1]], m.points[f[2]]);
+  return c;
+}
+
+/// True when the mesh is one connected component.
+inline bool connected(const Closed_mesh& m) { return mesh_components(m).first_vertex.size() == 1; }
+
+/// Component `which` of `m` alone, its vertices renumbered in their order in `m`.
+inline Closed_mesh mesh_component(const Closed_mesh& m, const Mesh_components& c, std::size_t which) {
+  Closed_mesh out;
+  std::vector<std::size_t> index(m.points.size(), 0);
+  for (std::size_t i = 0; i < m.points.size(); ++i)
+    if (c.of_vertex[i] == which) index[i] = out.points.size(), out.points.push_back(m.points[i]);
+  for (const auto& f : m.faces)
+    if (c.of_vertex[f[0]] == which) out.faces.push_back({index[f[0]], index[f[1]], index[f[2]]});
+  return out;
 }
 
 /// Unit-sphere positions of the mesh's vertices (see the file's comment);
