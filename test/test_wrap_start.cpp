@@ -292,6 +292,8 @@ TEST(WrapStart, StrayPointsApartFromTheObjectAreLeftOut) {
   // points widen the box the ladder is relative to)
   EXPECT_LE(start.alpha, 1.5 * start_clean.alpha + 1e-12);
   EXPECT_LE(start.attempts, 2);
+  EXPECT_EQ(start_clean.components_left_out, 0u);
+  EXPECT_GE(start.components_left_out, 5u); // the 8 strays and the cluster, unless some share a component
   const auto fit = SW::fit_geodesic_dome_from_wrap(pts, SWP::level(4));
   EXPECT_EQ(fit.start, SW::Fit_start::Wrap) << fit.sphere_reason;
   EXPECT_EQ(fit.dome.history.back().crossing_faces, 0);
@@ -305,14 +307,26 @@ TEST(WrapStart, StrayPointsApartFromTheObjectAreLeftOut) {
   Tree tree(faces(m).first, faces(m).second, m);
   double reach = 0;
   for (const auto& p : u.sample(20000, 99).points) reach = std::max(reach, std::sqrt(tree.squared_distance(p)) / u.bounding_radius());
-  std::printf("stray points: alpha %.4f (clean %.4f), %d attempts, truth -> surface max %.3f R\n", start.alpha,
-              start_clean.alpha, start.attempts, reach);
+  std::printf("stray points: alpha %.4f (clean %.4f), %d attempts, %zu components left out, truth -> surface max %.3f R\n",
+              start.alpha, start_clean.alpha, start.attempts, start.components_left_out, reach);
   EXPECT_LT(reach, 0.06);
 }
 
-// The components of a mesh with their areas, and one of them alone: what the
-// wrap start keeps of a wrap.
-TEST(WrapStart, MeshComponentsAndTheirAreas) {
+// Two spheres far apart, of the same size: neither is the object, at any alpha
+// of the ladder (its largest is smaller than the gap), so there is no start.
+TEST(WrapStart, TwoPartsOfComparableSizeAreNotAStart) {
+  auto pts = SY::Sphere<K>(1.0).sample(3000, 21).points;
+  const auto other = SY::Sphere<K>(1.0).sample(3000, 22).points;
+  for (const auto& p : other) pts.emplace_back(p.x() + 6, p.y(), p.z());
+  EXPECT_THROW(SW::compute_wrap_start(pts, 3), SW::Invalid_input);
+  const auto fit = SW::fit_geodesic_dome_from_wrap(pts, SWP::level(3));
+  EXPECT_EQ(fit.start, SW::Fit_start::Sphere);
+}
+
+// The components of a mesh with their areas, one of them alone, and the inside
+// test that tells a shell nested in the start from a part apart from it: what
+// the wrap start keeps of a wrap.
+TEST(WrapStart, MeshComponentsAndInside) {
   SW::internal::Closed_mesh tet;
   tet.points = {{0, 0, 0}, {1, 0, 0}, {0, 1, 0}, {0, 0, 1}};
   tet.faces = {{0, 2, 1}, {0, 1, 3}, {0, 3, 2}, {1, 2, 3}};
@@ -337,6 +351,11 @@ TEST(WrapStart, MeshComponentsAndTheirAreas) {
   EXPECT_EQ(big.points.size(), 6u);
   EXPECT_EQ(big.faces.size(), 8u);
   EXPECT_EQ(big.points[0], oct[0]);
+  EXPECT_TRUE(SW::internal::inside_closed_mesh(big, {6, 0.1, 0.05}));
+  EXPECT_FALSE(SW::internal::inside_closed_mesh(big, {0.1, 0.1, 0.1}));
+  EXPECT_TRUE(SW::internal::inside_closed_mesh(tet, {0.1, 0.1, 0.1}));
+  EXPECT_FALSE(SW::internal::inside_closed_mesh(tet, {0.5, 0.5, 0.5}));
+  EXPECT_FALSE(SW::internal::inside_closed_mesh(tet, {-0.1, 0.1, 0.1}));
   EXPECT_FALSE(SW::internal::connected(two));
 }
 

@@ -27,10 +27,11 @@
 /// bounding-box diagonal (i = 0..4; the box of the points the fit keeps, without
 /// its isolated outliers), from the largest value not above 2/3 of the cloud's
 /// spacing (`Wrap_start::relative_spacing`) upwards, until the wrap's largest
-/// component is a closed genus-0 surface with at least 95 % of the wrap's area: a
-/// smaller alpha slips between the points of a sparse cloud and opens handles into
-/// it, and costs the most to compute. A stray point or a small cluster apart from
-/// the object gets a small component of its own, left out.
+/// component is a closed genus-0 surface with at least 95 % of the wrap's area, the
+/// components nested in it included: a smaller alpha slips between the points of a
+/// sparse cloud and opens handles into it, and costs the most to compute. A stray
+/// point or a small cluster apart from the object gets a small component of its
+/// own, left out, as is a shell left inside the object.
 ///
 /// The wraps (one to five of them; two at a time with `CGAL::Parallel_tag` and more
 /// than one thread) and the descent (sequential) cost about as much as the fit
@@ -85,6 +86,7 @@ struct Wrap_start {
   std::size_t wrap_vertices = 0;          ///< vertices of the genus-0 wrap
   int attempts = 0;                       ///< steps of the alpha ladder tried until one had genus 0
   double relative_spacing = 0;            ///< 99th percentile of the distance to the 6th nearest point / diagonal
+  std::size_t components_left_out = 0;    ///< wrap components left out: stray points apart from the object, shells inside it
 };
 
 namespace internal {
@@ -95,10 +97,11 @@ constexpr int last_ladder_step = 4;
 /// suite's sparser clouds opened handles (the costliest wraps, thrown away), and
 /// where they held the fits from them were about as close to the points (doc/fitting.md §0).
 inline double ladder_alpha(int i) { return 0.03 * std::pow(1.5, i); }
-/// The share of a wrap's area that its largest component must have to serve as
-/// the start: a cluster apart from the object has a small wrap of its own, while
-/// two parts of comparable size are not one object the dome could take the shape
-/// of (nor is an inner shell beside the object's own: its void is not fitted).
+/// The share of a wrap's area that its largest component, with the components
+/// nested in it, must have to serve as the start: a cluster apart from the object
+/// has a small wrap of its own, while two parts of comparable size are not one
+/// object the dome could take the shape of. A shell the wrap leaves inside the
+/// object (a void it closed off) is nested in the start, and not fitted.
 constexpr double min_wrap_share = 0.95;
 
 /// The first step of `first`..`last` for which `holds(step, result)` is true
@@ -190,10 +193,13 @@ Wrap_start<K> wrap_start_of_validated(const std::vector<Fit_point>& validated, i
     out.relative_spacing = d[q] / diag;
   }
   // The wrap at a relative alpha, kept when its largest component is a closed
-  // genus-0 surface with at least `min_wrap_share` of its area: the others wrap
-  // stray points or small clusters apart from the object (a scanner's stray
-  // returns), each in a small component of its own; were they refused, the
-  // ladder would climb to an alpha that swallows them with the object's detail.
+  // genus-0 surface with, nested components included, at least `min_wrap_share`
+  // of its area: the others wrap stray points or small clusters apart from the
+  // object (a scanner's stray returns), each in a small component of its own;
+  // were they refused, the ladder would climb to an alpha that swallows them
+  // with the object's detail. `apart`: per step, the components left out (each
+  // step is wrapped once, by one task).
+  std::array<std::size_t, last_ladder_step + 1> apart{};
   const auto genus0_wrap = [&](int step, Closed_mesh& wrap) {
     wrap = Closed_mesh();
     CGAL::Surface_mesh<EK::Point_3> w;
@@ -222,7 +228,18 @@ Wrap_start<K> wrap_start_of_validated(const std::vector<Fit_point>& validated, i
     if (long(wrap.points.size()) - long(wrap.faces.size() / 2) != 2) return false;
     double total = 0;
     for (double a : cc.area) total += a;
-    return cc.area[big] >= min_wrap_share * total;
+    apart[std::size_t(step)] = cc.area.size() - 1;
+    // the area apart from the start, less the components nested in it (shells
+    // the wrap leaves inside the object), tested largest first until it is small
+    double outside = total - cc.area[big];
+    std::vector<std::size_t> order(cc.area.size());
+    for (std::size_t c = 0; c < order.size(); ++c) order[c] = c;
+    std::sort(order.begin(), order.end(), [&](std::size_t a, std::size_t b) { return cc.area[a] > cc.area[b]; });
+    for (std::size_t c : order) {
+      if (outside <= (1 - min_wrap_share) * total) break;
+      if (c != big && inside_closed_mesh(wrap, all.points[cc.first_vertex[c]])) outside -= cc.area[c];
+    }
+    return outside <= (1 - min_wrap_share) * total;
   };
   int first = 0;
   while (first < last_ladder_step && ladder_alpha(first + 1) <= out.relative_spacing / 1.5) ++first;
@@ -235,6 +252,7 @@ Wrap_start<K> wrap_start_of_validated(const std::vector<Fit_point>& validated, i
   out.relative_alpha = ladder_alpha(step);
   out.alpha = out.relative_alpha * diag;
   out.wrap_vertices = wrap.points.size();
+  out.components_left_out = apart[std::size_t(step)];
   const auto S = parameterize_on_sphere(wrap);
   const Icosahedral_hierarchy h(level);
   for (const auto& p : resample_on_hierarchy(wrap, S, h, level)) out.nodes.emplace_back(p[0], p[1], p[2]);

@@ -119,6 +119,28 @@ inline Closed_mesh mesh_component(const Closed_mesh& m, const Mesh_components& c
   return out;
 }
 
+/// Whether p is inside the closed mesh m: the parity of the crossings of a ray
+/// from p, in a direction no axis-aligned or diagonal geometry lines up with, so
+/// that a ray through an edge or a vertex is as unlikely as it can be.
+inline bool inside_closed_mesh(const Closed_mesh& m, const V3& p) {
+  const V3 d = unit({0.5773502691896257, 0.6215340526467102, 0.5295794398405181});
+  std::size_t crossings = 0;
+  for (const auto& f : m.faces) { // Möller–Trumbore
+    const V3 &a = m.points[f[0]], &b = m.points[f[1]], &c = m.points[f[2]];
+    const V3 e1 = sub(b, a), e2 = sub(c, a), q = cross(d, e2);
+    const double dt = dot(e1, q);
+    if (dt == 0) continue;
+    const V3 t = sub(p, a);
+    const double u = dot(t, q) / dt;
+    if (u < 0 || u > 1) continue;
+    const V3 r = cross(t, e1);
+    const double v = dot(d, r) / dt;
+    if (v < 0 || u + v > 1) continue;
+    crossings += dot(e2, r) / dt > 0;
+  }
+  return crossings % 2 == 1;
+}
+
 /// Unit-sphere positions of the mesh's vertices (see the file's comment);
 /// `descent_iterations` sweeps of area-distortion descent.
 inline std::vector<std::array<double, 3>> parameterize_on_sphere(const Closed_mesh& m, int descent_iterations = 600) {
