@@ -150,13 +150,17 @@ Lap timed_memcpy(void* dst, const void* src, std::size_t bytes) {
 /// of its pages, copy); freed after the timing, as the transform's result is.
 /// With `huge_pages`, the buffer is first advised to use huge pages as the
 /// transform's results are (`internal::reserve_with_huge_pages`): the second
-/// baseline, which separates the allocation strategy from the transform.
+/// baseline, which separates the allocation strategy from the transform. With
+/// `src` null, each 4 KiB page of the buffer is written once instead of copied
+/// into: the first touch alone (the kernel's zero fill of fresh pages).
 Lap timed_fresh_copy(const void* src, std::size_t bytes, bool huge_pages = false) {
   std::unique_ptr<unsigned char[]> dst;
   return timed([&] {
     dst.reset(new unsigned char[bytes]); // default-initialised: not written before the memcpy
     if (huge_pages && bytes >= SW::internal::huge_page_buffer_bytes) SW::internal::advise_huge_pages(dst.get(), bytes);
-    std::memcpy(dst.get(), src, bytes);
+    if (src) std::memcpy(dst.get(), src, bytes);
+    else
+      for (std::size_t i = 0; i < bytes; i += 4096) dst[i] = 1;
     benchmark::DoNotOptimize(dst.get());
   });
 }
@@ -434,39 +438,23 @@ void BM_crc32(benchmark::State& state) {
 BENCHMARK(BM_crc32)->UseManualTime()->Unit(benchmark::kMillisecond);
 
 /// The floor under the value-returning rows: what a call that returns F_J new
-/// values pays beside a memcpy into touched memory, whatever it computes. A
-/// buffer of F_J · 24 bytes allocated and advised to use huge pages as the
-/// results are (`internal::reserve_with_huge_pages`), then either touched once
-/// per 4 KiB page (`touch`: the kernel's zero fill of fresh pages, nothing
-/// else) or filled by a memcpy (`fresh_memcpy`: the cheapest copy a
-/// value-returning function could make); both against a memcpy of the same
-/// bytes into memory already touched. Each buffer is freed outside the timing.
+/// values pays beside a memcpy into touched memory, whatever it computes. A fresh
+/// buffer of F_J · 24 bytes advised to use huge pages as the results are, either
+/// touched once per 4 KiB page (`touch`: the kernel's zero fill of fresh pages,
+/// nothing else) or filled by a memcpy (`fresh_memcpy`: the cheapest copy a
+/// value-returning function could make), both `timed_fresh_copy`; against a
+/// memcpy of the same bytes into memory already touched.
 void BM_first_touch(benchmark::State& state) {
   const std::size_t bytes = SW::number_of_facets(int(state.range(0))) * sizeof(Point);
   const std::vector<unsigned char> src(bytes, 1);
   std::vector<unsigned char> touched(bytes, 2);
   double touch_s = 0, fresh_s = 0, copy_s = 0;
-  const auto fresh = [&](bool copy) {
-    std::unique_ptr<unsigned char[]> dst(new unsigned char[bytes]); // not written before the timing
-    SW::internal::advise_huge_pages(dst.get(), bytes);
-    const auto t0 = std::chrono::steady_clock::now();
-    if (copy) std::memcpy(dst.get(), src.data(), bytes);
-    else
-      for (std::size_t i = 0; i < bytes; i += 4096) dst[i] = 1;
-    benchmark::DoNotOptimize(dst.get());
-    benchmark::ClobberMemory();
-    return std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-  };
   for (auto _ : state) {
-    const double t = fresh(false);
-    touch_s += t;
-    fresh_s += fresh(true);
-    const auto t0 = std::chrono::steady_clock::now();
-    std::memcpy(touched.data(), src.data(), bytes);
-    benchmark::DoNotOptimize(touched.data());
-    benchmark::ClobberMemory();
-    copy_s += std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-    state.SetIterationTime(t);
+    const Lap touch = timed_fresh_copy(nullptr, bytes, true);
+    touch_s += touch.wall;
+    fresh_s += timed_fresh_copy(src.data(), bytes, true).wall;
+    copy_s += timed_memcpy(touched.data(), src.data(), bytes).wall;
+    state.SetIterationTime(touch.wall);
   }
   state.counters["touch_over_memcpy"] = touch_s / copy_s;
   state.counters["fresh_memcpy_over_memcpy"] = fresh_s / copy_s;

@@ -173,8 +173,8 @@ TEST(SphericalParameterization, RefusesOpenNonManifoldAndHigherGenusMeshes) {
   for (const auto& p : m.points) two.points.push_back({p[0] + 3, p[1], p[2]});
   for (const auto& f : m.faces) two.faces.push_back({f[0] + n, f[1] + n, f[2] + n});
   EXPECT_THROW(SW::internal::parameterize_on_sphere(two), SW::Invalid_input);
-  EXPECT_TRUE(SW::internal::connected(m));
-  EXPECT_FALSE(SW::internal::connected(two));
+  EXPECT_EQ(SW::internal::mesh_components(m).first_vertex.size(), 1u);
+  EXPECT_EQ(SW::internal::mesh_components(two).first_vertex.size(), 2u);
 }
 
 // The U's two arms: a dome shrunk from a sphere spans the gap between them.
@@ -356,7 +356,7 @@ TEST(WrapStart, MeshComponentsAndInside) {
   EXPECT_TRUE(SW::internal::inside_closed_mesh(tet, {0.1, 0.1, 0.1}));
   EXPECT_FALSE(SW::internal::inside_closed_mesh(tet, {0.5, 0.5, 0.5}));
   EXPECT_FALSE(SW::internal::inside_closed_mesh(tet, {-0.1, 0.1, 0.1}));
-  EXPECT_FALSE(SW::internal::connected(two));
+  EXPECT_EQ(SW::internal::mesh_components(two).first_vertex.size(), 2u);
 }
 
 // coarse_level sets the wrap's level only; coarse_to_fine(false) wraps at J itself.

@@ -170,15 +170,14 @@ int run(const std::vector<std::string>& argv) {
     SW::Wrap_fit<K> fit =
         SW::fit_geodesic_dome_from_wrap<CGAL::Parallel_if_available_tag>(cloud.points, SWP::level(J).visitor(std::ref(visitor)));
     char line[400];
+    const std::size_t apart = fit.wrap.components_left_out;
+    const std::string left_out =
+        apart == 0 ? std::string()
+                   : "; " + std::to_string(apart) + (apart == 1 ? " wrap component" : " wrap components") +
+                         " left out: stray points apart from the object, or shells inside it";
     if (fit.start == SW::Fit_start::Wrap)
       std::snprintf(line, sizeof line, "started at level %d from the alpha wrap (alpha %.4g of the diagonal, %zu vertices%s)",
-                    fit.wrap.level, fit.wrap.relative_alpha, fit.wrap.wrap_vertices,
-                    fit.wrap.components_left_out == 0
-                        ? ""
-                        : ("; " + std::to_string(fit.wrap.components_left_out) +
-                           (fit.wrap.components_left_out == 1 ? " wrap component" : " wrap components") +
-                           " left out: stray points apart from the object, or shells inside it")
-                              .c_str());
+                    fit.wrap.level, fit.wrap.relative_alpha, fit.wrap.wrap_vertices, left_out.c_str());
     else
       std::snprintf(line, sizeof line, "started from the sphere, not the alpha wrap: %s", fit.sphere_reason.c_str());
     start_line = line;

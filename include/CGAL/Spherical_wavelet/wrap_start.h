@@ -163,7 +163,7 @@ Wrap_start<K> wrap_start_of_validated(const std::vector<Fit_point>& validated, i
     const double cell = diag / 200;
     std::vector<std::pair<std::array<std::int64_t, 3>, std::size_t>> keyed(search.size());
     for (std::size_t i = 0; i < search.size(); ++i) {
-      for (int c = 0; c < 3; ++c) keyed[i].first[std::size_t(c)] = std::int64_t(std::floor((search.point(i)[c] - lo[c]) / cell));
+      for (int c = 0; c < 3; ++c) keyed[i].first[std::size_t(c)] = std::int64_t((search.point(i)[c] - lo[c]) / cell);
       keyed[i].second = i;
     }
     std::sort(keyed.begin(), keyed.end());

@@ -105,9 +105,6 @@ inline Mesh_components mesh_components(const Closed_mesh& m) {
   return c;
 }
 
-/// True when the mesh is one connected component.
-inline bool connected(const Closed_mesh& m) { return mesh_components(m).first_vertex.size() == 1; }
-
 /// Component `which` of `m` alone, its vertices renumbered in their order in `m`.
 inline Closed_mesh mesh_component(const Closed_mesh& m, const Mesh_components& c, std::size_t which) {
   Closed_mesh out;
