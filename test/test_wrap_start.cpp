@@ -20,6 +20,8 @@
 
 #include "cgal_data.h"
 
+#include <array>
+#include <atomic>
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
@@ -407,33 +409,40 @@ TEST(WrapStart, ArmadilloFromCgalDataHasNoWebAndIsEmbedded) {
   EXPECT_LT(wrap.far, 0.5 * sphere.far);
 }
 
-// The ladder's search, for every pattern of steps that hold and every first step:
-// the first step that holds and its result, or -1; two at a time the same.
-TEST(WrapStart, LadderSearchFindsTheFirstStepThatHolds) {
-  for (unsigned pattern = 0; pattern < 64; ++pattern)
-    for (int first = 0; first <= 5; ++first) {
-      int expected = -1;
-      for (int i = first; i <= 5 && expected < 0; ++i)
-        if (pattern >> i & 1u) expected = i;
-      const auto holds = [&](int step, int& result) {
-        result = 100 + step;
-        return bool(pattern >> step & 1u);
-      };
-      int r = -1;
-      const int seq = SW::internal::first_step_that_holds<false>(first, 5, holds, r);
-      EXPECT_EQ(seq, expected) << "pattern " << pattern << " first " << first;
-      if (seq >= 0) {
-        EXPECT_EQ(r, 100 + seq);
+// The ladder's search, for every pattern of steps that hold, of steps that look
+// at the next step's result to decide, and every first step: the first step
+// accepted, or -1, each step computed at most once; two at a time the same.
+TEST(WrapStart, LadderSearchFindsTheFirstAcceptedStep) {
+  constexpr int last = 4;
+  for (unsigned holds = 0; holds < 32; ++holds)
+    for (unsigned peeks = 0; peeks < 32; ++peeks)
+      for (int first = 0; first <= last; ++first) {
+        // a step that peeks is accepted when the next step holds
+        const auto accepted = [&](int i) {
+          return (holds >> i & 1u) && (!(peeks >> i & 1u) || i == last || (holds >> (i + 1) & 1u));
+        };
+        int expected = -1;
+        for (int i = first; i <= last && expected < 0; ++i)
+          if (accepted(i)) expected = i;
+        for (bool parallel : {false, true}) {
+          std::array<std::atomic<int>, last + 1> calls{};
+          const auto compute = [&](int step, int& result) {
+            ++calls[std::size_t(step)];
+            result = 100 + step;
+          };
+          const auto accept = [&](int step, const auto& at) {
+            EXPECT_EQ(at(step), 100 + step);
+            if (!(holds >> step & 1u)) return false;
+            if (!(peeks >> step & 1u) || step == last) return true;
+            return at(step + 1) == 101 + step && (holds >> (step + 1) & 1u);
+          };
+          std::vector<int> results;
+          const int got = parallel ? SW::internal::first_accepted_step<true, int>(first, last, compute, accept, results)
+                                   : SW::internal::first_accepted_step<false, int>(first, last, compute, accept, results);
+          EXPECT_EQ(got, expected) << "holds " << holds << " peeks " << peeks << " first " << first << " parallel " << parallel;
+          for (int i = 0; i <= last; ++i) EXPECT_LE(calls[std::size_t(i)].load(), 1) << "step " << i;
+        }
       }
-#ifdef CGAL_LINKED_WITH_TBB
-      r = -1;
-      const int par = SW::internal::first_step_that_holds<true>(first, 5, holds, r);
-      EXPECT_EQ(par, expected) << "pattern " << pattern << " first " << first;
-      if (par >= 0) {
-        EXPECT_EQ(r, 100 + par);
-      }
-#endif
-    }
 }
 
 #ifdef CGAL_LINKED_WITH_TBB
@@ -458,18 +467,44 @@ TEST(WrapStart, TwoAlphasAtATimeGiveTheSequentialStart) {
 }
 #endif
 
-// CGAL's hand, a fist of 1,197 vertices: its wrap start at level 4 crosses itself
-// between the fingers and smoothing does not undo it, so the fit starts from the
-// sphere, says why, and ends embedded.
-TEST(FitFromWrap, AStartThatCrossesItselfFallsBackOnTheSphere) {
+// CGAL's hand, a fist of 1,197 vertices, sparse on its back and between its
+// fingers: the alpha ball enters it at every alpha of the ladder and carves it
+// out, so that each wrap is a shell around both sides of its surface, too thin
+// for its alpha and with less than `min_volume_ratio` of the next step's volume
+// (the last step has no next). The fit starts from the sphere, says why, and ends
+// embedded. Taken, such a start crossed itself between the fingers.
+TEST(FitFromWrap, WrapsCarvedFromInsideAreRefusedForTheSphere) {
   std::string file;
   const std::vector<Point> hand = cgal_mesh_vertices("hand.off", file);
   if (hand.empty()) GTEST_SKIP() << "no " << file << " (install libcgal-demo and unpack its data.tar.gz there, or set SW_DATA_DIR)";
   const auto fit = SW::fit_geodesic_dome_from_wrap(hand, SWP::level(4));
   EXPECT_EQ(fit.start, SW::Fit_start::Sphere);
-  EXPECT_EQ(fit.wrap.nodes.size(), SW::number_of_facets(4)); // the wrap was computed
-  EXPECT_NE(fit.sphere_reason.find("crosses itself"), std::string::npos) << fit.sphere_reason;
+  EXPECT_TRUE(fit.wrap.nodes.empty());
+  EXPECT_NE(fit.sphere_reason.find("around the object's inside"), std::string::npos) << fit.sphere_reason;
   EXPECT_EQ(fit.dome.history.front().level, 0);
   EXPECT_EQ(fit.dome.history.back().crossing_faces, 0);
   EXPECT_EQ(fit.dome.nodes, SW::fit_geodesic_dome(hand, SWP::level(4)).nodes);
+}
+
+// A region without samples: the unit sphere without a cap of half-angle 0.15.
+// The wrap at the ladder's first alphas enters through the gap and carves the
+// ball out from inside (a genus-0 shell around both sides of the surface: taken,
+// its start left nodes 0.026 from the sphere); the ladder climbs to an alpha
+// that spans the gap, and the fit from it stays on the sphere.
+TEST(WrapStart, AGapInTheSamplingDoesNotLetTheWrapIn) {
+  std::vector<Point> pts;
+  for (const auto& p : SY::Sphere<K>(1.0).sample(3000, 3).points)
+    if (p.z() < std::cos(0.15)) pts.push_back(p);
+  const auto start = SW::compute_wrap_start(pts, 4);
+  EXPECT_GE(start.attempts, 2);
+  const auto fit = SW::fit_geodesic_dome_from_wrap(pts, SWP::level(4));
+  ASSERT_EQ(fit.start, SW::Fit_start::Wrap) << fit.sphere_reason;
+  EXPECT_EQ(fit.wrap.alpha, start.alpha);
+  EXPECT_EQ(fit.dome.history.back().crossing_faces, 0);
+  const auto model = SW::make_multiresolution_model(fit.dome, "spherical");
+  double worst = 0;
+  for (const auto& p : model.level_points(4)) worst = std::max(worst, std::abs(std::sqrt(CGAL::to_double(p.x() * p.x() + p.y() * p.y() + p.z() * p.z())) - 1));
+  std::printf("sphere with a gap: alpha %.4f of the diagonal after %d attempts, nodes within %.4f of the sphere\n",
+              start.relative_alpha, start.attempts, worst);
+  EXPECT_LT(worst, 0.015);
 }

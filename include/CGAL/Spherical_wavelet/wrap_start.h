@@ -24,16 +24,19 @@
 /// without folds and with its area spread evenly (internal/spherical_parameterization.h),
 /// so that a limb gets its share of the nodes. The fit then pulls these nodes
 /// onto the points. The wrap's alpha is taken from the ladder 3/100 × 1.5^i of the
-/// bounding-box diagonal (i = 0..4; the box of the points the fit keeps, without
+/// bounding-box diagonal (i = 0..3; the box of the points the fit keeps, without
 /// its isolated outliers), from the largest value not above 2/3 of the cloud's
 /// spacing (`Wrap_start::relative_spacing`) upwards, until the wrap's largest
 /// component is a closed genus-0 surface with at least 95 % of the wrap's area, the
-/// components nested in it included: a smaller alpha slips between the points of a
-/// sparse cloud and opens handles into it, and costs the most to compute. A stray
-/// point or a small cluster apart from the object gets a small component of its
-/// own, left out, as is a shell left inside the object.
+/// components nested in it included, around the object's inside: a smaller alpha
+/// slips between the points of a sparse cloud and opens handles into it, or enters
+/// through a gap in the sampling and carves the object out from inside, leaving a
+/// shell around both sides of its surface (thin for its alpha, with less volume
+/// than the next alpha's wrap: `solid_thickness`, `min_volume_ratio`); such wraps
+/// cost the most to compute. A stray point or a small cluster apart from the object
+/// gets a small component of its own, left out, as is a shell left inside the object.
 ///
-/// The wraps (one to five of them; two at a time with `CGAL::Parallel_tag` and more
+/// The wraps (one to four of them; two at a time with `CGAL::Parallel_tag` and more
 /// than one thread) and the descent (sequential) cost about as much as the fit
 /// itself; results and where the start loses: doc/fitting.md §0.
 #ifndef CGAL_SPHERICAL_WAVELET_WRAP_START_H
@@ -84,14 +87,18 @@ struct Wrap_start {
   double alpha = 0;                       ///< the wrap's alpha, absolute
   double relative_alpha = 0;              ///< alpha / bounding-box diagonal
   std::size_t wrap_vertices = 0;          ///< vertices of the genus-0 wrap
-  int attempts = 0;                       ///< steps of the alpha ladder tried until one had genus 0
+  int attempts = 0;                       ///< steps of the alpha ladder up to the one taken (genus 0, around the inside)
   double relative_spacing = 0;            ///< 99th percentile of the distance to the 6th nearest point / diagonal
   std::size_t components_left_out = 0;    ///< wrap components left out: stray points apart from the object, shells inside it
 };
 
 namespace internal {
-/// The last step of the alpha ladder.
-constexpr int last_ladder_step = 4;
+/// The last step of the alpha ladder, alpha 0.10 of the diagonal. At 0.15 the wrap
+/// is a blob around the object: the fitting suite's clouds that got there (the
+/// hands, whose every smaller wrap is a shell carved from inside; the diplodocus
+/// with stray points, whose smaller wraps all have handles) were fitted closer
+/// from the sphere.
+constexpr int last_ladder_step = 3;
 /// The wrap's alpha, relative to the bounding-box diagonal, at step i = 0..`last_ladder_step`
 /// of the ladder. It starts at 3/100: at 1/50 the wraps of most of the fitting
 /// suite's sparser clouds opened handles (the costliest wraps, thrown away), and
@@ -104,31 +111,51 @@ inline double ladder_alpha(int i) { return 0.03 * std::pow(1.5, i); }
 /// object (a void it closed off) is nested in the start, and not fitted.
 constexpr double min_wrap_share = 0.95;
 
-/// The first step of `first`..`last` for which `holds(step, result)` is true
-/// (its result in `result`), or -1. With `parallel` and more than one thread
-/// available, steps are tried two at a time: the next step's try runs alongside
-/// (on the ladder it costs less than this one) and is the answer when this one
-/// fails, so that the outcome is the sequential one.
-template <bool parallel, class Holds, class Result>
-int first_step_that_holds(int first, int last, const Holds& holds, Result& result) {
-  for (int i = first; i <= last;) {
-    bool pair = false;
+/// A start (the wrap's largest component) encloses the object's inside when its
+/// volume is at least this many alphas times its area; below it, it may be a
+/// shell around both sides of the object's surface, which the alpha ball entered
+/// through a gap in a sparse sampling and carved out from inside
+/// (`min_volume_ratio` decides). The ratio falls as alpha grows (the object's
+/// volume / area stays): on the fitting suite's clean, noisy and stray-point
+/// clouds the starts taken have volume / (area × alpha) 0.51–1.84, the shells
+/// 0.08–0.37.
+constexpr double solid_thickness = 0.45;
+/// A start thinner than `solid_thickness` is taken for a shell carved from inside
+/// when its volume is below this share of the next step's start's (the next alpha
+/// no longer enters, and its start encloses the inside): on the fitting suite the
+/// shells have 0.07–0.55 of the next volume, the starts taken 0.56–0.98 (a wrap
+/// carved from inside is the costliest of the ladder, and its start folds: both
+/// sides of the surface are resampled onto each other).
+constexpr double min_volume_ratio = 0.7;
+
+/// The first step of `first`..`last` that `accept(step, at)` accepts, or -1.
+/// `at(i)` is step i's result, computed once by `compute(i, result)` into
+/// `results[i]` (so that `accept` may look at the next step's too). With `parallel`
+/// and more than one thread available, a step not yet computed is computed
+/// alongside the next (on the ladder the next costs less): the outcome is the
+/// sequential one.
+template <bool parallel, class Result, class Compute, class Accept>
+int first_accepted_step(int first, int last, const Compute& compute, const Accept& accept, std::vector<Result>& results) {
+  results.assign(std::size_t(last + 1), Result());
+  std::vector<char> done(std::size_t(last + 1), 0);
+  const auto at = [&](int i) -> const Result& {
+    const std::size_t k = std::size_t(i);
+    if (!done[k]) {
+      bool pair = false;
 #ifdef CGAL_LINKED_WITH_TBB
-    pair = parallel && i < last && tbb::this_task_arena::max_concurrency() > 1;
-    if (pair) {
-      Result next;
-      bool found = false, found_next = false;
-      tbb::parallel_invoke([&] { found = holds(i, result); }, [&] { found_next = holds(i + 1, next); });
-      if (found) return i;
-      if (found_next) {
-        result = std::move(next);
-        return i + 1;
+      pair = parallel && i < last && !done[k + 1] && tbb::this_task_arena::max_concurrency() > 1;
+      if (pair) {
+        tbb::parallel_invoke([&] { compute(i, results[k]); }, [&] { compute(i + 1, results[k + 1]); });
+        done[k + 1] = 1;
       }
-    }
 #endif
-    if (!pair && holds(i, result)) return i;
-    i += pair ? 2 : 1;
-  }
+      if (!pair) compute(i, results[k]);
+      done[k] = 1;
+    }
+    return results[k];
+  };
+  for (int i = first; i <= last; ++i)
+    if (accept(i, at)) return i;
   return -1;
 }
 
@@ -197,17 +224,20 @@ Wrap_start<K> wrap_start_of_validated(const std::vector<Fit_point>& validated, i
   // of its area: the others wrap stray points or small clusters apart from the
   // object (a scanner's stray returns), each in a small component of its own;
   // were they refused, the ladder would climb to an alpha that swallows them
-  // with the object's detail. `apart`: per step, the components left out (each
-  // step is wrapped once, by one task).
-  std::array<std::size_t, last_ladder_step + 1> apart{};
-  const auto genus0_wrap = [&](int step, Closed_mesh& wrap) {
-    wrap = Closed_mesh();
+  // with the object's detail. Each step is wrapped once, by one task.
+  struct Step_wrap {
+    bool holds = false;   // the start is a closed genus-0 surface with its share of the area
+    Closed_mesh start;    // the largest component
+    std::size_t apart = 0; // the components left out
+    double volume = 0, area = 0; // of the largest component
+  };
+  const auto wrap_at = [&](int step, Step_wrap& r) {
     CGAL::Surface_mesh<EK::Point_3> w;
     const double alpha = ladder_alpha(step) * diag;
     // offset alpha / 15, twice the manual's alpha / 30: fewer refinement steps, and
     // the fit pulls the nodes onto the points anyway
     CGAL::alpha_wrap_3(cloud, alpha, alpha / 15, w);
-    if (w.is_empty() || !CGAL::is_closed(w) || !CGAL::is_triangle_mesh(w)) return false;
+    if (w.is_empty() || !CGAL::is_closed(w) || !CGAL::is_triangle_mesh(w)) return;
     Closed_mesh all;
     std::vector<std::size_t> index(w.number_of_vertices() + w.number_of_removed_vertices());
     for (auto v : w.vertices()) {
@@ -222,13 +252,21 @@ Wrap_start<K> wrap_start_of_validated(const std::vector<Fit_point>& validated, i
       all.faces.push_back(t);
     }
     const Mesh_components cc = mesh_components(all);
-    const std::size_t big = std::size_t(std::max_element(cc.area.begin(), cc.area.end()) - cc.area.begin());
-    wrap = mesh_component(all, cc, big);
-    // χ = V − E + F with E = 3F/2 on a closed triangle mesh
-    if (long(wrap.points.size()) - long(wrap.faces.size() / 2) != 2) return false;
     double total = 0;
     for (double a : cc.area) total += a;
-    apart[std::size_t(step)] = cc.area.size() - 1;
+    const std::size_t big = std::size_t(std::max_element(cc.area.begin(), cc.area.end()) - cc.area.begin());
+    Closed_mesh& wrap = r.start;
+    wrap = mesh_component(all, cc, big);
+    r.area = cc.area[big];
+    {
+      const V3& o = wrap.points[0]; // the tetrahedra from a vertex: no cancellation far from the origin
+      for (const auto& f : wrap.faces)
+        r.volume += det(sub(wrap.points[f[0]], o), sub(wrap.points[f[1]], o), sub(wrap.points[f[2]], o)) / 6;
+      r.volume = std::abs(r.volume);
+    }
+    // χ = V − E + F with E = 3F/2 on a closed triangle mesh
+    if (long(wrap.points.size()) - long(wrap.faces.size() / 2) != 2) return;
+    r.apart = cc.area.size() - 1;
     // the area apart from the start, less the components nested in it (shells
     // the wrap leaves inside the object), tested largest first until it is small
     double outside = total - cc.area[big];
@@ -239,20 +277,34 @@ Wrap_start<K> wrap_start_of_validated(const std::vector<Fit_point>& validated, i
       if (outside <= (1 - min_wrap_share) * total) break;
       if (c != big && inside_closed_mesh(wrap, all.points[cc.first_vertex[c]])) outside -= cc.area[c];
     }
-    return outside <= (1 - min_wrap_share) * total;
+    r.holds = outside <= (1 - min_wrap_share) * total;
+  };
+  // A step that holds serves when its start encloses the solid: at least
+  // `solid_thickness` alphas thick, or thinner (a thin object) with at least
+  // `min_volume_ratio` of the next step's start's volume. The last step has no
+  // next: thin, it is refused (on the fitting suite the fits from such starts,
+  // blobs around a fist or shells around an object and stray points, were
+  // farther from the object than the fit from the sphere).
+  const auto accept = [&](int step, const auto& at) {
+    const Step_wrap& r = at(step);
+    if (!r.holds) return false;
+    if (r.volume >= solid_thickness * ladder_alpha(step) * diag * r.area) return true;
+    return step < last_ladder_step && r.volume >= min_volume_ratio * at(step + 1).volume;
   };
   int first = 0;
   while (first < last_ladder_step && ladder_alpha(first + 1) <= out.relative_spacing / 1.5) ++first;
-  Closed_mesh wrap;
-  const int step = first_step_that_holds<parallel>(first, last_ladder_step, genus0_wrap, wrap);
+  std::vector<Step_wrap> steps;
+  const int step = first_accepted_step<parallel>(first, last_ladder_step, wrap_at, accept, steps);
   if (step < 0)
-    throw Invalid_input("compute_wrap_start: no alpha wrap of genus 0 (alpha up to " + std::to_string(ladder_alpha(last_ladder_step)) +
+    throw Invalid_input("compute_wrap_start: no alpha wrap of genus 0 around the object's inside (alpha up to " +
+                        std::to_string(ladder_alpha(last_ladder_step)) +
                         " of the diagonal): the cloud has a handle or is too sparse");
+  const Closed_mesh& wrap = steps[std::size_t(step)].start;
   out.attempts = step - first + 1;
   out.relative_alpha = ladder_alpha(step);
   out.alpha = out.relative_alpha * diag;
   out.wrap_vertices = wrap.points.size();
-  out.components_left_out = apart[std::size_t(step)];
+  out.components_left_out = steps[std::size_t(step)].apart;
   const auto S = parameterize_on_sphere(wrap);
   const Icosahedral_hierarchy h(level);
   for (const auto& p : resample_on_hierarchy(wrap, S, h, level)) out.nodes.emplace_back(p[0], p[1], p[2]);
@@ -280,8 +332,9 @@ Wrap_start<K> wrap_start_of_validated(const std::vector<Fit_point>& validated, i
 /// \cgalNamedParamsEnd
 /// \returns the start's nodes (pass them as `initial_nodes`) and its wrap
 /// \throws Invalid_input for a cloud `validate_point_cloud` refuses, a level out
-///   of range, when no alpha up to 3/100 × 1.5⁴ of the diagonal gives a genus-0
-///   wrap, or when the wrap cannot be mapped onto the sphere (its area is zero)
+///   of range, when no alpha up to 3/100 × 1.5³ of the diagonal gives a genus-0
+///   wrap around the object's inside, or when the wrap cannot be mapped onto the
+///   sphere (its area is zero)
 template <class ConcurrencyTag = CGAL::Sequential_tag, class PointRange,
           class NamedParameters = parameters::Default_named_parameters>
 auto compute_wrap_start(const PointRange& points, int level,
@@ -323,11 +376,12 @@ struct Wrap_fit {
 
 /// \brief Fits the geodesic dome from the cloud's alpha wrap (`compute_wrap_start`
 /// at `wrap_start_level(J)`), or from the sphere when that start cannot serve:
-/// no alpha gives a genus-0 wrap (a cloud with a handle, kitten), or the start
-/// crosses itself and the smoothing the fit untangles with does not undo it (a
-/// start resampled too coarsely across a narrow gap, such as between a fist's
-/// fingers: the fit tries again as it moves, but keeps what it cannot undo, and
-/// such starts ended with crossings on the fitting suite). Should the fit from the wrap
+/// no alpha gives a genus-0 wrap around the object's inside (a cloud with a
+/// handle, kitten; a fist sampled so sparsely that every wrap is carved out from
+/// inside, CGAL's hand), or the start crosses itself and the smoothing the fit
+/// untangles with does not undo it (a start resampled too coarsely across a narrow
+/// gap, or both sides of a shell carved from inside resampled onto each other: the
+/// fit tries again as it moves, but keeps what it cannot undo). Should the fit from the wrap
 /// still end with crossing faces (`Fit_level_report::crossing_faces` of the
 /// finest level), the fit from the sphere is run too, and the one with fewer
 /// crossing faces kept (the wrap's on a tie).
@@ -434,8 +488,8 @@ auto fit_geodesic_dome_from_wrap(const PointRange& points, const NamedParameters
   }
   // The start untangled as the fit untangles a level's start. One that stays
   // tangled is not fitted: the fit retries as it moves, but it keeps what it
-  // cannot undo, and on the fitting suite such starts (the fists') ended with
-  // crossings. The untangled start is the fit's (its untangling then has
+  // cannot undo, and such starts (shells around the fists of CGAL's hand, before
+  // the ladder refused them) ended with crossings. The untangled start is the fit's (its untangling then has
   // nothing to do, and the dome is the same as from the start itself).
   std::vector<typename K::Point_3> start;
   {

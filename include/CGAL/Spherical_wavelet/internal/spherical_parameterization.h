@@ -217,6 +217,23 @@ inline std::vector<std::array<double, 3>> parameterize_on_sphere(const Closed_me
   // the area step and the sweeps that gave the closest fits for the time on the
   // fitting suite (benchmark/bench_fit_suite); at 1.0 the faces' areas oscillate
   const double area_step = 0.6, shape_step = 0.1;
+  // Per vertex, flat: its faces (their index and their other two vertices in
+  // turn), and its neighbors; the sweeps read only these.
+  struct Corner {
+    std::size_t f, b, c; // face f = (v, b, c) in its turn
+  };
+  std::vector<std::size_t> first(nv + 1, 0);
+  for (std::size_t v = 0; v < nv; ++v) first[v + 1] = first[v] + vf[v].size();
+  std::vector<Corner> corners(first[nv]);
+  std::vector<std::size_t> around(first[nv]);
+  for (std::size_t v = 0; v < nv; ++v) {
+    for (std::size_t k = 0; k < vf[v].size(); ++k) {
+      const std::size_t f = vf[v][k];
+      const std::size_t i = F[f][0] == v ? 0 : F[f][1] == v ? 1 : 2;
+      corners[first[v] + k] = {f, F[f][(i + 1) % 3], F[f][(i + 2) % 3]};
+    }
+    for (std::size_t k = 0; k < nb[v].size(); ++k) around[first[v] + k] = nb[v][k];
+  }
   for (int it = 0; it < descent_iterations; ++it) {
     double sphere_total = 0;
     for (std::size_t f = 0; f < nf; ++f) sphere_total += q[f] = triangle_area(S[F[f][0]], S[F[f][1]], S[F[f][2]]);
@@ -225,35 +242,38 @@ inline std::vector<std::array<double, 3>> parameterize_on_sphere(const Closed_me
       q[f] = std::min(1e8, r * r);
     }
     for (std::size_t v = 0; v < nv; ++v) {
+      const Corner* const cb = corners.data() + first[v];
+      const Corner* const ce = corners.data() + first[v + 1];
       V3 g{0, 0, 0};
       double ws = 0;
-      for (std::size_t f : vf[v]) {
-        const std::size_t i = F[f][0] == v ? 0 : F[f][1] == v ? 1 : 2;
-        const V3 &b = S[F[f][(i + 1) % 3]], &c = S[F[f][(i + 2) % 3]];
+      for (const Corner* k = cb; k != ce; ++k) {
+        const V3 &b = S[k->b], &c = S[k->c];
         const V3 n = cross(sub(b, S[v]), sub(c, S[v]));
         const double nn = std::sqrt(dot(n, n));
         if (!(nn > 0)) continue;
         const V3 gr = cross({n[0] / nn, n[1] / nn, n[2] / nn}, sub(c, b)); // 2 × ∇_v area, away from bc
-        for (int k = 0; k < 3; ++k) g[std::size_t(k)] += q[f] * 0.5 * gr[std::size_t(k)];
-        ws += q[f];
+        const double qf = q[k->f];
+        for (int j = 0; j < 3; ++j) g[std::size_t(j)] += qf * 0.5 * gr[std::size_t(j)];
+        ws += qf;
       }
       if (!(ws > 0)) continue;
       // plus a pull towards the mean of the neighbors, which keeps the triangles'
       // shapes (area alone lets them grow long and thin, and a resampling across
       // them jumps between distant places of the mesh)
       V3 lap{0, 0, 0};
-      for (std::size_t u : nb[v])
-        for (int k = 0; k < 3; ++k) lap[std::size_t(k)] += S[u][std::size_t(k)] / double(nb[v].size());
-      for (int k = 0; k < 3; ++k)
-        g[std::size_t(k)] = area_step * g[std::size_t(k)] / ws + shape_step * (lap[std::size_t(k)] - S[v][std::size_t(k)]);
+      const double degree = double(first[v + 1] - first[v]);
+      for (std::size_t k = first[v]; k < first[v + 1]; ++k)
+        for (int j = 0; j < 3; ++j) lap[std::size_t(j)] += S[around[k]][std::size_t(j)] / degree;
+      for (int j = 0; j < 3; ++j)
+        g[std::size_t(j)] = area_step * g[std::size_t(j)] / ws + shape_step * (lap[std::size_t(j)] - S[v][std::size_t(j)]);
       const double gn = dot(g, S[v]);
-      for (int k = 0; k < 3; ++k) g[std::size_t(k)] -= gn * S[v][std::size_t(k)];
+      for (int j = 0; j < 3; ++j) g[std::size_t(j)] -= gn * S[v][std::size_t(j)];
       const V3 old = S[v];
       for (int tries = 0; tries < 5; ++tries) {
         S[v] = unit({old[0] + g[0], old[1] + g[1], old[2] + g[2]});
         bool ok = true;
-        for (std::size_t f : vf[v])
-          if (!(det(S[F[f][0]], S[F[f][1]], S[F[f][2]]) > 0)) {
+        for (const Corner* k = cb; k != ce; ++k) // the face's orientation in its own vertex order
+          if (!(det(S[F[k->f][0]], S[F[k->f][1]], S[F[k->f][2]]) > 0)) {
             ok = false;
             break;
           }
