@@ -410,37 +410,39 @@ TEST(WrapStart, ArmadilloFromCgalDataHasNoWebAndIsEmbedded) {
 }
 
 // The ladder's search, for every pattern of steps that hold, of steps that look
-// at the next step's result to decide, and every first step: the first step
-// accepted, or -1, each step computed at most once; two at a time the same.
+// at the next step's result to decide (the last one at a step only looked at),
+// and every first step: the first step accepted, or -1, each step computed at
+// most once; two at a time the same.
 TEST(WrapStart, LadderSearchFindsTheFirstAcceptedStep) {
-  constexpr int last = 4;
+  constexpr int last = 3, reference = 4;
   for (unsigned holds = 0; holds < 32; ++holds)
-    for (unsigned peeks = 0; peeks < 32; ++peeks)
+    for (unsigned peeks = 0; peeks < 16; ++peeks)
       for (int first = 0; first <= last; ++first) {
         // a step that peeks is accepted when the next step holds
         const auto accepted = [&](int i) {
-          return (holds >> i & 1u) && (!(peeks >> i & 1u) || i == last || (holds >> (i + 1) & 1u));
+          return (holds >> i & 1u) && (!(peeks >> i & 1u) || (holds >> (i + 1) & 1u));
         };
         int expected = -1;
         for (int i = first; i <= last && expected < 0; ++i)
           if (accepted(i)) expected = i;
         for (bool parallel : {false, true}) {
-          std::array<std::atomic<int>, last + 1> calls{};
+          std::array<std::atomic<int>, reference + 1> calls{};
           const auto compute = [&](int step, int& result) {
             ++calls[std::size_t(step)];
             result = 100 + step;
           };
           const auto accept = [&](int step, const auto& at) {
             EXPECT_EQ(at(step), 100 + step);
+            EXPECT_LE(step, last);
             if (!(holds >> step & 1u)) return false;
-            if (!(peeks >> step & 1u) || step == last) return true;
+            if (!(peeks >> step & 1u)) return true;
             return at(step + 1) == 101 + step && (holds >> (step + 1) & 1u);
           };
           std::vector<int> results;
-          const int got = parallel ? SW::internal::first_accepted_step<true, int>(first, last, compute, accept, results)
-                                   : SW::internal::first_accepted_step<false, int>(first, last, compute, accept, results);
+          const int got = parallel ? SW::internal::first_accepted_step<true, int>(first, last, reference, compute, accept, results)
+                                   : SW::internal::first_accepted_step<false, int>(first, last, reference, compute, accept, results);
           EXPECT_EQ(got, expected) << "holds " << holds << " peeks " << peeks << " first " << first << " parallel " << parallel;
-          for (int i = 0; i <= last; ++i) EXPECT_LE(calls[std::size_t(i)].load(), 1) << "step " << i;
+          for (int i = 0; i <= reference; ++i) EXPECT_LE(calls[std::size_t(i)].load(), 1) << "step " << i;
         }
       }
 }

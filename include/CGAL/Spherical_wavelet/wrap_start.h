@@ -32,8 +32,8 @@
 /// slips between the points of a sparse cloud and opens handles into it, or enters
 /// through a gap in the sampling and carves the object out from inside, leaving a
 /// shell around both sides of its surface (thin for its alpha, with less volume
-/// than the next alpha's wrap: `solid_thickness`, `min_volume_ratio`); such wraps
-/// cost the most to compute. A stray point or a small cluster apart from the object
+/// than the next alpha's wrap: `solid_thickness`, `min_volume_ratio`); a smaller
+/// alpha also costs more to compute. A stray point or a small cluster apart from the object
 /// gets a small component of its own, left out, as is a shell left inside the object.
 ///
 /// The wraps (one to four of them; two at a time with `CGAL::Parallel_tag` and more
@@ -93,11 +93,14 @@ struct Wrap_start {
 };
 
 namespace internal {
-/// The last step of the alpha ladder, alpha 0.10 of the diagonal. At 0.15 the wrap
-/// is a blob around the object: the fitting suite's clouds that got there (the
-/// hands, whose every smaller wrap is a shell carved from inside; the diplodocus
-/// with stray points, whose smaller wraps all have handles) were fitted closer
-/// from the sphere.
+/// The last step of the alpha ladder that can give the start, alpha 0.10 of the
+/// diagonal; the next (0.15) is only wrapped to judge it (`min_volume_ratio`). At
+/// 0.15 the wrap is a blob around the object. With the ladder up to it, the hands'
+/// start is that blob (every smaller wrap is a shell carved from inside), and the
+/// clean hand's mean error 0.26 % of the diagonal against 0.15 % from the sphere;
+/// before the shell test the diplodocus with stray points (whose smaller wraps all
+/// have handles) started from it too, with back p99 41.5 % against 8.8 % from the
+/// sphere.
 constexpr int last_ladder_step = 3;
 /// The wrap's alpha, relative to the bounding-box diagonal, at step i = 0..`last_ladder_step`
 /// of the ladder. It starts at 3/100: at 1/50 the wraps of most of the fitting
@@ -116,34 +119,37 @@ constexpr double min_wrap_share = 0.95;
 /// shell around both sides of the object's surface, which the alpha ball entered
 /// through a gap in a sparse sampling and carved out from inside
 /// (`min_volume_ratio` decides). The ratio falls as alpha grows (the object's
-/// volume / area stays): on the fitting suite's clean, noisy and stray-point
-/// clouds the starts taken have volume / (area × alpha) 0.51–1.84, the shells
-/// 0.08–0.37.
+/// volume / area stays), so that a thin object's larger alphas fall below it
+/// too, and are decided by `min_volume_ratio`. With these two values the fitting
+/// suite's clean and noisy clouds keep the start they had without the test on
+/// every row but homer's (now its second alpha) and the hands' (the sphere):
+/// benchmark/README.md; test `WrapStart.AGapInTheSamplingDoesNotLetTheWrapIn`.
 constexpr double solid_thickness = 0.45;
 /// A start thinner than `solid_thickness` is taken for a shell carved from inside
 /// when its volume is below this share of the next step's start's (the next alpha
-/// no longer enters, and its start encloses the inside): on the fitting suite the
-/// shells have 0.07–0.55 of the next volume, the starts taken 0.56–0.98 (a wrap
-/// carved from inside is the costliest of the ladder, and its start folds: both
-/// sides of the surface are resampled onto each other).
+/// no longer enters, and its start encloses the inside), while a thin object's
+/// start has nearly the next one's volume. The start of a wrap carved from inside
+/// folds: both sides of the surface are resampled onto each other.
 constexpr double min_volume_ratio = 0.7;
 
 /// The first step of `first`..`last` that `accept(step, at)` accepts, or -1.
-/// `at(i)` is step i's result, computed once by `compute(i, result)` into
-/// `results[i]` (so that `accept` may look at the next step's too). With `parallel`
+/// `at(i)` is step i's result (i up to `reference`, at least `last`: the steps
+/// after `last` are only looked at), computed once by `compute(i, result)` into
+/// `results[i]`, so that `accept` may look at the next step's too. With `parallel`
 /// and more than one thread available, a step not yet computed is computed
 /// alongside the next (on the ladder the next costs less): the outcome is the
 /// sequential one.
 template <bool parallel, class Result, class Compute, class Accept>
-int first_accepted_step(int first, int last, const Compute& compute, const Accept& accept, std::vector<Result>& results) {
-  results.assign(std::size_t(last + 1), Result());
-  std::vector<char> done(std::size_t(last + 1), 0);
+int first_accepted_step(int first, int last, int reference, const Compute& compute, const Accept& accept,
+                        std::vector<Result>& results) {
+  results.assign(std::size_t(reference + 1), Result());
+  std::vector<char> done(std::size_t(reference + 1), 0);
   const auto at = [&](int i) -> const Result& {
     const std::size_t k = std::size_t(i);
     if (!done[k]) {
       bool pair = false;
 #ifdef CGAL_LINKED_WITH_TBB
-      pair = parallel && i < last && !done[k + 1] && tbb::this_task_arena::max_concurrency() > 1;
+      pair = parallel && i < reference && !done[k + 1] && tbb::this_task_arena::max_concurrency() > 1;
       if (pair) {
         tbb::parallel_invoke([&] { compute(i, results[k]); }, [&] { compute(i + 1, results[k + 1]); });
         done[k + 1] = 1;
@@ -280,21 +286,19 @@ Wrap_start<K> wrap_start_of_validated(const std::vector<Fit_point>& validated, i
     r.holds = outside <= (1 - min_wrap_share) * total;
   };
   // A step that holds serves when its start encloses the solid: at least
-  // `solid_thickness` alphas thick, or thinner (a thin object) with at least
-  // `min_volume_ratio` of the next step's start's volume. The last step has no
-  // next: thin, it is refused (on the fitting suite the fits from such starts,
-  // blobs around a fist or shells around an object and stray points, were
-  // farther from the object than the fit from the sphere).
+  // `solid_thickness` alphas thick, or thinner (a thin object, or any object at a
+  // large alpha) with at least `min_volume_ratio` of the next step's start's
+  // volume; after the last step, the next is wrapped for that alone.
   const auto accept = [&](int step, const auto& at) {
     const Step_wrap& r = at(step);
     if (!r.holds) return false;
     if (r.volume >= solid_thickness * ladder_alpha(step) * diag * r.area) return true;
-    return step < last_ladder_step && r.volume >= min_volume_ratio * at(step + 1).volume;
+    return r.volume >= min_volume_ratio * at(step + 1).volume;
   };
   int first = 0;
   while (first < last_ladder_step && ladder_alpha(first + 1) <= out.relative_spacing / 1.5) ++first;
   std::vector<Step_wrap> steps;
-  const int step = first_accepted_step<parallel>(first, last_ladder_step, wrap_at, accept, steps);
+  const int step = first_accepted_step<parallel>(first, last_ladder_step, last_ladder_step + 1, wrap_at, accept, steps);
   if (step < 0)
     throw Invalid_input("compute_wrap_start: no alpha wrap of genus 0 around the object's inside (alpha up to " +
                         std::to_string(ladder_alpha(last_ladder_step)) +
