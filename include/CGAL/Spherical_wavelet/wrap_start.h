@@ -36,8 +36,9 @@
 /// alpha also costs more to compute. A stray point or a small cluster apart from the object
 /// gets a small component of its own, left out, as is a shell left inside the object.
 ///
-/// The wraps (one to four of them; two at a time with `CGAL::Parallel_tag` and more
-/// than one thread) and the descent (sequential) cost about as much as the fit
+/// The wraps (one to five of them, the fifth only to judge the fourth; two at a
+/// time with `CGAL::Parallel_tag` and more than one thread) and the descent
+/// (sequential) cost about as much as the fit
 /// itself; results and where the start loses: doc/fitting.md §0.
 #ifndef CGAL_SPHERICAL_WAVELET_WRAP_START_H
 #define CGAL_SPHERICAL_WAVELET_WRAP_START_H
