@@ -323,6 +323,7 @@ TEST(WrapStart, TwoPartsOfComparableSizeAreNotAStart) {
   EXPECT_THROW(SW::compute_wrap_start(pts, 3), SW::Invalid_input);
   const auto fit = SW::fit_geodesic_dome_from_wrap(pts, SWP::level(3));
   EXPECT_EQ(fit.start, SW::Fit_start::Sphere);
+  EXPECT_NE(fit.sphere_reason.find("parts apart"), std::string::npos) << fit.sphere_reason;
 }
 
 // The components of a mesh with their areas, one of them alone, and the inside
@@ -483,6 +484,7 @@ TEST(FitFromWrap, WrapsCarvedFromInsideAreRefusedForTheSphere) {
   EXPECT_EQ(fit.start, SW::Fit_start::Sphere);
   EXPECT_TRUE(fit.wrap.nodes.empty());
   EXPECT_NE(fit.sphere_reason.find("around the object's inside"), std::string::npos) << fit.sphere_reason;
+  EXPECT_NE(fit.sphere_reason.find("0.1012: a shell carved from inside"), std::string::npos) << fit.sphere_reason;
   EXPECT_EQ(fit.dome.history.front().level, 0);
   EXPECT_EQ(fit.dome.history.back().crossing_faces, 0);
   EXPECT_EQ(fit.dome.nodes, SW::fit_geodesic_dome(hand, SWP::level(4)).nodes);
@@ -499,6 +501,24 @@ TEST(WrapStart, AGapInTheSamplingDoesNotLetTheWrapIn) {
     if (p.z() < std::cos(0.15)) pts.push_back(p);
   const auto start = SW::compute_wrap_start(pts, 4);
   EXPECT_GE(start.attempts, 2);
+  // the ladder says why: a shell before the start (or a handle, where the ball
+  // that got in also slipped between the points), the start at the last judged
+  ASSERT_EQ(start.ladder.size(), std::size_t(start.attempts));
+  std::size_t shells = 0;
+  for (std::size_t i = 0; i + 1 < start.ladder.size(); ++i) {
+    const auto& s = start.ladder[i];
+    std::printf("  alpha %.4f: %s, thickness %.3f, next volume ratio %.3f\n", s.relative_alpha,
+                SW::wrap_verdict_name(s.verdict), s.thickness, s.next_volume_ratio);
+    EXPECT_TRUE(s.verdict == SW::Wrap_verdict::Shell || s.verdict == SW::Wrap_verdict::Handle);
+    if (s.verdict == SW::Wrap_verdict::Shell) {
+      ++shells;
+      EXPECT_LT(s.thickness, SW::internal::solid_thickness);
+      EXPECT_LT(s.next_volume_ratio, SW::internal::min_volume_ratio);
+    }
+  }
+  EXPECT_GE(shells, 1u);
+  EXPECT_EQ(start.ladder.back().verdict, SW::Wrap_verdict::Taken);
+  EXPECT_EQ(start.ladder.back().relative_alpha, start.relative_alpha);
   const auto fit = SW::fit_geodesic_dome_from_wrap(pts, SWP::level(4));
   ASSERT_EQ(fit.start, SW::Fit_start::Wrap) << fit.sphere_reason;
   EXPECT_EQ(fit.wrap.alpha, start.alpha);

@@ -170,15 +170,24 @@ int run(const std::vector<std::string>& argv) {
     Progress_visitor visitor(&bar, j0, J, max_iterations);
     SW::Wrap_fit<K> fit =
         SW::fit_geodesic_dome_from_wrap<CGAL::Parallel_if_available_tag>(cloud.points, SWP::level(J).visitor(std::ref(visitor)));
-    char line[400];
+    char line[640];
     const std::size_t apart = fit.wrap.components_left_out;
     const std::string left_out =
         apart == 0 ? std::string()
                    : "; " + std::to_string(apart) + (apart == 1 ? " wrap component" : " wrap components") +
                          " left out: stray points apart from the object, or shells inside it";
+    // the smaller alphas tried, and why their wraps were not taken
+    std::string refused;
+    for (const auto& step : fit.wrap.ladder)
+      if (step.verdict != SW::Wrap_verdict::Taken) {
+        char a[96];
+        std::snprintf(a, sizeof a, "%s%.4g (%s)", refused.empty() ? "; refused: alpha " : ", ", step.relative_alpha,
+                      SW::wrap_verdict_name(step.verdict));
+        refused += a;
+      }
     if (fit.start == SW::Fit_start::Wrap)
-      std::snprintf(line, sizeof line, "started at level %d from the alpha wrap (alpha %.4g of the diagonal, %zu vertices%s)",
-                    fit.wrap.level, fit.wrap.relative_alpha, fit.wrap.wrap_vertices, left_out.c_str());
+      std::snprintf(line, sizeof line, "started at level %d from the alpha wrap (alpha %.4g of the diagonal, %zu vertices%s%s)",
+                    fit.wrap.level, fit.wrap.relative_alpha, fit.wrap.wrap_vertices, left_out.c_str(), refused.c_str());
     else
       std::snprintf(line, sizeof line, "started from the sphere, not the alpha wrap: %s", fit.sphere_reason.c_str());
     start_line = line;

@@ -70,6 +70,7 @@
 #include <array>
 #include <cmath>
 #include <cstdint>
+#include <cstdio>
 #include <memory>
 #include <string>
 #include <utility>
@@ -79,6 +80,35 @@ namespace CGAL {
 namespace Spherical_wavelet {
 /** \addtogroup PkgSphericalWaveletFitting
  *  @{ */
+
+/// Why a step of the alpha ladder was not taken, or that it was.
+enum class Wrap_verdict {
+  Taken,       ///< the start
+  Not_closed,  ///< the wrap is empty or not a closed triangle mesh
+  Handle,      ///< its largest component has a handle: the alpha slipped between the points
+  Parts_apart, ///< its largest component, with those nested in it, has less than 95 % of its area
+  Shell        ///< a shell around both sides of the surface, carved out from inside through a gap in the sampling
+};
+
+/// The verdict in a few words, as the tool prints it.
+inline const char* wrap_verdict_name(Wrap_verdict v) {
+  switch (v) {
+  case Wrap_verdict::Taken: return "taken";
+  case Wrap_verdict::Not_closed: return "not closed";
+  case Wrap_verdict::Handle: return "a handle";
+  case Wrap_verdict::Parts_apart: return "parts apart";
+  case Wrap_verdict::Shell: return "a shell carved from inside";
+  }
+  return "";
+}
+
+/// One step of the alpha ladder, as `compute_wrap_start` judged it.
+struct Wrap_ladder_step {
+  double relative_alpha = 0;    ///< the wrap's alpha / bounding-box diagonal
+  Wrap_verdict verdict = Wrap_verdict::Not_closed; ///< taken, or why not
+  double thickness = 0;         ///< the largest component's volume / (area × alpha); 0 when not closed
+  double next_volume_ratio = 0; ///< its volume / the next step's largest component's, when that was wrapped; else 0
+};
 
 /// \brief The nodes of a start at one level, and the wrap they come from.
 template <class K>
@@ -91,6 +121,7 @@ struct Wrap_start {
   int attempts = 0;                       ///< steps of the alpha ladder up to the one taken (genus 0, around the inside)
   double relative_spacing = 0;            ///< 99th percentile of the distance to the 6th nearest point / diagonal
   std::size_t components_left_out = 0;    ///< wrap components left out: stray points apart from the object, shells inside it
+  std::vector<Wrap_ladder_step> ladder;   ///< the steps judged, from the first tried to the one taken
 };
 
 namespace internal {
@@ -234,6 +265,7 @@ Wrap_start<K> wrap_start_of_validated(const std::vector<Fit_point>& validated, i
   // with the object's detail. Each step is wrapped once, by one task.
   struct Step_wrap {
     bool holds = false;   // the start is a closed genus-0 surface with its share of the area
+    Wrap_verdict why = Wrap_verdict::Not_closed; // when it does not hold
     Closed_mesh start;    // the largest component
     std::size_t apart = 0; // the components left out
     double volume = 0, area = 0; // of the largest component
@@ -272,6 +304,7 @@ Wrap_start<K> wrap_start_of_validated(const std::vector<Fit_point>& validated, i
       r.volume = std::abs(r.volume);
     }
     // χ = V − E + F with E = 3F/2 on a closed triangle mesh
+    r.why = Wrap_verdict::Handle;
     if (long(wrap.points.size()) - long(wrap.faces.size() / 2) != 2) return;
     r.apart = cc.area.size() - 1;
     // the area apart from the start, less the components nested in it (shells
@@ -285,6 +318,7 @@ Wrap_start<K> wrap_start_of_validated(const std::vector<Fit_point>& validated, i
       if (c != big && inside_closed_mesh(wrap, all.points[cc.first_vertex[c]])) outside -= cc.area[c];
     }
     r.holds = outside <= (1 - min_wrap_share) * total;
+    r.why = r.holds ? Wrap_verdict::Taken : Wrap_verdict::Parts_apart;
   };
   // A step that holds serves when its start encloses the solid: at least
   // `solid_thickness` alphas thick, or thinner (a thin object, or any object at a
@@ -292,18 +326,34 @@ Wrap_start<K> wrap_start_of_validated(const std::vector<Fit_point>& validated, i
   // volume; after the last step, the next is wrapped for that alone.
   const auto accept = [&](int step, const auto& at) {
     const Step_wrap& r = at(step);
-    if (!r.holds) return false;
-    if (r.volume >= solid_thickness * ladder_alpha(step) * diag * r.area) return true;
-    return r.volume >= min_volume_ratio * at(step + 1).volume;
+    Wrap_ladder_step judged;
+    judged.relative_alpha = ladder_alpha(step);
+    judged.verdict = r.why;
+    judged.thickness = r.area > 0 ? r.volume / (r.area * ladder_alpha(step) * diag) : 0.0;
+    bool taken = r.holds;
+    if (taken && judged.thickness < solid_thickness) {
+      const Step_wrap& next = at(step + 1);
+      judged.next_volume_ratio = next.volume > 0 ? r.volume / next.volume : 0.0;
+      taken = r.volume >= min_volume_ratio * next.volume;
+      if (!taken) judged.verdict = Wrap_verdict::Shell;
+    }
+    out.ladder.push_back(judged);
+    return taken;
   };
   int first = 0;
   while (first < last_ladder_step && ladder_alpha(first + 1) <= out.relative_spacing / 1.5) ++first;
   std::vector<Step_wrap> steps;
   const int step = first_accepted_step<parallel>(first, last_ladder_step, last_ladder_step + 1, wrap_at, accept, steps);
-  if (step < 0)
-    throw Invalid_input("compute_wrap_start: no alpha wrap of genus 0 around the object's inside (alpha up to " +
-                        std::to_string(ladder_alpha(last_ladder_step)) +
-                        " of the diagonal): the cloud has a handle or is too sparse");
+  if (step < 0) {
+    std::string judged;
+    for (const auto& s : out.ladder) {
+      char a[32];
+      std::snprintf(a, sizeof a, "%.4g", s.relative_alpha);
+      judged += (judged.empty() ? "" : ", ") + std::string(a) + ": " + wrap_verdict_name(s.verdict);
+    }
+    throw Invalid_input("compute_wrap_start: no alpha wrap of genus 0 around the object's inside (alpha of the diagonal " +
+                        judged + "): the cloud has a handle or is too sparse");
+  }
   const Closed_mesh& wrap = steps[std::size_t(step)].start;
   out.attempts = step - first + 1;
   out.relative_alpha = ladder_alpha(step);
