@@ -205,10 +205,11 @@ Wrap_start<K> wrap_start_of_validated(const std::vector<Fit_point>& validated, i
   // the distinct points only: alpha_wrap_3 overflows its stack on tens of
   // thousands of repeats of one position (a scanner's `0 0 0`)
   const Cloud_searcher search = Cloud_searcher::make(validated);
-  double lo[3], hi[3];
-  for (int c = 0; c < 3; ++c) lo[c] = hi[c] = search.point(0)[c];
+  // the grid's origin below: the lowest corner of the points' box
+  double lo[3];
+  for (int c = 0; c < 3; ++c) lo[c] = search.point(0)[c];
   for (std::size_t i = 0; i < search.size(); ++i)
-    for (int c = 0; c < 3; ++c) lo[c] = std::min(lo[c], search.point(i)[c]), hi[c] = std::max(hi[c], search.point(i)[c]);
+    for (int c = 0; c < 3; ++c) lo[c] = std::min(lo[c], search.point(i)[c]);
   // The alphas are relative to the diagonal of the box of the points the fit
   // pulls with (`inliers`): stray points far from the object would widen the
   // box, and every alpha of the ladder with it.
@@ -264,8 +265,8 @@ Wrap_start<K> wrap_start_of_validated(const std::vector<Fit_point>& validated, i
   // were they refused, the ladder would climb to an alpha that swallows them
   // with the object's detail. Each step is wrapped once, by one task.
   struct Step_wrap {
-    bool holds = false;   // the start is a closed genus-0 surface with its share of the area
-    Wrap_verdict why = Wrap_verdict::Not_closed; // when it does not hold
+    // Taken when the start is a closed genus-0 surface with its share of the area
+    Wrap_verdict why = Wrap_verdict::Not_closed;
     Closed_mesh start;    // the largest component
     std::size_t apart = 0; // the components left out
     double volume = 0, area = 0; // of the largest component
@@ -317,8 +318,7 @@ Wrap_start<K> wrap_start_of_validated(const std::vector<Fit_point>& validated, i
       if (outside <= (1 - min_wrap_share) * total) break;
       if (c != big && inside_closed_mesh(wrap, all.points[cc.first_vertex[c]])) outside -= cc.area[c];
     }
-    r.holds = outside <= (1 - min_wrap_share) * total;
-    r.why = r.holds ? Wrap_verdict::Taken : Wrap_verdict::Parts_apart;
+    r.why = outside <= (1 - min_wrap_share) * total ? Wrap_verdict::Taken : Wrap_verdict::Parts_apart;
   };
   // A step that holds serves when its start encloses the solid: at least
   // `solid_thickness` alphas thick, or thinner (a thin object, or any object at a
@@ -330,7 +330,7 @@ Wrap_start<K> wrap_start_of_validated(const std::vector<Fit_point>& validated, i
     judged.relative_alpha = ladder_alpha(step);
     judged.verdict = r.why;
     judged.thickness = r.area > 0 ? r.volume / (r.area * ladder_alpha(step) * diag) : 0.0;
-    bool taken = r.holds;
+    bool taken = r.why == Wrap_verdict::Taken;
     if (taken && judged.thickness < solid_thickness) {
       const Step_wrap& next = at(step + 1);
       judged.next_volume_ratio = next.volume > 0 ? r.volume / next.volume : 0.0;
