@@ -145,6 +145,8 @@ TEST(SphericalParameterization, FoldFreeAndAreaSpreadOnACigarAndALimb) {
     ASSERT_EQ(S.size(), m->points.size());
     for (const auto& s : S) EXPECT_NEAR(std::sqrt(s[0] * s[0] + s[1] * s[1] + s[2] * s[2]), 1.0, 1e-12);
     EXPECT_EQ(folded_faces(*m, S), 0u);
+    // the descent stops on its plateau, before its 600 sweeps
+    EXPECT_EQ(S, SW::internal::parameterize_on_sphere(*m, 2000));
     const double squeezed = squeezed_area(*m, S), tutte = squeezed_area(*m, SW::internal::parameterize_on_sphere(*m, 0));
     std::printf("area below a quarter of its share of the sphere: %.4f (Tutte alone: %.4f)\n", squeezed, tutte);
     EXPECT_LT(squeezed, 0.02);
@@ -408,6 +410,31 @@ TEST(WrapStart, ArmadilloFromCgalDataHasNoWebAndIsEmbedded) {
   const Fit_result wrap = fit<SY::Sphere<K>>(nullptr, pts, 4, true);
   EXPECT_EQ(wrap.self_intersections, 0u);
   EXPECT_LT(wrap.far, 0.5 * sphere.far);
+}
+
+// CGAL's camel: its wrap mapped onto the sphere with the descent cut at 250
+// sweeps (before its plateau) resamples a front leg into a fold that one ring of
+// smoothing around the crossing faces does not open; the wider rings of
+// untangle_level_start do.
+TEST(WrapStart, AFoldAcrossAThinLegUntangles) {
+  std::string file;
+  const std::vector<Point> pts = cgal_mesh_vertices("camel.off", file);
+  if (pts.empty()) GTEST_SKIP() << "no " << file << " (install libcgal-demo and unpack its data.tar.gz there, or set SW_DATA_DIR)";
+  const auto start = SW::internal::wrap_start_of_validated<false, K>(SW::internal::validated_points(pts, CGAL::Identity_property_map<Point>()), 4, 250);
+  const SW::Icosahedral_hierarchy h(4);
+  std::vector<std::unique_ptr<SW::internal::Level_surface_check>> checks;
+  for (int j = 0; j <= 4; ++j) checks.emplace_back(new SW::internal::Level_surface_check(h, j, false));
+  std::vector<SW::internal::Fit_point> P;
+  for (const auto& p : start.nodes) P.push_back({p.x(), p.y(), p.z()});
+  const std::size_t crossing = SW::internal::Level_crossings(checks, 4, P).counts().first;
+  auto one_ring = P;
+  const std::size_t left_by_one_ring = SW::internal::untangle(h, 4, checks, one_ring, 50, false).first;
+  const std::size_t left = SW::internal::untangle_level_start(h, 4, checks, P, 50).first;
+  std::printf("camel's start: %zu crossing faces; one ring leaves %zu, untangle_level_start %zu\n", crossing,
+              left_by_one_ring, left);
+  EXPECT_GT(crossing, 0u);
+  EXPECT_EQ(left, 0u);
+  EXPECT_EQ(SW::internal::Level_crossings(checks, 4, P).counts().first, 0u);
 }
 
 // The ladder's search, for every pattern of steps that hold, of steps that look

@@ -37,8 +37,9 @@
 /// gets a small component of its own, left out, as is a shell left inside the object.
 ///
 /// The wraps (one to five of them, the fifth only to judge the fourth; two at a
-/// time with `CGAL::Parallel_tag` and more than one thread) and the descent
-/// (sequential) cost about as much as the fit
+/// time with `CGAL::Parallel_tag` and more than one thread, the larger alpha's
+/// start then mapped onto the sphere while the smaller alpha is still wrapped)
+/// and the map (sequential) cost about as much as the fit
 /// itself; results and where the start loses: doc/fitting.md §0.
 #ifndef CGAL_SPHERICAL_WAVELET_WRAP_START_H
 #define CGAL_SPHERICAL_WAVELET_WRAP_START_H
@@ -169,11 +170,12 @@ constexpr double min_volume_ratio = 0.7;
 /// after `last` are only looked at), computed once by `compute(i, result)` into
 /// `results[i]`, so that `accept` may look at the next step's too. With `parallel`
 /// and more than one thread available, a step not yet computed is computed
-/// alongside the next (on the ladder the next costs less): the outcome is the
-/// sequential one.
-template <bool parallel, class Result, class Compute, class Accept>
+/// alongside the next (on the ladder the next costs less), and the next's task
+/// then runs `ahead(i + 1, result)`, work that step will need if it is taken,
+/// while the first is still computed: the outcome is the sequential one.
+template <bool parallel, class Result, class Compute, class Accept, class Ahead = void (*)(int, Result&)>
 int first_accepted_step(int first, int last, int reference, const Compute& compute, const Accept& accept,
-                        std::vector<Result>& results) {
+                        std::vector<Result>& results, const Ahead& ahead = [](int, Result&) {}) {
   results.assign(std::size_t(reference + 1), Result());
   std::vector<char> done(std::size_t(reference + 1), 0);
   const auto at = [&](int i) -> const Result& {
@@ -183,7 +185,11 @@ int first_accepted_step(int first, int last, int reference, const Compute& compu
 #ifdef CGAL_LINKED_WITH_TBB
       pair = parallel && i < reference && !done[k + 1] && tbb::this_task_arena::max_concurrency() > 1;
       if (pair) {
-        tbb::parallel_invoke([&] { compute(i, results[k]); }, [&] { compute(i + 1, results[k + 1]); });
+        tbb::parallel_invoke([&] { compute(i, results[k]); },
+                             [&] {
+                               compute(i + 1, results[k + 1]);
+                               ahead(i + 1, results[k + 1]);
+                             });
         done[k + 1] = 1;
       }
 #endif
@@ -198,9 +204,10 @@ int first_accepted_step(int first, int last, int reference, const Compute& compu
 }
 
 /// `compute_wrap_start` on points `validate_point_cloud` accepted, in the caller's order.
-/// With `parallel`, two alphas of the ladder are wrapped at a time.
+/// With `parallel`, two alphas of the ladder are wrapped at a time. `descent_sweeps`:
+/// at most this many sweeps of the spherical map's descent (`parameterize_on_sphere`).
 template <bool parallel, class K>
-Wrap_start<K> wrap_start_of_validated(const std::vector<Fit_point>& validated, int level) {
+Wrap_start<K> wrap_start_of_validated(const std::vector<Fit_point>& validated, int level, int descent_sweeps = 600) {
   using EK = CGAL::Exact_predicates_inexact_constructions_kernel;
   // the distinct points only: alpha_wrap_3 overflows its stack on tens of
   // thousands of repeats of one position (a scanner's `0 0 0`)
@@ -270,6 +277,7 @@ Wrap_start<K> wrap_start_of_validated(const std::vector<Fit_point>& validated, i
     Closed_mesh start;    // the largest component
     std::size_t apart = 0; // the components left out
     double volume = 0, area = 0; // of the largest component
+    std::vector<Fit_point> nodes; // the start resampled on the hierarchy, when computed ahead
   };
   const auto wrap_at = [&](int step, Step_wrap& r) {
     CGAL::Surface_mesh<EK::Point_3> w;
@@ -342,8 +350,25 @@ Wrap_start<K> wrap_start_of_validated(const std::vector<Fit_point>& validated, i
   };
   int first = 0;
   while (first < last_ladder_step && ladder_alpha(first + 1) <= out.relative_spacing / 1.5) ++first;
+  // the start's map onto the sphere and its resampling, the sequential part
+  const auto resampled = [&](const Closed_mesh& wrap) {
+    const auto S = parameterize_on_sphere(wrap, descent_sweeps);
+    return resample_on_hierarchy(wrap, S, Icosahedral_hierarchy(level), level);
+  };
+  // Two alphas at a time, the larger one's wrap ends first (it has fewer
+  // vertices): its task then maps its start, which serves when the smaller alpha
+  // is refused (a handle, a shell), as it mostly is when it costs the most.
+  const auto ahead = [&](int step, Step_wrap& r) {
+    if (step > last_ladder_step || r.why != Wrap_verdict::Taken) return; // never the start
+    try {
+      r.nodes = resampled(r.start);
+    } catch (const Invalid_input&) {
+      r.nodes.clear(); // mapped again, and thrown, if this step is taken
+    }
+  };
   std::vector<Step_wrap> steps;
-  const int step = first_accepted_step<parallel>(first, last_ladder_step, last_ladder_step + 1, wrap_at, accept, steps);
+  const int step =
+      first_accepted_step<parallel>(first, last_ladder_step, last_ladder_step + 1, wrap_at, accept, steps, ahead);
   if (step < 0) {
     std::string judged;
     for (const auto& s : out.ladder) {
@@ -360,9 +385,8 @@ Wrap_start<K> wrap_start_of_validated(const std::vector<Fit_point>& validated, i
   out.alpha = out.relative_alpha * diag;
   out.wrap_vertices = wrap.points.size();
   out.components_left_out = steps[std::size_t(step)].apart;
-  const auto S = parameterize_on_sphere(wrap);
-  const Icosahedral_hierarchy h(level);
-  for (const auto& p : resample_on_hierarchy(wrap, S, h, level)) out.nodes.emplace_back(p[0], p[1], p[2]);
+  const std::vector<Fit_point>& ready = steps[std::size_t(step)].nodes;
+  for (const auto& p : ready.empty() ? resampled(wrap) : ready) out.nodes.emplace_back(p[0], p[1], p[2]);
   return out;
 }
 } // namespace internal

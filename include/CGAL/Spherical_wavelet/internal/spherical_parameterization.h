@@ -29,6 +29,7 @@
 #include <array>
 #include <cmath>
 #include <cstddef>
+#include <limits>
 #include <map>
 #include <string>
 #include <utility>
@@ -138,8 +139,15 @@ inline bool inside_closed_mesh(const Closed_mesh& m, const V3& p) {
   return crossings % 2 == 1;
 }
 
-/// Unit-sphere positions of the mesh's vertices (see the file's comment);
-/// `descent_iterations` sweeps of area-distortion descent.
+/// The descent ends when this many sweeps in a row have not lowered the area
+/// distortion E below `descent_gain` of its lowest so far: E then wanders on a
+/// plateau (the Gauss–Seidel moves at a fixed step overshoot).
+constexpr int descent_patience = 100;
+/// See `descent_patience`.
+constexpr double descent_gain = 0.99;
+
+/// Unit-sphere positions of the mesh's vertices (see the file's comment); at
+/// most `descent_iterations` sweeps of area-distortion descent (`descent_patience`).
 inline std::vector<std::array<double, 3>> parameterize_on_sphere(const Closed_mesh& m, int descent_iterations = 600) {
   closed_genus0_adjacency(m);
   const std::size_t nv = m.points.size(), nf = m.faces.size();
@@ -234,13 +242,20 @@ inline std::vector<std::array<double, 3>> parameterize_on_sphere(const Closed_me
     }
     for (std::size_t k = 0; k < nb[v].size(); ++k) around[first[v] + k] = nb[v][k];
   }
-  for (int it = 0; it < descent_iterations; ++it) {
+  double lowest = std::numeric_limits<double>::infinity();
+  for (int it = 0, since = 0; it < descent_iterations; ++it) {
     double sphere_total = 0;
     for (std::size_t f = 0; f < nf; ++f) sphere_total += q[f] = triangle_area(S[F[f][0]], S[F[f][1]], S[F[f][2]]);
+    double E = 0; // of the map as this sweep starts
     for (std::size_t f = 0; f < nf; ++f) {
       const double r = t[f] / (q[f] / sphere_total);
+      E += t[f] * r;
       q[f] = std::min(1e8, r * r);
     }
+    if (E < descent_gain * lowest)
+      lowest = E, since = 0;
+    else if (++since >= descent_patience)
+      break;
     for (std::size_t v = 0; v < nv; ++v) {
       const Corner* const cb = corners.data() + first[v];
       const Corner* const ce = corners.data() + first[v + 1];

@@ -192,8 +192,19 @@ private:
   std::vector<std::vector<Face_pair>> pairs_;
 };
 
+/// Adds to the nodes marked in `mark` their neighbors, `rings` times.
+template <class Neighbors>
+void dilate(const Neighbors& N, std::vector<char>& mark, int rings) {
+  std::vector<char> was;
+  for (int r = 0; r < rings; ++r) {
+    was = mark;
+    for (std::size_t k = 0; k < was.size(); ++k)
+      if (was[k]) mark[N[k][0]] = mark[N[k][1]] = mark[N[k][2]] = 1;
+  }
+}
+
 /// Untangles a dome whose surfaces self-intersect: the nodes of the crossing
-/// triangles (and one ring around them) move half-way to the mean of their 3
+/// triangles (and `rings` rings around them) move half-way to the mean of their 3
 /// neighbors, round after round, until every level is embedded, `max_rounds`
 /// have passed, or 10 rounds have not reduced the nodes to move. P becomes the
 /// better of itself and the last round's state (`Level_crossings::counts`: fewer
@@ -206,7 +217,7 @@ private:
 /// again and again.
 inline std::pair<std::size_t, std::size_t> untangle(const Icosahedral_hierarchy& h, int level,
                             const std::vector<std::unique_ptr<Level_surface_check>>& checks,
-                            std::vector<Fit_point>& P, int max_rounds, bool coarsest_first = false) {
+                            std::vector<Fit_point>& P, int max_rounds, bool coarsest_first = false, int rings = 1) {
   const auto& N = h.neighbors(level);
   Level_crossings crossings(checks, level, P);
   const auto start = crossings.counts();
@@ -233,8 +244,8 @@ inline std::pair<std::size_t, std::size_t> untangle(const Icosahedral_hierarchy&
       const std::vector<Fit_point>& C = crossings.level_points(at);
       const std::size_t span = std::size_t(1) << (2 * (level - at));
       std::vector<char> grown(C.size(), 0);
-      for (std::size_t g = 0; g < C.size(); ++g)
-        if (mark[g * span]) grown[g] = grown[Nc[g][0]] = grown[Nc[g][1]] = grown[Nc[g][2]] = 1;
+      for (std::size_t g = 0; g < C.size(); ++g) grown[g] = mark[g * span];
+      dilate(Nc, grown, rings);
       for (std::size_t g = 0; g < C.size(); ++g) {
         if (!grown[g]) continue;
         double d[3];
@@ -247,8 +258,7 @@ inline std::pair<std::size_t, std::size_t> untangle(const Icosahedral_hierarchy&
     } else {
       std::vector<char>& grown = moved;
       grown = mark;
-      for (std::size_t k = 0; k < R.size(); ++k)
-        if (mark[k]) grown[N[k][0]] = grown[N[k][1]] = grown[N[k][2]] = 1;
+      dilate(N, grown, rings);
       Q = R;
       for (std::size_t k = 0; k < R.size(); ++k)
         if (grown[k])
@@ -271,7 +281,9 @@ inline std::pair<std::size_t, std::size_t> untangle(const Icosahedral_hierarchy&
 /// (`untangle`, `rounds`): the start as it is; with `flat` (the children on
 /// their parent's triangle; the coarser levels then follow the children), the
 /// children with half the offset, then on `flat`. If none is, the same again,
-/// untangled coarsest level first. P becomes the candidate with the fewest
+/// untangled coarsest level first; if none is still, the start as it is with
+/// 2, 3 and 4 rings of smoothing around the crossing faces (a fold across a thin
+/// part that one ring cannot open). P becomes the candidate with the fewest
 /// crossings in all, then on the coarser levels; returns its counts (first 0:
 /// embedded).
 inline std::pair<std::size_t, std::size_t> untangle_level_start(
@@ -294,6 +306,14 @@ inline std::pair<std::size_t, std::size_t> untangle_level_start(
     const auto sc = untangle(h, level, checks, Q, rounds, attempt >= candidates);
     if (sc < best_score) best.swap(Q), best_score = sc;
   }
+  // A fold across a thin part (a leg a few nodes around) that one ring of
+  // smoothing cannot open: wider rings, the start as it is.
+  for (int rings = 2; rings <= 4 && best_score.first > 0; ++rings)
+    for (int coarsest_first = 0; coarsest_first < 2 && best_score.first > 0; ++coarsest_first) {
+      std::vector<Fit_point> Q = P;
+      const auto sc = untangle(h, level, checks, Q, rounds, coarsest_first == 1, rings);
+      if (sc < best_score) best.swap(Q), best_score = sc;
+    }
   P.swap(best);
   return best_score;
 }
