@@ -437,6 +437,21 @@ TEST(WrapStart, AFoldAcrossAThinLegUntangles) {
   EXPECT_EQ(SW::internal::Level_crossings(checks, 4, P).counts().first, 0u);
 }
 
+// CGAL's diplodocus: its wrap start mapped with the descent cut at 246 sweeps,
+// fitted to level 5. Level 5's start (the children on their parents' triangles)
+// folds across the thin neck where no try with one ring of smoothing opens it;
+// with wider rings the level ends embedded instead of with 9 crossing faces.
+TEST(FitFromWrap, AFoldOfASubdividedLevelAcrossAThinNeckUntangles) {
+  std::string file;
+  const std::vector<Point> pts = cgal_mesh_vertices("diplodocus.off", file);
+  if (pts.empty()) GTEST_SKIP() << "no " << file << " (install libcgal-demo and unpack its data.tar.gz there, or set SW_DATA_DIR)";
+  const auto start = SW::internal::wrap_start_of_validated<false, K>(SW::internal::validated_points(pts, CGAL::Identity_property_map<Point>()), 4, 246);
+  const auto dome = SW::fit_geodesic_dome<CGAL::Parallel_if_available_tag>(
+      pts, SWP::level(5).coarse_level(4).initial_nodes(start.nodes));
+  ASSERT_EQ(dome.history.size(), 2u);
+  for (const auto& r : dome.history) EXPECT_EQ(r.crossing_faces, 0) << "level " << r.level;
+}
+
 // The ladder's search, for every pattern of steps that hold, of steps that look
 // at the next step's result to decide (the last one at a step only looked at),
 // and every first step: the first step accepted, or -1, each step computed at

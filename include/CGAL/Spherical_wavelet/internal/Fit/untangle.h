@@ -281,8 +281,8 @@ inline std::pair<std::size_t, std::size_t> untangle(const Icosahedral_hierarchy&
 /// (`untangle`, `rounds`): the start as it is; with `flat` (the children on
 /// their parent's triangle; the coarser levels then follow the children), the
 /// children with half the offset, then on `flat`. If none is, the same again,
-/// untangled coarsest level first; if none is still, the start as it is with
-/// 2, 3 and 4 rings of smoothing around the crossing faces (a fold across a thin
+/// untangled coarsest level first; if none is still, the same with 2, 3 and
+/// then 4 rings of smoothing around the crossing faces (a fold across a thin
 /// part that one ring cannot open). P becomes the candidate with the fewest
 /// crossings in all, then on the coarser levels; returns its counts (first 0:
 /// embedded).
@@ -306,12 +306,12 @@ inline std::pair<std::size_t, std::size_t> untangle_level_start(
     const auto sc = untangle(h, level, checks, Q, rounds, attempt >= candidates);
     if (sc < best_score) best.swap(Q), best_score = sc;
   }
-  // A fold across a thin part (a leg a few nodes around) that one ring of
-  // smoothing cannot open: wider rings, the start as it is.
+  // A fold across a thin part (a leg, a neck, a few nodes around) that one ring
+  // of smoothing cannot open: the same tries with wider rings.
   for (int rings = 2; rings <= 4 && best_score.first > 0; ++rings)
-    for (int coarsest_first = 0; coarsest_first < 2 && best_score.first > 0; ++coarsest_first) {
-      std::vector<Fit_point> Q = P;
-      const auto sc = untangle(h, level, checks, Q, rounds, coarsest_first == 1, rings);
+    for (int attempt = 0; attempt < 2 * candidates && best_score.first > 0; ++attempt) {
+      std::vector<Fit_point> Q = candidate(attempt % candidates);
+      const auto sc = untangle(h, level, checks, Q, rounds, attempt >= candidates, rings);
       if (sc < best_score) best.swap(Q), best_score = sc;
     }
   P.swap(best);
