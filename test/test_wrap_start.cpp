@@ -439,9 +439,9 @@ TEST(WrapStart, AFoldAcrossAThinLegUntangles) {
 
 // CGAL's diplodocus: its wrap start mapped with the descent cut at 246 sweeps,
 // fitted to level 5. Level 5's start (the children on their parents' triangles)
-// folds across the thin neck where no try with one ring of smoothing opens it;
-// with wider rings the level ends embedded instead of with 9 crossing faces.
-TEST(FitFromWrap, AFoldOfASubdividedLevelAcrossAThinNeckUntangles) {
+// folds at the top of a front leg where no try with one ring of smoothing opens
+// it; with wider rings the level ends embedded instead of with 9 crossing faces.
+TEST(FitFromWrap, AFoldOfASubdividedLevelAcrossALegUntangles) {
   std::string file;
   const std::vector<Point> pts = cgal_mesh_vertices("diplodocus.off", file);
   if (pts.empty()) GTEST_SKIP() << "no " << file << " (install libcgal-demo and unpack its data.tar.gz there, or set SW_DATA_DIR)";
