@@ -363,7 +363,7 @@ Wrap_start<K> wrap_start_of_validated(const std::vector<Fit_point>& validated, i
     try {
       r.nodes = resampled(r.start);
     } catch (const Invalid_input&) {
-      r.nodes.clear(); // mapped again, and thrown, if this step is taken
+      // left empty: mapped again, and thrown, if this step is taken
     }
   };
   std::vector<Step_wrap> steps;

@@ -301,15 +301,11 @@ inline std::pair<std::size_t, std::size_t> untangle_level_start(
   // result is P's own score at worst
   std::vector<Fit_point> best = P;
   auto best_score = untangle(h, level, checks, best, rounds);
-  for (int attempt = 1; attempt < 2 * candidates && best_score.first > 0; ++attempt) {
-    std::vector<Fit_point> Q = candidate(attempt % candidates);
-    const auto sc = untangle(h, level, checks, Q, rounds, attempt >= candidates);
-    if (sc < best_score) best.swap(Q), best_score = sc;
-  }
-  // A fold across a thin part (a leg, a neck, a few nodes around) that one ring
-  // of smoothing cannot open: the same tries with wider rings.
-  for (int rings = 2; rings <= 4 && best_score.first > 0; ++rings)
-    for (int attempt = 0; attempt < 2 * candidates && best_score.first > 0; ++attempt) {
+  // then the other tries with one ring, and all of them with wider rings: a fold
+  // across a thin part (a leg, a neck, a few nodes around) that one ring of
+  // smoothing cannot open
+  for (int rings = 1; rings <= 4 && best_score.first > 0; ++rings)
+    for (int attempt = rings == 1 ? 1 : 0; attempt < 2 * candidates && best_score.first > 0; ++attempt) {
       std::vector<Fit_point> Q = candidate(attempt % candidates);
       const auto sc = untangle(h, level, checks, Q, rounds, attempt >= candidates, rings);
       if (sc < best_score) best.swap(Q), best_score = sc;
