@@ -882,6 +882,50 @@ TEST(NearestSurfacePull, HierarchyTreeAgainstBruteForce) {
   }
 }
 
+// The triangle grid finds what a scan of every triangle finds, from a hint (a
+// good one, a wrong one) or from the point's cell, on a smooth and on a tangled
+// dome; it declines only searches that would need more than 8 cells (a point far
+// from the surface), and takes most of those near it.
+TEST(NearestSurfacePull, TriangleGridAgainstBruteForce) {
+  const int L = 3;
+  SW::Icosahedral_hierarchy h(L);
+  const auto& F = h.facets(L);
+  for (double noise : {0.0, 0.05}) {
+    const auto P = random_dome(h, L, noise, 9, false);
+    const auto V = SW::surface_vertices_from_facet_values(h, L, P);
+    const SW::internal::Triangle_grid grid(F, V);
+    std::mt19937 rng(12);
+    std::uniform_real_distribution<double> U(-1.5, 1.5), W(-0.01, 0.01);
+    std::size_t near_taken = 0, near_tried = 0;
+    for (int i = 0; i < 3000; ++i) {
+      std::array<double, 3> x = {U(rng), U(rng), U(rng)};
+      const bool near = i % 2 == 0; // half of them within 0.01 of a vertex of the surface
+      if (near) {
+        const auto& v = V[rng() % V.size()];
+        x = {v[0] + W(rng), v[1] + W(rng), v[2] + W(rng)};
+      }
+      double best = std::numeric_limits<double>::max();
+      std::uint32_t nearest = 0;
+      for (std::uint32_t f = 0; f < F.size(); ++f) {
+        double b1, b2;
+        const double e = SW::internal::closest_point_on_triangle(x, V[F[f][0]], V[F[f][1]], V[F[f][2]], b1, b2);
+        if (e < best) best = e, nearest = f;
+      }
+      for (std::int64_t hint : {std::int64_t(-1), std::int64_t(nearest), std::int64_t(rng() % F.size())}) {
+        std::uint32_t f = 0;
+        double e = 0, b1 = 0, b2 = 0;
+        const bool taken = grid.nearest(x, hint, e, f, b1, b2);
+        if (near && hint == std::int64_t(nearest)) near_tried += 1, near_taken += taken;
+        if (!taken) continue;
+        ASSERT_EQ(e, best) << "noise " << noise << " point " << i << " hint " << hint;
+        double u, v;
+        EXPECT_EQ(SW::internal::closest_point_on_triangle(x, V[F[f][0]], V[F[f][1]], V[F[f][2]], u, v), e);
+      }
+    }
+    EXPECT_GT(near_taken, near_tried * 9 / 10) << "noise " << noise;
+  }
+}
+
 // Taking back the moves that tangle: from an embedded dome, large random moves
 // of every node; whatever is kept leaves every level (as the analysis averages
 // it) free of crossings, and most moves are kept.

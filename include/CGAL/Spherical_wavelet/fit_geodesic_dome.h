@@ -140,14 +140,15 @@ inline int automatic_fit_level(std::size_t n, Fitting_method method, double poin
 
 
 /// \brief Bytes `fit_geodesic_dome` needs at its peak to fit level `level` to
-/// `points` points: the hierarchy, about 500 bytes a node (positions, matches,
-/// the node search tree, the embedding checks of every level) and 310 a point
+/// `points` points: the hierarchy, about 630 bytes a node (positions, matches,
+/// the node search tree, the embedding checks of every level, the surface
+/// pull's grid of triangles, at most 128 bytes a node) and 310 a point
 /// (copies of the cloud, its search tree, the outlier test, each point's
 /// nearest place of the surface); benchmark/README.md ("Scale") checks the
 /// estimate against the peak memory.
 /// The fit refuses a level whose estimate exceeds the memory allowed.
 inline std::uint64_t fit_memory_needed(int level, std::size_t points) {
-  return Icosahedral_hierarchy::memory_needed(level) + 500 * std::uint64_t(number_of_facets(level)) +
+  return Icosahedral_hierarchy::memory_needed(level) + 630 * std::uint64_t(number_of_facets(level)) +
          310 * std::uint64_t(points);
 }
 

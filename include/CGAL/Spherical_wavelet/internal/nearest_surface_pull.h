@@ -20,9 +20,11 @@
 
 #include <algorithm>
 #include <array>
+#include <cmath>
 #include <cstddef>
 #include <cstdint>
 #include <limits>
+#include <memory>
 #include <vector>
 
 namespace CGAL {
@@ -161,6 +163,136 @@ private:
   std::vector<std::vector<double>> boxes_; // per level: (xmin, ymin, zmin, xmax, ymax, zmax) per facet
 };
 
+/// A uniform grid of a level's triangles (each listed in every cell its box
+/// overlaps; a cell about half a triangle wide), for the searches that start
+/// from a good hint: a point near the surface, whose nearest triangle the last
+/// iteration found, needs the cells within that triangle's distance only, mostly
+/// one to four, where the tree visits tens of boxes from its 20 roots down.
+class Triangle_grid {
+public:
+  Triangle_grid(const std::vector<Icosahedral_hierarchy::Facet>& F, const std::vector<Point_3d>& V) : F_(F), V_(V) {
+    for (int i = 0; i < 3; ++i) lo_[i] = hi_[i] = V[0][std::size_t(i)];
+    for (const Point_3d& v : V)
+      for (int i = 0; i < 3; ++i) lo_[i] = std::min(lo_[i], v[std::size_t(i)]), hi_[i] = std::max(hi_[i], v[std::size_t(i)]);
+    for (int i = 0; i < 3; ++i)
+      if (!std::isfinite(lo_[i]) || !std::isfinite(hi_[i])) return; // unusable: every search goes to the tree
+    double extent = 0; // the triangles' mean largest box side
+    for (const auto& f : F) {
+      double e = 0;
+      for (int i = 0; i < 3; ++i) {
+        const double a = V[f[0]][std::size_t(i)], b = V[f[1]][std::size_t(i)], c = V[f[2]][std::size_t(i)];
+        e = std::max(e, std::max(a, std::max(b, c)) - std::min(a, std::min(b, c)));
+      }
+      extent += e;
+    }
+    // at most 8 cells a facet (on a compact surface the cells are wider than
+    // half a triangle); a surface of no extent: one cell
+    const double side = std::max(hi_[0] - lo_[0], std::max(hi_[1] - lo_[1], hi_[2] - lo_[2]));
+    double h = 0.5 * extent / double(F.size());
+    if (!(h > 0) || !(side > 0)) h = side > 0 ? side : 1.0;
+    for (;;) {
+      double cells = 1;
+      for (int i = 0; i < 3; ++i) cells *= std::max(1.0, std::ceil((hi_[i] - lo_[i]) / h));
+      if (cells <= 8 * double(F.size()) + 64) break;
+      h *= 1.5;
+    }
+    for (int i = 0; i < 3; ++i) n_[i] = std::max<std::int64_t>(1, std::int64_t(std::ceil((hi_[i] - lo_[i]) / h)));
+    inv_ = 1 / h;
+    const auto span = [&](std::uint32_t k, std::int64_t* a, std::int64_t* b) { // the cells of facet k's box
+      std::int64_t count = 1;
+      for (int i = 0; i < 3; ++i) {
+        const double x = V[F[k][0]][std::size_t(i)], y = V[F[k][1]][std::size_t(i)], z = V[F[k][2]][std::size_t(i)];
+        a[i] = cell(std::min(x, std::min(y, z)), i), b[i] = cell(std::max(x, std::max(y, z)), i);
+        count *= b[i] - a[i] + 1;
+      }
+      return count;
+    };
+    // A few large triangles across many cells (a dome far from the fit's end)
+    // would fill the lists: beyond 16 entries a facet, the grid is left empty
+    // and every search goes to the tree.
+    std::int64_t entries = 0;
+    for (std::uint32_t k = 0; k < F.size() && entries <= 16 * std::int64_t(F.size()) + 64; ++k) {
+      std::int64_t a[3], b[3];
+      entries += span(k, a, b);
+    }
+    if (entries > 16 * std::int64_t(F.size()) + 64) return;
+    usable_ = true;
+    first_.assign(std::size_t(n_[0] * n_[1] * n_[2]) + 1, 0);
+    const auto each_cell = [&](std::uint32_t k, const auto& fn) {
+      std::int64_t a[3], b[3];
+      span(k, a, b);
+      for (std::int64_t u = a[0]; u <= b[0]; ++u)
+        for (std::int64_t v = a[1]; v <= b[1]; ++v)
+          for (std::int64_t w = a[2]; w <= b[2]; ++w) fn(std::size_t((u * n_[1] + v) * n_[2] + w));
+    };
+    for (std::uint32_t k = 0; k < F.size(); ++k) each_cell(k, [&](std::size_t c) { ++first_[c + 1]; });
+    for (std::size_t c = 1; c < first_.size(); ++c) first_[c] += first_[c - 1];
+    std::vector<std::uint32_t> at(first_.begin(), first_.end() - 1);
+    list_.resize(first_.back());
+    for (std::uint32_t k = 0; k < F.size(); ++k) each_cell(k, [&](std::size_t c) { list_[at[c]++] = k; });
+  }
+
+  /// The facet nearest to x, as `Hierarchy_triangle_tree::nearest`, when the
+  /// cells within the distance of facet `hint` (-1: of the nearest facet listed in
+  /// x's cell) are at most `max_cells`; else returns false and leaves the
+  /// outputs as they were.
+  bool nearest(const Point_3d& x, std::int64_t hint, double& best, std::uint32_t& face, double& b1, double& b2,
+               std::int64_t max_cells = 8) const {
+    if (!usable_) return false;
+    double u = 0, v = 0, e = std::numeric_limits<double>::infinity();
+    std::uint32_t f = 0;
+    if (hint >= 0) {
+      f = std::uint32_t(hint);
+      e = closest_point_on_triangle(x, V_[F_[f][0]], V_[F_[f][1]], V_[F_[f][2]], u, v);
+    } else {
+      const std::size_t c = std::size_t((cell(x[0], 0) * n_[1] + cell(x[1], 1)) * n_[2] + cell(x[2], 2));
+      for (std::uint32_t t = first_[c]; t < first_[c + 1]; ++t) {
+        double s, z;
+        const double d = closest_point_on_triangle(x, V_[F_[list_[t]][0]], V_[F_[list_[t]][1]], V_[F_[list_[t]][2]], s, z);
+        if (d < e) e = d, f = list_[t], u = s, v = z;
+      }
+    }
+    const double r = std::sqrt(e);
+    if (!std::isfinite(r)) return false;
+    std::int64_t a[3], b[3], count = 1;
+    for (int i = 0; i < 3; ++i) {
+      if (x[std::size_t(i)] + r < lo_[i] || x[std::size_t(i)] - r > hi_[i]) { // no triangle nearer than the hint
+        best = e, face = f, b1 = u, b2 = v;
+        return true;
+      }
+      a[i] = cell(x[std::size_t(i)] - r, i), b[i] = cell(x[std::size_t(i)] + r, i);
+      count *= b[i] - a[i] + 1;
+    }
+    if (!(count <= max_cells)) return false;
+    for (std::int64_t p = a[0]; p <= b[0]; ++p)
+      for (std::int64_t q = a[1]; q <= b[1]; ++q)
+        for (std::int64_t w = a[2]; w <= b[2]; ++w) {
+          const std::size_t c = std::size_t((p * n_[1] + q) * n_[2] + w);
+          for (std::uint32_t t = first_[c]; t < first_[c + 1]; ++t) {
+            const std::uint32_t k = list_[t];
+            double s, z;
+            const double d = closest_point_on_triangle(x, V_[F_[k][0]], V_[F_[k][1]], V_[F_[k][2]], s, z);
+            if (d < e) e = d, f = k, u = s, v = z;
+          }
+        }
+    best = e, face = f, b1 = u, b2 = v;
+    return true;
+  }
+
+private:
+  std::int64_t cell(double x, int i) const {
+    const double t = (x - lo_[i]) * inv_;
+    return t > 0 ? std::min<std::int64_t>(n_[i] - 1, std::int64_t(t)) : 0;
+  }
+
+  const std::vector<Icosahedral_hierarchy::Facet>& F_;
+  const std::vector<Point_3d>& V_;
+  double lo_[3], hi_[3], inv_ = 1;
+  std::int64_t n_[3] = {1, 1, 1};
+  bool usable_ = false;                     // false: the lists would be too long, every search declined
+  std::vector<std::uint32_t> first_, list_; // cell c lists list_[first_[c] .. first_[c + 1])
+};
+
 /// Sums, for every node of `level` with positions `P`, the residuals of the input
 /// points whose nearest surface place its corners shape: `sum[k]` (weighted
 /// residuals) and `weight[k]` (their weights; 0 when no point pulls node k).
@@ -169,7 +301,8 @@ private:
 /// the number of threads. `vf` is the level's `h.vertex_facets(level)`; `hits`
 /// holds the previous call's answers (their facets start the searches when it has
 /// `m` of them: pass it back unchanged while the level and the points stay) and
-/// receives this call's.
+/// receives this call's. A search runs on the grid of the level's triangles
+/// (`Triangle_grid`), and on the hierarchy's tree when the grid declines it.
 template <class PointAt, class ParallelFor>
 void nearest_surface_pull(const Icosahedral_hierarchy& h, int level, const Vertex_facets& vf,
                           const std::vector<std::array<double, 3>>& P,
@@ -181,11 +314,13 @@ void nearest_surface_pull(const Icosahedral_hierarchy& h, int level, const Verte
   const Hierarchy_triangle_tree tree(h, level, V);
   const bool hinted = hits.size() == m;
   if (!hinted) hits.resize(m);
+  const Triangle_grid grid(F, V);
   pfor(m, [&](std::size_t i) {
     const std::array<double, 3>& x = point(i);
     std::uint32_t f = 0;
-    double b1 = 1.0 / 3, b2 = 1.0 / 3;
-    tree.nearest(x, hinted ? std::int64_t(hits[i].face) : -1, f, b1, b2);
+    double b1 = 1.0 / 3, b2 = 1.0 / 3, e;
+    if (!grid.nearest(x, hinted ? std::int64_t(hits[i].face) : -1, e, f, b1, b2))
+      tree.nearest(x, hinted ? std::int64_t(hits[i].face) : -1, f, b1, b2);
     const auto &a = V[F[f][0]], &b = V[F[f][1]], &c = V[F[f][2]];
     Surface_hit t{f, float(b1), float(b2), {0, 0, 0}};
     for (int k = 0; k < 3; ++k) t.r[k] = x[k] - (a[k] + b1 * (b[k] - a[k]) + b2 * (c[k] - a[k]));
