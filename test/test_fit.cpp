@@ -926,6 +926,49 @@ TEST(NearestSurfacePull, TriangleGridAgainstBruteForce) {
   }
 }
 
+// A surface whose triangles all lie across the box's diagonal (every vertex near
+// the line x = y = z: each triangle's box spans a cube of cells) would fill the
+// grid's lists, and one with a non-finite vertex has no grid: the grid is left
+// empty and declines every search, which the tree takes (and still finds the
+// nearest triangle).
+TEST(NearestSurfacePull, TriangleGridDeclinesWhenItsListsWouldOverflow) {
+  const int L = 3;
+  SW::Icosahedral_hierarchy h(L);
+  const auto& F = h.facets(L);
+  std::vector<std::array<double, 3>> V(SW::number_of_vertices(L));
+  std::mt19937 gen(5);
+  std::uniform_real_distribution<double> S(-1, 1), N(-1e-3, 1e-3);
+  for (auto& v : V) {
+    const double s = S(gen);
+    v = {s + N(gen), s + N(gen), s + N(gen)};
+  }
+  auto W = V;
+  W[7][1] = std::numeric_limits<double>::infinity();
+  const SW::internal::Triangle_grid unbounded(F, W);
+  {
+    std::uint32_t f = 0;
+    double e = 0, b1 = 0, b2 = 0;
+    ASSERT_FALSE(unbounded.nearest({0, 0, 0}, 0, e, f, b1, b2));
+  }
+  const SW::internal::Triangle_grid grid(F, V);
+  const SW::internal::Hierarchy_triangle_tree tree(h, L, V);
+  std::mt19937 rng(13);
+  std::uniform_real_distribution<double> U(-1.5, 1.5);
+  for (int i = 0; i < 200; ++i) {
+    const std::array<double, 3> x = {U(rng), U(rng), U(rng)};
+    std::uint32_t f = 0;
+    double e = 0, b1 = 0, b2 = 0;
+    ASSERT_FALSE(grid.nearest(x, -1, e, f, b1, b2));
+    ASSERT_FALSE(grid.nearest(x, std::int64_t(i % F.size()), e, f, b1, b2));
+    double best = std::numeric_limits<double>::max();
+    for (std::uint32_t k = 0; k < F.size(); ++k) {
+      double u, v;
+      best = std::min(best, SW::internal::closest_point_on_triangle(x, V[F[k][0]], V[F[k][1]], V[F[k][2]], u, v));
+    }
+    ASSERT_EQ(tree.nearest(x, -1, f, b1, b2), best);
+  }
+}
+
 // Taking back the moves that tangle: from an embedded dome, large random moves
 // of every node; whatever is kept leaves every level (as the analysis averages
 // it) free of crossings, and most moves are kept.

@@ -24,7 +24,6 @@
 #include <cstddef>
 #include <cstdint>
 #include <limits>
-#include <memory>
 #include <vector>
 
 namespace CGAL {
@@ -207,15 +206,17 @@ public:
       }
       return count;
     };
-    // A few large triangles across many cells (a dome far from the fit's end)
-    // would fill the lists: beyond 16 entries a facet, the grid is left empty
-    // and every search goes to the tree.
+    // A few large triangles across many cells (triangles of very unequal sizes)
+    // would fill the lists: beyond 16 entries a facet (or beyond what 32-bit
+    // offsets hold), the grid is left empty and every search goes to the tree.
+    const std::int64_t most = std::min<std::int64_t>(16 * std::int64_t(F.size()) + 64,
+                                                     std::numeric_limits<std::uint32_t>::max());
     std::int64_t entries = 0;
-    for (std::uint32_t k = 0; k < F.size() && entries <= 16 * std::int64_t(F.size()) + 64; ++k) {
+    for (std::uint32_t k = 0; k < F.size() && entries <= most; ++k) {
       std::int64_t a[3], b[3];
       entries += span(k, a, b);
     }
-    if (entries > 16 * std::int64_t(F.size()) + 64) return;
+    if (entries > most) return;
     usable_ = true;
     first_.assign(std::size_t(n_[0] * n_[1] * n_[2]) + 1, 0);
     const auto each_cell = [&](std::uint32_t k, const auto& fn) {
