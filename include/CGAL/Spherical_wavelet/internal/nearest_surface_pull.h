@@ -224,7 +224,7 @@ public:
       span(k, a, b);
       for (std::int64_t u = a[0]; u <= b[0]; ++u)
         for (std::int64_t v = a[1]; v <= b[1]; ++v)
-          for (std::int64_t w = a[2]; w <= b[2]; ++w) fn(std::size_t((u * n_[1] + v) * n_[2] + w));
+          for (std::int64_t w = a[2]; w <= b[2]; ++w) fn(index(u, v, w));
     };
     for (std::uint32_t k = 0; k < F.size(); ++k) each_cell(k, [&](std::size_t c) { ++first_[c + 1]; });
     for (std::size_t c = 1; c < first_.size(); ++c) first_[c] += first_[c - 1];
@@ -242,16 +242,19 @@ public:
     if (!usable_) return false;
     double u = 0, v = 0, e = std::numeric_limits<double>::infinity();
     std::uint32_t f = 0;
+    const auto scan = [&](std::size_t c) { // the triangles listed in cell c
+      for (std::uint32_t t = first_[c]; t < first_[c + 1]; ++t) {
+        const std::uint32_t k = list_[t];
+        double s, z;
+        const double d = closest_point_on_triangle(x, V_[F_[k][0]], V_[F_[k][1]], V_[F_[k][2]], s, z);
+        if (d < e) e = d, f = k, u = s, v = z;
+      }
+    };
     if (hint >= 0) {
       f = std::uint32_t(hint);
       e = closest_point_on_triangle(x, V_[F_[f][0]], V_[F_[f][1]], V_[F_[f][2]], u, v);
     } else {
-      const std::size_t c = std::size_t((cell(x[0], 0) * n_[1] + cell(x[1], 1)) * n_[2] + cell(x[2], 2));
-      for (std::uint32_t t = first_[c]; t < first_[c + 1]; ++t) {
-        double s, z;
-        const double d = closest_point_on_triangle(x, V_[F_[list_[t]][0]], V_[F_[list_[t]][1]], V_[F_[list_[t]][2]], s, z);
-        if (d < e) e = d, f = list_[t], u = s, v = z;
-      }
+      scan(index(cell(x[0], 0), cell(x[1], 1), cell(x[2], 2)));
     }
     const double r = std::sqrt(e);
     if (!std::isfinite(r)) return false;
@@ -267,20 +270,15 @@ public:
     if (!(count <= max_cells)) return false;
     for (std::int64_t p = a[0]; p <= b[0]; ++p)
       for (std::int64_t q = a[1]; q <= b[1]; ++q)
-        for (std::int64_t w = a[2]; w <= b[2]; ++w) {
-          const std::size_t c = std::size_t((p * n_[1] + q) * n_[2] + w);
-          for (std::uint32_t t = first_[c]; t < first_[c + 1]; ++t) {
-            const std::uint32_t k = list_[t];
-            double s, z;
-            const double d = closest_point_on_triangle(x, V_[F_[k][0]], V_[F_[k][1]], V_[F_[k][2]], s, z);
-            if (d < e) e = d, f = k, u = s, v = z;
-          }
-        }
+        for (std::int64_t w = a[2]; w <= b[2]; ++w) scan(index(p, q, w));
     best = e, face = f, b1 = u, b2 = v;
     return true;
   }
 
 private:
+  std::size_t index(std::int64_t u, std::int64_t v, std::int64_t w) const {
+    return std::size_t((u * n_[1] + v) * n_[2] + w);
+  }
   std::int64_t cell(double x, int i) const {
     const double t = (x - lo_[i]) * inv_;
     return t > 0 ? std::min<std::int64_t>(n_[i] - 1, std::int64_t(t)) : 0;
