@@ -732,6 +732,43 @@ std::vector<std::uint32_t> pmp_crossing_faces(const SW::Icosahedral_hierarchy& h
 
 } // namespace
 
+// The plane filter of the crossing test gives CGAL's orientation whenever it
+// decides, and leaves to CGAL (0) the coplanar cases: points snapped on a grid
+// (exactly coplanar quadruples), nearly coplanar ones (a point moved off the
+// plane by a few ulps), and points far from the origin.
+TEST(DomeEmbedding, PlaneFilterAgreesWithCgalOrientation) {
+  using EK = CGAL::Exact_predicates_inexact_constructions_kernel;
+  std::mt19937 rng(7);
+  std::uniform_real_distribution<double> u(-1, 1);
+  long decided = 0, zero = 0;
+  for (int trial = 0; trial < 200000; ++trial) {
+    const int kind = trial % 4;
+    const double shift = kind == 3 ? 1e6 : 0.0, scale = trial % 7 == 0 ? 1e-3 : 1.0;
+    const auto pt = [&] {
+      double c[3];
+      for (double& x : c) x = shift + scale * (kind == 0 ? std::round(u(rng) * 4) / 4 : u(rng));
+      return EK::Point_3(c[0], c[1], c[2]);
+    };
+    const EK::Point_3 a = pt(), b = pt(), c = pt();
+    EK::Point_3 s = pt();
+    if (kind == 1 || kind == 2) { // on the plane (a, b, c), then a few ulps off it
+      const double l = u(rng), m = u(rng);
+      s = EK::Point_3(a.x() + l * (b.x() - a.x()) + m * (c.x() - a.x()), a.y() + l * (b.y() - a.y()) + m * (c.y() - a.y()),
+                      a.z() + l * (b.z() - a.z()) + m * (c.z() - a.z()));
+      if (kind == 2) s = EK::Point_3(std::nextafter(s.x(), 2.0), s.y(), std::nextafter(s.z(), -2.0));
+    }
+    const int f = SW::internal::Plane_sign(a, b, c)(s);
+    const int exact = int(CGAL::orientation(a, b, c, s));
+    if (f != 0) {
+      ++decided;
+      ASSERT_EQ(f, exact) << "trial " << trial;
+    } else
+      zero += exact == 0;
+  }
+  EXPECT_GT(decided, 80000); // 98,341 measured (half the cases are near-coplanar): the comparison is not vacuous
+  EXPECT_GT(zero, 1000);      // and coplanar ones reach CGAL
+}
+
 // The fit's own crossing test (hierarchy topology, no halfedge mesh) reports the
 // faces CGAL's self_intersections reports, on tangled, flat-folded and clean domes.
 TEST(DomeEmbedding, SameFacesAsPolygonMeshProcessing) {

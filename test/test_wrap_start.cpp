@@ -18,6 +18,10 @@
 
 #include <gtest/gtest.h>
 
+#ifdef CGAL_LINKED_WITH_TBB
+#include <tbb/global_control.h>
+#endif
+
 #include "cgal_data.h"
 
 #include <array>
@@ -491,6 +495,25 @@ TEST(WrapStart, LadderSearchFindsTheFirstAcceptedStep) {
 }
 
 #ifdef CGAL_LINKED_WITH_TBB
+// Under a one-thread cap (tbb::global_control, as the tool's --threads 1 sets
+// it) the parallel ladder computes no step ahead: with one thread the step
+// computed ahead would run after the first, and be thrown away when the first
+// is accepted.
+TEST(WrapStart, AOneThreadCapComputesNoStepAhead) {
+  EXPECT_GE(SW::internal::available_threads(), 1);
+  tbb::global_control cap(tbb::global_control::max_allowed_parallelism, 1);
+  EXPECT_EQ(SW::internal::available_threads(), 1);
+  std::array<int, 5> calls{};
+  const auto compute = [&](int step, int& result) {
+    ++calls[std::size_t(step)];
+    result = step;
+  };
+  const auto accept = [](int step, const auto& at) { return at(step) == 1; };
+  std::vector<int> results;
+  EXPECT_EQ((SW::internal::first_accepted_step<true, int>(0, 3, 4, compute, accept, results)), 1);
+  EXPECT_EQ(calls, (std::array<int, 5>{1, 1, 0, 0, 0}));
+}
+
 // Two alphas of the ladder at a time give the sequential ladder's start: on the
 // U (its first alpha has genus 0) and on CGAL's bull, whose sparse vertices give
 // the first alpha a handle, when the data set is installed.

@@ -64,7 +64,6 @@
 
 #ifdef CGAL_LINKED_WITH_TBB
 #include <tbb/parallel_invoke.h>
-#include <tbb/task_arena.h>
 #endif
 
 #include <algorithm>
@@ -183,7 +182,7 @@ int first_accepted_step(int first, int last, int reference, const Compute& compu
     if (!done[k]) {
       bool pair = false;
 #ifdef CGAL_LINKED_WITH_TBB
-      pair = parallel && i < reference && !done[k + 1] && tbb::this_task_arena::max_concurrency() > 1;
+      pair = parallel && i < reference && !done[k + 1] && available_threads() > 1;
       if (pair) {
         tbb::parallel_invoke([&] { compute(i, results[k]); },
                              [&] {

@@ -7,7 +7,13 @@
 
 #include <CGAL/tags.h>
 
+#include <cstddef>
 #include <type_traits>
+
+#ifdef CGAL_LINKED_WITH_TBB
+#include <tbb/global_control.h>
+#include <tbb/task_arena.h>
+#endif
 
 namespace CGAL {
 namespace Spherical_wavelet {
@@ -28,6 +34,20 @@ constexpr bool is_parallel() {
   static_assert(!std::is_same<ConcurrencyTag, CGAL::Parallel_tag>::value,
                 "Parallel_tag requires TBB; use Parallel_if_available_tag");
   return false;
+#endif
+}
+
+/// The threads a parallel section may run on now: the current arena's, capped by
+/// a `tbb::global_control` the caller set (the arena alone does not see that cap,
+/// and work computed ahead for a second thread would then run on the only one).
+/// 1 without TBB.
+inline int available_threads() {
+#ifdef CGAL_LINKED_WITH_TBB
+  const std::size_t cap = tbb::global_control::active_value(tbb::global_control::max_allowed_parallelism);
+  const int arena = tbb::this_task_arena::max_concurrency();
+  return cap < std::size_t(arena) ? int(cap) : arena;
+#else
+  return 1;
 #endif
 }
 

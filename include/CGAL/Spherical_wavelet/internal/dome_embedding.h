@@ -19,6 +19,7 @@
 
 #include <algorithm>
 #include <array>
+#include <cmath>
 #include <cstdint>
 #include <functional>
 #include <iterator>
@@ -33,6 +34,41 @@
 namespace CGAL {
 namespace Spherical_wavelet {
 namespace internal {
+
+/// The sign of CGAL's `orientation(a, b, c, s)` for the points s tested against
+/// one plane (a, b, c), where doubles decide it: the determinant
+/// s − a · ((b − a) × (c − a)) (the plane's normal computed once) with the error
+/// bound of CGAL's static filter for `Orientation_3`, whose determinant has the
+/// same operations in another order. 0 when the bound does not decide (the
+/// caller then asks CGAL's exact predicate), as for coplanar points.
+class Plane_sign {
+public:
+  template <class Point>
+  Plane_sign(const Point& a, const Point& b, const Point& c) : a_{a.x(), a.y(), a.z()} {
+    const double u[3] = {b.x() - a_[0], b.y() - a_[1], b.z() - a_[2]};
+    const double v[3] = {c.x() - a_[0], c.y() - a_[1], c.z() - a_[2]};
+    n_[0] = u[1] * v[2] - u[2] * v[1];
+    n_[1] = u[2] * v[0] - u[0] * v[2];
+    n_[2] = u[0] * v[1] - u[1] * v[0];
+    for (int i = 0; i < 3; ++i) m_[i] = std::max(std::abs(u[i]), std::abs(v[i]));
+  }
+  /// +1 or -1 when certain, else 0.
+  template <class Point>
+  int operator()(const Point& s) const {
+    const double w[3] = {s.x() - a_[0], s.y() - a_[1], s.z() - a_[2]};
+    const double mx = std::max(m_[0], std::abs(w[0])), my = std::max(m_[1], std::abs(w[1])),
+                 mz = std::max(m_[2], std::abs(w[2]));
+    const double lo = std::min(mx, std::min(my, mz)), hi = std::max(mx, std::max(my, mz));
+    // CGAL's ranges: eps must not underflow, the determinant must not overflow
+    if (!(lo >= 1e-97 && hi < 1e102)) return 0;
+    const double eps = 5.1107127829973299e-15 * mx * my * mz;
+    const double det = w[0] * n_[0] + w[1] * n_[1] + w[2] * n_[2];
+    return det > eps ? 1 : det < -eps ? -1 : 0;
+  }
+
+private:
+  double a_[3], n_[3], m_[3];
+};
 
 /// Two faces of a level (f ≤ g).
 using Face_pair = std::pair<std::uint32_t, std::uint32_t>;
@@ -110,14 +146,28 @@ private:
       for (int j = 0; j < 3; ++j)
         if (a[i] == b[j]) ++shared, ia = i, ib = j, in_b[i] = true, in_a[j] = true;
     const auto P = [&](std::uint32_t v) -> const EK::Point_3& { return points_[v]; };
-    if (shared == 0)
+    // Most pairs lie apart from each other's plane: the planes' signs, when
+    // doubles certify them, reject such a pair before CGAL's exact tests (whose
+    // answer a certified sign cannot change), which decide the others.
+    const auto one_side = [](int s0, int s1) { return s0 != 0 && s0 == s1; };
+    if (shared == 0) {
+      const Plane_sign pa(P(a[0]), P(a[1]), P(a[2]));
+      const int s0 = pa(P(b[0]));
+      if (one_side(s0, pa(P(b[1]))) && one_side(s0, pa(P(b[2])))) return false;
+      const Plane_sign pb(P(b[0]), P(b[1]), P(b[2]));
+      const int t0 = pb(P(a[0]));
+      if (one_side(t0, pb(P(a[1]))) && one_side(t0, pb(P(a[2])))) return false;
       return CGAL::do_intersect(EK::Triangle_3(P(a[0]), P(a[1]), P(a[2])), EK::Triangle_3(P(b[0]), P(b[1]), P(b[2])));
+    }
     if (shared == 1) {
       // an intersection other than the corner: a side opposite it pierces the other triangle
-      return CGAL::do_intersect(EK::Triangle_3(P(a[0]), P(a[1]), P(a[2])),
-                                EK::Segment_3(P(b[(ib + 1) % 3]), P(b[(ib + 2) % 3]))) ||
-             CGAL::do_intersect(EK::Triangle_3(P(b[0]), P(b[1]), P(b[2])),
-                                EK::Segment_3(P(a[(ia + 1) % 3]), P(a[(ia + 2) % 3])));
+      const EK::Point_3 &b1 = P(b[(ib + 1) % 3]), &b2 = P(b[(ib + 2) % 3]);
+      const EK::Point_3 &a1 = P(a[(ia + 1) % 3]), &a2 = P(a[(ia + 2) % 3]);
+      const Plane_sign pa(P(a[0]), P(a[1]), P(a[2])), pb(P(b[0]), P(b[1]), P(b[2]));
+      return (!one_side(pa(b1), pa(b2)) &&
+              CGAL::do_intersect(EK::Triangle_3(P(a[0]), P(a[1]), P(a[2])), EK::Segment_3(b1, b2))) ||
+             (!one_side(pb(a1), pb(a2)) &&
+              CGAL::do_intersect(EK::Triangle_3(P(b[0]), P(b[1]), P(b[2])), EK::Segment_3(a1, a2)));
     }
     if (shared == 2) {
       // a shared edge pq: folded when the opposite corners r, s are coplanar with it, on one side
@@ -125,6 +175,7 @@ private:
       while (in_b[ra]) ++ra;
       while (in_a[rb]) ++rb;
       const EK::Point_3 &p = P(a[(ra + 1) % 3]), &q = P(a[(ra + 2) % 3]), &r = P(a[ra]), &t = P(b[rb]);
+      if (Plane_sign(p, q, r)(t) != 0) return false; // certainly not coplanar
       return CGAL::coplanar(p, q, r, t) && CGAL::coplanar_orientation(p, q, r, t) == CGAL::POSITIVE;
     }
     return false; // the same corners: not a pair of the closed surface
@@ -145,9 +196,11 @@ private:
     std::vector<Face_pair>& out;
     const std::function<void()>& flush; // empties `out` when it holds `chunk` pairs
 
-    bool apart(int l, std::uint32_t a, std::uint32_t b) const {
-      const double *p = &box[std::size_t(l)][6 * std::size_t(a)], *q = &box[std::size_t(l)][6 * std::size_t(b)];
+    static bool apart(const double* p, const double* q) {
       return p[0] > q[3] || q[0] > p[3] || p[1] > q[4] || q[1] > p[4] || p[2] > q[5] || q[2] > p[5];
+    }
+    bool apart(int l, std::uint32_t a, std::uint32_t b) const {
+      return apart(&box[std::size_t(l)][6 * std::size_t(a)], &box[std::size_t(l)][6 * std::size_t(b)]);
     }
     void collide(int l, std::uint32_t a, std::uint32_t b) const {
       if (dirty && !(*dirty)[std::size_t(l)][a] && !(*dirty)[std::size_t(l)][b]) return;
@@ -157,8 +210,18 @@ private:
         if (out.size() == chunk) flush();
         return;
       }
-      for (std::uint32_t i = 0; i < 4; ++i)
-        for (std::uint32_t j = 0; j < 4; ++j) collide(l + 1, 4 * a + i, 4 * b + j);
+      // a child apart from the other patch's box is apart from all its children:
+      // the same pairs, in the same order, for 8 box tests instead of 16
+      const double *ba = &box[std::size_t(l)][6 * std::size_t(a)], *bb = &box[std::size_t(l)][6 * std::size_t(b)];
+      const double* below = box[std::size_t(l) + 1].data();
+      std::uint32_t ca[4], cb[4];
+      int na = 0, nb = 0;
+      for (std::uint32_t i = 0; i < 4; ++i) {
+        if (!apart(below + 6 * std::size_t(4 * a + i), bb)) ca[na++] = 4 * a + i;
+        if (!apart(below + 6 * std::size_t(4 * b + i), ba)) cb[nb++] = 4 * b + i;
+      }
+      for (int i = 0; i < na; ++i)
+        for (int j = 0; j < nb; ++j) collide(l + 1, ca[i], cb[j]);
     }
     void self(int l, std::uint32_t k) const {
       if (l == leaf || (dirty && !(*dirty)[std::size_t(l)][k])) return;
