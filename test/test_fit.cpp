@@ -297,6 +297,23 @@ TEST(FitInput, RejectsBadCloudsAndParameters) {
   EXPECT_THROW(SW::fit_geodesic_dome(ok, SWP::level(14)), SW::Invalid_input);
   EXPECT_THROW(SW::fit_geodesic_dome(ok, SWP::level(9).memory_limit(std::uint64_t(1) << 20)),
                SW::Memory_limit_exceeded);
+  for (double t : {0.0, -1e-4, 1.0, std::numeric_limits<double>::quiet_NaN()})
+    EXPECT_THROW(SW::fit_geodesic_dome(ok, SWP::step_tolerance(t)), SW::Invalid_input) << t;
+}
+
+// step_tolerance ends level J of the surface attraction: its default is 2e-4, a
+// larger one ends it in fewer iterations, and the coarser levels do not change.
+TEST(FitInput, StepToleranceEndsTheFinestLevel) {
+  const auto pts = SY::Capsule_union<K>::u_shape().sample(3000, 5).points;
+  const auto base = SW::fit_geodesic_dome(pts, SWP::level(3));
+  const auto same = SW::fit_geodesic_dome(pts, SWP::level(3).step_tolerance(2e-4));
+  const auto loose = SW::fit_geodesic_dome(pts, SWP::level(3).step_tolerance(2e-3));
+  EXPECT_EQ(base.nodes, same.nodes);
+  ASSERT_EQ(base.history.size(), loose.history.size());
+  for (std::size_t l = 0; l + 1 < base.history.size(); ++l)
+    EXPECT_EQ(base.history[l].iterations, loose.history[l].iterations) << "level " << l;
+  EXPECT_LT(loose.history.back().iterations, base.history.back().iterations);
+  EXPECT_EQ(loose.history.back().reason, SW::Stop_reason::Converged);
 }
 
 TEST(FitLevel, AutomaticLevelFollowsPointsPerNode) {

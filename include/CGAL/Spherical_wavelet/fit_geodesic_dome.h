@@ -42,9 +42,12 @@
 /// coarser surface; with the paper's model at their parent's position (synthesis
 /// with zero details), spread by a few curvature-only steps.
 ///
-/// Stopping rule per level: the mean node-to-match distance relative to the
-/// cloud's bounding-box diagonal falls below `tolerance`, or has not improved by
-/// 0.1 % for 8 iterations, or `max_iterations` is reached.
+/// Stopping rule per level: with the paper's model, the mean node-to-match distance
+/// relative to the cloud's bounding-box diagonal falls below `tolerance`, or has not
+/// improved by 0.1 % for 8 iterations; with surface attraction, the nodes' mean step
+/// falls below 2e-4 of the diagonal (`step_tolerance` at level J), or the
+/// mean distance has not improved by 0.1 % for 16 iterations; or `max_iterations`
+/// is reached.
 #ifndef CGAL_SPHERICAL_WAVELET_FIT_GEODESIC_DOME_H
 #define CGAL_SPHERICAL_WAVELET_FIT_GEODESIC_DOME_H
 
@@ -227,6 +230,14 @@ inline std::uint64_t fit_memory_needed(int level, std::size_t points) {
 ///     \cgalParamType{`double`}
 ///     \cgalParamDefault{1e-3}
 ///   \cgalParamNEnd
+///   \cgalParamNBegin{step_tolerance}
+///     \cgalParamDescription{surface attraction only: level J stops when the nodes' mean step falls below t,
+///       relative to the bounding-box diagonal (the coarser levels at 2e-4, as their residue stays in the
+///       finest level); a larger t ends the fit sooner with a surface a little farther from the points,
+///       a smaller one costs more iterations (doc/fitting.md §0)}
+///     \cgalParamType{`double`, in (0, 1)}
+///     \cgalParamDefault{2e-4}
+///   \cgalParamNEnd
 ///   \cgalParamNBegin{coarse_to_fine}
 ///     \cgalParamDescription{fit the levels from `coarse_level` up to J, each starting from the one below}
 ///     \cgalParamType{`bool`}
@@ -307,6 +318,7 @@ auto fit_geodesic_dome(const PointRange& points, const NamedParameters& np = par
   s.normal_smoothing = choose_parameter(get_parameter(np, internal_np::normal_smoothing), 0.3);
   s.max_iterations = choose_parameter(get_parameter(np, internal_np::max_iterations), 150);
   s.tolerance = choose_parameter(get_parameter(np, internal_np::tolerance), 1e-3);
+  s.finest_move_tolerance = choose_parameter(get_parameter(np, internal_np::step_tolerance), s.finest_move_tolerance);
   const double ppn = choose_parameter(get_parameter(np, internal_np::points_per_node), 0.0);
   if (!parameters::is_default_parameter<NamedParameters, internal_np::points_per_node_t>::value && !(ppn > 0))
     throw Invalid_input("fit_geodesic_dome: points_per_node must be positive");
@@ -325,10 +337,10 @@ auto fit_geodesic_dome(const PointRange& points, const NamedParameters& np = par
     throw Invalid_input("fit_geodesic_dome: level " + std::to_string(J) + " not in [0, " +
                         std::to_string(maximum_supported_level) + "]");
   if (!(s.a > 0 && s.a <= 1) || !(s.c >= 0 && s.c <= 1) || !(s.d >= 0 && s.d < 1) || !(s.directional_weight > 0) ||
-      s.max_iterations < 1 || !(s.tolerance > 0))
+      s.max_iterations < 1 || !(s.tolerance > 0) || !(s.finest_move_tolerance > 0 && s.finest_move_tolerance < 1))
     throw Invalid_input("fit_geodesic_dome: parameters out of range (need 0 < approximation_force <= 1, "
                         "0 <= curvature_force <= 1, 0 <= damping < 1, directional_weight > 0, "
-                        "max_iterations >= 1, tolerance > 0)");
+                        "max_iterations >= 1, tolerance > 0, 0 < step_tolerance < 1)");
   if (!c2f) J0 = J;
   J0 = std::max(0, std::min(J0, J));
 
@@ -452,9 +464,14 @@ auto fit_geodesic_dome(const PointRange& points, const NamedParameters& np = par
       P.swap(Q);
     }
     const internal::Cloud_searcher& search = searcher_for_level(j);
-    if (s.method == Fitting_method::Surface_attraction)
-      out.history.push_back(internal::fit_level_attraction<parallel>(h, j, search, c, diag, s, P, match, visitor,
+    if (s.method == Fitting_method::Surface_attraction) {
+      // the caller's step tolerance for level J; the coarser levels keep theirs,
+      // as their residue stays in the finest one
+      internal::Fit_settings at = s;
+      if (j == J) at.move_tolerance = s.finest_move_tolerance;
+      out.history.push_back(internal::fit_level_attraction<parallel>(h, j, search, c, diag, at, P, match, visitor,
                                                                       j > J0 ? &flat : nullptr));
+    }
     else
       out.history.push_back(internal::fit_level<parallel>(h, j, search, c, diag, s, P, match, visitor));
     // the Lloyd centroids sit inside curved parts: the finest nodes end on local

@@ -220,8 +220,20 @@ private:
         if (!apart(below + 6 * std::size_t(4 * a + i), bb)) ca[na++] = 4 * a + i;
         if (!apart(below + 6 * std::size_t(4 * b + i), ba)) cb[nb++] = 4 * b + i;
       }
+      if (l + 1 < leaf) {
+        for (int i = 0; i < na; ++i)
+          for (int j = 0; j < nb; ++j) collide(l + 1, ca[i], cb[j]);
+        return;
+      }
+      // the leaves' pairs here, as collide(leaf, …) would emit them
+      const std::vector<char>* d = dirty ? &(*dirty)[std::size_t(leaf)] : nullptr;
       for (int i = 0; i < na; ++i)
-        for (int j = 0; j < nb; ++j) collide(l + 1, ca[i], cb[j]);
+        for (int j = 0; j < nb; ++j) {
+          const std::uint32_t f = ca[i], g = cb[j];
+          if ((d && !(*d)[f] && !(*d)[g]) || apart(below + 6 * std::size_t(f), below + 6 * std::size_t(g))) continue;
+          out.emplace_back(std::min(f, g), std::max(f, g));
+          if (out.size() == chunk) flush();
+        }
     }
     void self(int l, std::uint32_t k) const {
       if (l == leaf || (dirty && !(*dirty)[std::size_t(l)][k])) return;

@@ -19,6 +19,7 @@ CGAL_SW_add_named_parameter(normal_smoothing_t, normal_smoothing, normal_smoothi
 CGAL_SW_add_named_parameter(max_iterations_t, max_iterations, max_iterations)
 CGAL_SW_add_named_parameter(maximum_grid_cells_t, maximum_grid_cells, maximum_grid_cells)
 CGAL_SW_add_named_parameter(tolerance_t, tolerance, tolerance)
+CGAL_SW_add_named_parameter(step_tolerance_t, step_tolerance, step_tolerance)
 CGAL_SW_add_named_parameter(coarse_to_fine_t, coarse_to_fine, coarse_to_fine)
 CGAL_SW_add_named_parameter(coarse_level_t, coarse_level, coarse_level)
 CGAL_SW_add_named_parameter(initial_nodes_t, initial_nodes, initial_nodes)

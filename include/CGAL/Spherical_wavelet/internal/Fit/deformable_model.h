@@ -77,7 +77,8 @@ struct Fit_settings {
   double smoothing = 0.5;         // surface attraction: tangential redistribution
   double normal_smooth = 0.1;     // surface attraction: smoothing across the surface
   double step_limit = 0.5;        // surface attraction: largest step / mean edge length at the node
-  double move_tolerance = 2e-4;   // surface attraction: mean step / diagonal that ends a level
+  double move_tolerance = 2e-4;   // surface attraction: mean step / diagonal that ends a level below J
+  double finest_move_tolerance = 2e-4; // surface attraction: the same for level J (`step_tolerance`)
   bool keep_embedded = true;      // surface attraction: take back moves that make the level's surface self-intersect
   int projection_neighbors = 8;  // surface attraction, Nearest_node: points of the plane each node ends on (0: none)
   double outlier_ratio = 3.0;     // surface attraction: isolation of a point that counts as an outlier (0: keep all)
