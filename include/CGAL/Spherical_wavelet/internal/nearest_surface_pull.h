@@ -175,12 +175,17 @@ public:
       for (int i = 0; i < 3; ++i) lo_[i] = std::min(lo_[i], v[std::size_t(i)]), hi_[i] = std::max(hi_[i], v[std::size_t(i)]);
     for (int i = 0; i < 3; ++i)
       if (!std::isfinite(lo_[i]) || !std::isfinite(hi_[i])) return; // unusable: every search goes to the tree
+    const auto range = [&](std::uint32_t k, int i, double& a, double& b) { // facet k's box along axis i
+      const double x = V[F[k][0]][std::size_t(i)], y = V[F[k][1]][std::size_t(i)], z = V[F[k][2]][std::size_t(i)];
+      a = std::min(x, std::min(y, z)), b = std::max(x, std::max(y, z));
+    };
     double extent = 0; // the triangles' mean largest box side
-    for (const auto& f : F) {
+    for (std::uint32_t k = 0; k < F.size(); ++k) {
       double e = 0;
       for (int i = 0; i < 3; ++i) {
-        const double a = V[f[0]][std::size_t(i)], b = V[f[1]][std::size_t(i)], c = V[f[2]][std::size_t(i)];
-        e = std::max(e, std::max(a, std::max(b, c)) - std::min(a, std::min(b, c)));
+        double a, b;
+        range(k, i, a, b);
+        e = std::max(e, b - a);
       }
       extent += e;
     }
@@ -200,8 +205,9 @@ public:
     const auto span = [&](std::uint32_t k, std::int64_t* a, std::int64_t* b) { // the cells of facet k's box
       std::int64_t count = 1;
       for (int i = 0; i < 3; ++i) {
-        const double x = V[F[k][0]][std::size_t(i)], y = V[F[k][1]][std::size_t(i)], z = V[F[k][2]][std::size_t(i)];
-        a[i] = cell(std::min(x, std::min(y, z)), i), b[i] = cell(std::max(x, std::max(y, z)), i);
+        double x, y;
+        range(k, i, x, y);
+        a[i] = cell(x, i), b[i] = cell(y, i);
         count *= b[i] - a[i] + 1;
       }
       return count;
