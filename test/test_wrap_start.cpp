@@ -30,6 +30,7 @@
 #include <cstdio>
 #include <cstdlib>
 #include <fstream>
+#include <random>
 #include <string>
 
 namespace SW = CGAL::Spherical_wavelet;
@@ -595,3 +596,132 @@ TEST(WrapStart, AGapInTheSamplingDoesNotLetTheWrapIn) {
               start.relative_alpha, start.attempts, worst);
   EXPECT_LT(worst, 0.015);
 }
+
+// ---- internal/alpha_wrap_points.h ----
+
+#ifdef CGAL_SPHERICAL_WAVELET_GRID_WRAP_ORACLE
+namespace {
+using EPoint = CGAL::Epick::Point_3;
+
+// Clouds on which the grid could answer otherwise than CGAL's tree: a sphere,
+// the same snapped to a lattice (coordinates shared by many points, points on
+// the queries' boundaries), far from the origin (the margins' rounding), flat
+// (a grid one cell thick) and a single point.
+std::vector<std::pair<std::string, std::vector<EPoint>>> oracle_clouds() {
+  std::vector<std::pair<std::string, std::vector<EPoint>>> out;
+  const auto sphere = SY::Sphere<CGAL::Epick>(1.0).sample(1500, 41).points;
+  out.push_back({"sphere", sphere});
+  std::vector<EPoint> snapped, far, flat;
+  for (const auto& p : sphere) {
+    snapped.emplace_back(std::round(16 * p.x()) / 16, std::round(16 * p.y()) / 16, std::round(16 * p.z()) / 16);
+    far.emplace_back(p.x() + 1e6, p.y() - 2e6, p.z() + 3e6);
+    flat.emplace_back(p.x(), p.y(), 0.25);
+  }
+  out.push_back({"lattice", snapped});
+  out.push_back({"far", far});
+  out.push_back({"flat", flat});
+  out.push_back({"one point", {EPoint(0.5, -0.25, 2)}});
+  return out;
+}
+
+// What Tetrahedron_with_outside_info reads of a Delaunay cell.
+struct Fake_vertex {
+  EPoint p;
+  const EPoint& point() const { return p; }
+};
+struct Fake_info {
+  bool is_outside = false;
+};
+struct Fake_neighbor {
+  Fake_info i;
+  const Fake_info& info() const { return i; }
+};
+struct Fake_cell {
+  Fake_vertex v[4];
+  Fake_neighbor n[4];
+  const Fake_vertex* vertex(int i) const { return &v[i]; }
+  const Fake_neighbor* neighbor(int i) const { return &n[i]; }
+};
+} // namespace
+
+// The grid oracle's two queries against CGAL's point set oracle (its AABB tree),
+// on balls and tetrahedra of every size, many of them through points of the set
+// (a ball's boundary through a point, a point on a face or at a corner).
+TEST(AlphaWrapPoints, GridOracleAnswersAsCgalsTree) {
+  namespace AW = CGAL::Alpha_wraps_3::internal;
+  using Traits = AW::Alpha_wrap_AABB_traits<CGAL::Epick>;
+  for (const auto& [name, pts] : oracle_clouds()) {
+    AW::Point_set_oracle<CGAL::Epick> tree;
+    tree.add_point_set(pts);
+    const auto box = CGAL::bbox_3(pts.begin(), pts.end());
+    const double cx = (box.xmin() + box.xmax()) / 2, cy = (box.ymin() + box.ymax()) / 2, cz = (box.zmin() + box.zmax()) / 2;
+    for (double cell : {0.3, 0.05}) {
+      const SW::internal::Grid_point_set_oracle grid(pts, cell);
+      std::mt19937 rng(77);
+      std::uniform_real_distribution<double> U(-1.4, 1.4), S(0, 1);
+      const auto random_point = [&](double scale) {
+        return EPoint(cx + scale * U(rng), cy + scale * U(rng), cz + scale * U(rng));
+      };
+      const auto data_point = [&] { return pts[rng() % pts.size()]; };
+      std::size_t balls_in = 0, balls = 0, tets_in = 0, tets = 0;
+      for (int i = 0; i < 4000; ++i) {
+        const EPoint c = i % 3 == 0 ? random_point(1.0) : CGAL::midpoint(data_point(), random_point(0.05 + 0.1 * S(rng)));
+        const double r2 = i % 2 == 0 ? CGAL::squared_distance(c, data_point()) // through a point
+                                     : std::pow(0.2 * S(rng), 2);
+        const AW::Ball_3<CGAL::Epick> ball(CGAL::Epick::Sphere_3(c, r2));
+        const bool expected = tree.do_intersect(ball);
+        ASSERT_EQ(grid.do_intersect(ball), expected) << name << " cell " << cell << " ball " << i;
+        balls_in += expected, ++balls;
+      }
+      for (int i = 0; i < 4000; ++i) {
+        Fake_cell ch;
+        const double scale = i % 4 == 0 ? 2.0 : 0.02 + 0.3 * S(rng);
+        const EPoint o = i % 5 == 0 ? random_point(1.0) : data_point();
+        for (int k = 0; k < 4; ++k) {
+          // corners at points of the set (a face through three of them), or around o
+          const bool on_data = (i % 3 == 0 && k < 3) || (i % 7 == 0 && k == 0);
+          ch.v[k].p = on_data ? data_point()
+                              : EPoint(o.x() + scale * U(rng), o.y() + scale * U(rng), o.z() + scale * U(rng));
+          ch.n[k].i.is_outside = (rng() & 1) != 0;
+        }
+        if (i % 11 == 0) ch.v[3].p = CGAL::midpoint(ch.v[0].p, ch.v[1].p); // flat
+        const AW::Tetrahedron_with_outside_info<Traits> tet(&ch, Traits());
+        const bool expected = tree.do_intersect(tet);
+        ASSERT_EQ(grid.do_intersect(tet), expected) << name << " cell " << cell << " tetrahedron " << i;
+        tets_in += expected, ++tets;
+      }
+      // both answers are frequent, so that the comparison tests something
+      if (pts.size() > 1) {
+        EXPECT_GT(balls_in, balls / 10) << name;
+        EXPECT_LT(balls_in, balls * 9 / 10) << name;
+        EXPECT_GT(tets_in, tets / 10) << name;
+        EXPECT_LT(tets_in, tets * 9 / 10) << name;
+      }
+    }
+  }
+}
+
+// The wrap with the grid oracle is CGAL's alpha_wrap_3's, vertex for vertex and
+// face for face.
+TEST(AlphaWrapPoints, SameWrapAsCgalsAlphaWrap) {
+  for (const auto& [name, pts] : oracle_clouds()) {
+    if (pts.size() < 4) continue;
+    for (double alpha : {0.15, 0.3}) {
+      CGAL::Surface_mesh<EPoint> a, b;
+      CGAL::alpha_wrap_3(pts, alpha, alpha / 15, a);
+      SW::internal::alpha_wrap_points(pts, alpha, alpha / 15, b);
+      ASSERT_GT(a.number_of_faces(), 0u) << name;
+      ASSERT_EQ(a.number_of_vertices(), b.number_of_vertices()) << name << " alpha " << alpha;
+      ASSERT_EQ(a.number_of_faces(), b.number_of_faces()) << name << " alpha " << alpha;
+      auto vb = b.vertices().begin();
+      for (auto v : a.vertices()) ASSERT_EQ(a.point(v), b.point(*vb++)) << name << " alpha " << alpha;
+      auto fb = b.faces().begin();
+      for (auto f : a.faces()) {
+        const auto g = *fb++;
+        auto ha = a.halfedge(f), hb = b.halfedge(g);
+        for (int k = 0; k < 3; ++k, ha = a.next(ha), hb = b.next(hb)) ASSERT_EQ(std::size_t(a.target(ha)), std::size_t(b.target(hb)));
+      }
+    }
+  }
+}
+#endif

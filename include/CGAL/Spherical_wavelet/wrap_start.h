@@ -3,8 +3,9 @@
 /// \file wrap_start.h
 /// \ingroup PkgSphericalWaveletFitting
 /// \brief A start for the fit that already has the object's parts: the cloud's
-/// alpha wrap (CGAL's `alpha_wrap_3`), mapped onto the sphere and resampled at
-/// the facet directions of the icosahedral hierarchy.
+/// alpha wrap (CGAL's `alpha_wrap_3`, its point queries answered from a grid:
+/// internal/alpha_wrap_points.h), mapped onto the sphere and resampled at the
+/// facet directions of the icosahedral hierarchy.
 ///
 /// \code
 ///   namespace SW = CGAL::Spherical_wavelet;
@@ -47,6 +48,7 @@
 #include <CGAL/Spherical_wavelet/Icosahedral_hierarchy.h>
 #include <CGAL/Spherical_wavelet/errors.h>
 #include <CGAL/Spherical_wavelet/fit_geodesic_dome.h>
+#include <CGAL/Spherical_wavelet/internal/alpha_wrap_points.h>
 #include <CGAL/Spherical_wavelet/internal/cloud_searcher.h>
 #include <CGAL/Spherical_wavelet/internal/concurrency.h>
 #include <CGAL/Spherical_wavelet/internal/geometry.h>
@@ -283,7 +285,7 @@ Wrap_start<K> wrap_start_of_validated(const std::vector<Fit_point>& validated, i
     const double alpha = ladder_alpha(step) * diag;
     // offset alpha / 15, twice the manual's alpha / 30: fewer refinement steps, and
     // the fit pulls the nodes onto the points anyway
-    CGAL::alpha_wrap_3(cloud, alpha, alpha / 15, w);
+    alpha_wrap_points(cloud, alpha, alpha / 15, w);
     if (w.is_empty() || !CGAL::is_closed(w) || !CGAL::is_triangle_mesh(w)) return;
     Closed_mesh all;
     std::vector<std::size_t> index(w.number_of_vertices() + w.number_of_removed_vertices());
