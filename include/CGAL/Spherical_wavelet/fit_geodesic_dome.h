@@ -155,6 +155,15 @@ inline std::uint64_t fit_memory_needed(int level, std::size_t points) {
          310 * std::uint64_t(points);
 }
 
+namespace internal {
+/// `fit_geodesic_dome`, with `distinct_inliers`, when not null, the outlier test's
+/// inliers of the distinct validated points (`inliers` at the default ratio), which
+/// the wrap start has computed already.
+template <class ConcurrencyTag, class PointRange, class NamedParameters>
+auto fit_geodesic_dome_impl(const PointRange& points, const NamedParameters& np,
+                            const std::vector<std::size_t>* distinct_inliers);
+} // namespace internal
+
 /// \brief Fits the geodesic dome to a point cloud.
 ///
 /// Points at the same position are fitted once (`Fitted_dome::repeated_points`
@@ -278,6 +287,13 @@ inline std::uint64_t fit_memory_needed(int level, std::size_t points) {
 template <class ConcurrencyTag = CGAL::Sequential_tag, class PointRange,
           class NamedParameters = parameters::Default_named_parameters>
 auto fit_geodesic_dome(const PointRange& points, const NamedParameters& np = parameters::default_values()) {
+  return internal::fit_geodesic_dome_impl<ConcurrencyTag>(points, np, nullptr);
+}
+
+namespace internal {
+template <class ConcurrencyTag, class PointRange, class NamedParameters>
+auto fit_geodesic_dome_impl(const PointRange& points, const NamedParameters& np,
+                            const std::vector<std::size_t>* distinct_inliers) {
   using parameters::choose_parameter;
   using parameters::get_parameter;
   using CGAL::parameters::get_parameter_reference;
@@ -374,7 +390,9 @@ auto fit_geodesic_dome(const PointRange& points, const NamedParameters& np = par
   // that method, and isolated outliers (spikes) would pull nodes off the surface.
   std::vector<std::size_t> pool;
   if (s.method == Fitting_method::Surface_attraction)
-    pool = internal::inliers<parallel>(cloud, s.outlier_ratio);
+    pool = distinct_inliers && s.outlier_ratio == internal::Fit_settings().outlier_ratio
+               ? *distinct_inliers
+               : internal::inliers<parallel>(cloud, s.outlier_ratio);
   else {
     pool.resize(cloud.size());
     for (std::size_t i = 0; i < pool.size(); ++i) pool[i] = i;
@@ -498,6 +516,7 @@ auto fit_geodesic_dome(const PointRange& points, const NamedParameters& np = par
   }
   return out;
 }
+} // namespace internal
 
 
 /** @} */

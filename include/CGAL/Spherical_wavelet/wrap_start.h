@@ -207,8 +207,10 @@ int first_accepted_step(int first, int last, int reference, const Compute& compu
 /// `compute_wrap_start` on points `validate_point_cloud` accepted, in the caller's order.
 /// With `parallel`, two alphas of the ladder are wrapped at a time. `descent_sweeps`:
 /// at most this many sweeps of the spherical map's descent (`parameterize_on_sphere`).
+/// `inliers_out`, when not null, receives the outlier test's inliers of `validated`.
 template <bool parallel, class K>
-Wrap_start<K> wrap_start_of_validated(const std::vector<Fit_point>& validated, int level, int descent_sweeps = 600) {
+Wrap_start<K> wrap_start_of_validated(const std::vector<Fit_point>& validated, int level, int descent_sweeps = 600,
+                                      std::vector<std::size_t>* inliers_out = nullptr) {
   using EK = CGAL::Exact_predicates_inexact_constructions_kernel;
   // the distinct points only: alpha_wrap_3 overflows its stack on tens of
   // thousands of repeats of one position (a scanner's `0 0 0`)
@@ -222,11 +224,12 @@ Wrap_start<K> wrap_start_of_validated(const std::vector<Fit_point>& validated, i
   // pulls with (`inliers`): stray points far from the object would widen the
   // box, and every alpha of the ladder with it.
   const double diag = [&] {
-    const std::vector<std::size_t> in = inliers<parallel>(validated, Fit_settings().outlier_ratio);
+    std::vector<std::size_t> in = inliers<parallel>(validated, Fit_settings().outlier_ratio);
     double a[3], b[3];
     for (int c = 0; c < 3; ++c) a[c] = b[c] = validated[in[0]][std::size_t(c)];
     for (std::size_t i : in)
       for (int c = 0; c < 3; ++c) a[c] = std::min(a[c], validated[i][std::size_t(c)]), b[c] = std::max(b[c], validated[i][std::size_t(c)]);
+    if (inliers_out) *inliers_out = std::move(in);
     return box_diagonal(a, b);
   }();
   // One point per cell of a grid of diag / 200, a sixth of the smallest alpha
@@ -550,6 +553,9 @@ auto fit_geodesic_dome_from_wrap(const PointRange& points, const NamedParameters
                                                                 wrap_start_level(J))));
 
   Wrap_fit<K> out;
+  // the outlier test of the wrap start, which the fit reuses when the validated
+  // points are the distinct ones it tests (no repeats)
+  std::vector<std::size_t> inliers;
   const auto at_level = Named_parameters<int, internal_np::level_t, NamedParameters>(J, np);
   // the sphere's start is coarse to fine from level 0, whatever the wrap's level
   const auto from_sphere = [&] { return fit_geodesic_dome<ConcurrencyTag>(points, at_level.coarse_level(0)); };
@@ -557,7 +563,7 @@ auto fit_geodesic_dome_from_wrap(const PointRange& points, const NamedParameters
     return d.history.empty() ? 0L : std::max(0L, d.history.back().crossing_faces);
   };
   try {
-    out.wrap = internal::wrap_start_of_validated<internal::is_parallel<ConcurrencyTag>(), K>(validated, j0);
+    out.wrap = internal::wrap_start_of_validated<internal::is_parallel<ConcurrencyTag>(), K>(validated, j0, 600, &inliers);
   } catch (const Invalid_input& e) {
     out.start = Fit_start::Sphere;
     out.sphere_reason = e.what();
@@ -590,7 +596,8 @@ auto fit_geodesic_dome_from_wrap(const PointRange& points, const NamedParameters
     }
     for (const auto& p : P) start.emplace_back(p[0], p[1], p[2]);
   }
-  out.dome = fit_geodesic_dome<ConcurrencyTag>(points, at_level.coarse_level(j0).initial_nodes(start));
+  out.dome = internal::fit_geodesic_dome_impl<ConcurrencyTag>(points, at_level.coarse_level(j0).initial_nodes(start),
+                                                              distinct == validated.size() ? &inliers : nullptr);
   const long left = faces_left(out.dome);
   if (left > 0) {
     Fitted_dome<K> sphere = from_sphere();

@@ -248,9 +248,14 @@ public:
     if (!usable_) return false;
     double u = 0, v = 0, e = std::numeric_limits<double>::infinity();
     std::uint32_t f = 0;
+    // A facet is listed in every cell its box meets, so that a search meets many
+    // facets more than once: each is tested once (its distance is the same each
+    // time, and a tie does not replace the nearest: the answer is the same).
+    Tested seen;
     const auto scan = [&](std::size_t c) { // the triangles listed in cell c
       for (std::uint32_t t = first_[c]; t < first_[c + 1]; ++t) {
         const std::uint32_t k = list_[t];
+        if (!seen.first_visit(k)) continue;
         double s, z;
         const double d = closest_point_on_triangle(x, V_[F_[k][0]], V_[F_[k][1]], V_[F_[k][2]], s, z);
         if (d < e) e = d, f = k, u = s, v = z;
@@ -258,6 +263,7 @@ public:
     };
     if (hint >= 0) {
       f = std::uint32_t(hint);
+      seen.first_visit(f);
       e = closest_point_on_triangle(x, V_[F_[f][0]], V_[F_[f][1]], V_[F_[f][2]], u, v);
     } else {
       scan(index(cell(x[0], 0), cell(x[1], 1), cell(x[2], 2)));
@@ -282,6 +288,26 @@ public:
   }
 
 private:
+  // The facets one search has tested, in a small open-addressing set; past 48 of
+  // them every facet is tested again (the answer stays the same, only slower).
+  class Tested {
+  public:
+    Tested() { std::fill(std::begin(slot_), std::end(slot_), empty); }
+    bool first_visit(std::uint32_t k) {
+      if (size_ >= 48) return true;
+      std::uint32_t i = (k * 2654435761u) >> 26; // Fibonacci hashing onto 64 slots
+      for (; slot_[i] != empty; i = (i + 1) & 63)
+        if (slot_[i] == k) return false;
+      slot_[i] = k, ++size_;
+      return true;
+    }
+
+  private:
+    static constexpr std::uint32_t empty = std::numeric_limits<std::uint32_t>::max(); // not a facet
+    std::uint32_t slot_[64];
+    int size_ = 0;
+  };
+
   std::size_t index(std::int64_t u, std::int64_t v, std::int64_t w) const {
     return std::size_t((u * n_[1] + v) * n_[2] + w);
   }
