@@ -481,9 +481,75 @@ std::string meshes_dir(const std::string& root, const std::string& probe) {
   return {};
 }
 
+/// The shape's vertices with Gaussian noise σ = 0.5 % of the diagonal (fixed seed).
+std::vector<Point> noisy_cloud(const std::vector<Point>& clean, double diag) {
+  std::vector<Point> noisy = clean;
+  std::mt19937 rng(20260101);
+  std::normal_distribution<double> g(0.0, 0.005 * diag);
+  for (auto& p : noisy) {
+    const double dx = g(rng), dy = g(rng), dz = g(rng); // in this order (arguments have none)
+    p = Point(p.x() + dx, p.y() + dy, p.z() + dz);
+  }
+  return noisy;
+}
+
+/// `--wrap-oracle`: CGAL's `alpha_wrap_3` of each cloud against the wrap start's
+/// (`internal::alpha_wrap_points`, its point queries answered from a grid), at the
+/// ladder's first three alphas and the wrap start's offset, timed in turn in the
+/// same process (the faster of 3 runs each); "same" when the two wraps have the
+/// same vertices and faces in the same order.
+template <class Inputs>
+void compare_wrap_oracles(const Inputs& inputs, const std::vector<std::string>& variants) {
+  std::printf("\n| shape | variant | points | alpha / diagonal | wrap vertices | CGAL s | grid s | grid / CGAL | same |\n"
+              "|---|---|---:|---:|---:|---:|---:|---:|---|\n");
+  double log_sum = 0;
+  int n = 0, same_count = 0;
+  for (const auto& in : inputs)
+    for (const auto& v : variants) {
+      if (v == "outliers") continue;
+      const std::vector<Point> clean(in.mesh.points().begin(), in.mesh.points().end());
+      const std::vector<Point> pts = v == "noisy" ? noisy_cloud(clean, in.diag) : clean;
+      const CGAL::Bbox_3 b = CGAL::bbox_3(pts.begin(), pts.end());
+      const double diag = std::sqrt(CGAL::square(b.xmax() - b.xmin()) + CGAL::square(b.ymax() - b.ymin()) +
+                                    CGAL::square(b.zmax() - b.zmin()));
+      for (int step = 0; step < 3; ++step) {
+        const double alpha = SW::internal::ladder_alpha(step) * diag;
+        Mesh a, g;
+        double ta = 1e300, tg = 1e300;
+        for (int r = 0; r < 3; ++r) {
+          Mesh wa, wg;
+          auto t0 = Clock::now();
+          CGAL::alpha_wrap_3(pts, alpha, alpha / 15, wa);
+          ta = std::min(ta, seconds_since(t0));
+          t0 = Clock::now();
+          SW::internal::alpha_wrap_points(pts, alpha, alpha / 15, wg);
+          tg = std::min(tg, seconds_since(t0));
+          a = std::move(wa), g = std::move(wg);
+        }
+        bool same = a.number_of_vertices() == g.number_of_vertices() && a.number_of_faces() == g.number_of_faces() &&
+                    std::equal(a.points().begin(), a.points().end(), g.points().begin());
+        auto fg = g.faces().begin();
+        for (auto f = a.faces().begin(); same && f != a.faces().end(); ++f, ++fg) {
+          auto ha = a.halfedge(*f), hg = g.halfedge(*fg);
+          for (int k = 0; k < 3 && same; ++k, ha = a.next(ha), hg = g.next(hg))
+            same = std::size_t(a.target(ha)) == std::size_t(g.target(hg));
+        }
+        std::printf("| %s | %s | %zu | %.4f | %zu | %.3f | %.3f | %.2f | %s |\n", in.name.c_str(), v.c_str(), pts.size(),
+                    SW::internal::ladder_alpha(step), std::size_t(a.number_of_vertices()), ta, tg, tg / ta,
+                    same ? "yes" : "no");
+        std::fflush(stdout);
+        log_sum += std::log(tg / ta), ++n, same_count += same;
+      }
+    }
+  if (n > 0)
+    std::printf("\nGrid / CGAL time, geometric mean over the %d wraps: %.2f; the same wrap in %d of %d.\n", n,
+                std::exp(log_sum / n), same_count, n);
+}
+
 void usage() {
   std::printf("usage: bench_fit_suite [--data DIR] [--shapes a,b,c] [--rows t1,t2] [--variants v1,v2] [--threads N]\n"
-              "                       [--write-dir DIR]\n"
+              "                       [--write-dir DIR] [--wrap-oracle]\n"
+              "  --wrap-oracle: only the table of CGAL's alpha wrap against the wrap start's (its grid oracle)\n"
               "  --rows: only the rows of these tokens (ours_sa_auto, ours_sa_l4, ours_dm_auto, ours_dm_l4,\n"
               "          ours_nn_l4, ours_wr_auto, ours_wr_l4, cgal_poisson, open3d_poisson,\n"
               "          open3d_poisson_auto); default all\n"
@@ -498,6 +564,7 @@ int main(int argc, char** argv) {
   std::vector<std::string> only; // row tokens; empty: all
   std::vector<std::string> variants{"clean", "noisy"};
   int threads = 0;
+  bool wrap_oracle = false;
   for (int i = 1; i < argc; ++i) {
     const std::string a = argv[i];
     auto value = [&]() -> std::string {
@@ -513,6 +580,7 @@ int main(int argc, char** argv) {
     else if (a == "--variants") variants = split(value());
     else if (a == "--threads") threads = std::atoi(value().c_str());
     else if (a == "--write-dir") write_dir = value();
+    else if (a == "--wrap-oracle") wrap_oracle = true;
     else if (a == "-h" || a == "--help") return usage(), 0;
     else {
       std::fprintf(stderr, "bench_fit_suite: unknown argument %s\n", a.c_str());
@@ -585,6 +653,10 @@ int main(int argc, char** argv) {
                 why.empty() ? std::to_string(in.input_si).c_str() : "-", why.empty() ? "" : ("skipped: " + why).c_str());
     if (why.empty()) inputs.push_back(std::move(in));
   }
+  if (wrap_oracle) {
+    compare_wrap_oracles(inputs, variants);
+    return 0;
+  }
   for (auto& in : inputs) { // the tree keeps a reference to the mesh: built where it stays
     in.tree = std::make_shared<Tree>(faces(in.mesh).first, faces(in.mesh).second, in.mesh);
     in.tree->accelerate_distance_queries();
@@ -606,15 +678,7 @@ int main(int argc, char** argv) {
   for (const auto& in : inputs) {
     const auto shape_t0 = Clock::now();
     const std::vector<Point> clean(in.mesh.points().begin(), in.mesh.points().end());
-    std::vector<Point> noisy = clean;
-    {
-      std::mt19937 rng(20260101);
-      std::normal_distribution<double> g(0.0, 0.005 * in.diag);
-      for (auto& p : noisy) {
-        const double dx = g(rng), dy = g(rng), dz = g(rng); // in this order (arguments have none)
-        p = Point(p.x() + dx, p.y() + dy, p.z() + dz);
-      }
-    }
+    const std::vector<Point> noisy = noisy_cloud(clean, in.diag);
     // stray returns: 0.2 % more points, at least 8, uniform in the box widened by
     // a quarter of its size on each side
     std::vector<Point> strays = clean;
