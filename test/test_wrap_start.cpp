@@ -273,6 +273,9 @@ TEST(WrapStart, RepeatedPointsAreWrappedOnce) {
   const auto fit = SW::fit_geodesic_dome_from_wrap(cloud, SWP::level(3));
   EXPECT_EQ(fit.start, SW::Fit_start::Wrap);
   EXPECT_EQ(fit.dome.repeated_points, 39999u);
+  // the same as the two steps by hand (with repeats the fit runs its own outlier
+  // test on the distinct points; without, it reuses the wrap start's: the U above)
+  EXPECT_EQ(fit.dome.nodes, SW::fit_geodesic_dome(cloud, SWP::level(3).coarse_level(3).initial_nodes(start.nodes)).nodes);
 }
 
 // A scan's stray returns: 8 points scattered around the U, up to a third of its
@@ -611,14 +614,16 @@ std::vector<std::pair<std::string, std::vector<EPoint>>> oracle_clouds() {
   std::vector<std::pair<std::string, std::vector<EPoint>>> out;
   const auto sphere = SY::Sphere<CGAL::Epick>(1.0).sample(1500, 41).points;
   out.push_back({"sphere", sphere});
-  std::vector<EPoint> snapped, far, flat;
+  std::vector<EPoint> snapped, far, farther, flat;
   for (const auto& p : sphere) {
     snapped.emplace_back(std::round(16 * p.x()) / 16, std::round(16 * p.y()) / 16, std::round(16 * p.z()) / 16);
     far.emplace_back(p.x() + 1e6, p.y() - 2e6, p.z() + 3e6);
+    farther.emplace_back(p.x() - 3e8, p.y() + 1e8, p.z() + 2e8); // coordinates to about 1e-8
     flat.emplace_back(p.x(), p.y(), 0.25);
   }
   out.push_back({"lattice", snapped});
   out.push_back({"far", far});
+  out.push_back({"farther", farther});
   out.push_back({"flat", flat});
   out.push_back({"one point", {EPoint(0.5, -0.25, 2)}});
   return out;

@@ -62,7 +62,12 @@ public:
       if (total <= double(max_cells)) break;
       h_ *= std::max(1.25, std::cbrt(total / double(max_cells)));
     }
-    for (int c = 0; c < 3; ++c) n_[c] = std::int64_t(std::floor((hi[c] - lo_[c]) / h_)) + 1;
+    for (int c = 0; c < 3; ++c) {
+      n_[c] = std::int64_t(std::floor((hi[c] - lo_[c]) / h_)) + 1;
+      // a point whose `index` is k lies in [lo + k·h, lo + (k + 1)·h] up to the
+      // rounding of (x − lo) / h and of these bounds: far less than this
+      slack_[c] = 1e-6 * h_ + 1e-13 * std::max(std::abs(lo_[c]), std::abs(lo_[c] + double(n_[c]) * h_));
+    }
     // counting sort of the points by cell
     std::vector<std::uint32_t> key(points.size());
     start_.assign(std::size_t(n_[0] * n_[1] * n_[2]) + 1, 0);
@@ -153,14 +158,15 @@ public:
           const std::size_t c = row + std::size_t(x);
           if (start_[c] == start_[c + 1]) continue;
           // the grid cell's corner furthest along each plane's normal, the cell
-          // widened by a millionth of it against the rounding of `index`
-          const double cmin[3] = {lo_[0] + (double(x) - 1e-6) * h_, lo_[1] + (double(y) - 1e-6) * h_,
-                                  lo_[2] + (double(z) - 1e-6) * h_};
+          // widened by `slack_` against the rounding of `index`
+          const double cmin[3] = {lo_[0] + double(x) * h_ - slack_[0], lo_[1] + double(y) * h_ - slack_[1],
+                                  lo_[2] + double(z) * h_ - slack_[2]};
           bool outside = false;
           for (int k = 0; k < planes && !outside; ++k) {
             const auto& pl = plane[std::size_t(k)];
             double far = 0;
-            for (int i = 0; i < 3; ++i) far += pl[std::size_t(i)] * (cmin[i] + (pl[std::size_t(i)] > 0 ? (1 + 2e-6) * h_ : 0.0));
+            for (int i = 0; i < 3; ++i)
+              far += pl[std::size_t(i)] * (cmin[i] + (pl[std::size_t(i)] > 0 ? h_ + 2 * slack_[i] : 0.0));
             outside = far < pl[3];
           }
           if (outside) continue;
@@ -193,6 +199,7 @@ private:
 
   double lo_[3] = {0, 0, 0};
   double h_ = 1;
+  double slack_[3] = {0, 0, 0};
   std::int64_t n_[3] = {1, 1, 1};
   std::vector<std::uint32_t> start_; // the points of cell c: sorted_[start_[c] .. start_[c + 1])
   std::vector<Point> sorted_;
