@@ -40,8 +40,8 @@
 /// The wraps (one to five of them, the fifth only to judge the fourth; two at a
 /// time with `CGAL::Parallel_tag` and more than one thread, the larger alpha's
 /// start then mapped onto the sphere while the smaller alpha is still wrapped)
-/// and the map (sequential) cost about as much as the fit
-/// itself; results and where the start loses: doc/fitting.md §0.
+/// and the map (sequential) add to the fit's time (benchmark/README.md, fitting
+/// suite); results and where the start loses: doc/fitting.md §0.
 #ifndef CGAL_SPHERICAL_WAVELET_WRAP_START_H
 #define CGAL_SPHERICAL_WAVELET_WRAP_START_H
 
