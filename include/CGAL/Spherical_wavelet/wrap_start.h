@@ -204,12 +204,16 @@ int first_accepted_step(int first, int last, int reference, const Compute& compu
   return -1;
 }
 
+/// The most sweeps of the spherical map's descent (`parameterize_on_sphere`).
+constexpr int default_descent_sweeps = 600;
+
 /// `compute_wrap_start` on points `validate_point_cloud` accepted, in the caller's order.
 /// With `parallel`, two alphas of the ladder are wrapped at a time. `descent_sweeps`:
 /// at most this many sweeps of the spherical map's descent (`parameterize_on_sphere`).
 /// `inliers_out`, when not null, receives the outlier test's inliers of `validated`.
 template <bool parallel, class K>
-Wrap_start<K> wrap_start_of_validated(const std::vector<Fit_point>& validated, int level, int descent_sweeps = 600,
+Wrap_start<K> wrap_start_of_validated(const std::vector<Fit_point>& validated, int level,
+                                      int descent_sweeps = default_descent_sweeps,
                                       std::vector<std::size_t>* inliers_out = nullptr) {
   using EK = CGAL::Exact_predicates_inexact_constructions_kernel;
   // the distinct points only: alpha_wrap_3 overflows its stack on tens of
@@ -563,7 +567,8 @@ auto fit_geodesic_dome_from_wrap(const PointRange& points, const NamedParameters
     return d.history.empty() ? 0L : std::max(0L, d.history.back().crossing_faces);
   };
   try {
-    out.wrap = internal::wrap_start_of_validated<internal::is_parallel<ConcurrencyTag>(), K>(validated, j0, 600, &inliers);
+    out.wrap = internal::wrap_start_of_validated<internal::is_parallel<ConcurrencyTag>(), K>(
+        validated, j0, internal::default_descent_sweeps, &inliers);
   } catch (const Invalid_input& e) {
     out.start = Fit_start::Sphere;
     out.sphere_reason = e.what();

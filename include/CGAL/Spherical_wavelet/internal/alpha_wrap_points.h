@@ -13,6 +13,7 @@
 #include <array>
 #include <cmath>
 #include <cstdint>
+#include <limits>
 #include <type_traits>
 #include <vector>
 
@@ -207,10 +208,15 @@ private:
 #endif
 
 /// `CGAL::alpha_wrap_3(points, alpha, offset, out)`, the same surface, with the
-/// grid oracle on CGAL 5.5. `points` not empty.
+/// grid oracle on CGAL 5.5.
 template <class OutputMesh>
 void alpha_wrap_points(const std::vector<CGAL::Epick::Point_3>& points, double alpha, double offset, OutputMesh& out) {
 #ifdef CGAL_SPHERICAL_WAVELET_GRID_WRAP_ORACLE
+  // the grid's lists hold 32-bit offsets; no points: CGAL's empty wrap
+  if (points.empty() || points.size() >= std::size_t(std::numeric_limits<std::uint32_t>::max())) {
+    CGAL::alpha_wrap_3(points, alpha, offset, out);
+    return;
+  }
   // cells of alpha: a Delaunay cell of the wrap's size spans one to three per
   // axis, an offset ball one or two (finer cells cost more in the cells' scan
   // than they save in points tested)
