@@ -655,7 +655,9 @@ struct Fake_cell {
 TEST(AlphaWrapPoints, GridOracleAnswersAsCgalsTree) {
   namespace AW = CGAL::Alpha_wraps_3::internal;
   using Traits = AW::Alpha_wrap_AABB_traits<CGAL::Epick>;
-  for (const auto& [name, pts] : oracle_clouds()) {
+  for (const auto& cloud : oracle_clouds()) {
+    const std::string& name = cloud.first;
+    const std::vector<EPoint>& pts = cloud.second; // a reference the lambdas below may capture
     AW::Point_set_oracle<CGAL::Epick> tree;
     tree.add_point_set(pts);
     const auto box = CGAL::bbox_3(pts.begin(), pts.end());
