@@ -114,6 +114,14 @@ namespace {
 const char* const default_shapes[] = {"armadillo", "bear",  "blobby",   "bull", "bunny00", "cactus",  "camel", "cow",
                                       "dino",      "diplodocus", "hand", "homer", "man",    "retinal", "triceratops"};
 
+/// The diagonal of the points' bounding box.
+template <class Points>
+double bbox_diagonal(const Points& points) {
+  const CGAL::Bbox_3 b = CGAL::bbox_3(points.begin(), points.end());
+  return std::sqrt(CGAL::square(b.xmax() - b.xmin()) + CGAL::square(b.ymax() - b.ymin()) +
+                   CGAL::square(b.zmax() - b.zmin()));
+}
+
 using Clock = std::chrono::steady_clock;
 double seconds_since(Clock::time_point t) { return std::chrono::duration<double>(Clock::now() - t).count(); }
 
@@ -216,9 +224,7 @@ std::string load(const fs::path& file, Input& in) {
   if (in.topo.components != 1 || in.topo.chi != 2)
     return "not genus 0 (" + std::to_string(in.topo.components) + " components, chi " + std::to_string(in.topo.chi) +
            ")";
-  const CGAL::Bbox_3 b = CGAL::bbox_3(in.mesh.points().begin(), in.mesh.points().end());
-  in.diag = std::sqrt(CGAL::square(b.xmax() - b.xmin()) + CGAL::square(b.ymax() - b.ymin()) +
-                      CGAL::square(b.zmax() - b.zmin()));
+  in.diag = bbox_diagonal(in.mesh.points());
   in.input_si = self_intersecting_pairs(in.mesh);
   in.samples = sw_bench::sample_mesh(in.mesh, 30000);
   in.normals = vertex_normals(in.mesh);
@@ -509,9 +515,7 @@ void compare_wrap_oracles(const Inputs& inputs, const std::vector<std::string>& 
       if (v == "outliers") continue;
       const std::vector<Point> clean(in.mesh.points().begin(), in.mesh.points().end());
       const std::vector<Point> pts = v == "noisy" ? noisy_cloud(clean, in.diag) : clean;
-      const CGAL::Bbox_3 b = CGAL::bbox_3(pts.begin(), pts.end());
-      const double diag = std::sqrt(CGAL::square(b.xmax() - b.xmin()) + CGAL::square(b.ymax() - b.ymin()) +
-                                    CGAL::square(b.zmax() - b.zmin()));
+      const double diag = bbox_diagonal(pts);
       for (int step = 0; step < 3; ++step) {
         const double alpha = SW::internal::ladder_alpha(step) * diag;
         Mesh a, g;

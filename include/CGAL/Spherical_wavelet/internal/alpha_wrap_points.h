@@ -5,6 +5,7 @@
 #ifndef CGAL_SPHERICAL_WAVELET_INTERNAL_ALPHA_WRAP_POINTS_H
 #define CGAL_SPHERICAL_WAVELET_INTERNAL_ALPHA_WRAP_POINTS_H
 
+#include <CGAL/Bbox_3.h>
 #include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
 #include <CGAL/alpha_wrap_3.h>
 #include <CGAL/version.h>
@@ -14,7 +15,6 @@
 #include <cmath>
 #include <cstdint>
 #include <limits>
-#include <type_traits>
 #include <vector>
 
 // The grid oracle plugs into CGAL's internal Alpha_wrap_3 class, whose oracle
@@ -51,10 +51,9 @@ public:
   Grid_point_set_oracle(const std::vector<Point>& points, double cell, std::size_t max_cells = std::size_t(1) << 22)
       : Base(CGAL::Epick()) {
     this->add_point_set(points);
+    const CGAL::Bbox_3 box = CGAL::bbox_3(points.begin(), points.end());
     double hi[3];
-    for (int c = 0; c < 3; ++c) lo_[c] = hi[c] = points[0][c];
-    for (const Point& p : points)
-      for (int c = 0; c < 3; ++c) lo_[c] = std::min(lo_[c], p[c]), hi[c] = std::max(hi[c], p[c]);
+    for (int c = 0; c < 3; ++c) lo_[c] = box.min(c), hi[c] = box.max(c);
     const double side = std::max(hi[0] - lo_[0], std::max(hi[1] - lo_[1], hi[2] - lo_[2]));
     h_ = cell > 0 && std::isfinite(cell) ? cell : side > 0 ? side : 1.0;
     for (;;) { // counted in doubles: a tiny cell must not overflow the counts
