@@ -30,8 +30,10 @@
 #include <cstdio>
 #include <cstdlib>
 #include <fstream>
+#include <functional>
 #include <random>
 #include <string>
+#include <vector>
 
 namespace SW = CGAL::Spherical_wavelet;
 namespace SY = CGAL::Spherical_wavelet::synthetic;
@@ -388,6 +390,37 @@ TEST(FitFromWrap, CoarseLevelAndCoarseToFineApplyToTheWrap) {
   const auto t = SW::fit_geodesic_dome_from_wrap(torus.points, SWP::level(3).coarse_level(3));
   EXPECT_EQ(t.start, SW::Fit_start::Sphere);
   EXPECT_EQ(t.dome.history.front().level, 0);
+}
+
+// From the wrap, level 4 of a level-5 fit is a step to level 5: it runs the same
+// iterations as the level-4 fit from the same start and ends when the mean step
+// falls below 2 × step_tolerance, the step relative to its edge length that ends
+// level 5; with half the step tolerance it ends where the level-4 fit does.
+TEST(FitFromWrap, LevelsBelowTheFinestEndAtTheFinestRelativeStep) {
+  struct Errors : SW::Fit_visitor_base {
+    std::vector<double> at4;
+    bool on_iteration(int level, int, double e) {
+      if (level == 4) at4.push_back(e);
+      return true;
+    }
+  };
+  const auto u = SY::Capsule_union<K>::u_shape();
+  const auto cloud = u.sample(8000, 5);
+  Errors four, five, five_half;
+  const auto f4 = SW::fit_geodesic_dome_from_wrap(cloud.points, SWP::level(4).visitor(std::ref(four)));
+  const auto f5 = SW::fit_geodesic_dome_from_wrap(cloud.points, SWP::level(5).visitor(std::ref(five)));
+  const auto f5h =
+      SW::fit_geodesic_dome_from_wrap(cloud.points, SWP::level(5).step_tolerance(1e-4).visitor(std::ref(five_half)));
+  for (const auto* f : {&f4, &f5, &f5h}) {
+    ASSERT_EQ(f->start, SW::Fit_start::Wrap);
+    EXPECT_EQ(f->dome.history.front().level, 4);
+    EXPECT_EQ(f->dome.history.front().reason, SW::Stop_reason::Converged);
+  }
+  ASSERT_LT(five.at4.size(), four.at4.size());
+  EXPECT_GT(five.at4.size(), 1u);
+  for (std::size_t i = 0; i < five.at4.size(); ++i) EXPECT_EQ(five.at4[i], four.at4[i]) << "iteration " << i + 1;
+  EXPECT_EQ(five_half.at4, four.at4);
+  for (const auto& r : f5.dome.history) EXPECT_EQ(r.crossing_faces, 0) << "level " << r.level;
 }
 
 TEST(FitFromWrap, RefusesBadInput) {

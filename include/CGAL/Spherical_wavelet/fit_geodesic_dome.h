@@ -156,12 +156,23 @@ inline std::uint64_t fit_memory_needed(int level, std::size_t points) {
 }
 
 namespace internal {
-/// `fit_geodesic_dome`, with `distinct_inliers`, when not null, the outlier test's
-/// inliers of the distinct validated points (`inliers` at the default ratio), which
-/// the wrap start has computed already.
+/// What a fit from a start that has the object's shape (`fit_geodesic_dome_from_wrap`)
+/// hands to `fit_geodesic_dome_impl` beyond the named parameters.
+struct Fit_from_start {
+  /// When not null, the outlier test's inliers of the distinct validated points
+  /// (`inliers` at the default ratio), which the wrap start has computed already.
+  const std::vector<std::size_t>* distinct_inliers = nullptr;
+  /// With surface attraction, a level j below J ends when the nodes' mean step falls
+  /// below `step_tolerance` × 2^(J − j) of the diagonal: the step relative to its
+  /// edge length that ends level J. The start has the object's parts already, and
+  /// the finer levels refine what such a level leaves; from the sphere the coarse
+  /// levels grow the parts, and keep the finest level's tolerance.
+  bool edge_relative_tolerance = false;
+};
+
+/// `fit_geodesic_dome`, with what `from` gives.
 template <class ConcurrencyTag, class PointRange, class NamedParameters>
-auto fit_geodesic_dome_impl(const PointRange& points, const NamedParameters& np,
-                            const std::vector<std::size_t>* distinct_inliers);
+auto fit_geodesic_dome_impl(const PointRange& points, const NamedParameters& np, const Fit_from_start& from);
 } // namespace internal
 
 /// \brief Fits the geodesic dome to a point cloud.
@@ -287,13 +298,12 @@ auto fit_geodesic_dome_impl(const PointRange& points, const NamedParameters& np,
 template <class ConcurrencyTag = CGAL::Sequential_tag, class PointRange,
           class NamedParameters = parameters::Default_named_parameters>
 auto fit_geodesic_dome(const PointRange& points, const NamedParameters& np = parameters::default_values()) {
-  return internal::fit_geodesic_dome_impl<ConcurrencyTag>(points, np, nullptr);
+  return internal::fit_geodesic_dome_impl<ConcurrencyTag>(points, np, internal::Fit_from_start());
 }
 
 namespace internal {
 template <class ConcurrencyTag, class PointRange, class NamedParameters>
-auto fit_geodesic_dome_impl(const PointRange& points, const NamedParameters& np,
-                            const std::vector<std::size_t>* distinct_inliers) {
+auto fit_geodesic_dome_impl(const PointRange& points, const NamedParameters& np, const Fit_from_start& from) {
   using parameters::choose_parameter;
   using parameters::get_parameter;
   using CGAL::parameters::get_parameter_reference;
@@ -390,8 +400,8 @@ auto fit_geodesic_dome_impl(const PointRange& points, const NamedParameters& np,
   // that method, and isolated outliers (spikes) would pull nodes off the surface.
   std::vector<std::size_t> pool;
   if (s.method == Fitting_method::Surface_attraction)
-    pool = distinct_inliers && s.outlier_ratio == internal::Fit_settings().outlier_ratio
-               ? *distinct_inliers
+    pool = from.distinct_inliers && s.outlier_ratio == internal::Fit_settings().outlier_ratio
+               ? *from.distinct_inliers
                : internal::inliers<parallel>(cloud, s.outlier_ratio);
   else {
     pool.resize(cloud.size());
@@ -484,9 +494,11 @@ auto fit_geodesic_dome_impl(const PointRange& points, const NamedParameters& np,
     const internal::Cloud_searcher& search = searcher_for_level(j);
     if (s.method == Fitting_method::Surface_attraction) {
       // the caller's step tolerance for level J; the coarser levels keep theirs,
-      // as their residue stays in the finest one
+      // as their residue stays in the finest one, or from a start with the
+      // object's shape the same step relative to their edge length (Fit_from_start)
       internal::Fit_settings at = s;
       if (j == J) at.move_tolerance = s.finest_move_tolerance;
+      else if (from.edge_relative_tolerance) at.move_tolerance = s.finest_move_tolerance * double(1 << (J - j));
       out.history.push_back(internal::fit_level_attraction<parallel>(h, j, search, c, diag, at, P, match, visitor,
                                                                       j > J0 ? &flat : nullptr));
     }

@@ -473,6 +473,12 @@ struct Wrap_fit {
 /// finest level), the fit from the sphere is run too, and the one with fewer
 /// crossing faces kept (the wrap's on a tie).
 ///
+/// The start has the object's parts already, so that a level between it and J is
+/// a step to the finer ones: it ends when the nodes' mean step falls below
+/// `step_tolerance` × 2^(J − j) of the diagonal, the step relative to its edge
+/// length that ends level J (from the sphere, where the coarse levels grow the
+/// parts, every level below J keeps 2e-4).
+///
 /// \tparam ConcurrencyTag as for `fit_geodesic_dome`, and for `compute_wrap_start`
 /// \param points the cloud, read through `point_map`
 /// \param np the named parameters of `fit_geodesic_dome()`, but for `initial_nodes`;
@@ -503,6 +509,12 @@ struct Wrap_fit {
 ///     \cgalParamDescription{the wrap start's level (not the sphere's, which starts at level 0)}
 ///     \cgalParamType{`int`}
 ///     \cgalParamDefault{`wrap_start_level(J)`}
+///   \cgalParamNEnd
+///   \cgalParamNBegin{step_tolerance}
+///     \cgalParamDescription{the mean step, relative to the diagonal, that ends level J; a level j
+///       between the start and J ends at this × 2^(J − j)}
+///     \cgalParamType{`double`, in (0, 1)}
+///     \cgalParamDefault{2e-4}
 ///   \cgalParamNEnd
 ///   \cgalParamNBegin{memory_limit}
 ///     \cgalParamDescription{bytes the whole fit may take, checked before any wrap is computed}
@@ -601,8 +613,10 @@ auto fit_geodesic_dome_from_wrap(const PointRange& points, const NamedParameters
     }
     for (const auto& p : P) start.emplace_back(p[0], p[1], p[2]);
   }
-  out.dome = internal::fit_geodesic_dome_impl<ConcurrencyTag>(points, at_level.coarse_level(j0).initial_nodes(start),
-                                                              distinct == validated.size() ? &inliers : nullptr);
+  internal::Fit_from_start from;
+  from.distinct_inliers = distinct == validated.size() ? &inliers : nullptr;
+  from.edge_relative_tolerance = true;
+  out.dome = internal::fit_geodesic_dome_impl<ConcurrencyTag>(points, at_level.coarse_level(j0).initial_nodes(start), from);
   const long left = faces_left(out.dome);
   if (left > 0) {
     Fitted_dome<K> sphere = from_sphere();
