@@ -938,46 +938,57 @@ TEST(NearestSurfacePull, HierarchyTreeAgainstBruteForce) {
 
 // The triangle grid finds what a scan of every triangle finds, from a hint (a
 // good one, a wrong one) or from the point's cell, on a smooth and on a tangled
-// dome; it declines only searches that would need more than 8 cells (a point far
-// from the surface), and takes most of those near it.
+// dome, near the origin and far from it (coordinates of 1e6 and 3e8, where the
+// cells' bounds round); it declines only searches that would need more than
+// `max_cells` cells (a point far from the surface), and takes most of those near
+// it. The points a cell or two from the surface are searched in blocks of up to
+// 3 × 3 × 3 cells, of which the cells farther than the nearest facet found are
+// skipped.
 TEST(NearestSurfacePull, TriangleGridAgainstBruteForce) {
   const int L = 3;
   SW::Icosahedral_hierarchy h(L);
   const auto& F = h.facets(L);
-  for (double noise : {0.0, 0.05}) {
-    const auto P = random_dome(h, L, noise, 9, false);
-    const auto V = SW::surface_vertices_from_facet_values(h, L, P);
-    const SW::internal::Triangle_grid grid(F, V);
-    std::mt19937 rng(12);
-    std::uniform_real_distribution<double> U(-1.5, 1.5), W(-0.01, 0.01);
-    std::size_t near_taken = 0, near_tried = 0;
-    for (int i = 0; i < 3000; ++i) {
-      std::array<double, 3> x = {U(rng), U(rng), U(rng)};
-      const bool near = i % 2 == 0; // half of them within 0.01 of a vertex of the surface
-      if (near) {
-        const auto& v = V[rng() % V.size()];
-        x = {v[0] + W(rng), v[1] + W(rng), v[2] + W(rng)};
+  for (double offset : {0.0, 1e6, 3e8})
+    for (double noise : {0.0, 0.05}) {
+      auto P = random_dome(h, L, noise, 9, false);
+      for (auto& p : P)
+        for (double& c : p) c += offset;
+      const auto V = SW::surface_vertices_from_facet_values(h, L, P);
+      const SW::internal::Triangle_grid grid(F, V);
+      std::mt19937 rng(12);
+      std::uniform_real_distribution<double> U(-1.5, 1.5), W(-0.01, 0.01), C(-0.1, 0.1);
+      std::size_t near_taken = 0, near_tried = 0;
+      for (int i = 0; i < 3000; ++i) {
+        std::array<double, 3> x = {offset + U(rng), offset + U(rng), offset + U(rng)};
+        // a third of them within 0.01 of a vertex of the surface, a third within 0.1
+        const int kind = i % 3;
+        if (kind < 2) {
+          const auto& v = V[rng() % V.size()];
+          std::uniform_real_distribution<double>& D = kind == 0 ? W : C;
+          x = {v[0] + D(rng), v[1] + D(rng), v[2] + D(rng)};
+        }
+        double best = std::numeric_limits<double>::max();
+        std::uint32_t nearest = 0;
+        for (std::uint32_t f = 0; f < F.size(); ++f) {
+          double b1, b2;
+          const double e = SW::internal::closest_point_on_triangle(x, V[F[f][0]], V[F[f][1]], V[F[f][2]], b1, b2);
+          if (e < best) best = e, nearest = f;
+        }
+        for (std::int64_t cells : {8, 27, 64})
+          for (std::int64_t hint : {std::int64_t(-1), std::int64_t(nearest), std::int64_t(rng() % F.size())}) {
+            std::uint32_t f = 0;
+            double e = 0, b1 = 0, b2 = 0;
+            const bool taken = grid.nearest(x, hint, e, f, b1, b2, cells);
+            if (kind == 0 && cells == 27 && hint == std::int64_t(nearest)) near_tried += 1, near_taken += taken;
+            if (!taken) continue;
+            ASSERT_EQ(e, best) << "offset " << offset << " noise " << noise << " point " << i << " hint " << hint
+                               << " cells " << cells;
+            double u, v;
+            EXPECT_EQ(SW::internal::closest_point_on_triangle(x, V[F[f][0]], V[F[f][1]], V[F[f][2]], u, v), e);
+          }
       }
-      double best = std::numeric_limits<double>::max();
-      std::uint32_t nearest = 0;
-      for (std::uint32_t f = 0; f < F.size(); ++f) {
-        double b1, b2;
-        const double e = SW::internal::closest_point_on_triangle(x, V[F[f][0]], V[F[f][1]], V[F[f][2]], b1, b2);
-        if (e < best) best = e, nearest = f;
-      }
-      for (std::int64_t hint : {std::int64_t(-1), std::int64_t(nearest), std::int64_t(rng() % F.size())}) {
-        std::uint32_t f = 0;
-        double e = 0, b1 = 0, b2 = 0;
-        const bool taken = grid.nearest(x, hint, e, f, b1, b2);
-        if (near && hint == std::int64_t(nearest)) near_tried += 1, near_taken += taken;
-        if (!taken) continue;
-        ASSERT_EQ(e, best) << "noise " << noise << " point " << i << " hint " << hint;
-        double u, v;
-        EXPECT_EQ(SW::internal::closest_point_on_triangle(x, V[F[f][0]], V[F[f][1]], V[F[f][2]], u, v), e);
-      }
+      EXPECT_GT(near_taken, near_tried * 9 / 10) << "offset " << offset << " noise " << noise;
     }
-    EXPECT_GT(near_taken, near_tried * 9 / 10) << "noise " << noise;
-  }
 }
 
 // A surface whose triangles all lie across the box's diagonal (every vertex near

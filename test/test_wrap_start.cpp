@@ -421,6 +421,29 @@ TEST(FitFromWrap, LevelsBelowTheFinestEndAtTheFinestRelativeStep) {
   for (std::size_t i = 0; i < five.at4.size(); ++i) EXPECT_EQ(five.at4[i], four.at4[i]) << "iteration " << i + 1;
   EXPECT_EQ(five_half.at4, four.at4);
   for (const auto& r : f5.dome.history) EXPECT_EQ(r.crossing_faces, 0) << "level " << r.level;
+  // every point at both levels here (3 a node at level 4 would be more than the cloud has)
+  EXPECT_EQ(f5.dome.history.front().points, f5.dome.history.back().points);
+  EXPECT_EQ(f4.dome.history.front().points, f5.dome.history.back().points);
+}
+
+// From the wrap, a level below J sees a random subset of 3 points a node (its
+// start has the object's parts, and level J sees them all); from the sphere, 16.
+TEST(FitFromWrap, LevelsBelowTheFinestSeeThreePointsPerNode) {
+  const auto u = SY::Capsule_union<K>::u_shape();
+  const auto cloud = u.sample(30000, 6);
+  const auto f5 = SW::fit_geodesic_dome_from_wrap(cloud.points, SWP::level(5));
+  ASSERT_EQ(f5.start, SW::Fit_start::Wrap);
+  ASSERT_EQ(f5.dome.history.size(), 2u);
+  EXPECT_EQ(f5.dome.history[0].points, 3u * 5120u);
+  const std::size_t all = f5.dome.history[1].points;
+  EXPECT_GT(all, 29000u); // the distinct inliers
+  EXPECT_LE(all, 30000u);
+  const auto sphere = SW::fit_geodesic_dome(cloud.points, SWP::level(4));
+  ASSERT_EQ(sphere.history.size(), 5u);
+  for (int j = 0; j < 4; ++j)
+    EXPECT_EQ(sphere.history[std::size_t(j)].points, std::min<std::size_t>(16u * SW::number_of_facets(j), all)) << j;
+  EXPECT_EQ(sphere.history[4].points, all);
+  for (const auto& r : f5.dome.history) EXPECT_EQ(r.crossing_faces, 0) << "level " << r.level;
 }
 
 TEST(FitFromWrap, RefusesBadInput) {

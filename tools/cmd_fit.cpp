@@ -256,8 +256,8 @@ int run(const std::vector<std::string>& argv) {
                   SW::default_points_per_node);
   }
   for (const auto& h : dome.history) {
-    std::printf("  level %2d: %8zu nodes, %3d iterations, %-14s mean node-to-point error %.3e of the diagonal",
-                h.level, h.nodes, h.iterations, SW::to_string(h.reason), h.mean_error);
+    std::printf("  level %2d: %8zu nodes, %8zu points, %3d iterations, %-14s mean node-to-point error %.3e of the diagonal",
+                h.level, h.nodes, h.points, h.iterations, SW::to_string(h.reason), h.mean_error);
     if (h.crossing_faces > 0) std::printf(", %ld faces crossing others", h.crossing_faces);
     std::printf("\n");
   }

@@ -86,6 +86,10 @@ inline const char* to_string(Stop_reason r) {
 struct Fit_level_report {
   int level = 0;         ///< the level j fitted
   std::size_t nodes = 0; ///< its nodes, F_j = 20·4^j
+  /// the distinct points it was fitted to: on a coarse level a random subset of
+  /// the cloud (`coarse_points_per_node` a node; 3 from the wrap start), with
+  /// surface attraction drawn from the inliers
+  std::size_t points = 0;
   int iterations = 0;    ///< iterations run at this level
   double mean_error = 0;  ///< mean node-to-match distance / bbox diagonal, last iteration
   std::size_t unmatched = 0; ///< nodes without a point in range (directional matching)

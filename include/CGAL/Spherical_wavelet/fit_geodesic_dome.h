@@ -162,13 +162,19 @@ struct Fit_from_start {
   /// When not null, the outlier test's inliers of the distinct validated points
   /// (`inliers` at the default ratio), which the wrap start has computed already.
   const std::vector<std::size_t>* distinct_inliers = nullptr;
-  /// With surface attraction, a level j below J ends when the nodes' mean step falls
-  /// below `step_tolerance` × 2^(J − j) of the diagonal: the step relative to its
-  /// edge length that ends level J. The start has the object's parts already, and
-  /// the finer levels refine what such a level leaves; from the sphere the coarse
-  /// levels grow the parts, and keep the finest level's tolerance.
-  bool edge_relative_tolerance = false;
+  /// With surface attraction, the start has the object's parts already, so that a
+  /// level j below J is a step to the finer levels, which refine what it leaves:
+  /// it ends when the nodes' mean step falls below `step_tolerance` × 2^(J − j) of
+  /// the diagonal (the step relative to its edge length that ends level J), and
+  /// sees at most `refining_points_per_node` points per node. From the sphere the
+  /// coarse levels grow the parts: they keep 2e-4 and `coarse_points_per_node`.
+  bool refines_start = false;
 };
+
+/// See `Fit_from_start::refines_start`: on the fitting suite's level-5 fits, 3
+/// points per node at level 4 (of 24,000 to 38,000 points) give the same errors
+/// as every point, in 0.9× the time (benchmark/README.md).
+constexpr int refining_points_per_node = 3;
 
 /// `fit_geodesic_dome`, with what `from` gives.
 template <class ConcurrencyTag, class PointRange, class NamedParameters>
@@ -394,8 +400,9 @@ auto fit_geodesic_dome_impl(const PointRange& points, const NamedParameters& np,
   const double diag = internal::box_diagonal(out.bbox);
 
   // Coarse levels are fitted to a random subset of the cloud (at most
-  // coarse_points_per_node points per node): they cannot resolve more, and the
-  // first iterations, far from the cloud, are the most expensive queries.
+  // coarse_points_per_node points per node, refining_points_per_node from a start
+  // with the object's parts): they cannot resolve more, and the first
+  // iterations, far from the cloud, are the most expensive queries.
   // Surface attraction draws the subset from the inliers: every point pulls in
   // that method, and isolated outliers (spikes) would pull nodes off the surface.
   std::vector<std::size_t> pool;
@@ -414,7 +421,9 @@ auto fit_geodesic_dome_impl(const PointRange& points, const NamedParameters& np,
   }
   std::unique_ptr<internal::Cloud_searcher> full, coarse;
   auto searcher_for_level = [&](int j) -> const internal::Cloud_searcher& {
-    const std::size_t m = std::size_t(coarse_points_per_node) * number_of_facets(j);
+    const std::size_t m =
+        std::size_t(from.refines_start ? internal::refining_points_per_node : coarse_points_per_node) *
+        number_of_facets(j);
     if (j == J || m >= pool.size()) {
       if (!full) full.reset(new internal::Cloud_searcher(internal::Cloud_searcher::make<parallel>(cloud, pool)));
       return *full;
@@ -498,7 +507,7 @@ auto fit_geodesic_dome_impl(const PointRange& points, const NamedParameters& np,
       // object's shape the same step relative to their edge length (Fit_from_start)
       internal::Fit_settings at = s;
       if (j == J) at.move_tolerance = s.finest_move_tolerance;
-      else if (from.edge_relative_tolerance) at.move_tolerance = s.finest_move_tolerance * double(1 << (J - j));
+      else if (from.refines_start) at.move_tolerance = s.finest_move_tolerance * double(1 << (J - j));
       out.history.push_back(internal::fit_level_attraction<parallel>(h, j, search, c, diag, at, P, match, visitor,
                                                                       j > J0 ? &flat : nullptr));
     }

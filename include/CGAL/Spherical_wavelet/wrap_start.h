@@ -476,8 +476,9 @@ struct Wrap_fit {
 /// The start has the object's parts already, so that a level between it and J is
 /// a step to the finer ones: it ends when the nodes' mean step falls below
 /// `step_tolerance` × 2^(J − j) of the diagonal, the step relative to its edge
-/// length that ends level J (from the sphere, where the coarse levels grow the
-/// parts, every level below J keeps 2e-4).
+/// length that ends level J, and sees a random subset of at most 3 points per
+/// node (from the sphere, where the coarse levels grow the parts, every level
+/// below J keeps 2e-4 and up to 16 points per node).
 ///
 /// \tparam ConcurrencyTag as for `fit_geodesic_dome`, and for `compute_wrap_start`
 /// \param points the cloud, read through `point_map`
@@ -615,7 +616,7 @@ auto fit_geodesic_dome_from_wrap(const PointRange& points, const NamedParameters
   }
   internal::Fit_from_start from;
   from.distinct_inliers = distinct == validated.size() ? &inliers : nullptr;
-  from.edge_relative_tolerance = true;
+  from.refines_start = true;
   out.dome = internal::fit_geodesic_dome_impl<ConcurrencyTag>(points, at_level.coarse_level(j0).initial_nodes(start), from);
   const long left = faces_left(out.dome);
   if (left > 0) {

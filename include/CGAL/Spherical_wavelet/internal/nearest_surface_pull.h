@@ -202,6 +202,12 @@ public:
     }
     for (int i = 0; i < 3; ++i) n_[i] = std::max<std::int64_t>(1, std::int64_t(std::ceil((hi_[i] - lo_[i]) / h)));
     inv_ = 1 / h;
+    h_ = h;
+    // cell c along axis i holds [lo + c·h, lo + (c + 1)·h] up to the rounding of
+    // cell(): a bound far above it, relative to the coordinates and to h
+    double far = 0;
+    for (int i = 0; i < 3; ++i) far = std::max(far, std::max(std::abs(lo_[i]), std::abs(hi_[i])));
+    margin_ = 1e-12 * far + 1e-9 * h;
     const auto span = [&](std::uint32_t k, std::int64_t* a, std::int64_t* b) { // the cells of facet k's box
       std::int64_t count = 1;
       for (int i = 0; i < 3; ++i) {
@@ -242,9 +248,13 @@ public:
   /// The facet nearest to x, as `Hierarchy_triangle_tree::nearest`, when the
   /// cells within the distance of facet `hint` (-1: of the nearest facet listed in
   /// x's cell) are at most `max_cells`; else returns false and leaves the
-  /// outputs as they were.
+  /// outputs as they were. Of those cells, the ones farther from x than the
+  /// nearest facet found so far are skipped: none of their facets can be nearer
+  /// (and a tie does not replace it), so that a block of 3 × 3 × 3 cells, around a
+  /// point a cell or more from the surface (noisy data), costs little more than the
+  /// few cells it reaches.
   bool nearest(const Point_3d& x, std::int64_t hint, double& best, std::uint32_t& face, double& b1, double& b2,
-               std::int64_t max_cells = 8) const {
+               std::int64_t max_cells = 27) const {
     if (!usable_) return false;
     double u = 0, v = 0, e = std::numeric_limits<double>::infinity();
     std::uint32_t f = 0;
@@ -280,9 +290,16 @@ public:
       count *= b[i] - a[i] + 1;
     }
     if (!(count <= max_cells)) return false;
-    for (std::int64_t p = a[0]; p <= b[0]; ++p)
-      for (std::int64_t q = a[1]; q <= b[1]; ++q)
-        for (std::int64_t w = a[2]; w <= b[2]; ++w) scan(index(p, q, w));
+    for (std::int64_t p = a[0]; p <= b[0]; ++p) {
+      const double gp = gap(x, p, 0);
+      for (std::int64_t q = a[1]; q <= b[1]; ++q) {
+        const double gq = gap(x, q, 1);
+        for (std::int64_t w = a[2]; w <= b[2]; ++w) {
+          const double gw = gap(x, w, 2);
+          if (gp * gp + gq * gq + gw * gw < e) scan(index(p, q, w));
+        }
+      }
+    }
     best = e, face = f, b1 = u, b2 = v;
     return true;
   }
@@ -311,6 +328,14 @@ private:
   std::size_t index(std::int64_t u, std::int64_t v, std::int64_t w) const {
     return std::size_t((u * n_[1] + v) * n_[2] + w);
   }
+  // x's distance along axis i to the slab of cells c, less the margin (0 when in
+  // it); the first and last cells also hold what lies beyond the grid's box
+  double gap(const Point_3d& x, std::int64_t c, int i) const {
+    const double t = x[std::size_t(i)];
+    const double l = c > 0 ? lo_[i] + double(c) * h_ - margin_ : -std::numeric_limits<double>::infinity();
+    const double u = c + 1 < n_[i] ? lo_[i] + double(c + 1) * h_ + margin_ : std::numeric_limits<double>::infinity();
+    return t < l ? l - t : t > u ? t - u : 0.0;
+  }
   std::int64_t cell(double x, int i) const {
     const double t = (x - lo_[i]) * inv_;
     return t > 0 ? std::min<std::int64_t>(n_[i] - 1, std::int64_t(t)) : 0;
@@ -318,7 +343,7 @@ private:
 
   const std::vector<Icosahedral_hierarchy::Facet>& F_;
   const std::vector<Point_3d>& V_;
-  double lo_[3], hi_[3], inv_ = 1;
+  double lo_[3], hi_[3], inv_ = 1, h_ = 1, margin_ = 0;
   std::int64_t n_[3] = {1, 1, 1};
   bool usable_ = false;                     // false: the lists would be too long, every search declined
   std::vector<std::uint32_t> first_, list_; // cell c lists list_[first_[c] .. first_[c + 1])

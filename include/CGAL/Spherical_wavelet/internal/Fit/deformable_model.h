@@ -117,6 +117,7 @@ Fit_level_report fit_level(const Icosahedral_hierarchy& h, int level, const Clou
   std::vector<Fit_point> prev = P, next(n);
   std::vector<double> err(n);
   Fit_level_report rep = start_level(level, n, match, visitor);
+  rep.points = search.size();
   double best = std::numeric_limits<double>::max();
   int since_best = 0;
   for (int it = 1; it <= s.max_iterations; ++it) {

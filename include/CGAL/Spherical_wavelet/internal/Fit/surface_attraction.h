@@ -64,6 +64,7 @@ Fit_level_report fit_level_attraction(const Icosahedral_hierarchy& h, int level,
   bool embedded = checks.empty() || untangle_level_start(h, level, checks, P, s.untangle_rounds, flat).first == 0;
   std::vector<std::uint32_t> owner(to_surface ? 0 : m);
   Fit_level_report rep = start_level(level, n, match, visitor);
+  rep.points = search.size();
   double best = std::numeric_limits<double>::max();
   int since_best = 0;
   for (int it = 1; it <= s.max_iterations; ++it) {
