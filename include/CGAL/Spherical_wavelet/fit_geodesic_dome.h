@@ -171,9 +171,9 @@ struct Fit_from_start {
   bool refines_start = false;
 };
 
-/// See `Fit_from_start::refines_start`: on the fitting suite's level-5 fits, 3
-/// points per node at level 4 (of 24,000 to 38,000 points) give the same errors
-/// as every point, in 0.9× the time (benchmark/README.md).
+/// See `Fit_from_start::refines_start`: on the fitting suite's level-5 fits (24,000
+/// to 38,000 points), 3 points per node at level 4 give errors within 5 % of those
+/// from every point (the same geometric means), in 0.9× the time.
 constexpr int refining_points_per_node = 3;
 
 /// `fit_geodesic_dome`, with what `from` gives.
