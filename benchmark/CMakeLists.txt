@@ -12,7 +12,9 @@ endforeach()
 # bench_fit_suite: CGAL's data set (default: data/ in the build directory;
 # SW_DATA_DIR or --data override) and, when found, Open3D's screened Poisson in its
 # own library, so that Open3D's headers never meet CGAL's in one translation unit.
-target_compile_definitions(bench_fit_suite PRIVATE SW_FIT_SUITE_DEFAULT_DATA="${CMAKE_BINARY_DIR}/data")
+# (SW_BINARY_DIR: test/cgal_data.h, whose uneven sampling the suite shares with the tests)
+target_compile_definitions(bench_fit_suite PRIVATE SW_FIT_SUITE_DEFAULT_DATA="${CMAKE_BINARY_DIR}/data"
+                                                  SW_BINARY_DIR="${PROJECT_BINARY_DIR}")
 target_compile_definitions(bench_genus PRIVATE SW_BENCH_DEFAULT_DATA="${CMAKE_BINARY_DIR}/data")
 find_package(Open3D QUIET)
 if(TARGET Open3D::Open3D)

@@ -9,7 +9,11 @@
 /// noise σ = 0.5 % of the bounding-box diagonal (fixed seed); with `--variants`, also
 /// `outliers`: the clean vertices and 0.2 % more points (at least 8), stray returns
 /// drawn uniformly in the bounding box widened by a quarter of its size on each
-/// side (fixed seed; CGAL's Poisson is not run on it, as they have no normal). Methods:
+/// side (fixed seed; CGAL's Poisson is not run on it, as they have no normal);
+/// `uneven`: the clean vertices with one in 10 kept beyond the middle of the box's
+/// longest axis (the paper's Fig. 7); `holes`: the clean vertices without those
+/// within 4 % of the diagonal of 3 vertices drawn at random (regions without
+/// samples). Both fixed seeds; CGAL's Poisson gets the kept vertices' normals. Methods:
 /// - ours, `Surface_attraction` (default) and `Deformable_model` (the paper's), each
 ///   at the automatic level and at level 4; the surface is level J of the
 ///   multiresolution model ("spherical" weights) through `surface_from_facet_values`;
@@ -40,7 +44,7 @@
 /// (`PMP::self_intersections`); for ours also the worst over every level 0..J.
 /// cc and χ = V − E + F are counted on the result's vertex indices.
 ///
-/// `bench_fit_suite [--data DIR] [--shapes a,b] [--variants clean,noisy,outliers] [--threads N] [--write-dir DIR]`;
+/// `bench_fit_suite [--data DIR] [--shapes a,b] [--variants clean,noisy,outliers,uneven,holes] [--threads N] [--write-dir DIR]`;
 /// DIR holds `meshes/*.off` (or `data/meshes`, or the .off files); default
 /// `$SW_DATA_DIR`, else `data/` in the build directory. Exits 0 ("skipped")
 /// when the data set is not found.
@@ -72,6 +76,7 @@
 #endif
 
 #include "bench_support.h"
+#include "cgal_data.h"
 #ifdef SW_WITH_OPEN3D
 #include "fit_suite_open3d.h"
 #endif
@@ -347,7 +352,8 @@ void measure_soup(const Input& in, std::vector<Point> pts, const std::vector<std
 /// except its last one: `facets_in_complex_2_to_triangle_mesh` walks past the end of
 /// the facet list on some surfaces (segfault on camel here); the complex's facets are
 /// exported as a soup instead.
-Row run_cgal_poisson(const Input& in, const std::vector<Point>& cloud, Mesh& out, std::string& note) {
+Row run_cgal_poisson(const Input& in, const std::vector<Point>& cloud, const std::vector<Vector>& normals, Mesh& out,
+                     std::string& note) {
   Row r;
   r.method = "CGAL Poisson (true normals)";
   r.token = "cgal_poisson";
@@ -359,7 +365,7 @@ Row run_cgal_poisson(const Input& in, const std::vector<Point>& cloud, Mesh& out
   using Surface = CGAL::Implicit_surface_3<K, Function>;
   std::vector<PN> pn;
   pn.reserve(cloud.size());
-  for (std::size_t i = 0; i < cloud.size(); ++i) pn.emplace_back(cloud[i], in.normals[i]);
+  for (std::size_t i = 0; i < cloud.size(); ++i) pn.emplace_back(cloud[i], normals[i]);
   try {
     const auto t0 = Clock::now();
     const CGAL::First_of_pair_property_map<PN> pm;
@@ -499,6 +505,24 @@ std::vector<Point> noisy_cloud(const std::vector<Point>& clean, double diag) {
   return noisy;
 }
 
+/// `holes`: the clean vertices without those within 4 % of the diagonal of 3 vertices
+/// drawn at random (fixed seed): regions without samples. Returns the indices of
+/// the vertices kept, so that CGAL's Poisson gets their normals (`uneven`:
+/// `uneven_subset` of test/cgal_data.h, shared with the tests).
+std::vector<std::size_t> holes_subset(const std::vector<Point>& clean, double diag) {
+  std::mt19937 rng(20261226);
+  std::uniform_int_distribution<std::size_t> pick(0, clean.size() - 1);
+  Point centre[3];
+  for (auto& c : centre) c = clean[pick(rng)];
+  const double r2 = (0.04 * diag) * (0.04 * diag);
+  std::vector<std::size_t> kept;
+  for (std::size_t i = 0; i < clean.size(); ++i)
+    if (std::none_of(std::begin(centre), std::end(centre),
+                     [&](const Point& c) { return CGAL::squared_distance(clean[i], c) < r2; }))
+      kept.push_back(i);
+  return kept;
+}
+
 /// `--wrap-oracle`: CGAL's `alpha_wrap_3` of each cloud against the wrap start's
 /// (`internal::alpha_wrap_points`, its point queries answered from a grid), at the
 /// ladder's first three alphas and the wrap start's offset, timed in turn in the
@@ -512,7 +536,7 @@ void compare_wrap_oracles(const Inputs& inputs, const std::vector<std::string>& 
   int n = 0, same_count = 0;
   for (const auto& in : inputs)
     for (const auto& v : variants) {
-      if (v == "outliers") continue;
+      if (v != "clean" && v != "noisy") continue;
       const std::vector<Point> clean(in.mesh.points().begin(), in.mesh.points().end());
       const std::vector<Point> pts = v == "noisy" ? noisy_cloud(clean, in.diag) : clean;
       const double diag = bbox_diagonal(pts);
@@ -557,7 +581,7 @@ void usage() {
               "  --rows: only the rows of these tokens (ours_sa_auto, ours_sa_l4, ours_dm_auto, ours_dm_l4,\n"
               "          ours_nn_l4, ours_wr_auto, ours_wr_l4, cgal_poisson, open3d_poisson,\n"
               "          open3d_poisson_auto); default all\n"
-              "  --variants: clouds among clean, noisy and outliers; default clean,noisy\n");
+              "  --variants: clouds among clean, noisy, outliers, uneven and holes; default clean,noisy\n");
 }
 
 } // namespace
@@ -594,7 +618,7 @@ int main(int argc, char** argv) {
   }
   if (shapes.empty() || variants.empty()) return usage(), 2;
   for (const auto& v : variants)
-    if (v != "clean" && v != "noisy" && v != "outliers") {
+    if (v != "clean" && v != "noisy" && v != "outliers" && v != "uneven" && v != "holes") {
       std::fprintf(stderr, "bench_fit_suite: unknown variant %s\n", v.c_str());
       usage();
       return 2;
@@ -697,9 +721,22 @@ int main(int argc, char** argv) {
                             b.zmin() + fz * (b.zmax() - b.zmin()));
       }
     }
+    // uneven density and holes: subsets of the clean vertices, with their normals
+    const auto subset = [&](const std::vector<std::size_t>& kept, std::vector<Point>& pts, std::vector<Vector>& nrm) {
+      for (std::size_t i : kept) pts.push_back(clean[i]), nrm.push_back(in.normals[i]);
+    };
+    std::vector<Point> uneven, holes;
+    std::vector<Vector> uneven_normals, holes_normals;
+    subset(uneven_subset(clean), uneven, uneven_normals);
+    subset(holes_subset(clean, in.diag), holes, holes_normals);
     for (const std::string& vs : variants) {
       const char* variant = vs.c_str();
-      const std::vector<Point>& cloud = vs == "clean" ? clean : vs == "noisy" ? noisy : strays;
+      const std::vector<Point>& cloud = vs == "clean"    ? clean
+                                        : vs == "noisy"  ? noisy
+                                        : vs == "uneven" ? uneven
+                                        : vs == "holes"  ? holes
+                                                         : strays;
+      const std::vector<Vector>& normals = vs == "uneven" ? uneven_normals : vs == "holes" ? holes_normals : in.normals;
       Summary s{in.name, variant, {}};
       const std::string stem = in.name + "_" + variant + "_";
       auto keep = [&](Row r, const Mesh* m) {
@@ -732,7 +769,7 @@ int main(int argc, char** argv) {
       if (wanted("cgal_poisson") && vs != "outliers") { // the mesh's normals: none for the strays
         Mesh m;
         std::string note;
-        Row r = run_cgal_poisson(in, cloud, m, note);
+        Row r = run_cgal_poisson(in, cloud, normals, m, note);
         if (!note.empty()) notes.push_back(in.name + " " + variant + ", CGAL Poisson: " + note.substr(2));
         keep(std::move(r), &m);
       }

@@ -21,7 +21,7 @@ done
 # CGAL's meshes and kitten for the tests on real data (skipped when the archive is absent)
 archive=/usr/share/doc/libcgal-dev/data.tar.gz
 data=(data/meshes/bunny00.off data/meshes/bull.off data/meshes/armadillo.off data/meshes/camel.off data/meshes/diplodocus.off
-      data/meshes/hand.off data/points_3/kitten.xyz)
+      data/meshes/hand.off data/meshes/dino.off data/points_3/kitten.xyz)
 missing=0
 for f in "${data[@]}"; do [[ -f "$build/data/$f" ]] || missing=1; done
 if [[ -f "$archive" ]] && ((missing)); then

@@ -130,6 +130,12 @@ Fit_result fit(const Shape* shape, const std::vector<Point>& pts, int level, boo
   return r;
 }
 
+// The vertices of one of CGAL's meshes as bench_fit_suite's `uneven` variant keeps them.
+std::vector<Point> unevenly_sampled(const std::vector<Point>& all) {
+  std::vector<Point> kept;
+  for (std::size_t i : uneven_subset(all)) kept.push_back(all[i]);
+  return kept;
+}
 } // namespace
 
 // Bounds: about twice (or, for shares near 0, a little above) the values the
@@ -613,6 +619,64 @@ TEST(FitFromWrap, WrapsCarvedFromInsideAreRefusedForTheSphere) {
   EXPECT_EQ(fit.dome.history.front().level, 0);
   EXPECT_EQ(fit.dome.history.back().crossing_faces, 0);
   EXPECT_EQ(fit.dome.nodes, SW::fit_geodesic_dome(hand, SWP::level(4)).nodes);
+  // evenly sparse: no second ladder with the gaps filled (they would join the thumb to the fist)
+  EXPECT_LT(fit.wrap.spacing_spread, SW::internal::min_spacing_spread_to_fill);
+  EXPECT_EQ(fit.wrap.gap_points, 0u);
+}
+
+// CGAL's dino with one vertex in 10 kept on its upper half: an alpha small
+// enough for its legs slips between the sparse half's points into the body, and
+// the larger ones are refused (a handle, a shell), so that from the sphere webs
+// join the arms and legs to the body (surface -> points p99 10.7 % of the
+// diagonal in the suite). With points on the gaps of the sampling the first alpha
+// holds, and the fit from it is kept: nearer to the points both ways than the
+// fit from the sphere, embedded.
+TEST(FitFromWrap, AnUnevenSamplingIsWrappedWithItsGapsFilled) {
+  std::string file;
+  const std::vector<Point> all = cgal_mesh_vertices("dino.off", file);
+  if (all.empty()) GTEST_SKIP() << "no " << file << " (install libcgal-demo and unpack its data.tar.gz there, or set SW_DATA_DIR)";
+  const std::vector<Point> dino = unevenly_sampled(all);
+  const auto fit = SW::fit_geodesic_dome_from_wrap(dino, SWP::level(4));
+  ASSERT_EQ(fit.start, SW::Fit_start::Wrap) << fit.sphere_reason;
+  EXPECT_GE(fit.wrap.spacing_spread, SW::internal::min_spacing_spread_to_fill);
+  EXPECT_GT(fit.wrap.gap_points, 0u);
+  ASSERT_GE(fit.wrap.ladder.size(), 2u);
+  for (std::size_t i = 0; i + 1 < fit.wrap.ladder.size(); ++i)
+    EXPECT_NE(fit.wrap.ladder[i].verdict, SW::Wrap_verdict::Taken);
+  EXPECT_FALSE(fit.wrap.ladder.front().gaps_filled);
+  EXPECT_TRUE(fit.wrap.ladder.back().gaps_filled);
+  EXPECT_EQ(fit.wrap.ladder.back().verdict, SW::Wrap_verdict::Taken);
+  EXPECT_EQ(fit.dome.history.back().crossing_faces, 0);
+  std::vector<SW::internal::Fit_point> P;
+  std::vector<std::size_t> ids;
+  for (const Point& p : dino) ids.push_back(P.size()), P.push_back({p.x(), p.y(), p.z()});
+  const auto sphere = SW::fit_geodesic_dome(dino, SWP::level(4));
+  const double w = SW::internal::two_sided_p99(fit.dome.nodes, 4, P, ids);
+  const double s = SW::internal::two_sided_p99(sphere.nodes, 4, P, ids);
+  const auto model = SW::make_multiresolution_model(fit.dome, "spherical");
+  const auto model_sphere = SW::make_multiresolution_model(sphere, "spherical");
+  const double far = SW::compute_surface_to_cloud_distance(model, dino).far_area_fraction;
+  const double far_sphere = SW::compute_surface_to_cloud_distance(model_sphere, dino).far_area_fraction;
+  std::printf("uneven dino: %zu points on the gaps, start alpha %.4f; both ways p99 %.4f (sphere %.4f), far area %.4f "
+              "(sphere %.4f)\n",
+              fit.wrap.gap_points, fit.wrap.relative_alpha, w, s, far, far_sphere);
+  EXPECT_LT(w, s);
+  EXPECT_LT(far, 0.8 * far_sphere); // 0.31 against 0.51 when written: the sparse half is far from its points either way
+}
+
+// The same sampling of CGAL's fist: the points on its gaps join the thumb to the
+// fingers, and the fit from that wrap misses the thumb. The fit from the sphere
+// is nearer to the points both ways, and is the one kept.
+TEST(FitFromWrap, AGapFilledStartFartherFromThePointsGivesWayToTheSphere) {
+  std::string file;
+  const std::vector<Point> all = cgal_mesh_vertices("hand.off", file);
+  if (all.empty()) GTEST_SKIP() << "no " << file << " (install libcgal-demo and unpack its data.tar.gz there, or set SW_DATA_DIR)";
+  const std::vector<Point> hand = unevenly_sampled(all);
+  const auto fit = SW::fit_geodesic_dome_from_wrap(hand, SWP::level(4));
+  EXPECT_GT(fit.wrap.gap_points, 0u);
+  ASSERT_EQ(fit.start, SW::Fit_start::Sphere);
+  EXPECT_NE(fit.sphere_reason.find("farther from the points"), std::string::npos) << fit.sphere_reason;
+  EXPECT_EQ(fit.dome.nodes, SW::fit_geodesic_dome(hand, SWP::level(4)).nodes);
 }
 
 // A region without samples: the unit sphere without a cap of half-angle 0.15.
@@ -654,6 +718,45 @@ TEST(WrapStart, AGapInTheSamplingDoesNotLetTheWrapIn) {
   std::printf("sphere with a gap: alpha %.4f of the diagonal after %d attempts, nodes within %.4f of the sphere\n",
               start.relative_alpha, start.attempts, worst);
   EXPECT_LT(worst, 0.015);
+}
+
+// ---- internal/sampling_gaps.h ----
+
+// The unit sphere sampled 20 times more sparsely on its lower half, without a cap
+// of half-angle 0.3 around its north pole: the points on the gaps fill the sparse
+// half, within the chords' sag of the sphere, and leave the cap empty (its border
+// points' umbrellas have a wider gap there). Two sheets 0.15 apart, about 5 times
+// their points' mean distance to their 6th nearest (a few points have one twice
+// that far), get no point between them; 0.03 apart, about one such distance, they
+// do (the umbrellas cannot tell them from one sheet).
+TEST(SamplingGaps, FillASparsePartNotAHoleNorAWideGap) {
+  namespace I = SW::internal;
+  std::vector<I::Fit_point> pts;
+  std::mt19937 rng(11);
+  for (const auto& p : SY::Sphere<K>(1.0).sample(20000, 3).points)
+    if (p.z() < std::cos(0.3) && (p.z() > 0 || rng() % 20 == 0)) pts.push_back({p.x(), p.y(), p.z()});
+  std::size_t lower = 0, cap = 0;
+  double off = 0;
+  I::sampling_gap_points(I::Cloud_searcher::make(pts), 0.02, [&](const I::Fit_point& p) {
+    lower += p[2] < -0.05;
+    cap += p[2] > std::cos(0.2);
+    off = std::max(off, std::abs(I::norm(p) - 1));
+  });
+  std::printf("sphere: %zu points, %zu samples below, %zu in the cap, %.4f off the sphere\n", pts.size(), lower, cap, off);
+  EXPECT_GT(lower, 100000u);
+  EXPECT_EQ(cap, 0u);
+  EXPECT_LT(off, 0.05);
+  for (const double g : {0.15, 0.03}) {
+    std::vector<I::Fit_point> sheets;
+    std::uniform_real_distribution<double> u(0, 1);
+    for (int i = 0; i < 5000; ++i) sheets.push_back({u(rng), u(rng), i < 2500 ? 0.0 : g});
+    std::size_t between = 0;
+    I::sampling_gap_points(I::Cloud_searcher::make(sheets), 0.005,
+                           [&](const I::Fit_point& p) { between += p[2] > 0.2 * g && p[2] < 0.8 * g; });
+    std::printf("two sheets %.2f apart: %zu samples between\n", g, between);
+    if (g > 0.05) EXPECT_EQ(between, 0u);
+    else EXPECT_GT(between, 0u);
+  }
 }
 
 // ---- internal/alpha_wrap_points.h ----

@@ -170,7 +170,7 @@ int run(const std::vector<std::string>& argv) {
     Progress_visitor visitor(&bar, j0, J, max_iterations);
     SW::Wrap_fit<K> fit =
         SW::fit_geodesic_dome_from_wrap<CGAL::Parallel_if_available_tag>(cloud.points, SWP::level(J).visitor(std::ref(visitor)));
-    char line[640];
+    char line[1024];
     const std::size_t apart = fit.wrap.components_left_out;
     const std::string left_out =
         apart == 0 ? std::string()
@@ -181,13 +181,18 @@ int run(const std::vector<std::string>& argv) {
     for (const auto& step : fit.wrap.ladder)
       if (step.verdict != SW::Wrap_verdict::Taken) {
         char a[96];
-        std::snprintf(a, sizeof a, "%s%.4g (%s)", refused.empty() ? "; refused: alpha " : ", ", step.relative_alpha,
-                      SW::wrap_verdict_name(step.verdict));
+        std::snprintf(a, sizeof a, "%s%.4g (%s%s)", refused.empty() ? "; refused: alpha " : ", ", step.relative_alpha,
+                      SW::wrap_verdict_name(step.verdict), step.gaps_filled ? ", gaps filled" : "");
         refused += a;
       }
+    const std::string gaps = fit.wrap.gap_points == 0
+                                 ? std::string()
+                                 : "; with " + std::to_string(fit.wrap.gap_points) +
+                                       " points on the gaps of an uneven sampling";
     if (fit.start == SW::Fit_start::Wrap)
-      std::snprintf(line, sizeof line, "started at level %d from the alpha wrap (alpha %.4g of the diagonal, %zu vertices%s%s)",
-                    fit.wrap.level, fit.wrap.relative_alpha, fit.wrap.wrap_vertices, left_out.c_str(), refused.c_str());
+      std::snprintf(line, sizeof line, "started at level %d from the alpha wrap (alpha %.4g of the diagonal, %zu vertices%s%s%s)",
+                    fit.wrap.level, fit.wrap.relative_alpha, fit.wrap.wrap_vertices, gaps.c_str(), left_out.c_str(),
+                    refused.c_str());
     else
       std::snprintf(line, sizeof line, "started from the sphere, not the alpha wrap: %s", fit.sphere_reason.c_str());
     start_line = line;

@@ -36,6 +36,12 @@
 /// than the next alpha's wrap: `solid_thickness`, `min_volume_ratio`); a smaller
 /// alpha also costs more to compute. A stray point or a small cluster apart from the object
 /// gets a small component of its own, left out, as is a shell left inside the object.
+/// When no alpha holds and the sampling is uneven (`Wrap_start::spacing_spread`,
+/// `internal::min_spacing_spread_to_fill`), the ladder is tried again from its
+/// first alpha with points on the gaps of the sampling (internal/sampling_gaps.h;
+/// `Wrap_start::gap_points`): where one part is sampled much more sparsely than
+/// the rest, the small alphas slipped into it and the large ones lost the thin
+/// parts.
 ///
 /// The wraps (one to five of them, the fifth only to judge the fourth; two at a
 /// time with `CGAL::Parallel_tag` and more than one thread, the larger alpha's
@@ -52,6 +58,7 @@
 #include <CGAL/Spherical_wavelet/internal/cloud_searcher.h>
 #include <CGAL/Spherical_wavelet/internal/concurrency.h>
 #include <CGAL/Spherical_wavelet/internal/geometry.h>
+#include <CGAL/Spherical_wavelet/internal/sampling_gaps.h>
 #include <CGAL/Spherical_wavelet/internal/spherical_parameterization.h>
 #include <CGAL/Spherical_wavelet/parameters.h>
 #include <CGAL/Spherical_wavelet/validate_point_cloud.h>
@@ -75,6 +82,7 @@
 #include <cstdio>
 #include <memory>
 #include <string>
+#include <unordered_set>
 #include <utility>
 #include <vector>
 
@@ -110,6 +118,7 @@ struct Wrap_ladder_step {
   Wrap_verdict verdict = Wrap_verdict::Not_closed; ///< taken, or why not
   double thickness = 0;         ///< the largest component's volume / (area × alpha); 0 when not closed
   double next_volume_ratio = 0; ///< its volume / the next step's largest component's, when that was wrapped; else 0
+  bool gaps_filled = false;     ///< wrapped with points added on the gaps of the sampling (`Wrap_start::gap_points`)
 };
 
 /// \brief The nodes of a start at one level, and the wrap they come from.
@@ -120,10 +129,17 @@ struct Wrap_start {
   double alpha = 0;                       ///< the wrap's alpha, absolute
   double relative_alpha = 0;              ///< alpha / bounding-box diagonal
   std::size_t wrap_vertices = 0;          ///< vertices of the genus-0 wrap
-  int attempts = 0;                       ///< steps of the alpha ladder up to the one taken (genus 0, around the inside)
+  int attempts = 0;                       ///< steps judged up to the one taken (genus 0, around the inside), both ladders
   double relative_spacing = 0;            ///< 99th percentile of the distance to the 6th nearest point / diagonal
   std::size_t components_left_out = 0;    ///< wrap components left out: stray points apart from the object, shells inside it
+  /// the spacing's spread: its 99th percentile over its median (the distance to the
+  /// 6th nearest point); large where parts are sampled more sparsely than others
+  double spacing_spread = 0;
   std::vector<Wrap_ladder_step> ladder;   ///< the steps judged, from the first tried to the one taken
+  /// points added on the gaps of the sampling for a second ladder, when no step of
+  /// the first held (at most one per cell of a hundredth of the diagonal, where
+  /// the points leave the wrap's grid empty; 0: none)
+  std::size_t gap_points = 0;
 };
 
 namespace internal {
@@ -165,6 +181,14 @@ constexpr double solid_thickness = 0.45;
 /// start has nearly the next one's volume. The start of a wrap carved from inside
 /// folds: both sides of the surface are resampled onto each other.
 constexpr double min_volume_ratio = 0.7;
+/// The ladder is tried again with points on the gaps of the sampling
+/// (internal/sampling_gaps.h) when none of its steps holds and the spacing's
+/// 99th percentile is at least this many times its median: the sampling is
+/// uneven. Where every part is sampled as sparsely (a fist of 1,197 vertices, a
+/// spread of 2.0), the umbrellas join parts closer than the spacing, and the fit
+/// from the sphere takes their shape; CGAL's bull with one vertex in 10 kept on
+/// one half has a spread of 5.8 (the suite's `uneven` variant).
+constexpr double min_spacing_spread_to_fill = 2.5;
 
 /// The first step of `first`..`last` that `accept(step, at)` accepts, or -1.
 /// `at(i)` is step i's result (i up to `reference`, at least `last`: the steps
@@ -240,18 +264,22 @@ Wrap_start<K> wrap_start_of_validated(const std::vector<Fit_point>& validated, i
   // tried: the wrap moves by less than a cell, the fit then pulls it onto every
   // point, and the wrap's cost and memory stay bounded on millions of points.
   std::vector<EK::Point_3> cloud;
+  const double cell = diag / 200;
+  const auto cell_of = [&](const Fit_point& p) {
+    std::array<std::int64_t, 3> key{};
+    for (int c = 0; c < 3; ++c) key[std::size_t(c)] = std::int64_t((p[c] - lo[c]) / cell);
+    return key;
+  };
+  std::vector<std::array<std::int64_t, 3>> cells; // the cells of `cloud`, sorted
   {
-    const double cell = diag / 200;
     std::vector<std::pair<std::array<std::int64_t, 3>, std::size_t>> keyed(search.size());
-    for (std::size_t i = 0; i < search.size(); ++i) {
-      for (int c = 0; c < 3; ++c) keyed[i].first[std::size_t(c)] = std::int64_t((search.point(i)[c] - lo[c]) / cell);
-      keyed[i].second = i;
-    }
+    for (std::size_t i = 0; i < search.size(); ++i) keyed[i] = {cell_of(search.point(i)), i};
     std::sort(keyed.begin(), keyed.end());
     for (std::size_t i = 0; i < keyed.size(); ++i)
       if (i == 0 || keyed[i].first != keyed[i - 1].first) {
         const auto& p = search.point(keyed[i].second);
         cloud.emplace_back(p[0], p[1], p[2]);
+        cells.push_back(keyed[i].first);
       }
   }
 
@@ -272,6 +300,8 @@ Wrap_start<K> wrap_start_of_validated(const std::vector<Fit_point>& validated, i
     const std::size_t q = std::min(d.size() - 1, std::size_t(0.99 * double(d.size())));
     std::nth_element(d.begin(), d.begin() + std::ptrdiff_t(q), d.end());
     out.relative_spacing = d[q] / diag;
+    std::nth_element(d.begin(), d.begin() + std::ptrdiff_t(d.size() / 2), d.begin() + std::ptrdiff_t(q));
+    out.spacing_spread = d[d.size() / 2] > 0 ? d[q] / d[d.size() / 2] : 0.0;
   }
   // The wrap at a relative alpha, kept when its largest component is a closed
   // genus-0 surface with, nested components included, at least `min_wrap_share`
@@ -346,6 +376,7 @@ Wrap_start<K> wrap_start_of_validated(const std::vector<Fit_point>& validated, i
     judged.relative_alpha = ladder_alpha(step);
     judged.verdict = r.why;
     judged.thickness = r.area > 0 ? r.volume / (r.area * ladder_alpha(step) * diag) : 0.0;
+    judged.gaps_filled = out.gap_points > 0;
     bool taken = r.why == Wrap_verdict::Taken;
     if (taken && judged.thickness < solid_thickness) {
       const Step_wrap& next = at(step + 1);
@@ -375,20 +406,47 @@ Wrap_start<K> wrap_start_of_validated(const std::vector<Fit_point>& validated, i
     }
   };
   std::vector<Step_wrap> steps;
-  const int step =
-      first_accepted_step<parallel>(first, last_ladder_step, last_ladder_step + 1, wrap_at, accept, steps, ahead);
+  int step = first_accepted_step<parallel>(first, last_ladder_step, last_ladder_step + 1, wrap_at, accept, steps, ahead);
+  if (step < 0 && out.spacing_spread >= min_spacing_spread_to_fill) {
+    // The ladder again, on the points and points on the gaps of their sampling
+    // (internal/sampling_gaps.h), every third of the smallest alpha (the first
+    // sample in each cell of that size whose cell of the wrap's grid has no
+    // point): where a part is sampled much more sparsely than the rest, a small
+    // alpha slipped into the object there, and a large one lost the thin parts.
+    std::vector<Fit_point> thinned;
+    for (const auto& p : cloud) thinned.push_back({p.x(), p.y(), p.z()});
+    const double step_gap = ladder_alpha(0) * diag / 3; // a hundredth of the diagonal: at most 101 cells an axis
+    std::unordered_set<std::uint32_t> taken;
+    std::vector<Fit_point> added;
+    sampling_gap_points(Cloud_searcher::make(thinned), step_gap, [&](const Fit_point& p) {
+      if (std::binary_search(cells.begin(), cells.end(), cell_of(p))) return;
+      std::uint32_t key = 0;
+      for (int c = 0; c < 3; ++c) key = key * 1024 + std::uint32_t(std::min(1023.0, (p[c] - lo[c]) / step_gap));
+      if (taken.insert(key).second) added.push_back(p); // the first sample of its cell
+    });
+    for (const auto& p : added) cloud.emplace_back(p[0], p[1], p[2]);
+    out.gap_points = added.size();
+    // from the smallest alpha: the gaps that made the spacing large are filled
+    if (out.gap_points > 0)
+      step = first_accepted_step<parallel>(0, last_ladder_step, last_ladder_step + 1, wrap_at, accept, steps, ahead);
+  }
   if (step < 0) {
     std::string judged;
+    bool filled = false;
     for (const auto& s : out.ladder) {
-      char a[32];
+      char a[96];
       std::snprintf(a, sizeof a, "%.4g", s.relative_alpha);
-      judged += (judged.empty() ? "" : ", ") + std::string(a) + ": " + wrap_verdict_name(s.verdict);
+      const std::string sep = s.gaps_filled && !filled
+                                  ? "; with " + std::to_string(out.gap_points) + " points on the gaps of the sampling, "
+                                  : judged.empty() ? "" : ", ";
+      filled = s.gaps_filled;
+      judged += sep + a + ": " + wrap_verdict_name(s.verdict);
     }
     throw Invalid_input("compute_wrap_start: no alpha wrap of genus 0 around the object's inside (alpha of the diagonal " +
                         judged + "): the cloud has a handle or is too sparse");
   }
   const Closed_mesh& wrap = steps[std::size_t(step)].start;
-  out.attempts = step - first + 1;
+  out.attempts = int(out.ladder.size());
   out.relative_alpha = ladder_alpha(step);
   out.alpha = out.relative_alpha * diag;
   out.wrap_vertices = wrap.points.size();
@@ -396,6 +454,50 @@ Wrap_start<K> wrap_start_of_validated(const std::vector<Fit_point>& validated, i
   const std::vector<Fit_point>& ready = steps[std::size_t(step)].nodes;
   for (const auto& p : ready.empty() ? resampled(wrap) : ready) out.nodes.emplace_back(p[0], p[1], p[2]);
   return out;
+}
+
+/// How far the level-J surface of `nodes` is from the points `cloud[ids]`, both
+/// ways: the 99th percentile of the distances from the points (at most 20,000,
+/// spread through the list) to the surface, which a part the surface misses
+/// raises, plus that of the distances from the surface (its vertices and facet
+/// centroids) to the nearest point, which a web across a gap between parts
+/// raises. Two fits of one cloud compare by it.
+template <class Point>
+double two_sided_p99(const std::vector<Point>& nodes, int J, const std::vector<Fit_point>& cloud,
+                     const std::vector<std::size_t>& ids) {
+  const Icosahedral_hierarchy h(J);
+  std::vector<Fit_point> P;
+  P.reserve(nodes.size());
+  for (const auto& p : nodes) P.push_back({CGAL::to_double(p.x()), CGAL::to_double(p.y()), CGAL::to_double(p.z())});
+  const auto V = surface_vertices_from_facet_values(h, J, P);
+  const auto& F = h.facets(J);
+  const Hierarchy_triangle_tree tree(h, J, V);
+  const Triangle_grid grid(F, V);
+  const auto p99 = [](std::vector<double>& d) {
+    if (d.empty()) return 0.0;
+    const std::size_t q = std::min(d.size() - 1, std::size_t(0.99 * double(d.size())));
+    std::nth_element(d.begin(), d.begin() + std::ptrdiff_t(q), d.end());
+    return d[q];
+  };
+  std::vector<double> to_surface;
+  const std::size_t stride = (ids.size() + 19999) / 20000;
+  for (std::size_t i = 0; i < ids.size(); i += std::max<std::size_t>(1, stride)) {
+    const Fit_point& x = cloud[ids[i]];
+    std::uint32_t f = 0;
+    double b1 = 1.0 / 3, b2 = 1.0 / 3, e;
+    if (!grid.nearest(x, -1, e, f, b1, b2)) tree.nearest(x, -1, f, b1, b2);
+    const auto &a = V[F[f][0]], &b = V[F[f][1]], &c = V[F[f][2]];
+    to_surface.push_back(distance(x, add(a, add(mul(b1, sub(b, a)), mul(b2, sub(c, a))))));
+  }
+  const Cloud_searcher search = Cloud_searcher::make(cloud, ids);
+  std::vector<double> to_points;
+  to_points.reserve(V.size() + F.size());
+  for (const auto& v : V) to_points.push_back(distance(v, search.point(search.nearest(v))));
+  for (const auto& t : F) {
+    const Fit_point c = mul(1.0 / 3, add(V[t[0]], add(V[t[1]], V[t[2]])));
+    to_points.push_back(distance(c, search.point(search.nearest(c))));
+  }
+  return p99(to_surface) + p99(to_points);
 }
 } // namespace internal
 
@@ -471,7 +573,12 @@ struct Wrap_fit {
 /// fit tries again as it moves, but keeps what it cannot undo). Should the fit from the wrap
 /// still end with crossing faces (`Fit_level_report::crossing_faces` of the
 /// finest level), the fit from the sphere is run too, and the one with fewer
-/// crossing faces kept (the wrap's on a tie).
+/// crossing faces kept (the wrap's on a tie). So it is when the start comes from
+/// the wrap with points on the gaps of an uneven sampling (`Wrap_start::gap_points`),
+/// which may join parts closer than the sparse part's spacing (a thumb to a fist):
+/// on a tie of crossing faces, the fit nearer to the points both ways is kept (the
+/// sum of the 99th percentiles of the distances from the points to the surface and
+/// from the surface to the points).
 ///
 /// The start has the object's parts already, so that a level between it and J is
 /// a step to the finer ones: it ends when the nodes' mean step falls below
@@ -619,12 +726,32 @@ auto fit_geodesic_dome_from_wrap(const PointRange& points, const NamedParameters
   from.refines_start = true;
   out.dome = internal::fit_geodesic_dome_impl<ConcurrencyTag>(points, at_level.coarse_level(j0).initial_nodes(start), from);
   const long left = faces_left(out.dome);
-  if (left > 0) {
+  if (left > 0 || out.wrap.gap_points > 0) {
+    // A start from the points and the gaps of their sampling is a guess where the
+    // sampling is sparse: parts closer than its spacing may be joined there. The
+    // fit from the sphere then runs too, and the one nearer to the points both
+    // ways (`internal::two_sided_p99`) is kept, fewer crossing faces first.
     Fitted_dome<K> sphere = from_sphere();
-    if (faces_left(sphere) < left) {
+    const long sphere_left = faces_left(sphere);
+    bool take = sphere_left < left;
+    double w = 0, s = 0;
+    if (!take && sphere_left == left && out.wrap.gap_points > 0) {
+      w = internal::two_sided_p99(out.dome.nodes, J, validated, inliers);
+      s = internal::two_sided_p99(sphere.nodes, J, validated, inliers);
+      take = s < w;
+    }
+    if (take) {
       out.dome = std::move(sphere);
       out.start = Fit_start::Sphere;
-      out.sphere_reason = "the fit from the wrap start left " + std::to_string(left) + " crossing faces";
+      char why[200];
+      if (sphere_left < left)
+        std::snprintf(why, sizeof why, "the fit from the wrap start left %ld crossing faces", left);
+      else
+        std::snprintf(why, sizeof why,
+                      "the fit from the wrap start (the gaps of the sampling filled) is farther from the points: "
+                      "%.3g against %.3g of the diagonal",
+                      w * out.wrap.relative_alpha / out.wrap.alpha, s * out.wrap.relative_alpha / out.wrap.alpha);
+      out.sphere_reason = why;
     }
   }
   return out;
