@@ -69,6 +69,7 @@ void sampling_gap_points(const Cloud_searcher& search, double step, const Out& o
       const Fit_point d = sub(search.point(j), p);
       around.emplace_back(std::atan2(d[0] * v[0] + d[1] * v[1] + d[2] * v[2], d[0] * u[0] + d[1] * u[1] + d[2] * u[2]), j);
     }
+    if (around.size() < 3) continue;
     std::sort(around.begin(), around.end());
     const auto short_enough = [&](std::size_t a, std::size_t b, double& length) {
       length = distance(search.point(a), search.point(b));
@@ -79,7 +80,7 @@ void sampling_gap_points(const Cloud_searcher& search, double step, const Out& o
       const auto& [tb, b] = around[(m + 1) % around.size()];
       double gap = tb - ta;
       if (gap < 0) gap += 2 * 3.14159265358979323846;
-      if (around.size() < 3 || gap > gap_umbrella_max_angle) continue;
+      if (gap > gap_umbrella_max_angle) continue;
       double la = 0, lb = 0, lab = 0;
       if (!short_enough(i, a, la) || !short_enough(i, b, lb) || !short_enough(a, b, lab)) continue;
       const double longest = std::max({la, lb, lab});
