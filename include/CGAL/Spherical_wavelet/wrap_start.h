@@ -482,12 +482,8 @@ double two_sided_p99(const std::vector<Point>& nodes, int J, const std::vector<F
   std::vector<double> to_surface;
   const std::size_t stride = (ids.size() + 19999) / 20000;
   for (std::size_t i = 0; i < ids.size(); i += std::max<std::size_t>(1, stride)) {
-    const Fit_point& x = cloud[ids[i]];
-    std::uint32_t f = 0;
-    double b1 = 1.0 / 3, b2 = 1.0 / 3, e;
-    if (!grid.nearest(x, -1, e, f, b1, b2)) tree.nearest(x, -1, f, b1, b2);
-    const auto &a = V[F[f][0]], &b = V[F[f][1]], &c = V[F[f][2]];
-    to_surface.push_back(distance(x, add(a, add(mul(b1, sub(b, a)), mul(b2, sub(c, a))))));
+    const Surface_hit t = nearest_surface_hit(grid, tree, F, V, cloud[ids[i]], -1);
+    to_surface.push_back(norm(Fit_point{t.r[0], t.r[1], t.r[2]}));
   }
   const Cloud_searcher search = Cloud_searcher::make(cloud, ids);
   std::vector<double> to_points;

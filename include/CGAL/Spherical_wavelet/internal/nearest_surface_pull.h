@@ -359,6 +359,21 @@ private:
 /// `m` of them: pass it back unchanged while the level and the points stay) and
 /// receives this call's. A search runs on the grid of the level's triangles
 /// (`Triangle_grid`), and on the hierarchy's tree when the grid declines it.
+/// Where x meets the level's surface (vertices `V`, facets `F`): the nearest facet,
+/// searched on `grid` and, when the grid declines, on `tree`, from facet `hint`
+/// (-1: none); its barycentric weights and the residual x − y.
+inline Surface_hit nearest_surface_hit(const Triangle_grid& grid, const Hierarchy_triangle_tree& tree,
+                                       const std::vector<Icosahedral_hierarchy::Facet>& F,
+                                       const std::vector<Point_3d>& V, const Point_3d& x, std::int64_t hint) {
+  std::uint32_t f = 0;
+  double b1 = 1.0 / 3, b2 = 1.0 / 3, e;
+  if (!grid.nearest(x, hint, e, f, b1, b2)) tree.nearest(x, hint, f, b1, b2);
+  const auto &a = V[F[f][0]], &b = V[F[f][1]], &c = V[F[f][2]];
+  Surface_hit t{f, float(b1), float(b2), {0, 0, 0}};
+  for (int k = 0; k < 3; ++k) t.r[k] = x[k] - (a[k] + b1 * (b[k] - a[k]) + b2 * (c[k] - a[k]));
+  return t;
+}
+
 template <class PointAt, class ParallelFor>
 void nearest_surface_pull(const Icosahedral_hierarchy& h, int level, const Vertex_facets& vf,
                           const std::vector<std::array<double, 3>>& P,
@@ -372,15 +387,7 @@ void nearest_surface_pull(const Icosahedral_hierarchy& h, int level, const Verte
   if (!hinted) hits.resize(m);
   const Triangle_grid grid(F, V);
   pfor(m, [&](std::size_t i) {
-    const std::array<double, 3>& x = point(i);
-    std::uint32_t f = 0;
-    double b1 = 1.0 / 3, b2 = 1.0 / 3, e;
-    if (!grid.nearest(x, hinted ? std::int64_t(hits[i].face) : -1, e, f, b1, b2))
-      tree.nearest(x, hinted ? std::int64_t(hits[i].face) : -1, f, b1, b2);
-    const auto &a = V[F[f][0]], &b = V[F[f][1]], &c = V[F[f][2]];
-    Surface_hit t{f, float(b1), float(b2), {0, 0, 0}};
-    for (int k = 0; k < 3; ++k) t.r[k] = x[k] - (a[k] + b1 * (b[k] - a[k]) + b2 * (c[k] - a[k]));
-    hits[i] = t;
+    hits[i] = nearest_surface_hit(grid, tree, F, V, point(i), hinted ? std::int64_t(hits[i].face) : -1);
   });
   sum.assign(P.size(), {0, 0, 0});
   weight.assign(P.size(), 0.0);
