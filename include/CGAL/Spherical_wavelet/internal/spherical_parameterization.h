@@ -11,7 +11,8 @@
 /// center of mass of the mesh's area at the origin; then Gauss–Seidel descent on
 /// the area distortion E = Σ_f t_f² / s_f (t_f, s_f: the face's share of the
 /// mesh's and of the sphere's area) with a small pull towards the neighbors'
-/// mean, where a move that would turn a face over is halved until it does not. A protrusion that Tutte squeezes into a tiny cap
+/// mean, where a move is halved until it turns none of the vertex's faces over
+/// and lowers their distortion. A protrusion that Tutte squeezes into a tiny cap
 /// (a limb, an ear) grows back to its share of the sphere, so that nodes of the
 /// hierarchy land on it.
 #ifndef CGAL_SPHERICAL_WAVELET_INTERNAL_SPHERICAL_PARAMETERIZATION_H
@@ -222,8 +223,8 @@ inline std::vector<std::array<double, 3>> parameterize_on_sphere(const Closed_me
   // descent on E = Σ t_f² / s_f: each vertex moves along the area gradients of
   // its faces weighted by (t_f / s_f)², i.e. it grows its squeezed faces
   std::vector<double> q(nf);
-  // the area step and the sweeps that gave the closest fits for the time on the
-  // fitting suite (benchmark/bench_fit_suite); at 1.0 the faces' areas oscillate
+  // the area step: on the fitting suite (benchmark/bench_fit_suite) 0.6 and 1.0
+  // give the same mean error, 0.6 a distance back 3 % smaller
   const double area_step = 0.6, shape_step = 0.1;
   // Per vertex, flat: its faces (their index and their other two vertices in
   // turn), and its neighbors; the sweeps read only these.
@@ -242,13 +243,15 @@ inline std::vector<std::array<double, 3>> parameterize_on_sphere(const Closed_me
     }
     for (std::size_t k = 0; k < nb[v].size(); ++k) around[first[v] + k] = nb[v][k];
   }
+  // the faces' chordal areas, kept current as the vertices move
+  std::vector<double> A(nf), moved;
   double lowest = std::numeric_limits<double>::infinity();
   for (int it = 0, since = 0; it < descent_iterations; ++it) {
     double sphere_total = 0;
-    for (std::size_t f = 0; f < nf; ++f) sphere_total += q[f] = triangle_area(S[F[f][0]], S[F[f][1]], S[F[f][2]]);
+    for (std::size_t f = 0; f < nf; ++f) sphere_total += A[f] = triangle_area(S[F[f][0]], S[F[f][1]], S[F[f][2]]);
     double E = 0; // of the map as this sweep starts
     for (std::size_t f = 0; f < nf; ++f) {
-      const double r = t[f] / (q[f] / sphere_total);
+      const double r = t[f] / (A[f] / sphere_total);
       E += t[f] * r;
       q[f] = std::min(1e8, r * r);
     }
@@ -283,19 +286,36 @@ inline std::vector<std::array<double, 3>> parameterize_on_sphere(const Closed_me
         g[std::size_t(j)] = area_step * g[std::size_t(j)] / ws + shape_step * (lap[std::size_t(j)] - S[v][std::size_t(j)]);
       const double gn = dot(g, S[v]);
       for (int j = 0; j < 3; ++j) g[std::size_t(j)] -= gn * S[v][std::size_t(j)];
+      // The move is kept only if it turns none of v's faces over and lowers their
+      // distortion Σ t_f² / A_f; else it is halved, at most 8 times. A fixed step
+      // overshoots: the distortion then wanders instead of falling, and a limb
+      // keeps a cap of the sphere several times too small for its area.
+      double before = 0;
+      for (const Corner* k = cb; k != ce; ++k) before += t[k->f] * t[k->f] / A[k->f];
       const V3 old = S[v];
-      for (int tries = 0; tries < 5; ++tries) {
+      bool kept = false;
+      for (int tries = 0; tries < 8 && !kept; ++tries) {
         S[v] = unit({old[0] + g[0], old[1] + g[1], old[2] + g[2]});
-        bool ok = true;
-        for (const Corner* k = cb; k != ce; ++k) // the face's orientation in its own vertex order
-          if (!(det(S[F[k->f][0]], S[F[k->f][1]], S[F[k->f][2]]) > 0)) {
-            ok = false;
+        moved.clear();
+        double after = 0;
+        for (const Corner* k = cb; k != ce; ++k) { // the face's orientation in its own vertex order
+          const V3 &a = S[F[k->f][0]], &b = S[F[k->f][1]], &c = S[F[k->f][2]];
+          const double area = triangle_area(a, b, c);
+          if (!(det(a, b, c) > 0) || !(area > 0)) {
+            after = std::numeric_limits<double>::infinity();
             break;
           }
-        if (ok) break;
-        S[v] = old;
-        for (auto& x : g) x *= 0.5;
+          moved.push_back(area);
+          after += t[k->f] * t[k->f] / area;
+        }
+        kept = after < before;
+        if (!kept) {
+          S[v] = old;
+          for (auto& x : g) x *= 0.5;
+        }
       }
+      if (kept)
+        for (const Corner* k = cb; k != ce; ++k) A[k->f] = moved[std::size_t(k - cb)];
     }
   }
   return S;
