@@ -287,21 +287,26 @@ inline std::vector<std::array<double, 3>> parameterize_on_sphere(const Closed_me
       const double gn = dot(g, S[v]);
       for (int j = 0; j < 3; ++j) g[std::size_t(j)] -= gn * S[v][std::size_t(j)];
       // The move is kept only if it turns none of v's faces over and lowers their
-      // distortion Σ t_f² / A_f; else it is halved, at most 8 times. A fixed step
-      // overshoots: the distortion then wanders instead of falling, and a limb
-      // keeps a cap of the sphere several times too small for its area.
+      // distortion Σ t_f² / A_f; else it is halved, at most 3 times (more halvings
+      // cost a third of the descent's time on the fitting suite's wraps for the
+      // same distortion). A fixed step overshoots: the distortion then wanders
+      // instead of falling, and a limb keeps a cap of the sphere several times too
+      // small for its area.
       double before = 0;
       for (const Corner* k = cb; k != ce; ++k) before += t[k->f] * t[k->f] / A[k->f];
       const V3 old = S[v];
       bool kept = false;
-      for (int tries = 0; tries < 8 && !kept; ++tries) {
+      for (int tries = 0; tries < 4 && !kept; ++tries) {
         S[v] = unit({old[0] + g[0], old[1] + g[1], old[2] + g[2]});
         moved.clear();
         double after = 0;
-        for (const Corner* k = cb; k != ce; ++k) { // the face's orientation in its own vertex order
-          const V3 &a = S[F[k->f][0]], &b = S[F[k->f][1]], &c = S[F[k->f][2]];
-          const double area = triangle_area(a, b, c);
-          if (!(det(a, b, c) > 0) || !(area > 0)) {
+        for (const Corner* k = cb; k != ce; ++k) {
+          // face (v, b, c) in its turn: a · ((b − a) × (c − a)) = det(a, b, c), its
+          // orientation, and |(b − a) × (c − a)| twice its area
+          const V3 &a = S[v], &b = S[k->b], &c = S[k->c];
+          const V3 n = cross(sub(b, a), sub(c, a));
+          const double area = 0.5 * std::sqrt(dot(n, n));
+          if (!(dot(a, n) > 0) || !(area > 0)) {
             after = std::numeric_limits<double>::infinity();
             break;
           }
