@@ -505,7 +505,7 @@ TEST(WrapStart, ArmadilloFromCgalDataHasNoWebAndIsEmbedded) {
   EXPECT_LT(wrap.far, 0.5 * sphere.far);
 }
 
-// CGAL's dino: its wrap mapped onto the sphere with the descent cut at 125
+// CGAL's dino: its wrap mapped onto the sphere with the descent cut at 111
 // sweeps (before its plateau) resamples into a fold of 13 crossing faces that one
 // ring of smoothing around them does not open; the wider rings of
 // untangle_level_start do.
@@ -513,7 +513,7 @@ TEST(WrapStart, AFoldAcrossAThinLegUntangles) {
   std::string file;
   const std::vector<Point> pts = cgal_mesh_vertices("dino.off", file);
   if (pts.empty()) GTEST_SKIP() << "no " << file << " (install libcgal-demo and unpack its data.tar.gz there, or set SW_DATA_DIR)";
-  const auto start = SW::internal::wrap_start_of_validated<false, K>(SW::internal::validated_points(pts, CGAL::Identity_property_map<Point>()), 4, 125);
+  const auto start = SW::internal::wrap_start_of_validated<false, K>(SW::internal::validated_points(pts, CGAL::Identity_property_map<Point>()), 4, 111);
   const SW::Icosahedral_hierarchy h(4);
   std::vector<std::unique_ptr<SW::internal::Level_surface_check>> checks;
   for (int j = 0; j <= 4; ++j) checks.emplace_back(new SW::internal::Level_surface_check(h, j, false));

@@ -287,16 +287,16 @@ inline std::vector<std::array<double, 3>> parameterize_on_sphere(const Closed_me
       const double gn = dot(g, S[v]);
       for (int j = 0; j < 3; ++j) g[std::size_t(j)] -= gn * S[v][std::size_t(j)];
       // The move is kept only if it turns none of v's faces over and lowers their
-      // distortion Σ t_f² / A_f; else it is halved, at most 3 times (more halvings
-      // cost a third of the descent's time on the fitting suite's wraps for the
-      // same distortion). A fixed step overshoots: the distortion then wanders
-      // instead of falling, and a limb keeps a cap of the sphere several times too
-      // small for its area.
+      // distortion Σ t_f² / A_f; else it is halved, at most 7 times (at most 3, a
+      // third faster, let CGAL's clean bull's start fold beyond what smoothing
+      // undoes). A fixed step overshoots: the distortion then wanders instead of
+      // falling, and a limb keeps a cap of the sphere several times too small for
+      // its area.
       double before = 0;
       for (const Corner* k = cb; k != ce; ++k) before += t[k->f] * t[k->f] / A[k->f];
       const V3 old = S[v];
       bool kept = false;
-      for (int tries = 0; tries < 4 && !kept; ++tries) {
+      for (int tries = 0; tries < 8 && !kept; ++tries) {
         S[v] = unit({old[0] + g[0], old[1] + g[1], old[2] + g[2]});
         moved.clear();
         double after = 0;
