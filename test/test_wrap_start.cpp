@@ -505,15 +505,15 @@ TEST(WrapStart, ArmadilloFromCgalDataHasNoWebAndIsEmbedded) {
   EXPECT_LT(wrap.far, 0.5 * sphere.far);
 }
 
-// CGAL's dino: its wrap mapped onto the sphere with the descent cut at 111
-// sweeps (before its plateau) resamples into a fold of 13 crossing faces that one
-// ring of smoothing around them does not open; the wider rings of
+// CGAL's camel: its wrap mapped onto the sphere with each phase of the descent
+// cut at 83 sweeps (before its plateau) resamples into a fold of 12 crossing
+// faces that one ring of smoothing around them does not open; the wider rings of
 // untangle_level_start do.
 TEST(WrapStart, AFoldAcrossAThinLegUntangles) {
   std::string file;
-  const std::vector<Point> pts = cgal_mesh_vertices("dino.off", file);
+  const std::vector<Point> pts = cgal_mesh_vertices("camel.off", file);
   if (pts.empty()) GTEST_SKIP() << "no " << file << " (install libcgal-demo and unpack its data.tar.gz there, or set SW_DATA_DIR)";
-  const auto start = SW::internal::wrap_start_of_validated<false, K>(SW::internal::validated_points(pts, CGAL::Identity_property_map<Point>()), 4, 111);
+  const auto start = SW::internal::wrap_start_of_validated<false, K>(SW::internal::validated_points(pts, CGAL::Identity_property_map<Point>()), 4, 83);
   const SW::Icosahedral_hierarchy h(4);
   std::vector<std::unique_ptr<SW::internal::Level_surface_check>> checks;
   for (int j = 0; j <= 4; ++j) checks.emplace_back(new SW::internal::Level_surface_check(h, j, false));
@@ -523,7 +523,7 @@ TEST(WrapStart, AFoldAcrossAThinLegUntangles) {
   auto one_ring = P;
   const std::size_t left_by_one_ring = SW::internal::untangle(h, 4, checks, one_ring, 50, false).first;
   const std::size_t left = SW::internal::untangle_level_start(h, 4, checks, P, 50).first;
-  std::printf("dino's start: %zu crossing faces; one ring leaves %zu, untangle_level_start %zu\n", crossing,
+  std::printf("camel's start: %zu crossing faces; one ring leaves %zu, untangle_level_start %zu\n", crossing,
               left_by_one_ring, left);
   EXPECT_GT(crossing, 0u);
   EXPECT_GT(left_by_one_ring, 0u);

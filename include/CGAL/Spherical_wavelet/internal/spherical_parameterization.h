@@ -11,8 +11,9 @@
 /// center of mass of the mesh's area at the origin; then Gauss–Seidel descent on
 /// the area distortion E = Σ_f t_f² / s_f (t_f, s_f: the face's share of the
 /// mesh's and of the sphere's area) with a small pull towards the neighbors'
-/// mean, where a move is halved until it turns none of the vertex's faces over
-/// and lowers their distortion. A protrusion that Tutte squeezes into a tiny cap
+/// mean, in two phases: moves at a fixed step, halved until they turn none of
+/// the vertex's faces over, then moves halved until they also lower the
+/// distortion of its faces. A protrusion that Tutte squeezes into a tiny cap
 /// (a limb, an ear) grows back to its share of the sphere, so that nodes of the
 /// hierarchy land on it.
 #ifndef CGAL_SPHERICAL_WAVELET_INTERNAL_SPHERICAL_PARAMETERIZATION_H
@@ -245,82 +246,89 @@ inline std::vector<std::array<double, 3>> parameterize_on_sphere(const Closed_me
   }
   // the faces' chordal areas, kept current as the vertices move
   std::vector<double> A(nf), moved;
-  double lowest = std::numeric_limits<double>::infinity();
-  for (int it = 0, since = 0; it < descent_iterations; ++it) {
-    double sphere_total = 0;
-    for (std::size_t f = 0; f < nf; ++f) sphere_total += A[f] = triangle_area(S[F[f][0]], S[F[f][1]], S[F[f][2]]);
-    double E = 0; // of the map as this sweep starts
-    for (std::size_t f = 0; f < nf; ++f) {
-      const double r = t[f] / (A[f] / sphere_total);
-      E += t[f] * r;
-      q[f] = std::min(1e8, r * r);
-    }
-    if (E < descent_gain * lowest)
-      lowest = E, since = 0;
-    else if (++since >= descent_patience)
-      break;
-    for (std::size_t v = 0; v < nv; ++v) {
-      const Corner* const cb = corners.data() + first[v];
-      const Corner* const ce = corners.data() + first[v + 1];
-      V3 g{0, 0, 0};
-      double ws = 0;
-      for (const Corner* k = cb; k != ce; ++k) {
-        const V3 &b = S[k->b], &c = S[k->c];
-        const V3 n = cross(sub(b, S[v]), sub(c, S[v]));
-        const double nn = std::sqrt(dot(n, n));
-        if (!(nn > 0)) continue;
-        const V3 gr = cross({n[0] / nn, n[1] / nn, n[2] / nn}, sub(c, b)); // 2 × ∇_v area, away from bc
-        const double qf = q[k->f];
-        for (int j = 0; j < 3; ++j) g[std::size_t(j)] += qf * 0.5 * gr[std::size_t(j)];
-        ws += qf;
+  // Two phases, each until its plateau: moves at a fixed step (kept if they turn
+  // no face over), which cross the distortion's shallow valleys quickly, then
+  // moves kept only where they lower it, which go on from where the fixed step
+  // wanders. The fixed step alone leaves limbs on caps of the sphere several
+  // times too small for their area; the kept moves alone stop in a valley that
+  // the fixed step crosses (CGAL's bull with stray points: its tail lost).
+  for (int phase = 0; phase < 2; ++phase) {
+    const bool lower = phase == 1;
+    double lowest = std::numeric_limits<double>::infinity();
+    for (int it = 0, since = 0; it < descent_iterations; ++it) {
+      double sphere_total = 0;
+      for (std::size_t f = 0; f < nf; ++f) sphere_total += A[f] = triangle_area(S[F[f][0]], S[F[f][1]], S[F[f][2]]);
+      double E = 0; // of the map as this sweep starts
+      for (std::size_t f = 0; f < nf; ++f) {
+        const double r = t[f] / (A[f] / sphere_total);
+        E += t[f] * r;
+        q[f] = std::min(1e8, r * r);
       }
-      if (!(ws > 0)) continue;
-      // plus a pull towards the mean of the neighbors, which keeps the triangles'
-      // shapes (area alone lets them grow long and thin, and a resampling across
-      // them jumps between distant places of the mesh)
-      V3 lap{0, 0, 0};
-      const double degree = double(first[v + 1] - first[v]);
-      for (std::size_t k = first[v]; k < first[v + 1]; ++k)
-        for (int j = 0; j < 3; ++j) lap[std::size_t(j)] += S[around[k]][std::size_t(j)] / degree;
-      for (int j = 0; j < 3; ++j)
-        g[std::size_t(j)] = area_step * g[std::size_t(j)] / ws + shape_step * (lap[std::size_t(j)] - S[v][std::size_t(j)]);
-      const double gn = dot(g, S[v]);
-      for (int j = 0; j < 3; ++j) g[std::size_t(j)] -= gn * S[v][std::size_t(j)];
-      // The move is kept only if it turns none of v's faces over and lowers their
-      // distortion Σ t_f² / A_f; else it is halved, at most 7 times (at most 3, a
-      // third faster, let CGAL's clean bull's start fold beyond what smoothing
-      // undoes). A fixed step overshoots: the distortion then wanders instead of
-      // falling, and a limb keeps a cap of the sphere several times too small for
-      // its area.
-      double before = 0;
-      for (const Corner* k = cb; k != ce; ++k) before += t[k->f] * t[k->f] / A[k->f];
-      const V3 old = S[v];
-      bool kept = false;
-      for (int tries = 0; tries < 8 && !kept; ++tries) {
-        S[v] = unit({old[0] + g[0], old[1] + g[1], old[2] + g[2]});
-        moved.clear();
-        double after = 0;
+      if (E < descent_gain * lowest)
+        lowest = E, since = 0;
+      else if (++since >= descent_patience)
+        break;
+      for (std::size_t v = 0; v < nv; ++v) {
+        const Corner* const cb = corners.data() + first[v];
+        const Corner* const ce = corners.data() + first[v + 1];
+        V3 g{0, 0, 0};
+        double ws = 0;
         for (const Corner* k = cb; k != ce; ++k) {
-          // face (v, b, c) in its turn: a · ((b − a) × (c − a)) = det(a, b, c), its
-          // orientation, and |(b − a) × (c − a)| twice its area
-          const V3 &a = S[v], &b = S[k->b], &c = S[k->c];
-          const V3 n = cross(sub(b, a), sub(c, a));
-          const double area = 0.5 * std::sqrt(dot(n, n));
-          if (!(dot(a, n) > 0) || !(area > 0)) {
-            after = std::numeric_limits<double>::infinity();
-            break;
+          const V3 &b = S[k->b], &c = S[k->c];
+          const V3 n = cross(sub(b, S[v]), sub(c, S[v]));
+          const double nn = std::sqrt(dot(n, n));
+          if (!(nn > 0)) continue;
+          const V3 gr = cross({n[0] / nn, n[1] / nn, n[2] / nn}, sub(c, b)); // 2 × ∇_v area, away from bc
+          const double qf = q[k->f];
+          for (int j = 0; j < 3; ++j) g[std::size_t(j)] += qf * 0.5 * gr[std::size_t(j)];
+          ws += qf;
+        }
+        if (!(ws > 0)) continue;
+        // plus a pull towards the mean of the neighbors, which keeps the triangles'
+        // shapes (area alone lets them grow long and thin, and a resampling across
+        // them jumps between distant places of the mesh)
+        V3 lap{0, 0, 0};
+        const double degree = double(first[v + 1] - first[v]);
+        for (std::size_t k = first[v]; k < first[v + 1]; ++k)
+          for (int j = 0; j < 3; ++j) lap[std::size_t(j)] += S[around[k]][std::size_t(j)] / degree;
+        for (int j = 0; j < 3; ++j)
+          g[std::size_t(j)] = area_step * g[std::size_t(j)] / ws + shape_step * (lap[std::size_t(j)] - S[v][std::size_t(j)]);
+        const double gn = dot(g, S[v]);
+        for (int j = 0; j < 3; ++j) g[std::size_t(j)] -= gn * S[v][std::size_t(j)];
+        // The move is kept if it turns none of v's faces over and, in the second
+        // phase, lowers their distortion Σ t_f² / A_f; else it is halved, at most 4
+        // times in the first phase, 7 in the second (at most 3 let CGAL's clean
+        // bull's start fold beyond what smoothing undoes).
+        double before = 0;
+        for (const Corner* k = cb; k != ce; ++k) before += t[k->f] * t[k->f] / A[k->f];
+        const V3 old = S[v];
+        bool kept = false;
+        for (int tries = 0; tries < (lower ? 8 : 5) && !kept; ++tries) {
+          S[v] = unit({old[0] + g[0], old[1] + g[1], old[2] + g[2]});
+          moved.clear();
+          double after = 0;
+          for (const Corner* k = cb; k != ce; ++k) {
+            // face (v, b, c) in its turn: a · ((b − a) × (c − a)) = det(a, b, c), its
+            // orientation, and |(b − a) × (c − a)| twice its area
+            const V3 &a = S[v], &b = S[k->b], &c = S[k->c];
+            const V3 n = cross(sub(b, a), sub(c, a));
+            const double area = 0.5 * std::sqrt(dot(n, n));
+            if (!(dot(a, n) > 0) || !(area > 0)) {
+              after = std::numeric_limits<double>::infinity();
+              break;
+            }
+            moved.push_back(area);
+            after += t[k->f] * t[k->f] / area;
           }
-          moved.push_back(area);
-          after += t[k->f] * t[k->f] / area;
+          kept = lower ? after < before : after < std::numeric_limits<double>::infinity();
+          if (!kept) {
+            S[v] = old;
+            for (auto& x : g) x *= 0.5;
+          }
         }
-        kept = after < before;
-        if (!kept) {
-          S[v] = old;
-          for (auto& x : g) x *= 0.5;
-        }
+        if (kept)
+          for (const Corner* k = cb; k != ce; ++k) A[k->f] = moved[std::size_t(k - cb)];
       }
-      if (kept)
-        for (const Corner* k = cb; k != ce; ++k) A[k->f] = moved[std::size_t(k - cb)];
     }
   }
   return S;
