@@ -11,9 +11,7 @@
 /// center of mass of the mesh's area at the origin; then Gauss–Seidel descent on
 /// the area distortion E = Σ_f t_f² / s_f (t_f, s_f: the face's share of the
 /// mesh's and of the sphere's area) with a small pull towards the neighbors'
-/// mean, in two phases: moves at a fixed step, halved until they turn none of
-/// the vertex's faces over, then moves halved until they also lower the
-/// distortion of its faces. A protrusion that Tutte squeezes into a tiny cap
+/// mean, where a move that would turn a face over is halved until it does not. A protrusion that Tutte squeezes into a tiny cap
 /// (a limb, an ear) grows back to its share of the sphere, so that nodes of the
 /// hierarchy land on it.
 #ifndef CGAL_SPHERICAL_WAVELET_INTERNAL_SPHERICAL_PARAMETERIZATION_H
@@ -224,8 +222,8 @@ inline std::vector<std::array<double, 3>> parameterize_on_sphere(const Closed_me
   // descent on E = Σ t_f² / s_f: each vertex moves along the area gradients of
   // its faces weighted by (t_f / s_f)², i.e. it grows its squeezed faces
   std::vector<double> q(nf);
-  // the area step: on the fitting suite (benchmark/bench_fit_suite) 0.6 and 1.0
-  // give the same mean error, 0.6 a distance back 3 % smaller
+  // the area step and the sweeps that gave the closest fits for the time on the
+  // fitting suite (benchmark/bench_fit_suite); at 1.0 the faces' areas oscillate
   const double area_step = 0.6, shape_step = 0.1;
   // Per vertex, flat: its faces (their index and their other two vertices in
   // turn), and its neighbors; the sweeps read only these.
@@ -244,90 +242,59 @@ inline std::vector<std::array<double, 3>> parameterize_on_sphere(const Closed_me
     }
     for (std::size_t k = 0; k < nb[v].size(); ++k) around[first[v] + k] = nb[v][k];
   }
-  // the faces' chordal areas, kept current as the vertices move
-  std::vector<double> A(nf), moved;
-  // Two phases, each until its plateau: moves at a fixed step (kept if they turn
-  // no face over), which cross the distortion's shallow valleys quickly, then
-  // moves kept only where they lower it, which go on from where the fixed step
-  // wanders. The fixed step alone leaves limbs on caps of the sphere several
-  // times too small for their area; the kept moves alone stop in a valley that
-  // the fixed step crosses (CGAL's bull with stray points: its tail lost).
-  for (int phase = 0; phase < 2; ++phase) {
-    const bool lower = phase == 1;
-    double lowest = std::numeric_limits<double>::infinity();
-    for (int it = 0, since = 0; it < descent_iterations; ++it) {
-      double sphere_total = 0;
-      for (std::size_t f = 0; f < nf; ++f) sphere_total += A[f] = triangle_area(S[F[f][0]], S[F[f][1]], S[F[f][2]]);
-      double E = 0; // of the map as this sweep starts
-      for (std::size_t f = 0; f < nf; ++f) {
-        const double r = t[f] / (A[f] / sphere_total);
-        E += t[f] * r;
-        q[f] = std::min(1e8, r * r);
+  double lowest = std::numeric_limits<double>::infinity();
+  for (int it = 0, since = 0; it < descent_iterations; ++it) {
+    double sphere_total = 0;
+    for (std::size_t f = 0; f < nf; ++f) sphere_total += q[f] = triangle_area(S[F[f][0]], S[F[f][1]], S[F[f][2]]);
+    double E = 0; // of the map as this sweep starts
+    for (std::size_t f = 0; f < nf; ++f) {
+      const double r = t[f] / (q[f] / sphere_total);
+      E += t[f] * r;
+      q[f] = std::min(1e8, r * r);
+    }
+    if (E < descent_gain * lowest)
+      lowest = E, since = 0;
+    else if (++since >= descent_patience)
+      break;
+    for (std::size_t v = 0; v < nv; ++v) {
+      const Corner* const cb = corners.data() + first[v];
+      const Corner* const ce = corners.data() + first[v + 1];
+      V3 g{0, 0, 0};
+      double ws = 0;
+      for (const Corner* k = cb; k != ce; ++k) {
+        const V3 &b = S[k->b], &c = S[k->c];
+        const V3 n = cross(sub(b, S[v]), sub(c, S[v]));
+        const double nn = std::sqrt(dot(n, n));
+        if (!(nn > 0)) continue;
+        const V3 gr = cross({n[0] / nn, n[1] / nn, n[2] / nn}, sub(c, b)); // 2 × ∇_v area, away from bc
+        const double qf = q[k->f];
+        for (int j = 0; j < 3; ++j) g[std::size_t(j)] += qf * 0.5 * gr[std::size_t(j)];
+        ws += qf;
       }
-      if (E < descent_gain * lowest)
-        lowest = E, since = 0;
-      else if (++since >= descent_patience)
-        break;
-      for (std::size_t v = 0; v < nv; ++v) {
-        const Corner* const cb = corners.data() + first[v];
-        const Corner* const ce = corners.data() + first[v + 1];
-        V3 g{0, 0, 0};
-        double ws = 0;
-        for (const Corner* k = cb; k != ce; ++k) {
-          const V3 &b = S[k->b], &c = S[k->c];
-          const V3 n = cross(sub(b, S[v]), sub(c, S[v]));
-          const double nn = std::sqrt(dot(n, n));
-          if (!(nn > 0)) continue;
-          const V3 gr = cross({n[0] / nn, n[1] / nn, n[2] / nn}, sub(c, b)); // 2 × ∇_v area, away from bc
-          const double qf = q[k->f];
-          for (int j = 0; j < 3; ++j) g[std::size_t(j)] += qf * 0.5 * gr[std::size_t(j)];
-          ws += qf;
-        }
-        if (!(ws > 0)) continue;
-        // plus a pull towards the mean of the neighbors, which keeps the triangles'
-        // shapes (area alone lets them grow long and thin, and a resampling across
-        // them jumps between distant places of the mesh)
-        V3 lap{0, 0, 0};
-        const double degree = double(first[v + 1] - first[v]);
-        for (std::size_t k = first[v]; k < first[v + 1]; ++k)
-          for (int j = 0; j < 3; ++j) lap[std::size_t(j)] += S[around[k]][std::size_t(j)] / degree;
-        for (int j = 0; j < 3; ++j)
-          g[std::size_t(j)] = area_step * g[std::size_t(j)] / ws + shape_step * (lap[std::size_t(j)] - S[v][std::size_t(j)]);
-        const double gn = dot(g, S[v]);
-        for (int j = 0; j < 3; ++j) g[std::size_t(j)] -= gn * S[v][std::size_t(j)];
-        // The move is kept if it turns none of v's faces over and, in the second
-        // phase, lowers their distortion Σ t_f² / A_f; else it is halved, at most 4
-        // times in the first phase, 7 in the second (at most 3 let CGAL's clean
-        // bull's start fold beyond what smoothing undoes).
-        double before = 0;
-        for (const Corner* k = cb; k != ce; ++k) before += t[k->f] * t[k->f] / A[k->f];
-        const V3 old = S[v];
-        bool kept = false;
-        for (int tries = 0; tries < (lower ? 8 : 5) && !kept; ++tries) {
-          S[v] = unit({old[0] + g[0], old[1] + g[1], old[2] + g[2]});
-          moved.clear();
-          double after = 0;
-          for (const Corner* k = cb; k != ce; ++k) {
-            // face (v, b, c) in its turn: a · ((b − a) × (c − a)) = det(a, b, c), its
-            // orientation, and |(b − a) × (c − a)| twice its area
-            const V3 &a = S[v], &b = S[k->b], &c = S[k->c];
-            const V3 n = cross(sub(b, a), sub(c, a));
-            const double area = 0.5 * std::sqrt(dot(n, n));
-            if (!(dot(a, n) > 0) || !(area > 0)) {
-              after = std::numeric_limits<double>::infinity();
-              break;
-            }
-            moved.push_back(area);
-            after += t[k->f] * t[k->f] / area;
+      if (!(ws > 0)) continue;
+      // plus a pull towards the mean of the neighbors, which keeps the triangles'
+      // shapes (area alone lets them grow long and thin, and a resampling across
+      // them jumps between distant places of the mesh)
+      V3 lap{0, 0, 0};
+      const double degree = double(first[v + 1] - first[v]);
+      for (std::size_t k = first[v]; k < first[v + 1]; ++k)
+        for (int j = 0; j < 3; ++j) lap[std::size_t(j)] += S[around[k]][std::size_t(j)] / degree;
+      for (int j = 0; j < 3; ++j)
+        g[std::size_t(j)] = area_step * g[std::size_t(j)] / ws + shape_step * (lap[std::size_t(j)] - S[v][std::size_t(j)]);
+      const double gn = dot(g, S[v]);
+      for (int j = 0; j < 3; ++j) g[std::size_t(j)] -= gn * S[v][std::size_t(j)];
+      const V3 old = S[v];
+      for (int tries = 0; tries < 5; ++tries) {
+        S[v] = unit({old[0] + g[0], old[1] + g[1], old[2] + g[2]});
+        bool ok = true;
+        for (const Corner* k = cb; k != ce; ++k) // the face's orientation in its own vertex order
+          if (!(det(S[F[k->f][0]], S[F[k->f][1]], S[F[k->f][2]]) > 0)) {
+            ok = false;
+            break;
           }
-          kept = lower ? after < before : after < std::numeric_limits<double>::infinity();
-          if (!kept) {
-            S[v] = old;
-            for (auto& x : g) x *= 0.5;
-          }
-        }
-        if (kept)
-          for (const Corner* k = cb; k != ce; ++k) A[k->f] = moved[std::size_t(k - cb)];
+        if (ok) break;
+        S[v] = old;
+        for (auto& x : g) x *= 0.5;
       }
     }
   }
