@@ -742,7 +742,7 @@ auto fit_geodesic_dome_from_wrap(const PointRange& points, const NamedParameters
       char why[200];
       if (sphere_left < left)
         std::snprintf(why, sizeof why, "the fit from the wrap start left %ld crossing faces", left);
-      else
+      else // relative_alpha / alpha: one over the diagonal the wrap's ladder is relative to
         std::snprintf(why, sizeof why,
                       "the fit from the wrap start (the gaps of the sampling filled) is farther from the points: "
                       "%.3g against %.3g of the diagonal",

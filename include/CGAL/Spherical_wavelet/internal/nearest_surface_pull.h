@@ -349,16 +349,6 @@ private:
   std::vector<std::uint32_t> first_, list_; // cell c lists list_[first_[c] .. first_[c + 1])
 };
 
-/// Sums, for every node of `level` with positions `P`, the residuals of the input
-/// points whose nearest surface place its corners shape: `sum[k]` (weighted
-/// residuals) and `weight[k]` (their weights; 0 when no point pulls node k).
-/// `point(i)` gives input point i of `m`; `pfor(m, f)` runs f(i) for i < m, in
-/// parallel or not. The sums run in point order: the result does not depend on
-/// the number of threads. `vf` is the level's `h.vertex_facets(level)`; `hits`
-/// holds the previous call's answers (their facets start the searches when it has
-/// `m` of them: pass it back unchanged while the level and the points stay) and
-/// receives this call's. A search runs on the grid of the level's triangles
-/// (`Triangle_grid`), and on the hierarchy's tree when the grid declines it.
 /// Where x meets the level's surface (vertices `V`, facets `F`): the nearest facet,
 /// searched on `grid` and, when the grid declines, on `tree`, from facet `hint`
 /// (-1: none); its barycentric weights and the residual x − y.
@@ -374,6 +364,16 @@ inline Surface_hit nearest_surface_hit(const Triangle_grid& grid, const Hierarch
   return t;
 }
 
+/// Sums, for every node of `level` with positions `P`, the residuals of the input
+/// points whose nearest surface place its corners shape: `sum[k]` (weighted
+/// residuals) and `weight[k]` (their weights; 0 when no point pulls node k).
+/// `point(i)` gives input point i of `m`; `pfor(m, f)` runs f(i) for i < m, in
+/// parallel or not. The sums run in point order: the result does not depend on
+/// the number of threads. `vf` is the level's `h.vertex_facets(level)`; `hits`
+/// holds the previous call's answers (their facets start the searches when it has
+/// `m` of them: pass it back unchanged while the level and the points stay) and
+/// receives this call's. A search runs on the grid of the level's triangles
+/// (`Triangle_grid`), and on the hierarchy's tree when the grid declines it.
 template <class PointAt, class ParallelFor>
 void nearest_surface_pull(const Icosahedral_hierarchy& h, int level, const Vertex_facets& vf,
                           const std::vector<std::array<double, 3>>& P,
