@@ -176,6 +176,63 @@ TEST(SphericalParameterization, FoldFreeAndAreaSpreadOnACigarAndALimb) {
   }
 }
 
+// five fingers, 6 long, along ±x, ±y and +z, on a subdivided icosahedron of `depth`
+SW::internal::Closed_mesh five_fingers(int depth) {
+  return warped_sphere(depth, [](std::array<double, 3> p) {
+    for (int i = 0; i < 3; ++i)
+      if (std::abs(p[std::size_t(i)]) > 0.95 && (i < 2 || p[2] > 0)) p[std::size_t(i)] *= 1 + 100 * (std::abs(p[std::size_t(i)]) - 0.95);
+    return p;
+  });
+}
+
+// the mesh's faces' shares of its area
+std::vector<double> area_shares(const SW::internal::Closed_mesh& m) {
+  std::vector<double> t(m.faces.size());
+  double total = 0;
+  for (std::size_t f = 0; f < t.size(); ++f)
+    total += t[f] = SW::internal::triangle_area(m.points[m.faces[f][0]], m.points[m.faces[f][1]], m.points[m.faces[f][2]]);
+  for (auto& x : t) x /= total;
+  return t;
+}
+
+TEST(SphericalParameterization, AreaFlowLowersTheDistortionWithoutFolds) {
+  const auto m = five_fingers(4);
+  const auto t = area_shares(m);
+  // from the map the descent leaves after 50 sweeps, without flows
+  auto S = SW::internal::parameterize_on_sphere(m, 50, 0);
+  std::vector<double> q;
+  const double start = SW::internal::area_distortion(m.faces, t, S, q);
+  double E = start;
+  SW::internal::Area_flow flow(m.faces, m.points.size());
+  int taken = 0;
+  for (int i = 0; i < 10; ++i) {
+    const double before = E;
+    const auto S0 = S;
+    if (!flow.step(t, S, q, E)) {
+      EXPECT_EQ(S, S0); // a refused move leaves the map as it was
+      EXPECT_EQ(E, before);
+      continue;
+    }
+    ++taken;
+    EXPECT_LT(E, before);
+    EXPECT_EQ(folded_faces(m, S), 0u);
+    std::vector<double> check;
+    EXPECT_NEAR(E, SW::internal::area_distortion(m.faces, t, S, check), 1e-9 * E); // E and q kept current
+    EXPECT_EQ(q, check);
+  }
+  // the flow's moves alone soon stop lowering E (the descent's sweeps between
+  // them remove the small-scale distortion a move leaves)
+  std::printf("area flow: E %.4f -> %.4f in %d moves of 10\n", start, E, taken);
+  EXPECT_GE(taken, 1);
+  EXPECT_LT(E, start);
+  // with flows, the whole map ends with less distortion than the descent alone
+  std::vector<double> q1, q2;
+  const double with = SW::internal::area_distortion(m.faces, t, SW::internal::parameterize_on_sphere(m), q1);
+  const double without = SW::internal::area_distortion(m.faces, t, SW::internal::parameterize_on_sphere(m, 600, 0), q2);
+  std::printf("five fingers: E %.4f with flows, %.4f without\n", with, without);
+  EXPECT_LT(with, without);
+}
+
 TEST(SphericalParameterization, RefusesOpenNonManifoldAndHigherGenusMeshes) {
   auto m = warped_sphere(2, [](std::array<double, 3> p) { return p; });
   auto open = m;

@@ -11,9 +11,12 @@
 /// center of mass of the mesh's area at the origin; then Gauss–Seidel descent on
 /// the area distortion E = Σ_f t_f² / s_f (t_f, s_f: the face's share of the
 /// mesh's and of the sphere's area) with a small pull towards the neighbors'
-/// mean, where a move that would turn a face over is halved until it does not. A protrusion that Tutte squeezes into a tiny cap
-/// (a limb, an ear) grows back to its share of the sphere, so that nodes of the
-/// hierarchy land on it.
+/// mean, where a move that would turn a face over is halved until it does not.
+/// Every `flow_every` sweeps a global move joins in (`Area_flow`): the whole map
+/// flows along the gradient of a potential whose Laplacian is the area each part
+/// lacks, so that a limb's cap widens at once instead of one ring of its rim at a
+/// time. A protrusion that Tutte squeezes into a tiny cap (a limb, an ear) grows
+/// back to its share of the sphere, so that nodes of the hierarchy land on it.
 #ifndef CGAL_SPHERICAL_WAVELET_INTERNAL_SPHERICAL_PARAMETERIZATION_H
 #define CGAL_SPHERICAL_WAVELET_INTERNAL_SPHERICAL_PARAMETERIZATION_H
 
@@ -31,6 +34,7 @@
 #include <cstddef>
 #include <limits>
 #include <map>
+#include <memory>
 #include <string>
 #include <utility>
 #include <vector>
@@ -139,6 +143,186 @@ inline bool inside_closed_mesh(const Closed_mesh& m, const V3& p) {
   return crossings % 2 == 1;
 }
 
+/// E = Σ_f t_f² / s_f of the map S (t_f: the face's share of the mesh's area,
+/// normalised to 1; s_f: its share of the sphere's, the map's triangles taken
+/// flat); 1 when every face keeps its share. `q` receives the faces' areas on the
+/// sphere.
+inline double area_distortion(const std::vector<std::array<std::size_t, 3>>& F, const std::vector<double>& t,
+                              const std::vector<V3>& S, std::vector<double>& q) {
+  q.resize(F.size());
+  double total = 0;
+  for (std::size_t f = 0; f < F.size(); ++f) total += q[f] = triangle_area(S[F[f][0]], S[F[f][1]], S[F[f][2]]);
+  double E = 0;
+  for (std::size_t f = 0; f < F.size(); ++f) E += t[f] * t[f] / (q[f] / total);
+  return E;
+}
+
+/// A global move of the spherical map towards equal area (a discrete Moser flow):
+/// b_v, the area the faces of vertex v lack (a third of each face's target minus
+/// its area, at most doubling and at least halving it), is the source of a
+/// potential φ, −Δφ = −b with the cotangent Laplacian of the map's triangles, and
+/// the vertices move along ∇φ, which carries area from where it is in excess to
+/// where it lacks. The local descent moves one vertex at a time: a region whose
+/// faces are all too small (a limb's cap) grows only from its rim, ring by ring.
+/// The matrix's pattern, and so its ordering and symbolic factorisation, is that
+/// of the mesh and is computed once.
+class Area_flow {
+public:
+  Area_flow(const std::vector<std::array<std::size_t, 3>>& F, std::size_t nv)
+      : F_(F), nv_(nv), first_(nv + 1, 0), L_(Eigen::Index(nv), Eigen::Index(nv)) {
+    std::vector<Eigen::Triplet<double>> T;
+    T.reserve(F.size() * 6 + nv);
+    for (std::size_t v = 0; v < nv; ++v) T.emplace_back(Eigen::Index(v), Eigen::Index(v), 1.0);
+    for (const auto& f : F)
+      for (int i = 0; i < 3; ++i) {
+        const auto j = Eigen::Index(f[std::size_t((i + 1) % 3)]), k = Eigen::Index(f[std::size_t((i + 2) % 3)]);
+        T.emplace_back(j, k, 1.0), T.emplace_back(k, j, 1.0);
+      }
+    L_.setFromTriplets(T.begin(), T.end());
+    L_.makeCompressed();
+    const auto slot = [&](std::size_t a, std::size_t b) {
+      return std::size_t(&L_.coeffRef(Eigen::Index(a), Eigen::Index(b)) - L_.valuePtr());
+    };
+    diagonal_.resize(nv);
+    for (std::size_t v = 0; v < nv; ++v) diagonal_[v] = slot(v, v);
+    off_.resize(F.size());
+    for (std::size_t f = 0; f < F.size(); ++f)
+      for (int i = 0; i < 3; ++i) {
+        const std::size_t j = F[f][std::size_t((i + 1) % 3)], k = F[f][std::size_t((i + 2) % 3)];
+        off_[f][std::size_t(i)] = {slot(j, k), slot(k, j)};
+      }
+    solver_.analyzePattern(L_);
+    for (const auto& f : F)
+      for (std::size_t v : f) ++first_[v + 1];
+    for (std::size_t v = 0; v < nv; ++v) first_[v + 1] += first_[v];
+    faces_of_.resize(first_[nv]);
+    std::vector<std::size_t> at(first_.begin(), first_.end() - 1);
+    for (std::size_t f = 0; f < F.size(); ++f)
+      for (std::size_t v : F[f]) faces_of_[at[v]++] = f;
+  }
+
+  /// One move of S (unit vectors, fold-free) that lowers E (`area_distortion`)
+  /// from `E`, which it updates; `q` holds the faces' areas on the sphere and is
+  /// kept current. Returns false, with S unchanged, when no step along the flow,
+  /// halved up to `tries` times, lowers E without turning a face over.
+  bool step(const std::vector<double>& t, std::vector<V3>& S, std::vector<double>& q, double& E) {
+    const std::size_t nv = nv_, nf = F_.size();
+    double Q = 0;
+    for (double x : q) Q += x;
+    std::vector<double> b(nv, 0.0), area(nv, 0.0);
+    double* value = L_.valuePtr();
+    std::fill(value, value + L_.nonZeros(), 0.0);
+    for (std::size_t f = 0; f < nf; ++f) {
+      const double lack = std::max(-0.5 * q[f], std::min(q[f], t[f] * Q - q[f]));
+      for (std::size_t v : F_[f]) b[v] += lack / 3, area[v] += q[f] / 3;
+      for (int i = 0; i < 3; ++i) { // the cotangent at corner i weighs the opposite edge
+        const V3& a = S[F_[f][std::size_t(i)]];
+        const V3 e1 = sub(S[F_[f][std::size_t((i + 1) % 3)]], a), e2 = sub(S[F_[f][std::size_t((i + 2) % 3)]], a);
+        const double cr = norm(cross(e1, e2));
+        // clamped positive: an M-matrix, whatever the triangles' angles
+        const double w = 0.5 * std::max(1e-3, std::min(1e3, cr > 0 ? dot(e1, e2) / cr : 0.0));
+        const std::size_t j = F_[f][std::size_t((i + 1) % 3)], k = F_[f][std::size_t((i + 2) % 3)];
+        value[off_[f][std::size_t(i)][0]] -= w, value[off_[f][std::size_t(i)][1]] -= w;
+        value[diagonal_[j]] += w, value[diagonal_[k]] += w;
+      }
+    }
+    double excess = 0; // rounding, and the clamps: Σ b = 0 is the equation's condition
+    for (double x : b) excess += x;
+    Eigen::VectorXd rhs(static_cast<Eigen::Index>(nv));
+    for (std::size_t v = 0; v < nv; ++v) {
+      value[diagonal_[v]] += 1e-8 * area[v]; // −Δ's kernel, the constants, removed
+      rhs[Eigen::Index(v)] = -(b[v] - excess * area[v] / Q);
+    }
+    solver_.factorize(L_);
+    if (solver_.info() != Eigen::Success) return false;
+    const Eigen::VectorXd phi = solver_.solve(rhs);
+    // ∇φ per face, averaged on each vertex by area, tangent to the sphere
+    std::vector<V3> velocity(nv, V3{0, 0, 0});
+    std::vector<double> weight(nv, 0.0);
+    for (std::size_t f = 0; f < nf; ++f) {
+      const V3& a = S[F_[f][0]];
+      const V3 n = cross(sub(S[F_[f][1]], a), sub(S[F_[f][2]], a));
+      const double nn = norm(n);
+      if (!(nn > 0)) continue;
+      V3 g{0, 0, 0};
+      for (int i = 0; i < 3; ++i) {
+        const V3 r = cross(n, sub(S[F_[f][std::size_t((i + 2) % 3)]], S[F_[f][std::size_t((i + 1) % 3)]]));
+        for (int c = 0; c < 3; ++c) g[std::size_t(c)] += phi[Eigen::Index(F_[f][std::size_t(i)])] * r[std::size_t(c)] / (nn * nn);
+      }
+      for (std::size_t v : F_[f]) {
+        for (int c = 0; c < 3; ++c) velocity[v][std::size_t(c)] += 0.5 * nn * g[std::size_t(c)];
+        weight[v] += 0.5 * nn;
+      }
+    }
+    for (std::size_t v = 0; v < nv; ++v) {
+      if (!(weight[v] > 0)) continue;
+      for (auto& x : velocity[v]) x /= weight[v];
+      const double radial = dot(velocity[v], S[v]);
+      for (int c = 0; c < 3; ++c) velocity[v][std::size_t(c)] -= radial * S[v][std::size_t(c)];
+    }
+    std::vector<V3> next(nv);
+    std::vector<double> nq, scale(nv);
+    std::vector<std::size_t> moved, folded;
+    std::vector<char> mark(nv);
+    double tau = 1.0;
+    const auto place = [&](std::size_t v) {
+      const double st = tau * scale[v];
+      next[v] = unit({S[v][0] + st * velocity[v][0], S[v][1] + st * velocity[v][1], S[v][2] + st * velocity[v][2]});
+    };
+    const auto turned = [&](std::size_t f) { return !(det(next[F_[f][0]], next[F_[f][1]], next[F_[f][2]]) > 0); };
+    for (int tries = 0; tries < flow_tries; ++tries, tau *= 0.5) {
+      // the vertices of a face the move turns over move half as far, and after
+      // `flow_halvings` rounds not at all: only their faces are checked again
+      std::fill(scale.begin(), scale.end(), 1.0);
+      for (std::size_t v = 0; v < nv; ++v) place(v);
+      folded.clear();
+      for (std::size_t f = 0; f < nf; ++f)
+        if (turned(f)) folded.push_back(f);
+      for (int round = 0; !folded.empty(); ++round) {
+        moved.clear();
+        for (std::size_t f : folded)
+          for (std::size_t v : F_[f])
+            if (!mark[v] && scale[v] > 0) mark[v] = 1, moved.push_back(v);
+        if (moved.empty()) break; // cannot happen: a face of unmoved vertices is S's, which is fold-free
+        for (std::size_t v : moved) {
+          mark[v] = 0;
+          scale[v] = round < flow_halvings ? 0.5 * scale[v] : 0.0;
+          place(v);
+        }
+        folded.clear();
+        for (std::size_t v : moved)
+          for (std::size_t k = first_[v]; k < first_[v + 1]; ++k)
+            if (turned(faces_of_[k])) folded.push_back(faces_of_[k]);
+        std::sort(folded.begin(), folded.end());
+        folded.erase(std::unique(folded.begin(), folded.end()), folded.end());
+      }
+      if (!folded.empty()) continue;
+      const double En = area_distortion(F_, t, next, nq);
+      if (En < E) {
+        E = En;
+        S.swap(next);
+        q.swap(nq);
+        return true;
+      }
+    }
+    return false;
+  }
+
+  /// Steps tried along one flow, each half the previous one.
+  static constexpr int flow_tries = 4;
+  /// Rounds in which a vertex of a turned face has its move halved, before it stays.
+  static constexpr int flow_halvings = 3;
+
+private:
+  const std::vector<std::array<std::size_t, 3>>& F_;
+  std::size_t nv_;
+  std::vector<std::size_t> first_, faces_of_; // the faces of each vertex (CSR)
+  std::vector<std::size_t> diagonal_;
+  std::vector<std::array<std::array<std::size_t, 2>, 3>> off_;
+  Eigen::SparseMatrix<double> L_;
+  Eigen::SimplicialLDLT<Eigen::SparseMatrix<double>> solver_;
+};
+
 /// The descent ends when this many sweeps in a row have not lowered the area
 /// distortion E below `descent_gain` of its lowest so far: E then wanders on a
 /// plateau (the Gauss–Seidel moves at a fixed step overshoot).
@@ -146,9 +330,18 @@ constexpr int descent_patience = 100;
 /// See `descent_patience`.
 constexpr double descent_gain = 0.99;
 
+/// Sweeps of the descent between two moves of `Area_flow`.
+constexpr int default_flow_every = 25;
+/// The flow stops after this many of its moves in a row found no step that lowers
+/// the distortion: on CGAL's dino, the moves past that point made the fit a fifth
+/// slower for a smaller gain.
+constexpr int flow_refusals = 2;
+
 /// Unit-sphere positions of the mesh's vertices (see the file's comment); at
-/// most `descent_iterations` sweeps of area-distortion descent (`descent_patience`).
-inline std::vector<std::array<double, 3>> parameterize_on_sphere(const Closed_mesh& m, int descent_iterations = 600) {
+/// most `descent_iterations` sweeps of area-distortion descent (`descent_patience`),
+/// with a move of `Area_flow` every `flow_every` sweeps (0: none).
+inline std::vector<std::array<double, 3>> parameterize_on_sphere(const Closed_mesh& m, int descent_iterations = 600,
+                                                                 int flow_every = default_flow_every) {
   closed_genus0_adjacency(m);
   const std::size_t nv = m.points.size(), nf = m.faces.size();
   const auto& F = m.faces;
@@ -243,7 +436,17 @@ inline std::vector<std::array<double, 3>> parameterize_on_sphere(const Closed_me
     for (std::size_t k = 0; k < nb[v].size(); ++k) around[first[v] + k] = nb[v][k];
   }
   double lowest = std::numeric_limits<double>::infinity();
+  std::unique_ptr<Area_flow> flow;
+  int refused = 0;
   for (int it = 0, since = 0; it < descent_iterations; ++it) {
+    if (flow_every > 0 && it % flow_every == flow_every - 1) {
+      if (!flow) flow.reset(new Area_flow(F, nv));
+      double Ef = area_distortion(F, t, S, q);
+      if (flow->step(t, S, q, Ef))
+        refused = 0;
+      else if (++refused >= flow_refusals)
+        flow_every = 0; // the descent alone from here: more flows would cost time for little
+    }
     double sphere_total = 0;
     for (std::size_t f = 0; f < nf; ++f) sphere_total += q[f] = triangle_area(S[F[f][0]], S[F[f][1]], S[F[f][2]]);
     double E = 0; // of the map as this sweep starts
