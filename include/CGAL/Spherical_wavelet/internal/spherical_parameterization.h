@@ -204,7 +204,7 @@ public:
   /// One move of S (unit vectors, fold-free) that lowers E (`area_distortion`)
   /// from `E`, which it updates; `q` holds the faces' areas on the sphere and is
   /// kept current. Returns false, with S unchanged, when no step along the flow,
-  /// halved up to `tries` times, lowers E without turning a face over.
+  /// halved up to `flow_tries` times, lowers E without turning a face over.
   bool step(const std::vector<double>& t, std::vector<V3>& S, std::vector<double>& q, double& E) {
     const std::size_t nv = nv_, nf = F_.size();
     double Q = 0;
@@ -283,7 +283,7 @@ public:
         for (std::size_t f : folded)
           for (std::size_t v : F_[f])
             if (!mark[v] && scale[v] > 0) mark[v] = 1, moved.push_back(v);
-        if (moved.empty()) break; // cannot happen: a face of unmoved vertices is S's, which is fold-free
+        if (moved.empty()) break; // a face turned with its vertices unmoved (S's own, or a NaN flow): no step
         for (std::size_t v : moved) {
           mark[v] = 0;
           scale[v] = round < flow_halvings ? 0.5 * scale[v] : 0.0;
