@@ -136,6 +136,26 @@ std::vector<Point> unevenly_sampled(const std::vector<Point>& all) {
   for (std::size_t i : uneven_subset(all)) kept.push_back(all[i]);
   return kept;
 }
+
+// five fingers, 6 long, along ±x, ±y and +z, on a subdivided icosahedron of `depth`:
+// caps of 2.5 % of the vertices each that hold most of the area
+SW::internal::Closed_mesh five_fingers(int depth) {
+  return warped_sphere(depth, [](std::array<double, 3> p) {
+    for (int i = 0; i < 3; ++i)
+      if (std::abs(p[std::size_t(i)]) > 0.95 && (i < 2 || p[2] > 0)) p[std::size_t(i)] *= 1 + 100 * (std::abs(p[std::size_t(i)]) - 0.95);
+    return p;
+  });
+}
+
+// the mesh's faces' shares of its area
+std::vector<double> area_shares(const SW::internal::Closed_mesh& m) {
+  std::vector<double> t(m.faces.size());
+  double total = 0;
+  for (std::size_t f = 0; f < t.size(); ++f)
+    total += t[f] = SW::internal::triangle_area(m.points[m.faces[f][0]], m.points[m.faces[f][1]], m.points[m.faces[f][2]]);
+  for (auto& x : t) x /= total;
+  return t;
+}
 } // namespace
 
 // Bounds: about twice (or, for shares near 0, a little above) the values the
@@ -143,16 +163,8 @@ std::vector<Point> unevenly_sampled(const std::vector<Point>& all) {
 TEST(SphericalParameterization, FoldFreeAndAreaSpreadOnACigarAndALimb) {
   // a 1:6 cigar, and a sphere with a long thin limb: Tutte squeezes both ends
   const auto cigar = warped_sphere(4, [](std::array<double, 3> p) { return std::array<double, 3>{6 * p[0], p[1], p[2]}; });
-  // five fingers, 6 long, along ±x, ±y and +z: caps of 2.5 % of the vertices each
-  // that hold most of the area (one finger a Möbius transform alone would grow)
-  const auto limb = warped_sphere(4, [](std::array<double, 3> p) {
-    for (int i = 0; i < 3; ++i)
-      if (std::abs(p[std::size_t(i)]) > 0.95 && (i < 2 || p[2] > 0)) {
-        const double grow = 1 + 100 * (std::abs(p[std::size_t(i)]) - 0.95);
-        p[std::size_t(i)] *= grow;
-      }
-    return p;
-  });
+  // five fingers (one finger a Möbius transform alone would grow)
+  const auto limb = five_fingers(4);
   for (const auto* m : {&cigar, &limb}) {
     const auto S = SW::internal::parameterize_on_sphere(*m);
     ASSERT_EQ(S.size(), m->points.size());
@@ -174,25 +186,6 @@ TEST(SphericalParameterization, FoldFreeAndAreaSpreadOnACigarAndALimb) {
       for (const auto& p : R) EXPECT_NEAR(p[0] * p[0] / 36 + p[1] * p[1] + p[2] * p[2], 1.0, 0.05);
     }
   }
-}
-
-// five fingers, 6 long, along ±x, ±y and +z, on a subdivided icosahedron of `depth`
-SW::internal::Closed_mesh five_fingers(int depth) {
-  return warped_sphere(depth, [](std::array<double, 3> p) {
-    for (int i = 0; i < 3; ++i)
-      if (std::abs(p[std::size_t(i)]) > 0.95 && (i < 2 || p[2] > 0)) p[std::size_t(i)] *= 1 + 100 * (std::abs(p[std::size_t(i)]) - 0.95);
-    return p;
-  });
-}
-
-// the mesh's faces' shares of its area
-std::vector<double> area_shares(const SW::internal::Closed_mesh& m) {
-  std::vector<double> t(m.faces.size());
-  double total = 0;
-  for (std::size_t f = 0; f < t.size(); ++f)
-    total += t[f] = SW::internal::triangle_area(m.points[m.faces[f][0]], m.points[m.faces[f][1]], m.points[m.faces[f][2]]);
-  for (auto& x : t) x /= total;
-  return t;
 }
 
 TEST(SphericalParameterization, AreaFlowLowersTheDistortionWithoutFolds) {
