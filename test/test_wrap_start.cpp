@@ -24,6 +24,7 @@
 
 #include "cgal_data.h"
 
+#include <algorithm>
 #include <array>
 #include <atomic>
 #include <cmath>
@@ -101,15 +102,17 @@ struct Fit_result {
   std::size_t self_intersections = 0; // all levels
   double far = 0;                     // share of the finest surface far from every point
   double max_reach = 0;               // truth → finest surface nodes' surface, / bounding radius
+  double p99_reach = 0;               // its 99th percentile
 };
 
 template <class Shape>
-Fit_result fit(const Shape* shape, const std::vector<Point>& pts, int level, bool from_wrap) {
+Fit_result fit(const Shape* shape, const std::vector<Point>& pts, int level, bool from_wrap, double release = -1) {
   SW::Fitted_dome<K> dome;
   if (from_wrap) {
     const auto start = SW::compute_wrap_start(pts, level);
     EXPECT_EQ(start.nodes.size(), SW::number_of_facets(level));
-    dome = SW::fit_geodesic_dome(pts, SWP::level(level).coarse_level(level).initial_nodes(start.nodes));
+    const auto np = SWP::level(level).coarse_level(level).initial_nodes(start.nodes);
+    dome = release < 0 ? SW::fit_geodesic_dome(pts, np) : SW::fit_geodesic_dome(pts, np.tangential_release(release));
   } else
     dome = SW::fit_geodesic_dome(pts, SWP::level(level));
   const auto model = SW::make_multiresolution_model(dome, "spherical");
@@ -122,11 +125,16 @@ Fit_result fit(const Shape* shape, const std::vector<Point>& pts, int level, boo
     SW::surface_from_facet_values(h, level, model.level_points(level), m);
     using Tree = CGAL::AABB_tree<CGAL::AABB_traits<K, CGAL::AABB_face_graph_triangle_primitive<Mesh>>>;
     Tree tree(faces(m).first, faces(m).second, m);
+    std::vector<double> d;
     for (const auto& p : shape->sample(20000, 99).points)
-      r.max_reach = std::max(r.max_reach, std::sqrt(tree.squared_distance(p)) / shape->bounding_radius());
+      d.push_back(std::sqrt(tree.squared_distance(p)) / shape->bounding_radius());
+    std::sort(d.begin(), d.end());
+    r.max_reach = d.back();
+    r.p99_reach = d[d.size() * 99 / 100];
   }
-  std::printf("%s start, L%d: far area %.4f, truth -> surface max %.3f R, self-intersections (all levels) %zu\n",
-              from_wrap ? "wrap" : "sphere", level, r.far, r.max_reach, r.self_intersections);
+  std::printf("%s start, L%d: far area %.4f, truth -> surface max %.3f R, p99 %.4f R, self-intersections (all "
+              "levels) %zu\n",
+              from_wrap ? "wrap" : "sphere", level, r.far, r.max_reach, r.p99_reach, r.self_intersections);
   return r;
 }
 
@@ -255,6 +263,25 @@ TEST(WrapStart, UShapeIsReachedWithoutAWebAndEmbedded) {
     EXPECT_LT(wrap.far, 0.5 * sphere.far + 1e-3) << "level " << level;
     EXPECT_LT(wrap.max_reach, level == 3 ? 0.2 : 0.06) << "level " << level;
   }
+}
+
+// The tangential release (fit_geodesic_dome's `tangential_release`): from the wrap
+// start the nodes reach the ends of the L's limbs and of the long neck closer than
+// with the plain tangential smoothing, and every level stays embedded.
+TEST(FitFromWrap, TheTangentialReleaseReachesTheLimbsEnds) {
+  for (const auto& shape : {SY::Capsule_union<K>::l_shape(), SY::Capsule_union<K>::long_neck()}) {
+    const auto cloud = shape.sample(20000, 5);
+    const Fit_result plain = fit(&shape, cloud.points, 4, true, 0.0);
+    const Fit_result released = fit(&shape, cloud.points, 4, true);
+    EXPECT_EQ(released.self_intersections, 0u);
+    EXPECT_LT(released.p99_reach, plain.p99_reach);
+    EXPECT_LE(released.max_reach, plain.max_reach);
+  }
+}
+
+TEST(FitFromWrap, RefusesANegativeTangentialRelease) {
+  const auto cloud = SY::Sphere<K>(1.0).sample(500, 3);
+  EXPECT_THROW(SW::fit_geodesic_dome(cloud.points, SWP::level(2).tangential_release(-1.0)), SW::Invalid_input);
 }
 
 TEST(WrapStart, NoisyNeckIsEmbedded) {

@@ -245,6 +245,14 @@ auto fit_geodesic_dome_impl(const PointRange& points, const NamedParameters& np,
 ///     \cgalParamType{`double`}
 ///     \cgalParamDefault{0.3}
 ///   \cgalParamNEnd
+///   \cgalParamNBegin{tangential_release}
+///     \cgalParamDescription{surface attraction from `initial_nodes` only: the tangential
+///       smoothing's part against the data's tangential pull (averaged over the node's
+///       ring) is cancelled up to this many times that pull, so that the nodes reach a
+///       limb's tip (0: the plain Laplacian; doc/fitting.md)}
+///     \cgalParamType{`double`, at least 0}
+///     \cgalParamDefault{5}
+///   \cgalParamNEnd
 ///   \cgalParamNBegin{max_iterations}
 ///     \cgalParamDescription{iterations per level, at most}
 ///     \cgalParamType{`int`}
@@ -277,7 +285,9 @@ auto fit_geodesic_dome_impl(const PointRange& points, const NamedParameters& np,
 ///   \cgalParamNBegin{initial_nodes}
 ///     \cgalParamDescription{the F_j0 node positions of level j0 = `coarse_level` to start from
 ///       instead of the enclosing sphere, e.g. `compute_wrap_start(points, j0).nodes`
-///       (`fit_geodesic_dome_from_wrap()` does both steps)}
+///       (`fit_geodesic_dome_from_wrap()` does both steps); from such a start, which has
+///       the object's parts, the tangential smoothing never holds the nodes short of a
+///       part the points pull them to (doc/fitting.md)}
 ///     \cgalParamType{a range of points of any kernel}
 ///     \cgalParamDefault{the enclosing sphere}
 ///   \cgalParamNEnd
@@ -348,6 +358,7 @@ auto fit_geodesic_dome_impl(const PointRange& points, const NamedParameters& np,
   s.c = choose_parameter(get_parameter(np, internal_np::curvature_force), 0.2);
   s.d = choose_parameter(get_parameter(np, internal_np::damping), 0.3);
   s.normal_smoothing = choose_parameter(get_parameter(np, internal_np::normal_smoothing), 0.3);
+  s.tangential_release = choose_parameter(get_parameter(np, internal_np::tangential_release), s.tangential_release);
   s.max_iterations = choose_parameter(get_parameter(np, internal_np::max_iterations), 150);
   s.tolerance = choose_parameter(get_parameter(np, internal_np::tolerance), 1e-3);
   s.finest_move_tolerance = choose_parameter(get_parameter(np, internal_np::step_tolerance), s.finest_move_tolerance);
@@ -368,6 +379,8 @@ auto fit_geodesic_dome_impl(const PointRange& points, const NamedParameters& np,
   if (J < 0 || J > maximum_supported_level)
     throw Invalid_input("fit_geodesic_dome: level " + std::to_string(J) + " not in [0, " +
                         std::to_string(maximum_supported_level) + "]");
+  if (!(s.tangential_release >= 0) || !std::isfinite(s.tangential_release))
+    throw Invalid_input("fit_geodesic_dome: tangential_release must be finite and at least 0");
   if (!(s.a > 0 && s.a <= 1) || !(s.c >= 0 && s.c <= 1) || !(s.d >= 0 && s.d < 1) || !(s.directional_weight > 0) ||
       s.max_iterations < 1 || !(s.tolerance > 0) || !(s.finest_move_tolerance > 0 && s.finest_move_tolerance < 1))
     throw Invalid_input("fit_geodesic_dome: parameters out of range (need 0 < approximation_force <= 1, "
@@ -506,6 +519,13 @@ auto fit_geodesic_dome_impl(const PointRange& points, const NamedParameters& np,
       // as their residue stays in the finest one, or from a start with the
       // object's shape the same step relative to their edge length (Fit_from_start)
       internal::Fit_settings at = s;
+      // Only a start given with the object's shape (`initial_nodes`) releases the
+      // tangential smoothing where it pulls against the data
+      // (`Fit_settings::tangential_release`): a sphere shrinking onto the object needs
+      // all of it to spread its nodes (from the sphere, the release made the fit of
+      // a noisy ellipsoid 10 % farther from the truth, test_denoise.cpp).
+      if (parameters::is_default_parameter<NamedParameters, internal_np::initial_nodes_t>::value)
+        at.tangential_release = 0;
       if (j == J) at.move_tolerance = s.finest_move_tolerance;
       else if (from.refines_start) at.move_tolerance = s.finest_move_tolerance * double(1 << (J - j));
       out.history.push_back(internal::fit_level_attraction<parallel>(h, j, search, c, diag, at, P, match, visitor,

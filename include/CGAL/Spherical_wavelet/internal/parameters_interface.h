@@ -16,6 +16,7 @@ CGAL_SW_add_named_parameter(approximation_force_t, approximation_force, approxim
 CGAL_SW_add_named_parameter(curvature_force_t, curvature_force, curvature_force)
 CGAL_SW_add_named_parameter(damping_t, damping, damping)
 CGAL_SW_add_named_parameter(normal_smoothing_t, normal_smoothing, normal_smoothing)
+CGAL_SW_add_named_parameter(tangential_release_t, tangential_release, tangential_release)
 CGAL_SW_add_named_parameter(max_iterations_t, max_iterations, max_iterations)
 CGAL_SW_add_named_parameter(maximum_grid_cells_t, maximum_grid_cells, maximum_grid_cells)
 CGAL_SW_add_named_parameter(tolerance_t, tolerance, tolerance)

@@ -40,6 +40,11 @@ namespace internal {
 /// - the node moves by a·(T_k − P_k) with T_k = w·C_k + (1 − w)·q_k (q_k alone if no
 ///   point pulls it), plus s·L_t + s_n·L_n, the tangential and normal parts of
 ///   L = mean of its 3 neighbors − P_k;
+/// - where L_t pulls against the data, along the tangential part ρ_t of the mean
+///   residual ρ = T − P over the node and its 3 neighbors, that opposing part is
+///   cancelled up to `tangential_release` × |ρ_t|: at a limb's tip the nodes'
+///   Laplacian points back up the limb, and the plain L_t would hold them short
+///   of the tip the data pulls them to;
 /// - the step is capped at `step_limit` × the node's mean edge length, so that
 ///   no node jumps over its neighbors (the cause of folds).
 template <bool parallel, class Visitor>
@@ -55,6 +60,7 @@ Fit_level_report fit_level_attraction(const Icosahedral_hierarchy& h, int level,
   const bool to_surface = s.data_attraction == Data_attraction::Nearest_surface_point;
   const Vertex_facets vf = to_surface ? h.vertex_facets(level) : Vertex_facets();
   std::vector<double> err(n), step(n), pace(n, 1.0);
+  std::vector<Fit_point> target(n);
   std::vector<char> reverted(n);
   std::vector<std::unique_ptr<Level_surface_check>> checks;
   std::vector<std::vector<Fit_point>> coarse;
@@ -88,18 +94,23 @@ Fit_level_report fit_level_attraction(const Icosahedral_hierarchy& h, int level,
     }
     fit_for<parallel>(n, [&](std::size_t k) {
       const Fit_point& p = P[k];
-      const Fit_point &a = P[N[k][0]], &b = P[N[k][1]], &c = P[N[k][2]];
       const std::size_t qi = search.nearest(p);
       const Fit_point& q = search.point(qi);
       match[k] = search.original(qi);
       err[k] = dist(q, p);
-      Fit_point T = q;
+      Fit_point& T = target[k];
+      T = q;
       if (weight[k] > 0) {
         // the data's target: the node moved by its mean residual, or the centroid it claims
         const double inv = 1.0 / weight[k];
         for (int i = 0; i < 3; ++i)
           T[i] = s.data_weight * (to_surface ? p[i] + sum[k][i] * inv : sum[k][i] * inv) + (1 - s.data_weight) * q[i];
       }
+    });
+    fit_for<parallel>(n, [&](std::size_t k) {
+      const Fit_point& p = P[k];
+      const Fit_point &a = P[N[k][0]], &b = P[N[k][1]], &c = P[N[k][2]];
+      const Fit_point& T = target[k];
       const Fit_point radial = {p[0] - center[0], p[1] - center[1], p[2] - center[2]};
       const double rl = std::sqrt(radial[0] * radial[0] + radial[1] * radial[1] + radial[2] * radial[2]);
       const Fit_point fb = rl > 0 ? Fit_point{radial[0] / rl, radial[1] / rl, radial[2] / rl} : Fit_point{0, 0, 1};
@@ -108,8 +119,29 @@ Fit_level_report fit_level_attraction(const Icosahedral_hierarchy& h, int level,
       for (int i = 0; i < 3; ++i) L[i] = (a[i] + b[i] + c[i]) / 3.0 - p[i];
       const double ln = L[0] * nrm[0] + L[1] * nrm[1] + L[2] * nrm[2];
       const double ell = (dist(a, p) + dist(b, p) + dist(c, p)) / 3.0;
+      double Lt[3];
+      for (int i = 0; i < 3; ++i) Lt[i] = L[i] - ln * nrm[i];
+      if (s.tangential_release > 0) {
+        // ρ averaged over the node's ring: the systematic pull of a part the
+        // surface has not reached stays, a noisy residual's direction averages out
+        double r[3], rt[3];
+        for (int i = 0; i < 3; ++i) {
+          const auto res = [&](std::size_t j) { return target[j][i] - P[j][i]; };
+          r[i] = (res(k) + res(N[k][0]) + res(N[k][1]) + res(N[k][2])) / 4.0;
+        }
+        const double rn = r[0] * nrm[0] + r[1] * nrm[1] + r[2] * nrm[2];
+        for (int i = 0; i < 3; ++i) rt[i] = r[i] - rn * nrm[i];
+        const double tl = std::sqrt(rt[0] * rt[0] + rt[1] * rt[1] + rt[2] * rt[2]);
+        if (tl > 0) {
+          const double against = (Lt[0] * rt[0] + Lt[1] * rt[1] + Lt[2] * rt[2]) / tl;
+          if (against < 0) {
+            const double cut = std::max(against, -s.tangential_release * tl);
+            for (int i = 0; i < 3; ++i) Lt[i] -= cut * rt[i] / tl;
+          }
+        }
+      }
       for (int i = 0; i < 3; ++i)
-        D[i] = s.a * (T[i] - p[i]) + s.smoothing * (L[i] - ln * nrm[i]) + s.normal_smooth * ln * nrm[i];
+        D[i] = s.a * (T[i] - p[i]) + s.smoothing * Lt[i] + s.normal_smooth * ln * nrm[i];
       double len = std::sqrt(D[0] * D[0] + D[1] * D[1] + D[2] * D[2]);
       const double cap = s.step_limit * ell * pace[k];
       if (len > cap && len > 0) {
