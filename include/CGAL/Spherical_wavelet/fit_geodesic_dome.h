@@ -522,8 +522,8 @@ auto fit_geodesic_dome_impl(const PointRange& points, const NamedParameters& np,
       // Only a start given with the object's shape (`initial_nodes`) releases the
       // tangential smoothing where it pulls against the data
       // (`Fit_settings::tangential_release`): a sphere shrinking onto the object needs
-      // all of it to spread its nodes (from the sphere, the release made the fit of
-      // a noisy ellipsoid 10 % farther from the truth, test_denoise.cpp).
+      // all of it to spread its nodes (with the release, test_denoise.cpp's fits of a
+      // noisy ellipsoid and vase from the sphere were farther than their bounds).
       if (parameters::is_default_parameter<NamedParameters, internal_np::initial_nodes_t>::value)
         at.tangential_release = 0;
       if (j == J) at.move_tolerance = s.finest_move_tolerance;
