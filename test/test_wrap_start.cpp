@@ -28,6 +28,7 @@
 #include <array>
 #include <atomic>
 #include <cmath>
+#include <limits>
 #include <cstdio>
 #include <cstdlib>
 #include <fstream>
@@ -279,9 +280,13 @@ TEST(FitFromWrap, TheTangentialReleaseReachesTheLimbsEnds) {
   }
 }
 
-TEST(FitFromWrap, RefusesANegativeTangentialRelease) {
+TEST(FitFromWrap, RefusesATangentialReleaseBelowZeroOrNotFinite) {
   const auto cloud = SY::Sphere<K>(1.0).sample(500, 3);
-  EXPECT_THROW(SW::fit_geodesic_dome(cloud.points, SWP::level(2).tangential_release(-1.0)), SW::Invalid_input);
+  for (const double bad : {-1.0, std::numeric_limits<double>::quiet_NaN(), std::numeric_limits<double>::infinity()}) {
+    EXPECT_THROW(SW::fit_geodesic_dome(cloud.points, SWP::level(2).tangential_release(bad)), SW::Invalid_input);
+    EXPECT_THROW(SW::fit_geodesic_dome_from_wrap(cloud.points, SWP::level(2).tangential_release(bad)),
+                 SW::Invalid_input);
+  }
 }
 
 TEST(WrapStart, NoisyNeckIsEmbedded) {

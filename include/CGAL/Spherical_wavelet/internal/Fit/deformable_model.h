@@ -76,9 +76,9 @@ struct Fit_settings {
   double data_weight = 0.7;       // surface attraction: share of the data → model pull (0.5 with Nearest_node)
   double smoothing = 0.5;         // surface attraction: tangential redistribution
   double normal_smooth = 0.1;     // surface attraction: smoothing across the surface
-  // surface attraction: the tangential smoothing's part against the data's tangential
-  // pull is cancelled up to this many times that pull (0: the plain Laplacian); on
-  // the fitting suite 5 gave the closest fits at level 4 (benchmark/README.md)
+  // surface attraction from `initial_nodes`: the tangential smoothing's part against
+  // the data's tangential pull is cancelled up to this many times that pull (0: the
+  // plain Laplacian; its effect on the fitting suite: doc/fitting.md)
   double tangential_release = 5.0;
   double step_limit = 0.5;        // surface attraction: largest step / mean edge length at the node
   double move_tolerance = 2e-4;   // surface attraction: mean step / diagonal that ends a level below J
